@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.20)
+project(huygens VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HUYGENS_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(HUYGENS_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(HUYGENS_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(HuygensDependencies)
+include(HuygensTargets)
+
+add_subdirectory(model)
+add_subdirectory(solvers)
+add_subdirectory(planner)
+add_subdirectory(cli)
+
+if(HUYGENS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HUYGENS_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

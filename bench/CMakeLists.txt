@@ -1,0 +1,15 @@
+# Google Benchmark programs: one executable per bench/*.cpp (bench_<name>), linked with every huygens library.
+set(HUYGENS_BENCH_LIBS)
+foreach(lib model solvers planner tracking estimation)
+  if(TARGET huygens::${lib})
+    list(APPEND HUYGENS_BENCH_LIBS huygens::${lib})
+  endif()
+endforeach()
+
+file(GLOB HUYGENS_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(source ${HUYGENS_BENCH_SOURCES})
+  get_filename_component(stem ${source} NAME_WE)
+  add_executable(bench_${stem} ${source})
+  target_link_libraries(bench_${stem} PRIVATE ${HUYGENS_BENCH_LIBS} benchmark::benchmark)
+  huygens_target_options(bench_${stem})
+endforeach()

@@ -1,0 +1,31 @@
+#pragma once
+// The scenario file: one parser owns the whole schema; docs/scenario.md is its single reference.
+#include <string>
+
+#include "huygens/model/diff_drive.hpp"
+#include "huygens/model/limits.hpp"
+#include "huygens/model/status.hpp"
+#include "huygens/planner/path_spec.hpp"
+
+namespace huygens {
+
+struct Scenario {
+  std::string source;          ///< file the scenario was read from (for messages)
+  DiffDriveGeometry robot;     ///< `robot:` block
+  Limits limits;               ///< `limits:` block (hard actuator limits)
+  PathSpec path;               ///< `start:`, `path:` and `transitions:`
+};
+
+struct ScenarioResult {
+  Status status;     ///< kBadInput with "FILE:LINE:COL: message" on any schema or value error
+  Scenario scenario;
+};
+
+/// Reads and validates a scenario file. Never throws; every error names file, line/column (or segment
+/// index) and the offending value.
+ScenarioResult load_scenario_file(const std::string& path);
+
+/// Same, from YAML text (`source_name` is used in messages in place of a file name).
+ScenarioResult parse_scenario(const std::string& yaml_text, const std::string& source_name);
+
+}  // namespace huygens

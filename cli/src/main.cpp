@@ -1,0 +1,66 @@
+// huygens: the command-line program. Parsing only: each subcommand is declared and run by its
+// cmd_*.cpp (see huygens/cli/commands.hpp). Any command-line error is one line on stderr and exit 2.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "huygens/cli/commands.hpp"
+
+namespace {
+
+constexpr int kExitBadInput = 2;  // DESIGN.md: bad file, flag or value
+
+/// CLI11's message on one line.
+std::string one_line(std::string message) {
+  std::replace(message.begin(), message.end(), '\n', ' ');
+  while (!message.empty() && message.back() == ' ') message.pop_back();
+  return message;
+}
+
+/// The subcommand names, for the message on an unknown one (CLI11 would only say one is required).
+std::string command_names(const std::vector<huygens::Command>& commands) {
+  std::string names;
+  for (const huygens::Command& c : commands) names += (names.empty() ? "" : ", ") + c.app->get_name();
+  return names;
+}
+
+bool is_command(const std::vector<huygens::Command>& commands, const std::string& word) {
+  const auto named = [&](const huygens::Command& c) { return c.app->check_name(word); };
+  return std::any_of(commands.begin(), commands.end(), named);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"huygens: plan, check and track time-optimal trajectories of differential-drive robots"};
+  app.set_version_flag("--version", std::string("huygens ") + HUYGENS_VERSION);
+  app.require_subcommand(1);
+
+  const std::vector<huygens::Command> commands = {
+      huygens::add_check_command(app),
+  };
+
+  if (argc > 1 && argv[1][0] != '-' && !is_command(commands, argv[1])) {
+    std::cerr << "huygens: unknown command '" << argv[1] << "'; commands: " << command_names(commands) << "\n";
+    return kExitBadInput;
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "huygens: " << one_line(e.what()) << " (see huygens --help)\n";
+    return kExitBadInput;
+  }
+  for (const huygens::Command& command : commands) {
+    if (command.app->parsed()) return command.run();
+  }
+  return kExitBadInput;  // unreachable: require_subcommand(1)
+}

@@ -1,0 +1,52 @@
+# Finds every third-party package huygens uses, at configure time, so that a missing
+# package stops the build here with the Debian package that provides it.
+include(FindPackageMessage)
+
+macro(huygens_require found what debian_package)
+  if(NOT ${found})
+    message(FATAL_ERROR "huygens: ${what} not found. Install it with: apt-get install ${debian_package} (scripts/demo and scripts/test do this)")
+  endif()
+endmacro()
+
+find_package(Eigen3 3.3 QUIET NO_MODULE)
+huygens_require(Eigen3_FOUND "Eigen 3" libeigen3-dev)
+
+find_package(yaml-cpp QUIET)
+huygens_require(yaml-cpp_FOUND "yaml-cpp" libyaml-cpp-dev)
+
+find_package(CLI11 QUIET CONFIG)
+huygens_require(CLI11_FOUND "CLI11" libcli11-dev)
+
+find_package(Ceres QUIET)
+huygens_require(Ceres_FOUND "Ceres Solver" libceres-dev)
+
+find_package(NLopt QUIET CONFIG PATHS /usr/lib/x86_64-linux-gnu/cmake/nlopt_cxx NO_DEFAULT_PATH)
+huygens_require(NLopt_FOUND "NLopt (C++)" libnlopt-cxx-dev)
+
+find_package(ompl QUIET)
+huygens_require(OMPL_FOUND "OMPL" "libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev")
+find_package(Boost QUIET COMPONENTS serialization filesystem system)
+huygens_require(Boost_FOUND "Boost serialization/filesystem/system" "libboost-serialization-dev libboost-filesystem-dev libboost-system-dev")
+if(NOT TARGET huygens_ompl)
+  add_library(huygens_ompl INTERFACE)
+  target_include_directories(huygens_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(huygens_ompl INTERFACE ${OMPL_LIBRARIES} Boost::serialization Boost::filesystem Boost::system)
+endif()
+
+find_package(PkgConfig QUIET)
+huygens_require(PKG_CONFIG_FOUND "pkg-config" pkg-config)
+pkg_check_modules(IPOPT QUIET IMPORTED_TARGET ipopt)
+huygens_require(IPOPT_FOUND "Ipopt" coinor-libipopt-dev)
+pkg_check_modules(PLPLOT QUIET IMPORTED_TARGET plplot-c++)
+huygens_require(PLPLOT_FOUND "PLplot C++" "libplplot-dev plplot-driver-cairo")
+
+if(HUYGENS_BUILD_TESTS)
+  find_package(GTest QUIET)
+  huygens_require(GTest_FOUND "GoogleTest" "libgtest-dev googletest")
+endif()
+if(HUYGENS_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  huygens_require(benchmark_FOUND "Google Benchmark" libbenchmark-dev)
+endif()
+
+message(STATUS "huygens: Eigen ${Eigen3_VERSION}, Ceres ${Ceres_VERSION}, NLopt ${NLopt_VERSION}, OMPL ${OMPL_VERSION}, Ipopt ${IPOPT_VERSION}, PLplot ${PLPLOT_VERSION}")

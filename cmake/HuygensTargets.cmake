@@ -1,0 +1,18 @@
+# Warnings and sanitizers are PRIVATE options on huygens' own targets: no directory-wide flags.
+function(huygens_target_options target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+  if(HUYGENS_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()
+
+# huygens_library(NAME folder SOURCES ... DEPS ...): one library target per folder, alias huygens::NAME.
+function(huygens_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(huygens_${name} STATIC ${ARG_SOURCES})
+  add_library(huygens::${name} ALIAS huygens_${name})
+  target_include_directories(huygens_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(huygens_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  huygens_target_options(huygens_${name})
+endfunction()

@@ -1,0 +1,18 @@
+#pragma once
+// Tolerances, named once per quantity (STYLE.md item 5). Every comparison against a limit or
+// a geometric identity in the library uses one of these, never a bare literal.
+
+namespace huygens::tol {
+
+/// Relative slack allowed on a hard limit (|v| <= v_max (1 + kLimitRel)): DESIGN.md's contract.
+inline constexpr double kLimitRel = 1e-9;
+/// Arc length below which a path piece is treated as empty [m].
+inline constexpr double kLengthEps = 1e-12;
+/// Curvature below which a piece is a straight line [1/m].
+inline constexpr double kCurvatureEps = 1e-12;
+/// Heading below which a turn in place is empty [rad].
+inline constexpr double kAngleEps = 1e-12;
+/// Angular velocity below which the odometry update is treated as straight [rad/s].
+inline constexpr double kOmegaEps = 1e-12;
+
+}  // namespace huygens::tol

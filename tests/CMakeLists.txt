@@ -1,0 +1,42 @@
+# GoogleTest suite: one binary per folder (tests/model, tests/planner, tests/cli), each test registered
+# with CTest by gtest_discover_tests. Tests run from the build directory; HUYGENS_SOURCE_DIR names the
+# source tree (examples/, data/) and, in test_cli, HUYGENS_EXE the `huygens` executable.
+include(GoogleTest)
+
+# Property-check helpers shared by every test binary (tests/support/*.cpp, included as "support/...").
+file(GLOB HUYGENS_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+if(HUYGENS_TEST_SUPPORT_SOURCES)
+  add_library(huygens_test_support STATIC ${HUYGENS_TEST_SUPPORT_SOURCES})
+  target_include_directories(huygens_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(huygens_test_support PUBLIC huygens::model GTest::gtest)
+  huygens_target_options(huygens_test_support)
+else()
+  add_library(huygens_test_support INTERFACE)
+  target_include_directories(huygens_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+endif()
+
+# huygens_test(NAME SOURCES ... DEPS ...): a GoogleTest binary linked with gtest_main and the support library.
+function(huygens_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} huygens_test_support GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE HUYGENS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # for examples/, data/
+  huygens_target_options(${name})
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# One binary per folder; a folder without sources yet gives no binary.
+function(huygens_test_folder name folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(sources)
+    huygens_test(${name} SOURCES ${sources} DEPS ${ARGN})
+  endif()
+endfunction()
+
+huygens_test_folder(test_model model huygens::model)
+huygens_test_folder(test_planner planner huygens::planner)
+huygens_test_folder(test_cli cli huygens::cli)
+if(TARGET test_cli)
+  target_compile_definitions(test_cli PRIVATE HUYGENS_EXE="$<TARGET_FILE:huygens>")
+  add_dependencies(test_cli huygens)
+endif()

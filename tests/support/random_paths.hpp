@@ -1,0 +1,61 @@
+#pragma once
+// Seeded random composite paths and limits for property tests (header-only: the support library itself
+// does not depend on the planner). The number of cases comes from the environment (STYLE.md item 9):
+// HUYGENS_RANDOM_CASES=1000000 ctest ... runs a long campaign with the same seeds' prefix.
+#include <cmath>
+#include <cstdlib>
+#include <random>
+
+#include "huygens/model/limits.hpp"
+#include "huygens/planner/path_spec.hpp"
+
+namespace huygens::testing {
+
+/// `default_count`, or HUYGENS_RANDOM_CASES when it is set to a positive integer.
+inline int random_case_count(int default_count) {
+  if (const char* env = std::getenv("HUYGENS_RANDOM_CASES")) {
+    const long n = std::strtol(env, nullptr, 10);
+    if (n > 0) return static_cast<int>(n);
+  }
+  return default_count;
+}
+
+inline Limits random_limits(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> v(0.1, 2.0), a(0.1, 2.0), w(0.3, 3.0), al(0.3, 5.0);
+  return {v(rng), a(rng), w(rng), al(rng)};
+}
+
+/// A path of 1..max_segments random segments of all four types (lane changes kept well inside their
+/// feasible ratio), from a random start pose.
+inline PathSpec random_path_spec(std::mt19937_64& rng, int max_segments = 8, bool allow_turns = true) {
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  auto uni = [&](double lo, double hi) { return lo + (hi - lo) * u01(rng); };
+  auto sign = [&] { return u01(rng) < 0.5 ? -1.0 : 1.0; };
+  PathSpec spec;
+  spec.start = {uni(-5, 5), uni(-5, 5), uni(-M_PI, M_PI)};
+  spec.transitions = u01(rng) < 0.5 ? TransitionMode::kClothoid : TransitionMode::kStop;
+  const int n = 1 + static_cast<int>(u01(rng) * max_segments);
+  for (int i = 0; i < n; ++i) {
+    SegmentSpec seg;
+    const double pick = u01(rng);
+    if (pick < 0.3) {
+      seg.type = SegmentType::kLine;
+      seg.length_m = uni(0.05, 5.0);
+    } else if (pick < 0.65) {
+      seg.type = SegmentType::kArc;
+      seg.radius_m = uni(0.2, 5.0);
+      seg.angle_rad = sign() * uni(0.05, 3.0);
+    } else if (pick < 0.85 || !allow_turns) {
+      seg.type = SegmentType::kLaneChange;
+      seg.length_m = uni(0.5, 5.0);
+      seg.offset_m = sign() * uni(0.02, 0.6) * seg.length_m;
+    } else {
+      seg.type = SegmentType::kTurn;
+      seg.angle_rad = sign() * uni(0.05, 3.0);
+    }
+    spec.segments.push_back(seg);
+  }
+  return spec;
+}
+
+}  // namespace huygens::testing
