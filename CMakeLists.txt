@@ -24,6 +24,8 @@ include(HuygensTargets)
 add_subdirectory(model)
 add_subdirectory(solvers)
 add_subdirectory(planner)
+add_subdirectory(estimation)
+add_subdirectory(tracking)
 add_subdirectory(cli)
 
 if(HUYGENS_BUILD_TESTS)

@@ -1,4 +1,5 @@
-# Google Benchmark programs: one executable per bench/*.cpp (bench_<name>), linked with every huygens library.
+# Google Benchmark programs: one executable per bench/*.cpp (bench_<name>), linked with every huygens library
+# (huygens::planner among them).
 set(HUYGENS_BENCH_LIBS)
 foreach(lib model solvers planner tracking estimation)
   if(TARGET huygens::${lib})
@@ -9,7 +10,10 @@ endforeach()
 file(GLOB HUYGENS_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(source ${HUYGENS_BENCH_SOURCES})
   get_filename_component(stem ${source} NAME_WE)
+  string(REGEX REPLACE "^bench_" "" stem ${stem})  # bench/bench_profile.cpp -> bench_profile, not bench_bench_profile
   add_executable(bench_${stem} ${source})
   target_link_libraries(bench_${stem} PRIVATE ${HUYGENS_BENCH_LIBS} benchmark::benchmark)
+  # The seeded random paths and grid references of the tests (tests/support/*.hpp, header-only).
+  target_include_directories(bench_${stem} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   huygens_target_options(bench_${stem})
 endforeach()

@@ -17,6 +17,9 @@ huygens_require(yaml-cpp_FOUND "yaml-cpp" libyaml-cpp-dev)
 find_package(CLI11 QUIET CONFIG)
 huygens_require(CLI11_FOUND "CLI11" libcli11-dev)
 
+find_package(nlohmann_json 3 QUIET CONFIG)
+huygens_require(nlohmann_json_FOUND "nlohmann-json" nlohmann-json3-dev)
+
 find_package(Ceres QUIET)
 huygens_require(Ceres_FOUND "Ceres Solver" libceres-dev)
 
@@ -37,7 +40,7 @@ find_package(PkgConfig QUIET)
 huygens_require(PKG_CONFIG_FOUND "pkg-config" pkg-config)
 pkg_check_modules(IPOPT QUIET IMPORTED_TARGET ipopt)
 huygens_require(IPOPT_FOUND "Ipopt" coinor-libipopt-dev)
-pkg_check_modules(PLPLOT QUIET IMPORTED_TARGET plplot-c++)
+pkg_check_modules(PLPLOT QUIET IMPORTED_TARGET plplot-c++ plplot)  # the C library too: plsabort
 huygens_require(PLPLOT_FOUND "PLplot C++" "libplplot-dev plplot-driver-cairo")
 
 if(HUYGENS_BUILD_TESTS)
@@ -49,4 +52,4 @@ if(HUYGENS_BUILD_BENCH)
   huygens_require(benchmark_FOUND "Google Benchmark" libbenchmark-dev)
 endif()
 
-message(STATUS "huygens: Eigen ${Eigen3_VERSION}, Ceres ${Ceres_VERSION}, NLopt ${NLopt_VERSION}, OMPL ${OMPL_VERSION}, Ipopt ${IPOPT_VERSION}, PLplot ${PLPLOT_VERSION}")
+message(STATUS "huygens: Eigen ${Eigen3_VERSION}, Ceres ${Ceres_VERSION}, NLopt ${NLopt_VERSION}, OMPL ${OMPL_VERSION}, Ipopt ${IPOPT_VERSION}, PLplot ${PLPLOT_plplot_VERSION}, nlohmann-json ${nlohmann_json_VERSION}")

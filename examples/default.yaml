@@ -18,3 +18,6 @@ path:
   - line: {length: 1.5}
   - arc: {radius: 0.8, angle_deg: -120}
   - line: {length: 1}
+tracking:            # huygens track / compare (docs/scenario.md); the reference runs at half the limits
+  controller: linear
+  start_offset: {x: 0, y: 0.05, theta_deg: 5}   # the robot starts 5 cm left of and 5 deg off the reference

@@ -9,7 +9,7 @@ HUYGENS_PACKAGES=(
   build-essential cmake pkg-config ccache
   libeigen3-dev libceres-dev libnlopt-cxx-dev
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  coinor-libipopt-dev libyaml-cpp-dev libcli11-dev
+  coinor-libipopt-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev googletest libbenchmark-dev
   libplplot-dev plplot-driver-cairo
 )

@@ -35,8 +35,12 @@ endfunction()
 
 huygens_test_folder(test_model model huygens::model)
 huygens_test_folder(test_planner planner huygens::planner)
+huygens_test_folder(test_solvers solvers huygens::solvers)
+huygens_test_folder(test_estimation estimation huygens::estimation)
+huygens_test_folder(test_tracking tracking huygens::tracking)
 huygens_test_folder(test_cli cli huygens::cli)
 if(TARGET test_cli)
   target_compile_definitions(test_cli PRIVATE HUYGENS_EXE="$<TARGET_FILE:huygens>")
+  target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)  # test_plan reads summary.json
   add_dependencies(test_cli huygens)
 endif()

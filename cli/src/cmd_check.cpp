@@ -5,12 +5,12 @@
 #include <iostream>
 #include <memory>
 #include <string>
-#include <vector>
 
 #include "huygens/cli/commands.hpp"
 #include "huygens/cli/scenario.hpp"
 #include "huygens/model/csv.hpp"
 #include "huygens/model/trajectory_check.hpp"
+#include "limit_flags.hpp"
 
 namespace huygens {
 namespace {
@@ -19,13 +19,6 @@ constexpr int kExitOk = 0;
 constexpr int kExitViolation = 1;
 constexpr int kExitBadInput = 2;
 
-/// A limit flag: its name and where it goes.
-struct LimitFlag {
-  const char* flag;
-  const std::optional<double>* value;
-  double* target;
-};
-
 /// The limits to check against: the scenario's, then every flag given. Bad input -> message.
 Status resolve_limits(const CheckCommandOptions& o, Limits* limits) {
   if (!o.scenario.empty()) {
@@ -33,24 +26,7 @@ Status resolve_limits(const CheckCommandOptions& o, Limits* limits) {
     if (!loaded.status.ok()) return loaded.status;
     *limits = loaded.scenario.limits;
   }
-  const std::vector<LimitFlag> flags = {{"--v-max", &o.v_max_mps, &limits->v_max_mps},
-                                        {"--a-max", &o.a_max_mps2, &limits->a_max_mps2},
-                                        {"--omega-max", &o.omega_max_radps, &limits->omega_max_radps},
-                                        {"--alpha-max", &o.alpha_max_radps2, &limits->alpha_max_radps2}};
-  std::string missing;
-  for (const LimitFlag& f : flags) {
-    if (f.value->has_value()) {
-      *f.target = **f.value;
-    } else if (o.scenario.empty()) {
-      missing += std::string(missing.empty() ? "" : ", ") + f.flag;
-    }
-  }
-  if (!missing.empty()) {
-    return Status::BadInput("check: without --scenario give all four limits; missing " + missing);
-  }
-  std::string error;
-  if (!limits->IsValid(&error)) return Status::BadInput("check: limit " + error);
-  return Status::Ok();
+  return apply_limit_flags(o.limit_flags, o.scenario.empty(), "check", limits);
 }
 
 }  // namespace
@@ -84,13 +60,7 @@ Command add_check_command(CLI::App& app) {
   sub->add_option("file", options->trajectory_csv, "trajectory CSV (columns t,x,y,theta,v,omega,a,alpha by name)")
       ->required();
   sub->add_option("--scenario", options->scenario, "scenario YAML whose limits to use");
-  const auto limit = [&](const char* name, std::optional<double> CheckCommandOptions::*field, const char* help) {
-    sub->add_option_function<double>(name, [options, field](const double& x) { (*options).*field = x; }, help);
-  };
-  limit("--v-max", &CheckCommandOptions::v_max_mps, "linear speed limit [m/s] (overrides the scenario)");
-  limit("--a-max", &CheckCommandOptions::a_max_mps2, "linear acceleration limit [m/s^2]");
-  limit("--omega-max", &CheckCommandOptions::omega_max_radps, "angular velocity limit [rad/s]");
-  limit("--alpha-max", &CheckCommandOptions::alpha_max_radps2, "angular acceleration limit [rad/s^2]");
+  add_limit_flags(sub, &options->limit_flags);
   return {sub, [options] { return run_check(*options, std::cout, std::cerr); }};
 }
 

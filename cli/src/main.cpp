@@ -34,6 +34,13 @@ bool is_command(const std::vector<huygens::Command>& commands, const std::string
 
 }  // namespace
 
+#if defined(__SANITIZE_ADDRESS__)
+/// LeakSanitizer (scripts/test --sanitize): fontconfig's font cache and libltdl's driver handles, loaded
+/// by PLplot's cairo drivers, live until exit by design; they are not leaks of huygens.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libfontconfig.so\nleak:libltdl.so\n"; }
+extern "C" const char* __lsan_default_options() { return "print_suppressions=0"; }  // stderr stays one line
+#endif
+
 int main(int argc, char** argv) {
   CLI::App app{"huygens: plan, check and track time-optimal trajectories of differential-drive robots"};
   app.set_version_flag("--version", std::string("huygens ") + HUYGENS_VERSION);
@@ -41,6 +48,9 @@ int main(int argc, char** argv) {
 
   const std::vector<huygens::Command> commands = {
       huygens::add_check_command(app),
+      huygens::add_plan_command(app),
+      huygens::add_track_command(app),
+      huygens::add_compare_command(app),
   };
 
   if (argc > 1 && argv[1][0] != '-' && !is_command(commands, argv[1])) {

@@ -7,7 +7,9 @@ namespace {
 
 using cd = std::complex<double>;
 constexpr double kSeriesLimit = 1.6;              // |x| below which the Fresnel power series is used
-constexpr double kTaylorQuadraticPhase = 4.0;      // |sigma| s^2 / 2 up to which the Taylor form is used
+constexpr double kTaylorQuadraticPhase = 4.0;      // |sigma| s^2 / 2 up to which the Taylor form may be used
+constexpr double kSmallQuadraticPhase = 1e-3;      // below this the Taylor form is always used
+constexpr double kLargePhase = 100.0;              // kappa0^2 / (2|sigma|) above which completing the square loses digits
 constexpr double kMomentSeriesLimit = 6.0;         // |w| below which moments use their power series
 constexpr double kRoundoff = 1e-17;                // series truncation, relative
 
@@ -87,11 +89,21 @@ cd fresnel(double x) {
 
 cd clothoid_displacement(double kappa0, double sigma, double s) {
   if (s == 0.0) return 0.0;
+  if (sigma == 0.0) {  // line or arc: s e^{i w/2} sin(w/2)/(w/2), w = kappa0 s, without cancellation
+    const double h = 0.5 * kappa0 * s;
+    const double sinc = std::abs(h) < 1e-4 ? 1.0 - h * h / 6.0 : std::sin(h) / h;
+    return s * sinc * std::polar(1.0, h);
+  }
   const double quad = 0.5 * std::abs(sigma) * s * s;
-  if (quad <= kTaylorQuadraticPhase) {
-    // Taylor in sigma: sum_k (i sigma s^2/2)^k / k! * s * M_{2k}(kappa0 s); (4)^40 / 40! < 1e-23.
+  // Completing the square loses about phase * eps to the phase kappa0^2 / (2 sigma) and sqrt(pi / (2 quad))
+  // * eps to the difference of Fresnel values; the Taylor form is used where either would show.
+  const double phase = sigma != 0.0 ? kappa0 * kappa0 / (2.0 * std::abs(sigma)) : 0.0;
+  if (quad <= kSmallQuadraticPhase || (quad <= kTaylorQuadraticPhase && phase > kLargePhase)) {
+    // Taylor in sigma: sum_k (i sigma s^2/2)^k / k! * s * M_{2k}(kappa0 s), truncated where quad^k / k! < 1e-17
+    // (at most 40 terms: 4^40 / 40! < 1e-23).
     constexpr int kMaxTerms = 40;
-    const int terms = quad <= 1e-3 ? 8 : kMaxTerms;  // (1e-3)^8 / 8! < 1e-28
+    int terms = 1;
+    for (double t = quad; terms < kMaxTerms && t > kRoundoff; ++terms) t *= quad / (terms + 1);
     cd mom[2 * kMaxTerms + 1];
     moments(kappa0 * s, 2 * terms, mom);
     const cd step(0.0, sigma < 0 ? -quad : quad);
@@ -109,8 +121,8 @@ cd clothoid_displacement(double kappa0, double sigma, double s) {
   const double scale = std::sqrt(M_PI / sigma);
   const double t0 = kappa0 / std::sqrt(M_PI * sigma);
   const double t1 = (kappa0 + sigma * s) / std::sqrt(M_PI * sigma);
-  const double phase = -kappa0 * kappa0 / (2.0 * sigma);
-  return scale * std::exp(cd(0.0, phase)) * (fresnel(t1) - fresnel(t0));
+  const double shift = -kappa0 * kappa0 / (2.0 * sigma);
+  return scale * std::exp(cd(0.0, shift)) * (fresnel(t1) - fresnel(t0));
 }
 
 }  // namespace huygens

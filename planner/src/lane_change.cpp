@@ -58,8 +58,9 @@ bool lane_change_feasible(double offset_m, double length_m, std::string* why) {
 std::vector<PieceDesc> lane_change_pieces(double offset_m, double length_m, int segment_index) {
   const double target = std::abs(offset_m) / length_m;
   double lo = 0.0, hi = kMaxPeakHeading;  // ratio() increases with the peak heading
-  for (int it = 0; it < 200 && hi - lo > 1e-16; ++it) {
+  for (int it = 0; it < 200; ++it) {  // until the bracket is a single floating-point step
     const double mid = 0.5 * (lo + hi);
+    if (mid <= lo || mid >= hi) break;
     (ratio(mid) < target ? lo : hi) = mid;
   }
   const double theta_m = 0.5 * (lo + hi);

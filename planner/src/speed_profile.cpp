@@ -294,3 +294,30 @@ ProfileState ProfileResult::at(double t) const {
 }
 
 }  // namespace huygens
+
+namespace huygens {
+
+double ProfileResult::v_at_s(double s) const {
+  // Last curve arc starting at or before s.
+  const ProfileArc* arc = nullptr;
+  for (auto it = std::upper_bound(arcs.begin(), arcs.end(), s, [](double value, const ProfileArc& a) { return value < a.s0_m; });
+       it != arcs.begin();) {
+    --it;
+    if (it->kind != ProfileArc::Kind::kTurn && it->s1_m > it->s0_m) {
+      arc = &*it;
+      break;
+    }
+  }
+  if (!arc) return 0.0;
+  const double x = std::clamp(s - arc->s0_m, 0.0, arc->s1_m - arc->s0_m);
+  double u;
+  if (arc->kind == ProfileArc::Kind::kLinear) {
+    u = arc->v0_mps * arc->v0_mps + arc->m * x;
+  } else {
+    const double k = arc->k0 + arc->ks * x;
+    u = k > 0.0 ? (arc->k0 * arc->k0 * arc->v0_mps * arc->v0_mps + arc->B * x * (k + arc->k0)) / (k * k) : arc->v0_mps * arc->v0_mps;
+  }
+  return std::sqrt(std::max(0.0, u));
+}
+
+}  // namespace huygens

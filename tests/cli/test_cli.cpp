@@ -1,31 +1,20 @@
 // The `huygens` executable end to end: exit codes (0 ok, 1 violation, 2 bad input) and one-line errors.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <algorithm>
-#include <cstdlib>
 #include <sstream>
 #include <string>
 
+#include "run_huygens.hpp"
 #include "support/temp_dir.hpp"
 
 namespace {
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using huygens::testing::RunResult;
 
 class CliTest : public ::testing::Test {
  protected:
   /// Runs `huygens ARGS` with stdout and stderr captured.
-  RunResult huygens(const std::string& args) const {
-    const std::string cmd = std::string(HUYGENS_EXE) + " " + args + " >" + dir_.file("out.txt") + " 2>" +
-                            dir_.file("err.txt");
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, dir_.read("out.txt"), dir_.read("err.txt")};
-  }
+  RunResult huygens(const std::string& args) const { return huygens::testing::run_huygens(dir_, args); }
   /// A straight run at constant speed v [m/s] over 1 s, 11 rows.
   std::string straight_csv(const std::string& name, double v) const {
     std::ostringstream csv;
@@ -39,7 +28,7 @@ class CliTest : public ::testing::Test {
 
 constexpr const char* kLimitFlags = " --v-max 0.2 --a-max 0.2 --omega-max 0.7 --alpha-max 0.7";
 
-int lines(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
+int lines(const std::string& text) { return huygens::testing::line_count(text); }
 
 TEST_F(CliTest, VersionExitsZero) {
   const RunResult r = huygens("--version");

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <iterator>
 
 #include "huygens/cli/output.hpp"
@@ -48,6 +49,63 @@ TEST(Output, FailureNamesThePathAndLeavesNothing) {
   EXPECT_EQ(s.code, StatusCode::kBadInput);
   EXPECT_EQ(s.message, path + ": cannot write: No such file or directory");
   EXPECT_EQ(entries(dir.path()), 0u);
+}
+
+TEST(OutputDir, CommitsEveryStagedFileTogether) {
+  const testing::TempDir dir("test_output");
+  OutputDir out(dir.file("run"));
+  ASSERT_TRUE(out.stage("a.csv", "a\n").ok());
+  const auto written_by_a_library = [](const std::string& tmp) {
+    std::ofstream(tmp) << "b\n";
+    return Status::Ok();
+  };
+  ASSERT_TRUE(out.stage_with("b.png", written_by_a_library).ok());
+  EXPECT_FALSE(fs::exists(dir.file("run/a.csv")));  // nothing under its name before commit()
+  ASSERT_TRUE(out.commit().ok());
+  EXPECT_EQ(dir.read("run/a.csv"), "a\n");
+  EXPECT_EQ(dir.read("run/b.png"), "b\n");
+  EXPECT_EQ(entries(dir.file("run")), 2u);
+}
+
+TEST(OutputDir, WithoutCommitLeavesNothingBehind) {
+  const testing::TempDir dir("test_output");
+  {
+    OutputDir out(dir.file("new/nested"));
+    ASSERT_TRUE(out.stage("a.csv", "a\n").ok());
+    const Status failed = out.stage_with("b.png", [](const std::string& tmp) {
+      std::ofstream(tmp) << "half";
+      return Status::BadInput("b.png: cannot plot: test");
+    });
+    EXPECT_EQ(failed.message, "b.png: cannot plot: test");
+  }
+  EXPECT_EQ(entries(dir.path()), 0u);  // temporaries and the directories it created are gone
+}
+
+TEST(OutputDir, StagesFilesInSubdirectories) {
+  const testing::TempDir dir("test_output");
+  {
+    OutputDir out(dir.file("run"));
+    ASSERT_TRUE(out.stage("linear/a.csv", "a\n").ok());
+    ASSERT_TRUE(out.stage("bang_bang/deeper/b.csv", "b\n").ok());
+    ASSERT_TRUE(out.commit().ok());
+  }
+  EXPECT_EQ(dir.read("run/linear/a.csv"), "a\n");
+  EXPECT_EQ(dir.read("run/bang_bang/deeper/b.csv"), "b\n");
+  EXPECT_EQ(entries(dir.file("run/linear")), 1u);  // no temporaries
+  {
+    OutputDir out(dir.file("failed"));
+    ASSERT_TRUE(out.stage("linear/a.csv", "a\n").ok());
+    ASSERT_TRUE(out.stage("pure_pursuit/a.csv", "a\n").ok());
+  }  // no commit: the subdirectories it created go too
+  EXPECT_FALSE(fs::exists(dir.file("failed")));
+}
+
+TEST(OutputDir, KeepsADirectoryThatExisted) {
+  const testing::TempDir dir("test_output");
+  dir.write("old.txt", "keep");
+  { OutputDir(dir.path().string()).stage("a.csv", "a\n"); }
+  EXPECT_EQ(entries(dir.path()), 1u);
+  EXPECT_EQ(dir.read("old.txt"), "keep");
 }
 
 }  // namespace

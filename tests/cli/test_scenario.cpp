@@ -89,8 +89,8 @@ TEST(ScenarioBadInput, UnknownKeySuggestsNearest) {
 }
 
 TEST(ScenarioBadInput, UnknownTopLevelKeyListsKnownKeys) {
-  expect_bad(with_path("  - line: {length: 2}\n") + "tracking: {k: 1}\n",
-             {"bad.yaml:4:1:", "unknown key 'tracking'", "known keys: robot, limits, start, transitions, path"});
+  expect_bad(with_path("  - line: {length: 2}\n") + "controllers: {k: 1}\n",
+             {"bad.yaml:4:1:", "unknown key 'controllers'", "known keys: robot, limits, start, transitions, path, tracking"});
 }
 
 TEST(ScenarioBadInput, DuplicateKey) {

@@ -141,6 +141,32 @@ inline Lines interval_lines(const Grid& g, std::size_t i, const Limits& l) {
   return L;
 }
 
+/// The largest q <= q_max that satisfies every upper bound of L on q at this p.
+inline double max_reachable_q(const Lines& L, double p, double q_max) {
+  for (int j = 0; j < L.n; ++j)
+    if (L.cq[j] > 0) q_max = std::min(q_max, (L.d[j] - L.cp[j] * p) / L.cq[j]);
+  return q_max;
+}
+
+/// The largest p <= p_max from which some q in [0, q_max] satisfies every constraint of L: q eliminated by
+/// pairing each lower bound on q with each upper bound (Fourier-Motzkin). Negative when no p >= 0 does.
+inline double max_controllable_p(const Lines& L, double q_max, double p_max) {
+  struct Bound { double c0, c1; };  // c0 + c1 p
+  Bound lo[9] = {{0.0, 0.0}}, up[9] = {{q_max, 0.0}};
+  int nlo = 1, nup = 1;
+  for (int j = 0; j < L.n; ++j) {
+    if (L.cq[j] > 0) up[nup++] = {L.d[j] / L.cq[j], -L.cp[j] / L.cq[j]};
+    else if (L.cq[j] < 0) lo[nlo++] = {L.d[j] / L.cq[j], -L.cp[j] / L.cq[j]};
+    else if (L.cp[j] > 0) p_max = std::min(p_max, L.d[j] / L.cp[j]);
+  }
+  for (int a = 0; a < nlo; ++a)
+    for (int b = 0; b < nup; ++b) {
+      const double slope = lo[a].c1 - up[b].c1, rhs = up[b].c0 - lo[a].c0;  // need lo(p) <= up(p): slope p <= rhs
+      if (slope > 0) p_max = std::min(p_max, rhs / slope);
+    }
+  return p_max;
+}
+
 inline double conservative_time(const Grid& g, const Limits& l) {
   const std::size_t n = g.h.size();
   static thread_local std::vector<double> mc, G;
@@ -154,31 +180,11 @@ inline double conservative_time(const Grid& g, const Limits& l) {
   G[n] = g.node_cap[n];
   for (std::size_t i = n; i-- > 0;) {
     const Lines L = interval_lines(g, i, l);
-    const double qmax = std::min({G[i + 1], mc[i]});
-    double pmax = std::min(mc[i], g.node_cap[i]);
-    // Bounds on q as functions of p: lower q >= lo_j(p), upper q <= up_k(p); need lo_j(p) <= up_k(p).
-    struct Bound { double c0, c1; };  // c0 + c1 p
-    Bound lo[8] = {{0.0, 0.0}}, up[8] = {{qmax, 0.0}};
-    int nlo = 1, nup = 1;
-    for (int j = 0; j < L.n; ++j) {
-      if (L.cq[j] > 0) up[nup++] = {L.d[j] / L.cq[j], -L.cp[j] / L.cq[j]};
-      else if (L.cq[j] < 0) lo[nlo++] = {L.d[j] / L.cq[j], -L.cp[j] / L.cq[j]};
-      else if (L.cp[j] > 0) pmax = std::min(pmax, L.d[j] / L.cp[j]);
-    }
-    for (int a = 0; a < nlo; ++a)
-      for (int b = 0; b < nup; ++b) {
-        const double slope = lo[a].c1 - up[b].c1, rhs = up[b].c0 - lo[a].c0;  // slope p <= rhs
-        if (slope > 0) pmax = std::min(pmax, rhs / slope);
-      }
-    G[i] = std::max(0.0, pmax);
+    G[i] = std::max(0.0, max_controllable_p(L, std::min({G[i + 1], mc[i]}), std::min(mc[i], g.node_cap[i])));
   }
   double t = g.turn_time, p = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    const Lines L = interval_lines(g, i, l);
-    double q = std::min({G[i + 1], mc[i]});
-    for (int j = 0; j < L.n; ++j)
-      if (L.cq[j] > 0) q = std::min(q, (L.d[j] - L.cp[j] * p) / L.cq[j]);
-    q = std::max(q, 0.0);
+    const double q = std::max(0.0, max_reachable_q(interval_lines(g, i, l), p, std::min({G[i + 1], mc[i]})));
     t += 2 * g.h[i] / (std::sqrt(p) + std::sqrt(q));
     p = q;
   }

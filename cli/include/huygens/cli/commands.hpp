@@ -3,7 +3,7 @@
 //   run_NAME(options, out, err) -> exit code: the command itself, callable from tests without a process;
 //   add_NAME_command(app)       -> Command:   declares the subcommand and its flags on the CLI11 app.
 // main.cpp lists the add_*_command functions and runs the one the user chose. A later subcommand
-// (plan, track, compare, tune, identify, fleet, simulate-log, excite) adds one pair here and one line there.
+// (tune, identify, fleet, simulate-log, excite) adds one pair here and one line there.
 // Exit codes (DESIGN.md): 0 ok, 1 violation, 2 bad input, 3 no solution, 4 not converged.
 #include <functional>
 #include <iosfwd>
@@ -22,14 +22,20 @@ struct Command {
   std::function<int()> run;
 };
 
-/// `huygens check FILE.csv (--scenario S.yaml | --v-max X --a-max X --omega-max X --alpha-max X)`.
-struct CheckCommandOptions {
-  std::string trajectory_csv;        ///< trajectory or tracking file, columns matched by name
-  std::string scenario;              ///< optional scenario file supplying the limits
-  std::optional<double> v_max_mps;   ///< flags override the scenario's limits of the same name
+/// `--v-max X --a-max X --omega-max X --alpha-max X`: each given flag overrides the scenario's limit of
+/// the same name (cli/src/limit_flags.hpp declares and applies them).
+struct LimitFlags {
+  std::optional<double> v_max_mps;
   std::optional<double> a_max_mps2;
   std::optional<double> omega_max_radps;
   std::optional<double> alpha_max_radps2;
+};
+
+/// `huygens check FILE.csv (--scenario S.yaml | --v-max X --a-max X --omega-max X --alpha-max X)`.
+struct CheckCommandOptions {
+  std::string trajectory_csv;  ///< trajectory or tracking file, columns matched by name
+  std::string scenario;        ///< optional scenario file supplying the limits
+  LimitFlags limit_flags;      ///< all four required without a scenario
 };
 
 /// Prints the worst value of each quantity against its limit with its time, then "OK" or one
@@ -37,5 +43,64 @@ struct CheckCommandOptions {
 /// Returns 0 when within limits, 1 on a violation, 2 on bad input.
 int run_check(const CheckCommandOptions& options, std::ostream& out, std::ostream& err);
 Command add_check_command(CLI::App& app);
+
+/// `huygens plan SCENARIO.yaml -o OUTDIR [--dt S] [--transitions clothoid|stop] [limit flags]
+/// [--v-start X --v-end X] [--no-plot]`: docs/cli.md.
+struct PlanCommandOptions {
+  std::string scenario;              ///< scenario file (docs/scenario.md)
+  std::string out_dir;               ///< created only when the files are about to be written
+  double dt_s = 0.01;                ///< regular row spacing [s], > 0
+  std::string transitions;           ///< "clothoid" or "stop"; empty: the scenario's
+  LimitFlags limit_flags;            ///< override the scenario's limits
+  double v_start_mps = 0.0;          ///< speed at the start [m/s], >= 0
+  double v_end_mps = 0.0;            ///< speed at the end [m/s], >= 0
+  bool plot = true;                  ///< write plan.png and plan.svg
+};
+
+/// Plans the scenario and writes OUTDIR/{trajectory.csv, summary.json, plan.png, plan.svg}, all or none.
+/// Prints a short summary to `out`; errors (one line) to `err`. Returns 0 on success, 2 on bad input,
+/// 3 when the profile has no solution (start/end speeds), 4 when the planned trajectory fails the
+/// checker (an internal error: the report goes to `err` and nothing is written).
+int run_plan(const PlanCommandOptions& options, std::ostream& out, std::ostream& err);
+Command add_plan_command(CLI::App& app);
+
+/// `--sample-time X --counts-per-rev N` of `track` and `compare`: each given flag overrides the
+/// scenario's `tracking.sample_time` / `tracking.encoder.counts_per_rev`.
+struct TrackingFlags {
+  std::optional<double> sample_time_s;   ///< > 0
+  std::optional<double> counts_per_rev;  ///< a whole number >= 1 (read as a number so that 1.5 gets a clear message)
+};
+
+/// What `track` and `compare` both take: `SCENARIO.yaml -o OUTDIR [--sample-time X] [--counts-per-rev N]
+/// [--no-plot]` (docs/cli.md).
+struct TrackingCommandOptions {
+  std::string scenario;     ///< scenario file (docs/scenario.md)
+  std::string out_dir;      ///< created only when the files are about to be written
+  TrackingFlags flags;
+  bool plot = true;         ///< write the figure (PNG and SVG)
+};
+
+/// `huygens track ... [--controller linear|pure_pursuit|bang_bang]`.
+struct TrackCommandOptions : TrackingCommandOptions {
+  std::string controller;   ///< empty: the scenario's tracking.controller
+};
+
+/// Plans the reference under the scenario's reference limits, runs the controller in closed loop and
+/// writes OUTDIR/{tracking.csv, summary.json, tracking.png, tracking.svg}, all or none. Returns 0 on
+/// success, 2 on bad input (nothing written), 3 when the reference has no solution (nothing written),
+/// 4 when the run diverged (files written, summary status "diverged"), 1 when the true motion fails the
+/// checker (a bug: files written, summary status "violation", the report on `err`).
+int run_track(const TrackCommandOptions& options, std::ostream& out, std::ostream& err);
+Command add_track_command(CLI::App& app);
+
+/// `huygens compare SCENARIO.yaml -o OUTDIR [--sample-time X] [--counts-per-rev N] [--no-plot]`.
+using CompareCommandOptions = TrackingCommandOptions;
+
+/// Runs every controller on the same reference and writes OUTDIR/{comparison.md, comparison.csv,
+/// comparison.png, comparison.svg} and OUTDIR/CONTROLLER/{tracking.csv, summary.json}, all or none.
+/// A controller that diverges is a row with status "diverged". Returns 0, 2 (bad input), 3 (no
+/// reference), or 1 when some run's true motion fails the checker (a bug; files written).
+int run_compare(const CompareCommandOptions& options, std::ostream& out, std::ostream& err);
+Command add_compare_command(CLI::App& app);
 
 }  // namespace huygens

@@ -2,7 +2,10 @@
 // Output files of the CLI: never half-written (DESIGN.md "Errors"). A file is written in full to a
 // temporary name in its own directory, then renamed over the target, which POSIX makes atomic.
 // Numbers in CSV and JSON text: format_csv_number() of huygens/model/csv.hpp (shortest round trip).
+#include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "huygens/model/status.hpp"
 
@@ -16,5 +19,38 @@ Status ensure_directory(const std::string& path);
 /// On any failure the temporary file is removed, `path` is left as it was, and the status (kBadInput)
 /// says "PATH: cannot write: REASON".
 Status write_file_atomic(const std::string& path, const std::string& contents);
+
+/// The files of one command's output directory, written all or none. stage() writes each file in full to
+/// a temporary name in the directory (creating the directory on first use, and the subdirectory of a
+/// name such as "linear/tracking.csv"), commit() renames every one onto its name. Destroyed without a successful commit(), it removes its temporaries, and the directory
+/// and the directories it created while they are empty: a failed command leaves nothing behind.
+class OutputDir {
+ public:
+  explicit OutputDir(std::string dir) : dir_(std::move(dir)) {}
+  ~OutputDir();
+  OutputDir(const OutputDir&) = delete;
+  OutputDir& operator=(const OutputDir&) = delete;
+
+  /// `dir/name`, where `name` will be after commit().
+  std::string path(const std::string& name) const;
+  /// Stages `contents` as file `name`.
+  Status stage(const std::string& name, const std::string& contents);
+  /// Stages file `name` written by `write` to the temporary path it is given (for libraries such as
+  /// PLplot that write to a file name themselves). `write` returns its own status; a file it leaves is
+  /// removed on failure.
+  Status stage_with(const std::string& name, const std::function<Status(const std::string& temp_path)>& write);
+  /// Renames every staged file onto its name, in staging order.
+  Status commit();
+
+ private:
+  Status open();
+  Status open_subdirectory(const std::string& name);  ///< creates the missing directories of `name` in dir_
+
+  std::string dir_;
+  bool opened_ = false;
+  bool committed_ = false;
+  std::vector<std::string> created_;  ///< directories open() and open_subdirectory() created, deepest first
+  std::vector<std::pair<std::string, std::string>> staged_;  ///< (temporary, final) paths
+};
 
 }  // namespace huygens

@@ -4,9 +4,10 @@
 // A clothoid from heading theta0 with curvature kappa0 and sharpness sigma = d kappa / d s reaches, after
 // arc length s, the point  start + e^{i theta0} * I(kappa0, sigma, s),  I = int_0^s exp(i(kappa0 u + sigma u^2/2)) du.
 // I is computed in closed form:
-//  * |sigma| s^2 / 2 > 4: completing the square, I = sqrt(pi/|sigma|) e^{-i kappa0^2/(2 sigma)}
+//  * in general: completing the square, I = sqrt(pi/|sigma|) e^{-i kappa0^2/(2 sigma)}
 //    [F(t1) - F(t0)] with the Fresnel integral F(x) = int_0^x exp(i pi t^2 / 2) dt (conjugated for sigma < 0);
-//  * otherwise (including near-circular pieces, where completing the square would cancel): the Taylor series
+//  * where that would lose digits (|sigma| s^2/2 <= 1e-3, or kappa0^2/(2|sigma|) > 100 with |sigma| s^2/2 <= 4:
+//    near-circular pieces): the Taylor series
 //    of exp(i sigma u^2/2) in sigma (at most 40 terms), whose terms integrate in closed form against
 //    exp(i kappa0 u) through the moments int_0^1 v^m e^{i w v} dv, each computed without cancellation.
 // Accuracy: about 1e-14 relative to s, checked in tests against an independent long-double quadrature.

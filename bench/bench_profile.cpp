@@ -1,0 +1,130 @@
+// Google Benchmark: the exact time-optimal speed profile (issue 3, "Benchmarks"). Figures and the command
+// that produced them: docs/performance.md, section "Speed profile".
+//  * BM_Profile/{0 reference stop, 1 reference clothoid, -100 random 100 segments without turns, the
+//    textbook grid's random case}: compute_speed_profile alone, the path built once outside the loop;
+//    counter exact_s (and, in stop mode, err_vs_closed_form against (10 + pi/2)/0.2 + 3 = 60.853981634 s).
+//  * BM_ReferenceBuildAndProfile/{0,1}: build_path + compute_speed_profile together.
+//  * BM_RandomProfile/N: random composite paths of N = 10, 100, 1,000 segments; Complexity(oN) fits the
+//    cost against N, and counter s_per_segment is the time per segment. The shorter paths are prefixes of
+//    the longer ones, so their mix of segment types differs (and cost depends on it: a lane change is four
+//    clothoids). BM_RandomProfileSplit/N profiles the same 1,000 segments cut into paths of N segments.
+//  * BM_ReferenceSample/{0,1}: sample_trajectory at dt = 0.01 s of the reference case.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <vector>
+
+#include "huygens/planner/trajectory_sampler.hpp"
+#include "profile_cases.hpp"
+
+namespace huygens::bench {
+namespace {
+
+// The stop-mode profile must reproduce the closed form to this relative error, or the figures are void.
+constexpr double kClosedFormRel = 1e-9;
+
+void set_profile_counters(benchmark::State& state, const ProfileCase& c, const ProfileResult& p) {
+  state.counters["exact_s"] = p.duration_s;
+  state.counters["arcs"] = static_cast<double>(p.arcs.size());
+  state.counters["pieces"] = static_cast<double>(c.path.pieces().size());
+  state.SetLabel(c.name);
+}
+
+bool profile_ok(benchmark::State& state, const ProfileCase& c, const ProfileResult& p) {
+  if (!p.status.ok()) {
+    state.SkipWithError(p.status.message.c_str());
+    return false;
+  }
+  if (c.name != "ref_stop") return true;
+  const double err = (p.duration_s - kReferenceStopExact_s) / kReferenceStopExact_s;
+  state.counters["err_vs_closed_form"] = err;
+  if (std::abs(err) > kClosedFormRel) {
+    state.SkipWithError("stop-mode reference duration differs from the closed form");
+    return false;
+  }
+  return true;
+}
+
+void BM_Profile(benchmark::State& state) {
+  const ProfileCase& c = profile_case(static_cast<int>(state.range(0)));
+  ProfileResult p;
+  for (auto _ : state) {
+    p = compute_speed_profile(c.path, c.limits);
+    keep(p.duration_s);
+  }
+  if (profile_ok(state, c, p)) set_profile_counters(state, c, p);
+}
+BENCHMARK(BM_Profile)->Arg(0)->Arg(1)->Arg(-100)->Unit(benchmark::kMicrosecond);
+
+void BM_ReferenceBuildAndProfile(benchmark::State& state) {
+  const ProfileCase& c = profile_case(static_cast<int>(state.range(0)));
+  ProfileResult p;
+  for (auto _ : state) {
+    const BuildPathResult b = build_path(c.spec, c.limits);
+    p = compute_speed_profile(b.path, c.limits);
+    keep(p.duration_s);
+  }
+  if (profile_ok(state, c, p)) set_profile_counters(state, c, p);
+}
+BENCHMARK(BM_ReferenceBuildAndProfile)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+void BM_RandomProfile(benchmark::State& state) {
+  const int segments = static_cast<int>(state.range(0));
+  const ProfileCase& c = profile_case(segments);
+  ProfileResult p;
+  for (auto _ : state) {
+    p = compute_speed_profile(c.path, c.limits);
+    keep(p.duration_s);
+  }
+  if (!profile_ok(state, c, p)) return;
+  set_profile_counters(state, c, p);
+  state.SetComplexityN(segments);
+  state.counters["s_per_segment"] =
+      benchmark::Counter(segments, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_RandomProfile)->Arg(10)->Arg(100)->Arg(1000)->Complexity(benchmark::oN)->Unit(benchmark::kMicrosecond);
+
+// The 1,000 segments of the largest random case cut into consecutive paths of N segments, all profiled in
+// one iteration: the same content at every N, so s_per_segment isolates the effect of path length.
+void BM_RandomProfileSplit(benchmark::State& state) {
+  const int segments = static_cast<int>(state.range(0)), total = 1000;
+  const ProfileCase& whole = profile_case(total);
+  std::vector<ProfileCase> chunks;
+  for (int first = 0; first < total; first += segments) {
+    PathSpec spec = whole.spec;
+    spec.segments.assign(whole.spec.segments.begin() + first, whole.spec.segments.begin() + first + segments);
+    chunks.push_back(make_case(whole.name + "_split", std::move(spec), whole.limits));
+  }
+  // Results are kept alive across iterations, as in BM_RandomProfile: a result freed before the next call
+  // lets glibc trim the heap, and the next call then pays ~200 page faults (docs/performance.md).
+  std::vector<ProfileResult> results(chunks.size());
+  for (auto _ : state)
+    for (std::size_t i = 0; i < chunks.size(); ++i) {
+      results[i] = compute_speed_profile(chunks[i].path, chunks[i].limits);
+      keep(results[i].duration_s);
+    }
+  state.counters["paths"] = static_cast<double>(chunks.size());
+  state.counters["s_per_segment"] =
+      benchmark::Counter(total, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.SetLabel(chunks.front().name);
+}
+BENCHMARK(BM_RandomProfileSplit)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+
+void BM_ReferenceSample(benchmark::State& state) {
+  const ProfileCase& c = profile_case(static_cast<int>(state.range(0)));
+  const ProfileResult p = compute_speed_profile(c.path, c.limits);
+  const SampleOptions options{0.01};
+  Trajectory t;
+  for (auto _ : state) {
+    t = sample_trajectory(c.path, p, options);
+    benchmark::DoNotOptimize(t.samples.data());
+  }
+  state.counters["rows"] = static_cast<double>(t.samples.size());
+  state.SetLabel(c.name);
+}
+BENCHMARK(BM_ReferenceSample)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace huygens::bench
+
+BENCHMARK_MAIN();

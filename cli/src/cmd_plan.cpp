@@ -1,0 +1,127 @@
+// `huygens plan`: scenario -> path (clothoid transitions or stops) -> exact time-optimal speed profile ->
+// sampled trajectory -> checker -> trajectory.csv, summary.json, plan.png, plan.svg (docs/cli.md).
+// The checker must pass: a planned trajectory that fails it is an internal error (exit 4) and nothing
+// is written. Every file is staged in OUTDIR and committed together, so a failure leaves nothing behind.
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "huygens/cli/commands.hpp"
+#include "huygens/cli/output.hpp"
+#include "huygens/cli/scenario.hpp"
+#include "huygens/model/csv.hpp"
+#include "huygens/planner/trajectory_sampler.hpp"
+#include "limit_flags.hpp"
+#include "plan_run.hpp"
+#include "plot_blocks.hpp"
+
+namespace huygens {
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitInternal = 4;  // the planner produced a trajectory that fails the checker
+/// Most rows a trajectory.csv may have (about 0.5 GB of text): beyond it --dt is too small for the path.
+constexpr double kMaxRows = 5e6;
+
+int fail(std::ostream& err, const Status& status) {
+  err << status.message << "\n";
+  return status.exit_code();
+}
+
+std::string str(double x) { return format_csv_number(x); }
+
+/// Flags first (no file needed), then the scenario, each overridden by the flags of the same meaning.
+Status resolve_inputs(const PlanCommandOptions& o, PathSpec* spec, PlanInputs* used) {
+  if (!std::isfinite(o.dt_s) || o.dt_s <= 0.0) {
+    return Status::BadInput("plan: --dt " + str(o.dt_s) + " s must be positive");
+  }
+  if (!o.transitions.empty() && o.transitions != "clothoid" && o.transitions != "stop") {
+    return Status::BadInput("plan: --transitions '" + o.transitions + "' must be 'clothoid' or 'stop'");
+  }
+  for (const auto& [flag, v] : {std::pair{"--v-start", o.v_start_mps}, std::pair{"--v-end", o.v_end_mps}}) {
+    if (!std::isfinite(v) || v < 0.0) {
+      return Status::BadInput(std::string("plan: ") + flag + " " + str(v) + " m/s must be >= 0");
+    }
+  }
+  const ScenarioResult loaded = load_scenario_file(o.scenario);
+  if (!loaded.status.ok()) return loaded.status;
+  *spec = loaded.scenario.path;
+  if (!o.transitions.empty()) {
+    spec->transitions = o.transitions == "stop" ? TransitionMode::kStop : TransitionMode::kClothoid;
+  }
+  used->scenario_file = o.scenario;
+  used->limits = loaded.scenario.limits;
+  used->dt_s = o.dt_s;
+  used->transitions = spec->transitions;
+  used->speeds = {o.v_start_mps, o.v_end_mps};
+  return apply_limit_flags(o.limit_flags, false, "plan", &used->limits);
+}
+
+/// Stages every file, then commits them together (OutputDir removes what it staged on failure).
+Status write_outputs(const PlanCommandOptions& o, const PlanRun& run) {
+  OutputDir dir(o.out_dir);
+  Status status = dir.stage("trajectory.csv", write_csv_string(trajectory_to_csv(run.trajectory)));
+  if (status.ok()) status = dir.stage("summary.json", plan_summary_json(run));
+  if (status.ok() && o.plot) status = plot::stage_figure(dir, plan_figure(run), "plan");
+  return status.ok() ? dir.commit() : status;
+}
+
+void print_summary(const PlanCommandOptions& o, const PlanRun& run, std::ostream& out) {
+  std::ostringstream os;
+  os << "plan: " << o.scenario << ": " << run.profile.length_m << " m in " << run.profile.duration_s << " s, "
+     << run.trajectory.samples.size() << " rows, " << run.built.transitions.size() << " transitions; peak/limit:";
+  for (const char* q : {"v", "a", "omega", "alpha"}) {
+    if (const QuantityWorst* w = run.report.find(q)) os << " " << q << " " << w->worst_abs / w->limit;
+  }
+  os << "\nplan: wrote " << o.out_dir << "/{trajectory.csv, summary.json" << (o.plot ? ", plan.png, plan.svg}" : "}") << "\n";
+  out << os.str();
+}
+
+}  // namespace
+
+int run_plan(const PlanCommandOptions& options, std::ostream& out, std::ostream& err) {
+  PlanRun run;
+  PathSpec spec;
+  if (const Status s = resolve_inputs(options, &spec, &run.used); !s.ok()) return fail(err, s);
+  run.built = build_path(spec, run.used.limits);
+  if (!run.built.status.ok()) {
+    return fail(err, Status{run.built.status.code, options.scenario + ": " + run.built.status.message});
+  }
+  run.profile = compute_speed_profile(run.built.path, run.used.limits, run.used.speeds);
+  if (!run.profile.status.ok()) return fail(err, Status{run.profile.status.code, "plan: " + run.profile.status.message});
+  if (run.profile.duration_s / options.dt_s > kMaxRows) {
+    return fail(err, Status::BadInput("plan: --dt " + str(options.dt_s) + " s gives more than " + str(kMaxRows) +
+                                      " rows over " + str(run.profile.duration_s) + " s"));
+  }
+  run.trajectory = sample_trajectory(run.built.path, run.profile, {options.dt_s});
+  run.report = check_trajectory(run.trajectory, run.used.limits);
+  if (!run.report.ok) {
+    err << "plan: internal error: the planned trajectory fails the checker; nothing written\n"
+        << format_check_report(run.report, run.used.limits);
+    return kExitInternal;
+  }
+  if (const Status s = write_outputs(options, run); !s.ok()) return fail(err, s);
+  print_summary(options, run, out);
+  return kExitOk;
+}
+
+Command add_plan_command(CLI::App& app) {
+  auto o = std::make_shared<PlanCommandOptions>();
+  CLI::App* sub = app.add_subcommand("plan", "Plan the time-optimal trajectory of a scenario; write trajectory.csv, "
+                                             "summary.json, plan.png and plan.svg to OUTDIR");
+  sub->add_option("scenario", o->scenario, "scenario YAML (docs/scenario.md)")->required();
+  sub->add_option("-o,--out", o->out_dir, "output directory, created when the files are written")->required();
+  sub->add_option("--dt", o->dt_s, "row spacing [s], > 0; rows are also written at every switch")->capture_default_str();
+  sub->add_option("--transitions", o->transitions, "clothoid or stop (overrides the scenario)");
+  add_limit_flags(sub, &o->limit_flags);
+  sub->add_option("--v-start", o->v_start_mps, "speed at the start [m/s]")->capture_default_str();
+  sub->add_option("--v-end", o->v_end_mps, "speed at the end [m/s]")->capture_default_str();
+  sub->add_flag_callback("--no-plot", [o] { o->plot = false; }, "do not write plan.png and plan.svg");
+  return {sub, [o] { return run_plan(*o, std::cout, std::cerr); }};
+}
+
+}  // namespace huygens

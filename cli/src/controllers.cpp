@@ -1,0 +1,37 @@
+#include "controllers.hpp"
+
+#include <iterator>
+
+#include "scenario_tracking.hpp"
+#include "yaml_schema.hpp"
+
+namespace huygens {
+namespace {
+
+template <typename Gains>
+std::vector<std::pair<std::string, double>> listed(const GainFields<Gains>& fields, const Gains& gains) {
+  std::vector<std::pair<std::string, double>> out;
+  for (const auto& [key, field] : fields) out.emplace_back(key, gains.*field);
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, double>> controller_gains(const std::string& name,
+                                                             const TrackingSettings& settings) {
+  if (name == "linear") return listed(linear_gain_fields(), settings.gains.linear);
+  if (name == "pure_pursuit") return listed(pure_pursuit_gain_fields(), settings.gains.pure_pursuit);
+  if (name == "bang_bang") return listed(bang_bang_gain_fields(), settings.gains.bang_bang);
+  return {};
+}
+
+Status check_controller_name(const std::string& name, const std::string& what) {
+  for (const char* known : kTrackingControllers) {
+    if (name == known) return Status::Ok();
+  }
+  const schema::Keys names(std::begin(kTrackingControllers), std::end(kTrackingControllers));
+  return Status::BadInput(what + " '" + name + "' is not a controller" +
+                          schema::suggestion(name, names, "controllers"));
+}
+
+}  // namespace huygens

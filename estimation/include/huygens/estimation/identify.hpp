@@ -1,0 +1,94 @@
+#pragma once
+// Identification of a robot's dynamics (model/plant.hpp) from a wheel log (docs/identification.md).
+//
+// 1. Equation error (the initial guess): wheel speeds and accelerations from a centred (zero-phase) local cubic
+//    fit of the angles over +-filter_half_window samples on the logged, non-uniform timestamps; the model is
+//    linear in its parameters, solved by least squares and clamped to the physical bounds.
+// 2. Output error (Ceres): multiple shooting over segments of `segment_length_s`; each segment's initial state
+//    (phi_L, phi_R, w_L, w_R) is a parameter block; the model is integrated on the logged timestamps (`substeps`
+//    RK4 steps per interval, torques held: plant.hpp); residuals (phi_sim - phi_meas) / sigma with sigma = q / sqrt(12)
+//    (q the encoder resolution); soft continuity between segments: continuity_weight * defect / sigma on the
+//    angles and continuity_weight * defect * dt_mean / sigma on the speeds. Automatic differentiation.
+//    Bounds: H_i > 0, friction and damping >= 0, and M positive definite by optimising lambda_+- = m11 +- m12 > 0
+//    (M's eigenvalues). Coulomb sgn(w) is smoothed as tanh(w / coulomb_width_radps) (wheel_dynamics.hpp).
+//    Unicycle: D and (b1, b2) give only three viscous coefficients, so b1 is held at the initial guess's value
+//    (0 without one) and reported as not identifiable; d11, d22, b2 then absorb it (wheel_dynamics.hpp).
+// 3. Uncertainty: ceres::Covariance (SPARSE_QR; DENSE_SVD pseudo-inverse when the Jacobian is rank-deficient)
+//    scaled by the residual variance 2 cost / (residuals - parameters). std > identifiable_rel_std |value| means
+//    "not identifiable from this log".
+// 4. Fit quality: the last held_out_fraction of the log is not fitted; from the state there (measured angle,
+//    filtered speed) the estimate is simulated over it; NRMSE = RMS(error) / std(measured) of angles and speeds.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "huygens/estimation/wheel_log.hpp"
+#include "huygens/model/diff_drive.hpp"
+#include "huygens/model/plant.hpp"
+
+namespace huygens {
+
+struct IdentifyOptions {
+  DynamicsModel model = DynamicsModel::kWheels;
+  DiffDriveGeometry geometry{0.04, 0.29};  ///< unicycle: r = wheel radius, b = track / 2
+  double coulomb_width_radps = 1e-3;       ///< tanh smoothing width of sgn(w) (bias: docs/identification.md)
+  int substeps = 2;                        ///< RK4 steps per logged interval (stiff near w = 0 for a small width)
+  double segment_length_s = 1.0;           ///< multiple-shooting segment length
+  double continuity_weight = 1.0;          ///< soft continuity weight (see above)
+  double held_out_fraction = 0.2;          ///< last part of the log kept for validation
+  int filter_half_window = 8;              ///< equation-error derivative filter, samples each side
+  double angle_noise_rad = 0.0;            ///< residual sigma; 0: q / sqrt(12) from the log (1e-3 rad if unknown)
+  int max_iterations = 100;
+  double time_budget_s = 30.0;             ///< Ceres max_solver_time_in_seconds
+  double identifiable_rel_std = 0.2;
+  bool output_error = true;                ///< false: the equation-error estimate alone
+  std::optional<RobotDynamics> initial_guess;  ///< skips the equation-error guess when given
+
+  bool IsValid(std::string* error) const;
+};
+
+struct ParameterEstimate {
+  std::string name;        ///< e.g. "left.inertia_kgm2", "m12_kgm2"
+  double value = 0.0;
+  double std = 0.0;        ///< infinity when not estimated (held)
+  double initial = 0.0;    ///< equation-error (or given) initial value
+  bool identifiable = false;
+};
+
+struct SolverSummary {
+  int iterations = 0;
+  double time_s = 0.0;
+  std::string termination;  ///< CONVERGENCE, NO_CONVERGENCE, ...
+  bool converged = false;
+  double initial_cost = 0.0, final_cost = 0.0;
+  int num_segments = 0;
+  bool covariance_rank_deficient = false;
+};
+
+struct HeldOutFit {
+  std::vector<double> t_s;
+  std::vector<double> speed_measured_left, speed_measured_right;  ///< filtered from the angles [rad/s]
+  std::vector<double> speed_simulated_left, speed_simulated_right;
+  double nrmse_angle_left = 0.0, nrmse_angle_right = 0.0;
+  double nrmse_speed_left = 0.0, nrmse_speed_right = 0.0;
+};
+
+struct IdentifyReport {
+  Status status;                      ///< kNotConverged: `estimate` holds what the solver returned
+  RobotDynamics estimate;
+  RobotDynamics equation_error;       ///< the initial guess (or the given one)
+  std::vector<ParameterEstimate> parameters;
+  double residual_sigma_rad = 0.0;    ///< RMS of the weighted residuals times sigma
+  HeldOutFit held_out;
+  SolverSummary solver;
+};
+
+/// Identifies `options.model` from `log`. kBadInput for invalid options or a log too short for the parameters.
+IdentifyReport identify(const WheelLog& log, const IdentifyOptions& options);
+
+/// Number of parameters of a model (6 wheels, 9 unicycle) and their names in report order.
+std::vector<std::string> parameter_names(DynamicsModel model);
+/// The parameters of `dynamics` in parameter_names order.
+std::vector<double> parameter_values(const RobotDynamics& dynamics);
+
+}  // namespace huygens

@@ -1,0 +1,174 @@
+// Output-error multiple-shooting fit in Ceres and its covariance (identify.hpp, steps 2-3).
+#include <ceres/ceres.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "identify_internal.hpp"
+
+namespace huygens::detail {
+namespace {
+
+constexpr double kMinInertia = 1e-6;  // [kg m^2] lower bound of H_i and of M's eigenvalues
+
+/// Residuals of one segment: angles at its rows, then (unless last) the continuity defect to the next segment.
+struct SegmentCost {
+  const WheelLog* log;
+  std::size_t first, count;  // rows [first, first + count); integrates to row first + count when has_next
+  bool has_next, unicycle;
+  double inv_sigma, w_angle, w_speed, width, r, b, b1;
+  int substeps;
+
+  template <typename T>
+  void physical(const T* z, T* p) const {  // z: optimised vector -> p: physical parameters
+    if (!unicycle) {
+      for (int i = 0; i < 6; ++i) p[i] = z[i];
+      return;
+    }
+    p[0] = 0.5 * (z[0] + z[1]);  // m11 from M's eigenvalues lambda_+- = m11 +- m12
+    p[1] = 0.5 * (z[0] - z[1]);
+    p[2] = z[2], p[3] = z[3], p[4] = z[4], p[5] = z[5], p[6] = T(b1), p[7] = z[6], p[8] = z[7];
+  }
+
+  template <typename T>
+  bool run(const T* z, const T* x0, const T* x1, T* res) const {
+    T p[9];
+    physical(z, p);
+    T x[4] = {x0[0], x0[1], x0[2], x0[3]};
+    const std::size_t steps = has_next ? count : count - 1;
+    for (std::size_t j = 0; j < count; ++j) {
+      const std::size_t k = first + j;
+      res[2 * j] = (x[0] - log->phi_left_rad[k]) * inv_sigma;
+      res[2 * j + 1] = (x[1] - log->phi_right_rad[k]) * inv_sigma;
+      if (j >= steps) break;
+      const T tau[2] = {T(log->tau_left_Nm[k]), T(log->tau_right_Nm[k])};
+      auto accel = [&](const T* w, T* dw) {
+        if (unicycle) unicycle_accelerations(p, w, tau, r, b, width, dw);
+        else wheel_accelerations(p, w, tau, width, dw);
+      };
+      const double h = (log->t_s[k + 1] - log->t_s[k]) / substeps;
+      for (int i = 0; i < substeps; ++i) rk4_step(accel, x, h);
+    }
+    if (has_next)
+      for (int i = 0; i < 4; ++i) res[2 * count + i] = (x[i] - x1[i]) * (i < 2 ? w_angle : w_speed);
+    using std::isfinite;
+    for (int i = 0; i < 4; ++i)
+      if (!isfinite(x[i])) return false;  // a trial step that blew the integration up: Ceres rejects it quietly
+    return true;
+  }
+  template <typename T>
+  bool operator()(const T* z, const T* x0, const T* x1, T* res) const { return run(z, x0, x1, res); }
+  template <typename T>
+  bool operator()(const T* z, const T* x0, T* res) const { return run(z, x0, static_cast<const T*>(nullptr), res); }
+};
+
+std::vector<double> to_z(const std::vector<double>& p, bool unicycle) {
+  if (!unicycle) return p;
+  return {p[0] + p[1], p[0] - p[1], p[2], p[3], p[4], p[5], p[7], p[8]};
+}
+
+}  // namespace
+
+OutputErrorResult output_error_fit(const WheelLog& log, std::size_t n_fit, const IdentifyOptions& o,
+                                   const std::vector<double>& p0, double sigma) {
+  const bool uni = o.model == DynamicsModel::kUnicycle;
+  std::vector<double> z = to_z(p0, uni);
+  const int nz = static_cast<int>(z.size());
+  const std::vector<double> t(log.t_s.begin(), log.t_s.begin() + n_fit);
+  std::vector<double> wl, wr, acc;
+  differentiate(t, std::vector<double>(log.phi_left_rad.begin(), log.phi_left_rad.begin() + n_fit), o.filter_half_window, &wl, &acc);
+  differentiate(t, std::vector<double>(log.phi_right_rad.begin(), log.phi_right_rad.begin() + n_fit), o.filter_half_window, &wr, &acc);
+  // Segment boundaries: rows where t crosses multiples of segment_length_s.
+  std::vector<std::size_t> starts{0};
+  for (std::size_t k = 1; k + 1 < n_fit; ++k)
+    if (t[k] - t[starts.back()] >= o.segment_length_s && n_fit - k >= 4) starts.push_back(k);
+  const std::size_t ns = starts.size();
+  std::vector<std::array<double, 4>> x0(ns);
+  const double half_q = 0.5 * log.angle_resolution_rad;  // floor() quantisation: the mean angle is half a count up
+  for (std::size_t s = 0; s < ns; ++s)
+    x0[s] = {log.phi_left_rad[starts[s]] + half_q, log.phi_right_rad[starts[s]] + half_q, wl[starts[s]], wr[starts[s]]};
+  const double dt_mean = (t.back() - t.front()) / static_cast<double>(n_fit - 1);
+  ceres::Problem problem;
+  for (std::size_t s = 0; s < ns; ++s) {
+    const bool next = s + 1 < ns;
+    auto* f = new SegmentCost{&log, starts[s], (next ? starts[s + 1] : n_fit) - starts[s], next, uni, 1.0 / sigma,
+                              o.continuity_weight / sigma, o.continuity_weight * dt_mean / sigma, o.coulomb_width_radps,
+                              o.geometry.wheel_radius_m, 0.5 * o.geometry.track_width_m, uni ? p0[6] : 0.0, o.substeps};
+    const int nres = static_cast<int>(2 * f->count + (next ? 4 : 0));
+    if (next) {
+      ceres::CostFunction* c = uni ? static_cast<ceres::CostFunction*>(new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, 8, 4, 4>(f, nres))
+                                   : new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, 6, 4, 4>(f, nres);
+      problem.AddResidualBlock(c, nullptr, z.data(), x0[s].data(), x0[s + 1].data());
+    } else {
+      ceres::CostFunction* c = uni ? static_cast<ceres::CostFunction*>(new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, 8, 4>(f, nres))
+                                   : new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, 6, 4>(f, nres);
+      problem.AddResidualBlock(c, nullptr, z.data(), x0[s].data());
+    }
+  }
+  for (int i = 0; i < nz; ++i) {
+    const bool inertia = uni ? i < 2 : (i % 3 == 0);
+    if (uni && i == 2) continue;  // the Coriolis c is free
+    const double lower = inertia ? kMinInertia : 0.0;
+    z[i] = std::max(z[i], lower);
+    problem.SetParameterLowerBound(z.data(), i, lower);
+  }
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  so.max_num_iterations = o.max_iterations;
+  so.max_solver_time_in_seconds = o.time_budget_s;
+  so.function_tolerance = 1e-10;
+  so.num_threads = 1;
+  ceres::Solver::Summary sum;
+  ceres::Solve(so, &problem, &sum);
+
+  OutputErrorResult out;
+  out.summary.iterations = static_cast<int>(sum.iterations.size()) - 1;
+  out.summary.time_s = sum.total_time_in_seconds;
+  out.summary.termination = ceres::TerminationTypeToString(sum.termination_type);
+  out.summary.converged = sum.termination_type == ceres::CONVERGENCE;
+  out.summary.initial_cost = sum.initial_cost;
+  out.summary.final_cost = sum.final_cost;
+  out.summary.num_segments = static_cast<int>(ns);
+  const double dof = std::max(1.0, static_cast<double>(sum.num_residuals - sum.num_effective_parameters));
+  out.residual_variance = 2.0 * sum.final_cost / dof;
+  std::vector<double> p = p0;
+  SegmentCost phys{};
+  phys.unicycle = uni;
+  phys.b1 = uni ? p0[6] : 0.0;
+  phys.physical(z.data(), p.data());
+  out.p = p;
+
+  // Covariance of z, then of the physical parameters (linear map for the unicycle; b1 held: zero).
+  std::vector<double> cz(nz * nz, 0.0);
+  ceres::Covariance::Options co;
+  co.algorithm_type = ceres::SPARSE_QR;
+  std::vector<std::pair<const double*, const double*>> blocks{{z.data(), z.data()}};
+  auto cov = std::make_unique<ceres::Covariance>(co);
+  out.covariance_ok = cov->Compute(blocks, &problem) && cov->GetCovarianceBlock(z.data(), z.data(), cz.data());
+  if (!out.covariance_ok) {
+    out.summary.covariance_rank_deficient = true;
+    co.algorithm_type = ceres::DENSE_SVD;
+    co.null_space_rank = -1;
+    cov = std::make_unique<ceres::Covariance>(co);
+    out.covariance_ok = cov->Compute(blocks, &problem) && cov->GetCovarianceBlock(z.data(), z.data(), cz.data());
+  }
+  const int np = static_cast<int>(p.size());
+  std::vector<std::vector<double>> jac(np, std::vector<double>(nz, 0.0));  // dp/dz
+  if (uni) {
+    jac[0][0] = jac[0][1] = 0.5, jac[1][0] = 0.5, jac[1][1] = -0.5;
+    const int map[9] = {-1, -1, 2, 3, 4, 5, -1, 6, 7};
+    for (int i = 2; i < 9; ++i)
+      if (map[i] >= 0) jac[i][map[i]] = 1.0;
+  } else {
+    for (int i = 0; i < np; ++i) jac[i][i] = 1.0;
+  }
+  out.covariance.assign(np, std::vector<double>(np, 0.0));
+  for (int i = 0; i < np; ++i)
+    for (int j = 0; j < np; ++j)
+      for (int a = 0; a < nz; ++a)
+        for (int c = 0; c < nz; ++c) out.covariance[i][j] += jac[i][a] * cz[a * nz + c] * jac[j][c] * out.residual_variance;
+  return out;
+}
+
+}  // namespace huygens::detail

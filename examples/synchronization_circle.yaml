@@ -1,0 +1,35 @@
+# The simulation of Nijmeijer & Rodriguez-Angeles, "Control synchronization of differential mobile robots"
+# (../shared/papers/README.md §2; docs/synchronization.md): r_w = 0.04 m, 2R = 0.29 m, H1 = 0.50, H2 = 0.52 kg m^2,
+# plant H phi'' = tau (22), a clockwise circle of radius 2 m driven by s(t) = r_w (0.3571 t^2 - 0.0119 t^3), which
+# comes to rest at t = 20.006 s after s = 1.905 m (0.953 rad of the arc), initial wheel errors e(0) = (0.2, 0.1) rad
+# with the body at the reference's start pose, gains K_p = 1000, K_d = 100, beta = 500, mu1 = 20, mu2 = 500.
+# NOTE: `reference`, `robot.dynamics`, `tracking.controller: synchronization`, `tracking.initial_wheel_error`,
+# `gains.synchronization` and `counts_per_rev: 0` are proposed keys (docs/synchronization.md, "Scenario keys");
+# the parser does not accept them yet.
+robot:
+  wheel_radius: 0.04
+  track_width: 0.29
+  dynamics:
+    model: wheels
+    left: {inertia: 0.50, viscous: 0.0, coulomb: 0.0}
+    right: {inertia: 0.52, viscous: 0.0, coulomb: 0.0}
+limits: {v_max: 0.2, a_max: 0.2, omega_max: 1.0, alpha_max: 1.0}   # the time law ignores them (peak v 0.095 m/s)
+start: {x: 0, y: 0, theta: 0}
+transitions: stop
+path:
+  - arc: {radius: 2.0, angle: -1.0}   # the time law stops at 0.953 rad
+reference:
+  time_law:
+    coefficients: [0.0, 0.0, 0.014284, -0.000476]   # s(t) = sum_k c_k t^k [m]: r_w * (0, 0, 0.3571, -0.0119)
+    # duration omitted: the first rest point t > 0 of s(t), 20.006 s
+tracking:
+  controller: synchronization
+  sample_time: 0.001
+  settle_time: 2.0
+  encoder: {counts_per_rev: 0}   # 0: exact angles, as in the paper
+  initial_wheel_error: {left: 0.2, right: 0.1}
+  gains:
+    synchronization:
+      beta_form: coupling_weighted
+      left: {k_p: 1000, k_d: 100, beta: 500, mu1: 20, mu2: 500, inertia: 0.50, viscous: 0.0}
+      right: {k_p: 1000, k_d: 100, beta: 500, mu1: 20, mu2: 500, inertia: 0.52, viscous: 0.0}

@@ -1,0 +1,133 @@
+// Identification of the synchronization paper's wheel robot (issue 9): recovery of known parameters, convergence
+// from a crude initial guess, the identifiability flag, the bias of the Coulomb smoothing, a round trip.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+
+#include "support/identify_cases.hpp"
+
+namespace huygens {
+namespace {
+
+using testing::identify_options;
+using testing::log_options;
+using testing::wheel_robot;
+
+double rel(double estimate, double truth) { return std::abs(estimate - truth) / std::abs(truth); }
+
+/// H within 1 %, viscous and Coulomb within 5 %, everything flagged identifiable.
+void expect_recovered(const IdentifyReport& r, const RobotDynamics& truth) {
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  const std::vector<double> t = parameter_values(truth);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double bound = i % 3 == 0 ? 0.01 : 0.05;
+    EXPECT_LT(rel(r.parameters[i].value, t[i]), bound) << r.parameters[i].name << " = " << r.parameters[i].value;
+    EXPECT_TRUE(r.parameters[i].identifiable) << r.parameters[i].name;
+  }
+  for (double e : {r.held_out.nrmse_angle_left, r.held_out.nrmse_angle_right, r.held_out.nrmse_speed_left,
+                   r.held_out.nrmse_speed_right})
+    EXPECT_LT(e, 0.05);
+}
+
+TEST(IdentifyWheels, RecoversTheSynchronizationRobotOnTwoSeeds) {
+  const RobotDynamics truth = wheel_robot();
+  for (std::uint64_t seed : {1, 2}) {
+    WheelLog log;
+    ASSERT_TRUE(simulate_log(truth, log_options(seed), &log).ok());
+    SCOPED_TRACE(seed);
+    const IdentifyReport r = identify(log, identify_options(truth));
+    expect_recovered(r, truth);
+    EXPECT_TRUE(r.solver.converged);
+    EXPECT_GT(r.solver.num_segments, 40);
+  }
+}
+
+TEST(IdentifyWheels, ConvergesFromACrudeInitialGuess) {
+  const RobotDynamics truth = wheel_robot();
+  WheelLog log;
+  ASSERT_TRUE(simulate_log(truth, log_options(3), &log).ok());
+  IdentifyOptions o = identify_options(truth);
+  RobotDynamics guess = truth;  // every parameter off by a factor of 2 to 3, both ways
+  guess.wheels.left = {2.0 * 0.50, 0.05 / 3.0, 0.10 * 2.5};
+  guess.wheels.right = {0.52 / 2.5, 0.06 * 3.0, 0.12 / 2.0};
+  o.initial_guess = guess;
+  const IdentifyReport r = identify(log, o);
+  expect_recovered(r, truth);
+  EXPECT_DOUBLE_EQ(r.parameters[0].initial, 1.0);
+}
+
+TEST(IdentifyWheels, FlagsFrictionItCannotSeeWhenTheWheelsNeverSlowDown) {
+  // A constant torque at steady speed with a tiny ripple: viscous and Coulomb friction act almost as one
+  // constant torque, so at least one of them must be flagged; the inertia is still seen.
+  const RobotDynamics truth = wheel_robot();
+  SimulateLogOptions lo = log_options(4);
+  lo.excitation.offset_Nm = 0.5;
+  lo.excitation.amplitude_Nm = 0.02;
+  lo.excitation.ramp_amplitude_Nm = 0.0;
+  lo.excitation.f_min_hz = 0.5;
+  lo.initial_state = {0.0, 0.0, (0.5 - 0.10) / 0.05, (0.5 - 0.12) / 0.06};
+  WheelLog log;
+  ASSERT_TRUE(simulate_log(truth, lo, &log).ok());
+  const IdentifyReport r = identify(log, identify_options(truth));
+  for (const ParameterEstimate& p : r.parameters)
+    std::printf("%-20s %12.6g +- %10.3g %s\n", p.name.c_str(), p.value, p.std, p.identifiable ? "" : "not identifiable");
+  EXPECT_FALSE(r.parameters[1].identifiable && r.parameters[2].identifiable);
+  EXPECT_FALSE(r.parameters[4].identifiable && r.parameters[5].identifiable);
+}
+
+TEST(IdentifyWheels, CoulombSmoothingBiasOnTrueSignData) {
+  // The log is made with an exact sgn(); the fit smooths it as tanh(w / width). The bias grows with the width
+  // (docs/identification.md gives the measured values): at the default 1e-3 rad/s it is within 3 % on this log.
+  const RobotDynamics truth = wheel_robot();
+  WheelLog log;
+  ASSERT_TRUE(simulate_log(truth, log_options(5), &log).ok());
+  IdentifyOptions o = identify_options(truth);
+  double bias_default = 0.0, bias_wide = 0.0;
+  for (double width : {1e-3, 2e-2}) {
+    o.coulomb_width_radps = width;
+    o.substeps = width < 2e-3 ? 2 : 1;
+    const IdentifyReport r = identify(log, o);
+    const double b = std::max(rel(r.parameters[2].value, 0.10), rel(r.parameters[5].value, 0.12));
+    std::printf("width %g rad/s: Coulomb bias %.3g %% (left %.5g, right %.5g)\n", width, 100 * b, r.parameters[2].value,
+                r.parameters[5].value);
+    (width < 2e-3 ? bias_default : bias_wide) = b;
+  }
+  EXPECT_LT(bias_default, 0.03);
+  EXPECT_GT(bias_wide, bias_default);
+}
+
+TEST(IdentifyWheels, RoundTripAgreesWithinTheStandardDeviations) {
+  const RobotDynamics truth = wheel_robot();
+  WheelLog log;
+  ASSERT_TRUE(simulate_log(truth, log_options(6), &log).ok());
+  const IdentifyReport first = identify(log, identify_options(truth));
+  ASSERT_TRUE(first.status.ok());
+  WheelLog again;
+  ASSERT_TRUE(simulate_log(first.estimate, log_options(7), &again).ok());
+  const IdentifyReport second = identify(again, identify_options(truth));
+  ASSERT_TRUE(second.status.ok());
+  for (std::size_t i = 0; i < first.parameters.size(); ++i) {
+    const ParameterEstimate &a = first.parameters[i], &b = second.parameters[i];
+    // Two independent estimates: their difference has std sqrt(s_a^2 + s_b^2). The reported stds are a few
+    // times below the spread across seeds (docs/identification.md), hence 10 of them, and 1 % of the value.
+    EXPECT_LT(std::abs(a.value - b.value), 10.0 * std::hypot(a.std, b.std) + 0.01 * std::abs(a.value)) << a.name;
+  }
+}
+
+TEST(IdentifyWheels, RandomSeedsFromTheEnvironment) {
+  // The long campaign: HUYGENS_RANDOM_CASES=20 build-f/tests/test_estimation --gtest_filter='*RandomSeeds*'
+  // (bench/bench_identify --campaign N prints the statistics of docs/identification.md).
+  const char* env = std::getenv("HUYGENS_RANDOM_CASES");
+  if (!env) GTEST_SKIP() << "set HUYGENS_RANDOM_CASES=N to run N seeded logs";
+  const int n = std::atoi(env);
+  for (int s = 0; s < n; ++s) {
+    WheelLog log;
+    ASSERT_TRUE(simulate_log(wheel_robot(), log_options(100 + static_cast<std::uint64_t>(s)), &log).ok());
+    SCOPED_TRACE(100 + s);
+    expect_recovered(identify(log, identify_options(wheel_robot())), wheel_robot());
+  }
+}
+
+}  // namespace
+}  // namespace huygens

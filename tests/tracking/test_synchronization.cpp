@@ -1,0 +1,177 @@
+// Synchronization controller with velocity observers (docs/synchronization.md): the paper's circle, both turn
+// directions and a straight line, both forms of the beta term, a composite path, seeded random initial errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "huygens/estimation/wheel_observer.hpp"
+#include "support/random_paths.hpp"
+#include "sync_cases.hpp"
+
+namespace huygens {
+namespace {
+
+constexpr double kSettled = 0.01;  // |e_i| bound after 2 s [rad] (the issue's)
+
+TEST(Synchronization, EpsilonAtStartMatchesThePaper) {
+  BodyMotion m;
+  m.kappa_per_m = -0.5;  // R_c = 2 m clockwise
+  const WheelReference r = wheel_reference(m, testing::paper_robot());
+  EXPECT_NEAR(r.c[0], 2.0 / 2.145, 1e-15);
+  EXPECT_NEAR(r.c[1], -2.0 / 1.855, 1e-15);
+  EXPECT_NEAR(synchronization_error(r, 0.2, 0.1), 0.0787, 2e-4);
+  m.kappa_per_m = 0.0;
+  const WheelReference s = wheel_reference(m, testing::paper_robot());
+  EXPECT_EQ(s.c[0], 1.0);
+  EXPECT_EQ(s.c[1], -1.0);
+}
+
+TEST(Synchronization, PaperTimeLaw) {
+  const auto law = testing::paper_circle();
+  EXPECT_NEAR(law->duration(), 2.0 * 0.3571 / (3.0 * 0.0119), 1e-9);  // 20.006 s
+  const BodyMotion end = law->at(law->duration());
+  EXPECT_NEAR(end.heading_change_rad, -0.953, 1e-3);
+  EXPECT_EQ(end.v_mps, 0.0);
+  // The wheel references equal the paper's phi_d1 = p(t)(R_c + R)/R_c, phi_d2 = p(t)(R_c - R)/R_c.
+  const double t = 7.3, p = 0.3571 * t * t - 0.0119 * t * t * t;
+  const WheelReference w = wheel_reference(law->at(t), testing::paper_robot());
+  EXPECT_NEAR(w.phi[0], p * 2.145 / 2.0, 1e-12);
+  EXPECT_NEAR(w.phi[1], p * 1.855 / 2.0, 1e-12);
+  EXPECT_FALSE(make_time_law(law->path(), {0.0, 0.0, 1.0}, 10.0).status.ok());  // s(10) = 100 m > 2 m
+  EXPECT_FALSE(make_time_law(law->path(), {0.0, 0.1, -0.1}, 5.0).status.ok());  // s decreases
+}
+
+// Every derivative of the wheel reference against central differences on the clothoids and lane change.
+TEST(Synchronization, WheelReferenceDerivativesOnACompositePath) {
+  const auto motion = testing::composite_motion();
+  const DiffDriveGeometry g = testing::paper_robot();
+  const double h = 1e-5;
+  for (double t = 0.3; t < motion->duration(); t += 0.37) {
+    const WheelReference a = wheel_reference(motion->at(t - h), g), b = wheel_reference(motion->at(t), g),
+                         c = wheel_reference(motion->at(t + h), g);
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_NEAR((c.phi[i] - a.phi[i]) / (2 * h), b.dphi[i], 1e-5) << t;
+      EXPECT_NEAR((c.dphi[i] - a.dphi[i]) / (2 * h), b.ddphi[i], 1e-3) << t;
+      EXPECT_NEAR((c.c[i] - a.c[i]) / (2 * h), b.dc[i], 1e-6) << t;
+      EXPECT_NEAR((c.dc[i] - a.dc[i]) / (2 * h), b.ddc[i], 1e-4) << t;
+    }
+  }
+}
+
+TEST(Synchronization, ObserverConvergesOnAKnownTorque) {
+  WheelObserverOptions o;  // H = 0.5, mu = (20, 500), T = 1 ms
+  WheelObserver obs(o, 0.0, 0.0);
+  double phi = 0.0, w = 1.0;  // the true wheel starts moving; the observer thinks it is at rest
+  const double T = o.sample_time_s, tau = 0.3;
+  double err_early = 0.0, err_late = 0.0;
+  for (int k = 0; k < 3000; ++k) {
+    const double err = std::abs(obs.velocity() - w);
+    if (k < 100) err_early = std::fmax(err_early, err);
+    if (k > 2000) err_late = std::fmax(err_late, err);
+    obs.update(phi, tau);
+    phi += w * T + 0.5 * tau / o.inertia_kgm2 * T * T;  // exact H phi'' = tau
+    w += tau / o.inertia_kgm2 * T;
+  }
+  EXPECT_GT(err_early, 0.5);
+  EXPECT_LT(err_late, 1e-3);  // e^{-10 t} decay, down to the O(T) lag of the held measurement
+  std::string error;
+  o.mu2_per_s2 = -1.0;
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_NE(error.find("mu2"), std::string::npos) << error;
+}
+
+TEST(Synchronization, PaperCircleFigure3) {
+  const WheelSimResult r =
+      simulate_synchronization(*testing::paper_circle(), testing::paper_robot(), testing::paper_gains(), testing::paper_sim());
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_NEAR(r.metrics.eps0_rad, 0.0787, 2e-4);
+  EXPECT_LT(r.metrics.max_abs_e_after_2s_rad, kSettled);
+  EXPECT_LT(r.metrics.e_settle_s, 1.0);    // Fig. 3: within about one second
+  EXPECT_LT(r.metrics.eps_settle_s, 0.05);
+  EXPECT_LT(r.metrics.max_velocity_error_after_1s_radps, 1e-3);   // observer
+  EXPECT_LT(r.metrics.max_velocity_error_after_1s_radps, 0.1 * r.metrics.max_velocity_error_radps);
+  EXPECT_GT(r.metrics.peak_torque_Nm, 1000.0);  // order K_d beta eps(0): reported, not clipped
+}
+
+// Coupling-weighted (shipped): clockwise, counter-clockwise and straight all converge. The extraction's form:
+// clockwise converges, counter-clockwise diverges, straight leaves a common offset e1 = e2 with eps = 0.
+TEST(Synchronization, BetaFormsOnBothTurnDirectionsAndStraight) {
+  const DiffDriveGeometry g = testing::paper_robot();
+  SynchronizationOptions extraction = testing::paper_gains();
+  extraction.beta_form = BetaForm::kExtraction;
+  for (double dir : {-1.0, 1.0, 0.0}) {
+    const auto ref = testing::paper_circle(dir);
+    const WheelSimResult c = simulate_synchronization(*ref, g, testing::paper_gains(), testing::paper_sim());
+    ASSERT_TRUE(c.status.ok()) << dir << ": " << c.status.message;
+    EXPECT_LT(c.metrics.max_abs_e_after_2s_rad, kSettled) << dir;
+    EXPECT_LT(c.metrics.max_abs_eps_after_1s_rad, 1e-5) << dir;
+    const WheelSimResult x = simulate_synchronization(*ref, g, extraction, testing::paper_sim());
+    if (dir < 0) {
+      EXPECT_TRUE(x.status.ok());
+      EXPECT_LT(x.metrics.max_abs_e_after_2s_rad, kSettled);
+    } else if (dir > 0) {
+      EXPECT_EQ(x.status.code, StatusCode::kNotConverged);
+    } else {
+      EXPECT_GT(x.metrics.max_abs_e_after_2s_rad, 1.0);   // the uncorrected common offset
+      EXPECT_LT(x.metrics.max_abs_eps_after_1s_rad, 1e-4);
+    }
+  }
+}
+
+// Composite path (clothoids, lane change, both turn directions) at the paper's gains: |eps| < 1e-4 rad after 1 s
+// (measured 1.7e-5), |e_i| < 1e-3 rad after 2 s (measured 6.4e-4, the lag of the observer on the profile's jumps in a).
+TEST(Synchronization, CompositePathKeepsEpsilonSmall) {
+  const WheelSimResult r = simulate_synchronization(*testing::composite_motion(), testing::paper_robot(),
+                                                    testing::paper_gains(), testing::paper_sim(0.1, 0.0));
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_LT(r.metrics.max_abs_eps_after_1s_rad, 1e-4);
+  EXPECT_LT(r.metrics.max_abs_e_after_2s_rad, 1e-3);
+}
+
+// Assumption 7 (initial errors close to zero): |e_i(0)| <= 0.3 rad, seeded, count from HUYGENS_RANDOM_CASES.
+TEST(Synchronization, RandomInitialErrorsConverge) {
+  std::mt19937_64 rng(777);
+  std::uniform_real_distribution<double> u(-0.3, 0.3), dir(-1.0, 1.0);
+  const int cases = testing::random_case_count(12);
+  for (int c = 0; c < cases; ++c) {
+    const double d = dir(rng), e1 = u(rng), e2 = u(rng);
+    const auto ref = testing::paper_circle(d < -0.33 ? -1.0 : d > 0.33 ? 1.0 : 0.0);
+    const WheelSimResult r =
+        simulate_synchronization(*ref, testing::paper_robot(), testing::paper_gains(), testing::paper_sim(e1, e2));
+    ASSERT_TRUE(r.status.ok()) << "case " << c << ": " << r.status.message;
+    EXPECT_LT(r.metrics.max_abs_e_after_2s_rad, kSettled) << "case " << c << " e0 " << e1 << ", " << e2;
+    EXPECT_LT(r.metrics.max_abs_eps_after_1s_rad, 1e-5) << "case " << c;
+  }
+}
+
+// Unmodelled friction, +-10 % H and a 1024-count encoder still settle below 0.01 rad after 2 s.
+TEST(Synchronization, RobustToMismatchFrictionAndQuantisation) {
+  const auto ref = testing::paper_circle();
+  const DiffDriveGeometry g = testing::paper_robot();
+  for (double scale : {0.9, 1.1})
+    EXPECT_LT(simulate_synchronization(*ref, g, testing::paper_gains(500, scale), testing::paper_sim())
+                  .metrics.max_abs_e_after_2s_rad, kSettled) << scale;
+  WheelSimOptions o = testing::paper_sim();
+  o.plant = synchronization_wheels();
+  EXPECT_LT(simulate_synchronization(*ref, g, testing::paper_gains(), o).metrics.max_abs_e_after_2s_rad, kSettled);
+  o.counts_per_rev = 1024;
+  EXPECT_LT(simulate_synchronization(*ref, g, testing::paper_gains(), o).metrics.max_abs_e_after_2s_rad, kSettled);
+}
+
+TEST(Synchronization, BadOptionsAreNamed) {
+  SynchronizationOptions o = testing::paper_gains();
+  std::string error;
+  o.sample_time_s = 3e-3;  // T (beta_1 + beta_2) = 3
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_NE(error.find("sample time"), std::string::npos) << error;
+  o = testing::paper_gains();
+  o.right.kd_Nms_per_rad = 0.0;
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_NE(error.find("right wheel: K_d"), std::string::npos) << error;
+  const WheelSimResult r = simulate_synchronization(*testing::paper_circle(), testing::paper_robot(), o);
+  EXPECT_EQ(r.status.code, StatusCode::kBadInput);
+}
+
+}  // namespace
+}  // namespace huygens

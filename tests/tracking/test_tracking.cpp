@@ -1,0 +1,121 @@
+// Closed-loop tracking: every controller on >= 200 seeded random planned paths with random start offsets.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include "huygens/planner/path_builder.hpp"
+#include "huygens/tracking/linear_tracker.hpp"
+#include "huygens/tracking/pure_pursuit.hpp"
+#include "huygens/tracking/simulator.hpp"
+#include "support/random_paths.hpp"
+#include "support/trajectory_properties.hpp"
+
+namespace huygens {
+namespace {
+
+const DiffDriveGeometry kRobot{0.05, 0.4};
+
+// The reference is planned under half the actuator limits (the tracking.reference_limits default).
+PlannedReference plan(const PathSpec& spec, const Limits& reference_limits) {
+  BuildPathResult b = build_path(spec, reference_limits);
+  EXPECT_TRUE(b.status.ok()) << b.status.message;
+  ProfileResult p = compute_speed_profile(b.path, reference_limits);
+  EXPECT_TRUE(p.status.ok()) << p.status.message;
+  return PlannedReference(std::move(b.path), std::move(p));
+}
+
+std::unique_ptr<KinematicController> make(const std::string& name) {
+  if (name == "linear") return std::make_unique<LinearTracker>();
+  return std::make_unique<PurePursuit>();
+}
+
+struct Stats {
+  double worst_final_lateral = 0.0, worst_final_position = 0.0;
+};
+
+// Start offsets are drawn in |x|, |y| <= 5 cm, |theta| <= 0.15 rad.
+void run_random_campaign(const std::string& controller, double final_lateral_bound, double final_position_bound) {
+  std::mt19937_64 rng(424242);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Stats st;
+  const int cases = testing::random_case_count(200);
+  for (int c = 0; c < cases; ++c) {
+    const PathSpec spec = testing::random_path_spec(rng, 4);
+    const Limits limits = testing::random_limits(rng);
+    const PlannedReference ref = plan(spec, limits.scaled(0.5));
+    SimulationOptions opt;
+    opt.start_offset = {0.05 * u(rng), 0.05 * u(rng), 0.15 * u(rng)};
+    opt.encoder.seed = c;
+    auto ctl = make(controller);
+    const SimulationResult r = simulate_tracking(ref, kRobot, limits, *ctl, opt);
+    ASSERT_TRUE(r.status.ok()) << controller << " case " << c << ": " << r.status.message;
+    ASSERT_EQ(r.metrics.clipped_commands, 0) << controller << " case " << c;
+    const Trajectory truth = r.truth();
+    ASSERT_TRUE(testing::TrajectoryWithinLimits(truth, limits)) << controller << " case " << c;
+    CheckOptions consistency;
+    consistency.check_arc_length = consistency.check_curvature = false;
+    ASSERT_TRUE(testing::KinematicallyConsistent(truth, limits, consistency)) << controller << " case " << c;
+    for (const TrackingSample& s : r.samples) ASSERT_TRUE(std::isfinite(s.command.v_mps) && std::isfinite(s.command.omega_radps));
+    st.worst_final_lateral = std::max(st.worst_final_lateral, std::abs(r.metrics.final_errors.e_y_m));
+    st.worst_final_position = std::max(st.worst_final_position, r.metrics.final_position_error_m);
+    EXPECT_LT(std::abs(r.metrics.final_errors.e_y_m), final_lateral_bound) << controller << " case " << c;
+    EXPECT_LT(r.metrics.final_position_error_m, final_position_bound) << controller << " case " << c;
+  }
+  std::printf("%s: worst final lateral error %.4g m, worst final position error %.4g m over %d runs\n", controller.c_str(),
+              st.worst_final_lateral, st.worst_final_position, cases);
+}
+
+TEST(TrackingCampaign, LinearTrackerOnRandomPlannedPaths) { run_random_campaign("linear", 0.02, 0.02); }
+TEST(TrackingCampaign, PurePursuitOnRandomPlannedPaths) { run_random_campaign("pure_pursuit", 0.06, 0.06); }
+
+TEST(Tracking, ExactReferenceFromTheStartIsTrackedWithoutError) {
+  PathSpec spec;
+  spec.segments = {{SegmentType::kLine, 1.0}, {SegmentType::kArc, 0.0, 0.5, 1.0}};
+  const Limits limits{0.2, 0.2, M_PI / 4, M_PI / 4};
+  const PlannedReference ref = plan(spec, limits.scaled(0.5));
+  LinearTracker ctl;
+  SimulationOptions opt;
+  opt.encoder.counts_per_rev = 1 << 24;
+  const SimulationResult r = simulate_tracking(ref, kRobot, limits, ctl, opt);
+  ASSERT_TRUE(r.status.ok());
+  EXPECT_LT(r.metrics.max_lateral_m, 5e-4);  // one sample of command lag
+  EXPECT_LT(r.metrics.final_position_error_m, 1e-3);
+  EXPECT_EQ(r.metrics.clipped_commands, 0);
+}
+
+TEST(Tracking, ADivergingControllerIsReportedAsSuch) {
+  // Negative feedback on heading turned positive: the run must end as diverged, not as a success.
+  PathSpec spec;
+  spec.segments = {{SegmentType::kLine, 3.0}};
+  const Limits limits{0.2, 0.2, M_PI / 4, M_PI / 4};
+  const PlannedReference ref = plan(spec, limits.scaled(0.5));
+  struct Unstable final : KinematicController {
+    std::string name() const override { return "unstable"; }
+    Twist step(const TrackingContext& c) override { return shape_command({0.2, 5.0 * c.estimate.y_m + 0.3}, c.previous_command, c.limits, c.dt_s); }
+  } ctl;
+  const SimulationResult r = simulate_tracking(ref, kRobot, limits, ctl);
+  EXPECT_EQ(r.status.code, StatusCode::kNotConverged);
+  EXPECT_NE(r.status.message.find("diverged"), std::string::npos);
+}
+
+TEST(Tracking, ClippedCommandsAreCounted) {
+  PathSpec spec;
+  spec.segments = {{SegmentType::kLine, 1.0}};
+  const Limits limits{0.2, 0.2, M_PI / 4, M_PI / 4};
+  const PlannedReference ref = plan(spec, limits.scaled(0.5));
+  struct Greedy final : KinematicController {
+    std::string name() const override { return "greedy"; }
+    Twist step(const TrackingContext&) override { return {1.0, 0.0}; }  // ignores every limit
+  } ctl;
+  SimulationOptions opt;
+  opt.settle_time_s = 0.0;
+  opt.divergence_distance_m = 100.0;
+  const SimulationResult r = simulate_tracking(ref, kRobot, limits, ctl, opt);
+  EXPECT_GT(r.metrics.clipped_commands, 0);
+  EXPECT_TRUE(testing::TrajectoryWithinLimits(r.truth(), limits));  // the drives still respect the limits
+}
+
+}  // namespace
+}  // namespace huygens

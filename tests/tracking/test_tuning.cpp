@@ -1,0 +1,72 @@
+// Gain tuning: the search improves the stated cost on held-out offsets, not only on the tuning set, and
+// rejected gains are rejected.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "huygens/planner/path_builder.hpp"
+#include "huygens/tracking/tuning.hpp"
+
+namespace huygens {
+namespace {
+
+const Limits kPaper{0.2, 0.2, M_PI / 4, M_PI / 4};
+
+PlannedReference paper_like_reference() {
+  PathSpec spec;
+  spec.segments = {{SegmentType::kLine, 1.0},
+                   {SegmentType::kArc, 0.0, 0.6, M_PI / 2},
+                   {SegmentType::kLaneChange, 1.2, 0.0, 0.0, -0.3},
+                   {SegmentType::kTurn, 0.0, 0.0, -M_PI / 2},
+                   {SegmentType::kLine, 0.8}};
+  BuildPathResult b = build_path(spec, kPaper.scaled(0.5));
+  ProfileResult p = compute_speed_profile(b.path, kPaper.scaled(0.5));
+  return PlannedReference(std::move(b.path), std::move(p));
+}
+
+TEST(Tuning, ImprovesTheCostOnHeldOutOffsets) {
+  const PlannedReference ref = paper_like_reference();
+  TrackingProblem problem{&ref, {0.05, 0.4}, kPaper, {}};
+  problem.simulation.settle_time_s = 3.0;
+  const std::vector<Pose2> tuning = seeded_offsets(3, 1), held_out = seeded_offsets(5, 2);
+  for (const char* controller : {"linear", "bang_bang"}) {
+    TuneOptions o;
+    o.controller = controller;
+    o.offsets = tuning;
+    o.max_evaluations = 40;
+    const TuneReport r = tune_gains(problem, {}, o);
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    EXPECT_LT(r.best_cost, r.initial_cost) << controller;
+    EXPECT_LE(r.evaluations, 40);
+    const double before = tracking_cost(problem, controller, {}, held_out).cost;
+    const double after = tracking_cost(problem, controller, r.gains, held_out).cost;
+    EXPECT_LT(after, before) << controller << ": held-out cost " << before << " -> " << after;
+    std::printf("%s: tuning cost %.4g -> %.4g, held-out %.4g -> %.4g in %d evaluations\n", controller, r.initial_cost,
+                r.best_cost, before, after, r.evaluations);
+  }
+}
+
+TEST(Tuning, RejectsGainsWhoseRunDiverges) {
+  const PlannedReference ref = paper_like_reference();
+  TrackingProblem problem{&ref, {0.05, 0.4}, kPaper, {}};
+  ControllerGains g;
+  g.linear = {0.0, 0.0, 0.0};  // no feedback at all: a 0.9 m offset is never corrected
+  const CostBreakdown c = tracking_cost(problem, "linear", g, {{0.0, 0.9, 0.5}});
+  EXPECT_EQ(c.cost, kRejectedCost);
+  EXPECT_EQ(c.rejected, 1);
+  EXPECT_NE(c.rejection.find("diverged"), std::string::npos) << c.rejection;
+}
+
+TEST(Tuning, GainVectorsRoundTrip) {
+  ControllerGains g;
+  const GainVector v = tunable_gains("linear", g);
+  ASSERT_EQ(v.names.size(), 3u);
+  EXPECT_EQ(v.names[1], "k_y");
+  const ControllerGains h = with_tuned_values("linear", g, {1.5, 2.5, 3.5});
+  EXPECT_EQ(h.linear.k_y_per_ms, 2.5);
+  EXPECT_TRUE(tunable_gains("nonsense", g).names.empty());
+  EXPECT_EQ(make_controller("nonsense", g), nullptr);
+}
+
+}  // namespace
+}  // namespace huygens

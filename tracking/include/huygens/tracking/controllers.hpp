@@ -1,0 +1,38 @@
+#pragma once
+// The kinematic controllers by name, their gains together, and each controller's gains as a bounded
+// vector (what `huygens tune` searches).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "huygens/tracking/bang_bang.hpp"
+#include "huygens/tracking/linear_tracker.hpp"
+#include "huygens/tracking/pure_pursuit.hpp"
+
+namespace huygens {
+
+/// Names accepted by make_controller, in the order `compare` runs them.
+inline const char* const kControllerNames[] = {"linear", "pure_pursuit", "bang_bang"};
+
+struct ControllerGains {
+  LinearGains linear;
+  PurePursuitGains pure_pursuit;
+  BangBangGains bang_bang;
+};
+
+/// nullptr for an unknown name.
+std::unique_ptr<KinematicController> make_controller(const std::string& name, const ControllerGains& gains);
+
+/// One controller's tunable gains: names as in the scenario's `tracking.gains.<controller>` block, values,
+/// and the search box.
+struct GainVector {
+  std::vector<std::string> names;
+  std::vector<double> values, lower, upper;
+};
+
+/// The tunable gains of `controller` (empty for an unknown name).
+GainVector tunable_gains(const std::string& controller, const ControllerGains& gains);
+/// `gains` with `controller`'s tunable gains replaced by `values` (in tunable_gains' order).
+ControllerGains with_tuned_values(const std::string& controller, ControllerGains gains, const std::vector<double>& values);
+
+}  // namespace huygens

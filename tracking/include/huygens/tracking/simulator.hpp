@@ -1,0 +1,75 @@
+#pragma once
+// Closed-loop simulation of a kinematic tracker on a differential-drive robot.
+//
+// Each sample T_s: encoders are read (true wheel angles quantised to counts, optional seeded Gaussian
+// noise), odometry (eqs. 5-6) updates the estimate, the controller commands a twist from the estimate,
+// and the drives follow it within the actuator limits: over the sample v and omega ramp linearly from
+// their current values to the command (constant a and alpha), so the true motion never exceeds a limit.
+// A command the drives cannot follow exactly (beyond v_max/omega_max, or a change beyond a_max T_s /
+// alpha_max T_s) is clipped and counted. The pose is integrated over each sample with 8-point
+// Gauss-Legendre quadrature of (v cos theta, v sin theta), theta quadratic in time: exact to round-off
+// for the sample times used (the integrand's phase changes by at most omega_max T_s).
+#include <cstdint>
+#include <vector>
+
+#include "huygens/model/diff_drive.hpp"
+#include "huygens/model/status.hpp"
+#include "huygens/model/trajectory.hpp"
+#include "huygens/tracking/controller.hpp"
+
+namespace huygens {
+
+struct EncoderOptions {
+  int counts_per_rev = 4096;    ///< resolution; angles are quantised down to whole counts
+  double noise_std_rad = 0.0;   ///< Gaussian noise added to each reading [rad]
+  std::uint64_t seed = 1;
+};
+
+struct SimulationOptions {
+  double sample_time_s = 0.02;           ///< T_s, > 0
+  Pose2 start_offset;                    ///< robot's start pose in the frame of the reference's start pose
+  EncoderOptions encoder;
+  double settle_time_s = 5.0;            ///< simulated time after the reference ends
+  double divergence_distance_m = 1.0;    ///< a position error beyond this ends the run as diverged
+  double settle_lateral_m = 0.01;        ///< settling: |e_y| below this ...
+  double settle_heading_rad = 0.05;      ///< ... and |e_theta| below this for the rest of the run
+  double goal_position_m = 0.02;         ///< completion: within this of the end pose ...
+  double goal_heading_rad = 0.05;        ///< ... and this of its heading, after the reference ended
+
+  bool IsValid(std::string* error) const;
+};
+
+/// One sample of a run: the true state at t (v, omega at t; a, alpha over [t, t + T_s]), the estimate,
+/// the command issued at t, the target and the true errors.
+struct TrackingSample {
+  double t_s = 0.0;
+  Pose2 truth;
+  double v_mps = 0.0, omega_radps = 0.0, a_mps2 = 0.0, alpha_radps2 = 0.0;
+  double phi_left_rad = 0.0, phi_right_rad = 0.0;
+  Pose2 estimate;
+  Twist command;
+  ReferenceState target;
+  TrackingErrors errors;  ///< of the true pose against the target
+};
+
+struct TrackingMetrics {
+  double rms_lateral_m = 0.0, max_lateral_m = 0.0, max_heading_rad = 0.0;
+  double settling_time_s = 0.0;   ///< NaN when the errors never settle
+  double completion_time_s = 0.0; ///< NaN when the goal is not reached
+  TrackingErrors final_errors;
+  double final_position_error_m = 0.0;
+  int clipped_commands = 0;
+};
+
+struct SimulationResult {
+  Status status;                 ///< kNotConverged when the run diverged (with where and when)
+  std::vector<TrackingSample> samples;
+  TrackingMetrics metrics;
+  Trajectory truth() const;      ///< the true motion as a Trajectory (for the checker)
+};
+
+SimulationResult simulate_tracking(const PlannedReference& reference, const DiffDriveGeometry& geometry,
+                                   const Limits& actuator_limits, KinematicController& controller,
+                                   const SimulationOptions& options = {});
+
+}  // namespace huygens

@@ -1,0 +1,105 @@
+#pragma once
+// Wheel-level references for the synchronization controller (../shared/papers/README.md §2) from any planned
+// motion along a composite path: either the time-optimal profile (PlannedReference) or a polynomial time law
+// s(t) = sum_k c_k t^k (the paper's circle is driven by s(t) = r_w (0.3571 t^2 - 0.0119 t^3)).
+//
+// Wheel mapping (eq. (4) of the planned-trajectories paper, R = half the track width, r_w the wheel radius,
+// wheel 1 = left, 2 = right): with Delta theta the heading turned since the start,
+//   phi_d1 = (s - R Delta theta) / r_w,   phi_d2 = (s + R Delta theta) / r_w,
+//   phi_d1' = (v - R omega) / r_w,        phi_d2' = (v + R omega) / r_w,   and likewise with (a, alpha).
+// Coupling coefficients of eqs. (10), (11), (25) from the signed curvature kappa (CCW positive), Assumption 1:
+//   c1 = 1 / (1 - kappa R),  c2 = -1 / (1 + kappa R)   (clockwise R_c: c1 = R_c/(R_c + R), c2 = -R_c/(R_c - R)),
+//   c1' = R kappa' / (1 - kappa R)^2,  c2' = R kappa' / (1 + kappa R)^2,  kappa' = (dkappa/ds) v,
+//   c1'' = R kappa'' / (1 - kappa R)^2 + 2 R^2 kappa'^2 / (1 - kappa R)^3,
+//   c2'' = R kappa'' / (1 + kappa R)^2 - 2 R^2 kappa'^2 / (1 + kappa R)^3,  kappa'' = (dkappa/ds) a
+// (dkappa/ds is constant on every piece; the impulses of kappa'' where it jumps between pieces are dropped).
+// The coefficients are singular where a wheel stands still (|kappa| R = 1) and undefined for turns in place:
+// the synchronization controller rejects references with |kappa| R > kMaxCurvatureTrack or a turn in place.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "huygens/model/diff_drive.hpp"
+#include "huygens/model/pose.hpp"
+#include "huygens/model/status.hpp"
+#include "huygens/planner/composite_path.hpp"
+#include "huygens/tracking/reference.hpp"
+
+namespace huygens {
+
+/// Largest |kappa| R the coupling coefficients are used at (c1 or c2 = 10 there).
+inline constexpr double kMaxCurvatureTrack = 0.9;
+
+/// Body motion of the reference at one time.
+struct BodyMotion {
+  double t_s = 0.0, s_m = 0.0, v_mps = 0.0, a_mps2 = 0.0;
+  double omega_radps = 0.0, alpha_radps2 = 0.0;
+  double kappa_per_m = 0.0, dkappa_ds_per_m2 = 0.0;
+  Pose2 pose;                       ///< theta unwrapped
+  double heading_change_rad = 0.0;  ///< theta - theta(0)
+  bool turning_in_place = false;
+};
+
+/// A reference motion: one of the two sources below.
+class MotionReference {
+ public:
+  virtual ~MotionReference() = default;
+  virtual BodyMotion at(double t_s) const = 0;
+  virtual double duration() const = 0;
+  virtual const CompositePath& path() const = 0;
+};
+
+/// The planned time-optimal profile along its path.
+class PlannedMotion final : public MotionReference {
+ public:
+  explicit PlannedMotion(PlannedReference reference) : ref_(std::move(reference)) {}
+  BodyMotion at(double t_s) const override;
+  double duration() const override { return ref_.duration(); }
+  const CompositePath& path() const override { return ref_.path(); }
+
+ private:
+  PlannedReference ref_;
+};
+
+/// A path driven by s(t) = sum_k coefficients[k] t^k on [0, duration], at rest at s(duration) afterwards.
+struct TimeLawResult;
+class TimeLawMotion final : public MotionReference {
+ public:
+  BodyMotion at(double t_s) const override;
+  double duration() const override { return duration_s_; }
+  const CompositePath& path() const override { return path_; }
+  const std::vector<double>& coefficients() const { return c_; }
+
+ private:
+  friend TimeLawResult make_time_law(CompositePath path, std::vector<double> coefficients, double duration_s);
+  CompositePath path_;
+  std::vector<double> c_;
+  double duration_s_ = 0.0;
+};
+
+struct TimeLawResult {
+  Status status;  ///< kBadInput: turn in place on the path, s(0) != 0, s decreasing, or s(duration) beyond the path
+  std::shared_ptr<TimeLawMotion> motion;
+};
+
+/// duration_s <= 0: the first rest point t > 0 of s (the first positive root of s'), e.g. 20.006 s for the paper's law.
+TimeLawResult make_time_law(CompositePath path, std::vector<double> coefficients, double duration_s = 0.0);
+
+/// What the controller needs from the reference at one time; index 0 = left (wheel 1), 1 = right (wheel 2).
+struct WheelReference {
+  double t_s = 0.0;
+  double phi[2] = {0.0, 0.0}, dphi[2] = {0.0, 0.0}, ddphi[2] = {0.0, 0.0};  ///< [rad, rad/s, rad/s^2]
+  double c[2] = {1.0, -1.0}, dc[2] = {0.0, 0.0}, ddc[2] = {0.0, 0.0};       ///< eqs. (11), (25) and derivatives
+  Pose2 pose;
+  double kappa_per_m = 0.0;
+};
+
+/// The wheel mapping above. Requires |kappa| R < 1.
+WheelReference wheel_reference(const BodyMotion& m, const DiffDriveGeometry& geometry);
+
+/// Synchronization error (10): eps = c1 e1 + c2 e2.
+inline double synchronization_error(const WheelReference& r, double e_left_rad, double e_right_rad) {
+  return r.c[0] * e_left_rad + r.c[1] * e_right_rad;
+}
+
+}  // namespace huygens

@@ -1,0 +1,116 @@
+#include "huygens/tracking/bang_bang.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace huygens {
+
+bool BangBangGains::IsValid(std::string* error) const {
+  std::ostringstream os;
+  if (!(cx_fraction > 0.0 && cx_fraction <= 1.0)) os << "bang_bang cx_fraction " << cx_fraction << " must be in (0, 1]";
+  else if (!(cx_min_fraction > 0.0 && cx_min_fraction <= cx_fraction)) os << "bang_bang cx_min_fraction " << cx_min_fraction << " must be in (0, cx_fraction]";
+  else if (!(v_floor_mps > 0.0) || !std::isfinite(v_floor_mps)) os << "bang_bang v_floor " << v_floor_mps << " m/s must be positive";
+  else if (!(v_rest_mps >= 0.0) || !std::isfinite(v_rest_mps)) os << "bang_bang v_rest " << v_rest_mps << " m/s must be >= 0";
+  else if (!(landing_layer_m >= 0.0) || !std::isfinite(landing_layer_m)) os << "bang_bang landing_layer " << landing_layer_m << " m must be >= 0";
+  else if (!(settle_samples >= 0.0) || !std::isfinite(settle_samples)) os << "bang_bang settle_samples " << settle_samples << " must be >= 0";
+  else if (!(park_leave_m > 0.0 && park_enter_m >= park_leave_m && std::isfinite(park_enter_m)))
+    os << "bang_bang park_enter " << park_enter_m << " m must be >= park_leave " << park_leave_m << " m > 0";
+  else if (!(park_drive_bearing_rad > 0.0 && park_drive_bearing_rad < M_PI / 2))
+    os << "bang_bang park_drive_bearing " << park_drive_bearing_rad << " rad must be in (0, pi/2)";
+  else return true;
+  if (error) *error = os.str();
+  return false;
+}
+
+double sampled_bang_bang(double e, double r, double A, double T, double tau) {
+  if (e < 0.0) return -sampled_bang_bang(-e, -r, A, T, tau);
+  // e >= 0: the largest r' with r'^2/(2A) + r' T <= e - T r / 2 =: E (braking distance after the sample).
+  // E < 0: the braking distance is already exceeded; aim back by the mirror law (continuous at E = 0, so
+  // round-off around a landed state does not kick the command), which the clamp turns into full braking.
+  const double E = e - 0.5 * T * r;
+  // Near zero the rate is also capped by |E| / tau (a first-order approach over a few samples): the bare
+  // law is deadbeat there, and deadbeat corrections alternate the sign of the acceleration every sample.
+  const double mirror = std::min(A * (std::sqrt(T * T + 2.0 * std::abs(E) / A) - T), tau > 0.0 ? std::abs(E) / tau : INFINITY);
+  const double wanted = E >= 0.0 ? mirror : -mirror;
+  return std::clamp(wanted, r - A * T, r + A * T);
+}
+
+double landing_curve_bound(double v, const Limits& l) {
+  const double beta = 18.0 * std::pow(5.0, -2.5);
+  const double w = l.omega_max_radps / v;
+  return std::min(beta * w * w, l.alpha_max_radps2 / (6.0 * v * v));
+}
+
+LandingCurve landing_curve(double e_y, double cx, double layer_m) {
+  const double y = std::abs(e_y);
+  if (y < layer_m) {  // inside the layer: the chord of the offset, linear in |e_y|
+    const LandingCurve edge = landing_curve(layer_m, cx, 0.0);
+    const double k = edge.heading_offset_rad / layer_m;
+    return {k * y, edge.curvature_per_m * y / layer_m, k};
+  }
+  const double x = std::cbrt(y / cx);            // |x_L| of the robot on y = C x^3
+  const double slope = 3.0 * cx * x * x;          // dy/dx there
+  const double q = 1.0 + slope * slope;
+  // d atan(3 C x^2) / d|e_y| with x = (|e_y|/C)^(1/3): 6 C x dx/dy / q, dx/dy = 1 / (3 C x^2).
+  const double dheading = x > 0.0 ? 2.0 / (x * q) : 0.0;
+  return {std::atan(slope), 6.0 * cx * x / (q * std::sqrt(q)), dheading};
+}
+
+Twist BangBangTracker::step(const TrackingContext& ctx) {
+  const ReferenceState target = ctx.reference->at(ctx.t_s);
+  const TrackingErrors e = tracking_errors(target.pose, ctx.estimate);
+  const Limits& l = ctx.limits;
+  const double T = ctx.dt_s;
+  const Twist& prev = ctx.previous_command;
+
+  double theta_p = target.pose.theta_rad, omega_p = target.omega_radps;
+  // Feedforward: the target's speed along the robot's heading (none while the robot faces away).
+  double v_ref = target.v_mps * std::max(0.0, std::cos(e.e_theta_rad)), e_long = e.e_x_m;
+  if (std::abs(target.v_mps) < gains_.v_rest_mps) {
+    // Target at rest or turning in place: no landing curve. At rest, park on the target point (turn toward
+    // it, or away from it to back up when it is behind; drive with the sampled law on the distance;
+    // hysteresis between park_enter and park_leave), then take its heading.
+    const double dx = target.pose.x_m - ctx.estimate.x_m, dy = target.pose.y_m - ctx.estimate.y_m;
+    const double dist = std::hypot(dx, dy);
+    const bool turning = std::abs(target.omega_radps) > 0.0;
+    parking_ = !turning && dist > (parking_ ? gains_.park_leave_m : gains_.park_enter_m);
+    if (parking_) {
+      double bearing = wrap_angle(std::atan2(dy, dx) - ctx.estimate.theta_rad), direction = 1.0;
+      if (std::abs(bearing) > 0.5 * M_PI) {
+        bearing = wrap_angle(bearing + M_PI);
+        direction = -1.0;
+      }
+      theta_p = ctx.estimate.theta_rad + bearing;
+      omega_p = 0.0;
+      e_long = std::abs(bearing) < gains_.park_drive_bearing_rad ? direction * dist * std::cos(bearing) : 0.0;
+    }
+  } else {
+    parking_ = false;
+    // The bounds (10) at the faster of the target and the robot (which may be catching up).
+    const double v = std::max({std::abs(target.v_mps), std::abs(prev.v_mps), gains_.v_floor_mps});
+    const double bound = landing_curve_bound(v, l);
+    const double sg = e.e_y_m >= 0.0 ? 1.0 : -1.0;
+    // The cubic the robot is already on (through its position with its heading), kept within the band.
+    const double toward = -sg * e.e_theta_rad;  // robot heading toward the target line, > 0
+    double cx = gains_.cx_fraction * bound;
+    if (toward > 0.0 && toward < 0.5 * M_PI && e.e_y_m != 0.0) {
+      const double t = std::tan(toward);
+      cx = std::clamp(t * t * t / (27.0 * e.e_y_m * e.e_y_m), gains_.cx_min_fraction * bound, cx);
+    }
+    const LandingCurve c = landing_curve(e.e_y_m, cx, gains_.landing_layer_m);
+    theta_p += sg * c.heading_offset_rad;
+    // omega_p: d theta_p / dt = (d offset / d|e_y|) d e_y/dt, d e_y/dt = v sin(e_theta) - omega_t e_x; for a
+    // robot riding the curve this is -sgn(e_y) v kappa_L (zero at landing); bounded by omega_max.
+    const double ey_rate = prev.v_mps * std::sin(e.e_theta_rad) - target.omega_radps * e.e_x_m;
+    omega_p += std::clamp(c.dheading_per_m * ey_rate, -l.omega_max_radps, l.omega_max_radps);
+  }
+  // Heading error to the landing heading, in the estimate's unwrapped frame.
+  const double dtheta = wrap_angle(theta_p - ctx.estimate.theta_rad);
+  const double tau = gains_.settle_samples * T;
+  const double omega = omega_p + sampled_bang_bang(dtheta, prev.omega_radps - omega_p, l.alpha_max_radps2, T, tau);
+  const double v = v_ref + sampled_bang_bang(e_long, prev.v_mps - v_ref, l.a_max_mps2, T, tau);
+  return shape_command({v, omega}, prev, l, T);
+}
+
+}  // namespace huygens

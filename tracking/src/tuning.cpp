@@ -1,0 +1,106 @@
+#include "huygens/tracking/tuning.hpp"
+
+#include <cmath>
+#include <random>
+
+#include "huygens/model/trajectory_check.hpp"
+#include "huygens/solvers/bounded_minimize.hpp"
+
+namespace huygens {
+namespace {
+
+constexpr double kLateralScale_m = 0.01;
+constexpr double kHeadingScale_rad = 0.05;
+constexpr double kFinalScale_m = 0.01;
+
+// The true motion has no s or kappa columns: the checker verifies the limits and x, y, theta against v, omega.
+CheckOptions truth_check_options() {
+  CheckOptions o;
+  o.check_arc_length = false;
+  o.check_curvature = false;
+  return o;
+}
+
+double run_cost(const SimulationResult& r) {
+  double ey = 0.0, eth = 0.0;
+  for (const TrackingSample& s : r.samples) {
+    ey += s.errors.e_y_m * s.errors.e_y_m;
+    eth += s.errors.e_theta_rad * s.errors.e_theta_rad;
+  }
+  const double n = static_cast<double>(r.samples.size());
+  return std::sqrt(ey / n) / kLateralScale_m + std::sqrt(eth / n) / kHeadingScale_rad +
+         r.metrics.final_position_error_m / kFinalScale_m;
+}
+
+}  // namespace
+
+std::vector<Pose2> seeded_offsets(int count, std::uint64_t seed, double position_m, double heading_rad) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Pose2> out;
+  for (int i = 0; i < count; ++i) out.push_back({position_m * u(rng), position_m * u(rng), heading_rad * u(rng)});
+  return out;
+}
+
+CostBreakdown tracking_cost(const TrackingProblem& p, const std::string& controller, const ControllerGains& gains,
+                            const std::vector<Pose2>& offsets) {
+  CostBreakdown c;
+  double sum = 0.0;
+  for (const Pose2& offset : offsets) {
+    auto ctl = make_controller(controller, gains);
+    SimulationOptions opt = p.simulation;
+    opt.start_offset = offset;
+    const SimulationResult r = simulate_tracking(*p.reference, p.robot, p.limits, *ctl, opt);
+    ++c.runs;
+    std::string why;
+    if (!r.status.ok()) why = r.status.message;
+    else if (r.metrics.clipped_commands > 0) why = std::to_string(r.metrics.clipped_commands) + " clipped commands";
+    else if (!check_trajectory(r.truth(), p.limits, truth_check_options()).ok) why = "the true motion fails the checker";
+    if (!why.empty()) {
+      if (c.rejected++ == 0) c.rejection = why;
+      continue;
+    }
+    sum += run_cost(r);
+  }
+  c.cost = (c.rejected > 0 || c.runs == 0) ? kRejectedCost : sum / c.runs;
+  return c;
+}
+
+TuneReport tune_gains(const TrackingProblem& p, const ControllerGains& start, const TuneOptions& o) {
+  TuneReport report;
+  report.initial = tunable_gains(o.controller, start);
+  if (report.initial.names.empty()) {
+    report.status = Status::BadInput("controller '" + o.controller + "' has no tunable gains");
+    return report;
+  }
+  if (o.offsets.empty()) {
+    report.status = Status::BadInput("tuning needs at least one start offset");
+    return report;
+  }
+  report.initial_cost = tracking_cost(p, o.controller, start, o.offsets).cost;
+  solvers::BoundedMinimizeOptions mo;
+  mo.x0 = report.initial.values;
+  mo.lower = report.initial.lower;
+  mo.upper = report.initial.upper;
+  mo.max_evaluations = o.max_evaluations;
+  mo.time_budget_s = o.time_budget_s;
+  mo.progress = o.progress;
+  const auto f = [&](const std::vector<double>& x) {
+    return tracking_cost(p, o.controller, with_tuned_values(o.controller, start, x), o.offsets).cost;
+  };
+  const solvers::BoundedMinimizeResult m = solvers::minimize_bounded(f, mo);
+  report.status = m.status;
+  report.evaluations = m.evaluations;
+  report.seconds = m.seconds;
+  report.hit_time_budget = m.hit_time_budget;
+  report.termination = m.termination;
+  // Keep the start when the search found nothing better (never hand back worse gains).
+  const bool improved = m.status.ok() && m.value < report.initial_cost;
+  report.best = report.initial;
+  if (improved) report.best.values = m.x;
+  report.best_cost = improved ? m.value : report.initial_cost;
+  report.gains = with_tuned_values(o.controller, start, report.best.values);
+  return report;
+}
+
+}  // namespace huygens
