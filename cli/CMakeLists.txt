@@ -5,7 +5,7 @@ list(REMOVE_ITEM HUYGENS_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
 
 huygens_library(cli_core SOURCES ${HUYGENS_CLI_SOURCES}
                 PUBLIC_DEPS huygens::model huygens::planner huygens::tracking
-                PRIVATE_DEPS yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::PLPLOT)
+                PRIVATE_DEPS huygens::estimation yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::PLPLOT)
 add_library(huygens::cli ALIAS huygens_cli_core)
 
 add_executable(huygens src/main.cpp)

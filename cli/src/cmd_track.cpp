@@ -1,7 +1,8 @@
 // `huygens track`: scenario -> reference path and exact time-optimal profile under the reference limits
 // -> closed-loop simulation of one controller within the actuator limits -> checker on the true motion
-// -> tracking.csv, summary.json, tracking.png, tracking.svg (docs/cli.md). A run that diverged is
-// written too (the files show what happened) and exits 4. Files are staged and committed together.
+// -> tracking.csv, summary.json, tracking.png, tracking.svg, and with --paper-figures paper_figures.png and
+// paper_figures.svg (docs/cli.md). A run that diverged is written too (the files show what happened) and
+// exits 4. Files are staged and committed together.
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
@@ -29,7 +30,8 @@ void print_summary(const TrackCommandOptions& o, const TrackSetup& setup, const 
      << " s); final distance " << kMm * m.final_position_error_m << " mm; " << m.clipped_commands
      << " clipped commands\n"
      << "track: wrote " << o.out_dir << "/{tracking.csv, summary.json"
-     << (o.plot ? ", tracking.png, tracking.svg}" : "}") << "\n";
+     << (o.plot ? ", tracking.png, tracking.svg" : "")
+     << (o.paper_figures ? ", paper_figures.png, paper_figures.svg}" : "}") << "\n";
   out << os.str();
 }
 
@@ -48,6 +50,9 @@ int run_track(const TrackCommandOptions& options, std::ostream& out, std::ostrea
   OutputDir dir(options.out_dir);
   Status status = stage_run_files(dir, "", setup, run);
   if (status.ok() && options.plot) status = plot::stage_figure(dir, track_figure(setup, run), "tracking");
+  if (status.ok() && options.paper_figures) {
+    status = plot::stage_figure(dir, paper_figure(setup, run), "paper_figures");
+  }
   if (status.ok()) status = dir.commit();
   if (!status.ok()) return report_failure(err, status);
   print_summary(options, setup, run, out);
@@ -70,6 +75,9 @@ Command add_track_command(CLI::App& app) {
       "tracking.csv, summary.json, tracking.png and tracking.svg to OUTDIR";
   CLI::App* sub = add_tracking_subcommand(app, "track", what, "tracking", o.get());
   sub->add_option("--controller", o->controller, "linear, pure_pursuit or bang_bang (overrides tracking.controller)");
+  sub->add_flag("--paper-figures", o->paper_figures,
+                "also write paper_figures.png and paper_figures.svg: y(x), x(t), y(t), v(t), ω(t), φ(t) with the "
+                "reference, as the planned-trajectories paper plots them");
   return {sub, [o] { return run_track(*o, std::cout, std::cerr); }};
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "huygens/cli/commands.hpp"
+#include "huygens/cli/identify_commands.hpp"
 
 namespace {
 
@@ -51,6 +52,10 @@ int main(int argc, char** argv) {
       huygens::add_plan_command(app),
       huygens::add_track_command(app),
       huygens::add_compare_command(app),
+      huygens::add_tune_command(app),
+      huygens::add_simulate_log_command(app),
+      huygens::add_excite_command(app),
+      huygens::add_identify_command(app),
   };
 
   if (argc > 1 && argv[1][0] != '-' && !is_command(commands, argv[1])) {

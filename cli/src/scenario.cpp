@@ -8,8 +8,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <vector>
 
+#include "scenario_robot.hpp"
 #include "scenario_tracking.hpp"
 #include "yaml_schema.hpp"
 
@@ -26,17 +28,6 @@ using schema::require;
 using schema::require_key;
 
 constexpr const char* kTopLevel = "the scenario";
-
-DiffDriveGeometry read_robot(const YAML::Node& root) {
-  const DiffDriveGeometry defaults;
-  const YAML::Node robot = root["robot"];
-  if (!robot) return defaults;
-  check_keys(robot, {"wheel_radius", "track_width"}, "robot", key_node(root, "robot"));
-  DiffDriveGeometry g;
-  g.wheel_radius_m = schema::read_positive(robot, "wheel_radius", "robot", "m", defaults.wheel_radius_m);
-  g.track_width_m = schema::read_positive(robot, "track_width", "robot", "m", defaults.track_width_m);
-  return g;
-}
 
 Limits read_limits(const YAML::Node& root) {
   const YAML::Node limits = require_key(root, "limits", kTopLevel);
@@ -140,40 +131,66 @@ Scenario read_scenario(const YAML::Node& root, const std::string& source) {
   return s;
 }
 
+/// Runs `read` on the parsed YAML text; a schema or YAML error becomes "FILE:LINE:COL: message".
+Status parse_yaml(const std::string& yaml_text, const std::string& source_name,
+                  const std::function<void(const YAML::Node&)>& read) {
+  try {
+    read(YAML::Load(yaml_text));
+  } catch (const schema::SchemaError& e) {
+    return Status::BadInput(schema::location(source_name, e.mark) + e.message);
+  } catch (const YAML::Exception& e) {
+    return Status::BadInput(schema::location(source_name, e.mark) + "invalid YAML: " + e.msg);
+  }
+  return Status::Ok();
+}
+
+/// The whole file at `path`; "PATH: cannot open: REASON" / "cannot read" otherwise.
+Status read_text_file(const std::string& path, std::string* text) {
+  errno = 0;
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) return Status::BadInput(path + ": cannot open: " + std::strerror(errno));
+  char buffer[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof(buffer), file)) > 0) text->append(buffer, n);
+  const bool read_error = std::ferror(file) != 0;
+  const int read_errno = errno;
+  std::fclose(file);
+  if (read_error) return Status::BadInput(path + ": cannot read: " + std::strerror(read_errno));
+  return Status::Ok();
+}
+
 }  // namespace
 
 ScenarioResult parse_scenario(const std::string& yaml_text, const std::string& source_name) {
   ScenarioResult result;
-  try {
-    result.scenario = read_scenario(YAML::Load(yaml_text), source_name);
-  } catch (const schema::SchemaError& e) {
-    result.status = Status::BadInput(schema::location(source_name, e.mark) + e.message);
-  } catch (const YAML::Exception& e) {
-    result.status = Status::BadInput(schema::location(source_name, e.mark) + "invalid YAML: " + e.msg);
-  }
+  result.status = parse_yaml(yaml_text, source_name,
+                             [&](const YAML::Node& root) { result.scenario = read_scenario(root, source_name); });
+  return result;
+}
+
+RobotFileResult parse_robot_file(const std::string& yaml_text, const std::string& source_name) {
+  RobotFileResult result;
+  result.status = parse_yaml(yaml_text, source_name, [&](const YAML::Node& root) {
+    if (!root.IsMap()) fail(root, "a robot file is a map with the one key robot; got " + schema::kind_of(root));
+    check_keys(root, {"robot"}, "the robot file", root);
+    require_key(root, "robot", "the robot file");
+    result.robot = read_robot(root);
+  });
   return result;
 }
 
 ScenarioResult load_scenario_file(const std::string& path) {
   ScenarioResult result;
-  errno = 0;
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (!file) {
-    result.status = Status::BadInput(path + ": cannot open: " + std::strerror(errno));
-    return result;
-  }
   std::string text;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof(buffer), file)) > 0) text.append(buffer, n);
-  const bool read_error = std::ferror(file) != 0;
-  const int read_errno = errno;
-  std::fclose(file);
-  if (read_error) {
-    result.status = Status::BadInput(path + ": cannot read: " + std::strerror(read_errno));
-    return result;
-  }
-  return parse_scenario(text, path);
+  result.status = read_text_file(path, &text);
+  return result.status.ok() ? parse_scenario(text, path) : result;
+}
+
+RobotFileResult load_robot_file(const std::string& path) {
+  RobotFileResult result;
+  std::string text;
+  result.status = read_text_file(path, &text);
+  return result.status.ok() ? parse_robot_file(text, path) : result;
 }
 
 }  // namespace huygens

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "controllers.hpp"
+#include "gains_file.hpp"
 #include "huygens/planner/speed_profile.hpp"
 
 namespace huygens {
@@ -43,16 +44,23 @@ CLI::App* add_tracking_subcommand(CLI::App& app, const std::string& name, const 
   CLI::App* sub = app.add_subcommand(name, description);
   sub->add_option("scenario", o->scenario, "scenario YAML (docs/scenario.md)")->required();
   sub->add_option("-o,--out", o->out_dir, "output directory, created when the files are written")->required();
-  TrackingFlags* flags = &o->flags;
+  add_tracking_flags(sub, &o->flags);
+  sub->add_flag_callback(
+      "--no-plot", [o] { o->plot = false; }, "do not write " + figure + ".png and " + figure + ".svg");
+  return sub;
+}
+
+void add_tracking_flags(CLI::App* sub, TrackingFlags* flags) {
   sub->add_option_function<double>(
       "--sample-time", [flags](const double& x) { flags->sample_time_s = x; },
       "controller sample time [s], > 0 (overrides tracking.sample_time)");
   sub->add_option_function<double>(
       "--counts-per-rev", [flags](const double& x) { flags->counts_per_rev = x; },
       "encoder resolution [counts/rev], a whole number >= 1 (overrides tracking.encoder.counts_per_rev)");
-  sub->add_flag_callback(
-      "--no-plot", [o] { o->plot = false; }, "do not write " + figure + ".png and " + figure + ".svg");
-  return sub;
+  sub->add_option("--gains", flags->gains_files,
+                  "gains file, as `huygens tune` writes (each gain it gives overrides tracking.gains); repeatable, "
+                  "read in order")
+      ->allow_extra_args(false);
 }
 
 int report_failure(std::ostream& err, const Status& status) {
@@ -69,6 +77,9 @@ Status prepare_tracking(const std::string& command, const std::string& scenario_
   setup->scenario = std::move(loaded.scenario);
   TrackingSettings& t = setup->scenario.tracking;
   apply_flags(flags, controller, &t);
+  for (const std::string& file : flags.gains_files) {
+    if (Status s = load_gains_file(file, &t.gains); !s.ok()) return s;
+  }
   if (std::string why; !t.simulation.IsValid(&why)) return Status::BadInput(command + ": tracking: " + why);
 
   setup->built = build_path(setup->scenario.path, t.reference_limits);

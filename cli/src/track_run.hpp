@@ -22,10 +22,13 @@ class App;
 
 namespace huygens {
 
-/// Declares subcommand `name` with SCENARIO, -o/--out, --sample-time, --counts-per-rev and --no-plot
+/// Declares subcommand `name` with SCENARIO, -o/--out, --sample-time, --counts-per-rev, --gains and --no-plot
 /// (which skips FIGURE.png and FIGURE.svg), writing into `*options` (which must outlive the parse).
 CLI::App* add_tracking_subcommand(CLI::App& app, const std::string& name, const std::string& description,
                                   const std::string& figure, TrackingCommandOptions* options);
+
+/// Declares --sample-time, --counts-per-rev and --gains (TrackingFlags) on `sub`.
+void add_tracking_flags(CLI::App* sub, TrackingFlags* flags);
 
 /// Writes the status's message as one line to `err`; returns its exit code.
 int report_failure(std::ostream& err, const Status& status);
@@ -38,8 +41,8 @@ struct TrackSetup {
   std::optional<PlannedReference> reference;  ///< that path with its time-optimal profile
 };
 
-/// Validates the flags (no file needed), loads the scenario, applies the flags and `controller` (when not
-/// empty) over its tracking block, then plans the reference. `command` prefixes flag messages
+/// Validates the flags (no file needed), loads the scenario, applies the flags (the gains file over
+/// tracking.gains) and `controller` (when not empty) over its tracking block, then plans the reference. `command` prefixes flag messages
 /// ("track: --sample-time -1 s must be positive"). kBadInput, or the planner's kNoSolution.
 Status prepare_tracking(const std::string& command, const std::string& scenario_file, const TrackingFlags& flags,
                         const std::string& controller, TrackSetup* setup);
@@ -72,6 +75,9 @@ Status stage_run_files(OutputDir& dir, const std::string& prefix, const TrackSet
 
 /// tracking.png / tracking.svg: the path to scale, errors, v and omega against time.
 plot::Figure track_figure(const TrackSetup& setup, const ControllerRun& run);
+/// paper_figures.png / .svg: the six panels of the planned-trajectories paper's figures, y(x), x(t), y(t),
+/// v(t), omega(t), phi(t), each with the reference overlaid.
+plot::Figure paper_figure(const TrackSetup& setup, const ControllerRun& run);
 
 /// comparison.md and comparison.csv: one row per run.
 std::string comparison_markdown(const TrackSetup& setup, const std::vector<ControllerRun>& runs);

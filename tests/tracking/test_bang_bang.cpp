@@ -1,15 +1,12 @@
 // Method A: the sampled bang-bang law (no overshoot, no chattering), the landing curve and its bounds, and
-// the tracker on >= 200 seeded random planned paths.
+// the tracker on a straight line (its campaign on random planned paths is in test_tracking.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
 #include "huygens/planner/path_builder.hpp"
 #include "huygens/tracking/bang_bang.hpp"
 #include "huygens/tracking/simulator.hpp"
-#include "support/random_paths.hpp"
-#include "support/trajectory_properties.hpp"
 
 namespace huygens {
 namespace {
@@ -142,34 +139,6 @@ TEST(BangBangTracker, QuantisedEncodersOnlyDitherTheLandedRobot) {
     if (s.t_s > landed) {
       EXPECT_LT(std::abs(s.command.omega_radps), 0.05) << s.t_s;
     }
-}
-
-TEST(BangBangTracker, RandomPlannedPathsWithOffsets) {
-  std::mt19937_64 rng(777);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  double worst_lateral = 0.0, worst_position = 0.0;
-  const int cases = testing::random_case_count(200);
-  for (int c = 0; c < cases; ++c) {
-    const PathSpec spec = testing::random_path_spec(rng, 4);
-    const Limits limits = testing::random_limits(rng);
-    const PlannedReference ref = plan(spec, limits.scaled(0.5));
-    SimulationOptions opt;
-    opt.start_offset = {0.05 * u(rng), 0.05 * u(rng), 0.15 * u(rng)};
-    opt.encoder.seed = c;
-    BangBangTracker ctl;
-    const SimulationResult r = simulate_tracking(ref, kRobot, limits, ctl, opt);
-    ASSERT_TRUE(r.status.ok()) << "case " << c << ": " << r.status.message;
-    ASSERT_EQ(r.metrics.clipped_commands, 0) << "case " << c;
-    ASSERT_TRUE(testing::TrajectoryWithinLimits(r.truth(), limits)) << "case " << c;
-    for (const TrackingSample& s : r.samples) ASSERT_TRUE(std::isfinite(s.command.v_mps) && std::isfinite(s.command.omega_radps));
-    worst_lateral = std::max(worst_lateral, std::abs(r.metrics.final_errors.e_y_m));
-    worst_position = std::max(worst_position, r.metrics.final_position_error_m);
-    // Stated bound: within 1 cm of the end pose at the end (parking at rest reaches the point).
-    EXPECT_LT(std::abs(r.metrics.final_errors.e_y_m), 0.01) << "case " << c;
-    EXPECT_LT(r.metrics.final_position_error_m, 0.01) << "case " << c;
-  }
-  std::printf("bang_bang: worst final lateral error %.4g m, worst final position error %.4g m over %d runs\n", worst_lateral,
-              worst_position, cases);
 }
 
 }  // namespace

@@ -6,8 +6,7 @@
 #include <random>
 
 #include "huygens/planner/path_builder.hpp"
-#include "huygens/tracking/linear_tracker.hpp"
-#include "huygens/tracking/pure_pursuit.hpp"
+#include "huygens/tracking/controllers.hpp"
 #include "huygens/tracking/simulator.hpp"
 #include "support/random_paths.hpp"
 #include "support/trajectory_properties.hpp"
@@ -24,11 +23,6 @@ PlannedReference plan(const PathSpec& spec, const Limits& reference_limits) {
   ProfileResult p = compute_speed_profile(b.path, reference_limits);
   EXPECT_TRUE(p.status.ok()) << p.status.message;
   return PlannedReference(std::move(b.path), std::move(p));
-}
-
-std::unique_ptr<KinematicController> make(const std::string& name) {
-  if (name == "linear") return std::make_unique<LinearTracker>();
-  return std::make_unique<PurePursuit>();
 }
 
 struct Stats {
@@ -48,7 +42,7 @@ void run_random_campaign(const std::string& controller, double final_lateral_bou
     SimulationOptions opt;
     opt.start_offset = {0.05 * u(rng), 0.05 * u(rng), 0.15 * u(rng)};
     opt.encoder.seed = c;
-    auto ctl = make(controller);
+    auto ctl = make_controller(controller, {});
     const SimulationResult r = simulate_tracking(ref, kRobot, limits, *ctl, opt);
     ASSERT_TRUE(r.status.ok()) << controller << " case " << c << ": " << r.status.message;
     ASSERT_EQ(r.metrics.clipped_commands, 0) << controller << " case " << c;
@@ -69,6 +63,8 @@ void run_random_campaign(const std::string& controller, double final_lateral_bou
 
 TEST(TrackingCampaign, LinearTrackerOnRandomPlannedPaths) { run_random_campaign("linear", 0.02, 0.02); }
 TEST(TrackingCampaign, PurePursuitOnRandomPlannedPaths) { run_random_campaign("pure_pursuit", 0.06, 0.06); }
+// Method A parks on the end point once the target is at rest: within 1 cm.
+TEST(TrackingCampaign, BangBangOnRandomPlannedPaths) { run_random_campaign("bang_bang", 0.01, 0.01); }
 
 TEST(Tracking, ExactReferenceFromTheStartIsTrackedWithoutError) {
   PathSpec spec;

@@ -3,12 +3,15 @@
 //   run_NAME(options, out, err) -> exit code: the command itself, callable from tests without a process;
 //   add_NAME_command(app)       -> Command:   declares the subcommand and its flags on the CLI11 app.
 // main.cpp lists the add_*_command functions and runs the one the user chose. A later subcommand
-// (tune, identify, fleet, simulate-log, excite) adds one pair here and one line there.
+// (tune, fleet) adds one pair here and one line there; simulate-log, excite and identify are declared in
+// huygens/cli/identify_commands.hpp.
 // Exit codes (DESIGN.md): 0 ok, 1 violation, 2 bad input, 3 no solution, 4 not converged.
+#include <cstdint>
 #include <functional>
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace CLI {
 class App;
@@ -64,11 +67,13 @@ struct PlanCommandOptions {
 int run_plan(const PlanCommandOptions& options, std::ostream& out, std::ostream& err);
 Command add_plan_command(CLI::App& app);
 
-/// `--sample-time X --counts-per-rev N` of `track` and `compare`: each given flag overrides the
-/// scenario's `tracking.sample_time` / `tracking.encoder.counts_per_rev`.
+/// `--sample-time X --counts-per-rev N --gains FILE...` of `track`, `compare` and `tune`: each given flag
+/// overrides the scenario's `tracking.sample_time` / `tracking.encoder.counts_per_rev` / `tracking.gains`
+/// (gains files, cli/src/gains_file.hpp, read in order: each gain a file gives replaces the one before).
 struct TrackingFlags {
   std::optional<double> sample_time_s;   ///< > 0
   std::optional<double> counts_per_rev;  ///< a whole number >= 1 (read as a number so that 1.5 gets a clear message)
+  std::vector<std::string> gains_files;  ///< gains.yaml files, as `huygens tune` writes (--gains, repeatable)
 };
 
 /// What `track` and `compare` both take: `SCENARIO.yaml -o OUTDIR [--sample-time X] [--counts-per-rev N]
@@ -83,6 +88,7 @@ struct TrackingCommandOptions {
 /// `huygens track ... [--controller linear|pure_pursuit|bang_bang]`.
 struct TrackCommandOptions : TrackingCommandOptions {
   std::string controller;   ///< empty: the scenario's tracking.controller
+  bool paper_figures = false;  ///< also write paper_figures.png/.svg: y(x), x(t), y(t), v(t), omega(t), phi(t)
 };
 
 /// Plans the reference under the scenario's reference limits, runs the controller in closed loop and
@@ -102,5 +108,25 @@ using CompareCommandOptions = TrackingCommandOptions;
 /// reference), or 1 when some run's true motion fails the checker (a bug; files written).
 int run_compare(const CompareCommandOptions& options, std::ostream& out, std::ostream& err);
 Command add_compare_command(CLI::App& app);
+
+/// `huygens tune SCENARIO.yaml --controller NAME -o OUTDIR [--evaluations N] [--offsets N] [--seed S]
+/// [--time-budget S] [--sample-time X] [--counts-per-rev N] [--gains FILE]`: docs/cli.md.
+struct TuneCommandOptions {
+  std::string scenario;          ///< scenario file (docs/scenario.md)
+  std::string out_dir;           ///< created only when the files are about to be written
+  std::string controller;        ///< linear, pure_pursuit or bang_bang (required)
+  TrackingFlags flags;           ///< as for track; --gains is the start of the search
+  int evaluations = 150;         ///< most cost evaluations, >= 1
+  int offsets = 6;               ///< seeded start offsets tuned on (plus the scenario's start_offset), >= 0
+  std::uint64_t seed = 1;        ///< of the tuning offsets; the held-out set uses seed + 1000
+  double time_budget_s = 300.0;  ///< wall-clock cap on the search [s], > 0
+  bool progress = false;         ///< one updating line on `err` (set when stderr is a terminal)
+};
+
+/// Plans the reference as `track` does, tunes the controller's gains (tracking/tuning.hpp) and writes
+/// OUTDIR/{gains.yaml, tune_report.json}, all or none. Returns 0, 2 (bad input, nothing written), 3 (no
+/// reference, nothing written) or 4 when the search failed (files written with what it returned).
+int run_tune(const TuneCommandOptions& options, std::ostream& out, std::ostream& err);
+Command add_tune_command(CLI::App& app);
 
 }  // namespace huygens

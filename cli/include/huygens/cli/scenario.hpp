@@ -1,9 +1,12 @@
 #pragma once
 // The scenario file: one parser owns the whole schema; docs/scenario.md is its single reference.
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "huygens/model/diff_drive.hpp"
 #include "huygens/model/limits.hpp"
+#include "huygens/model/plant.hpp"
 #include "huygens/model/status.hpp"
 #include "huygens/planner/path_spec.hpp"
 #include "huygens/tracking/controllers.hpp"
@@ -22,9 +25,15 @@ struct TrackingSettings {
 /// Controllers `tracking.controller` (and `--controller`) accept.
 inline constexpr auto& kTrackingControllers = kControllerNames;
 
+/// The `robot:` block (docs/scenario.md): the geometry (a DiffDriveGeometry, so that it passes wherever one is
+/// asked for) and, when `robot.dynamics` is given, the plant (model/plant.hpp) that `simulate-log` drives.
+struct RobotSpec : DiffDriveGeometry {
+  std::optional<RobotDynamics> dynamics;
+};
+
 struct Scenario {
   std::string source;          ///< file the scenario was read from (for messages)
-  DiffDriveGeometry robot;     ///< `robot:` block
+  RobotSpec robot;             ///< `robot:` block
   Limits limits;               ///< `limits:` block (hard actuator limits)
   PathSpec path;               ///< `start:`, `path:` and `transitions:`
   TrackingSettings tracking;   ///< `tracking:` block
@@ -41,5 +50,18 @@ ScenarioResult load_scenario_file(const std::string& path);
 
 /// Same, from YAML text (`source_name` is used in messages in place of a file name).
 ScenarioResult parse_scenario(const std::string& yaml_text, const std::string& source_name);
+
+struct RobotFileResult {
+  Status status;  ///< kBadInput with "FILE:LINE:COL: message", as for scenarios
+  RobotSpec robot;
+};
+
+/// Reads a robot file: a YAML map with the one key `robot`, in the scenario's `robot:` format (the same parser).
+RobotFileResult load_robot_file(const std::string& path);
+RobotFileResult parse_robot_file(const std::string& yaml_text, const std::string& source_name);
+
+/// The robot file of `robot` (numbers in full precision, shortest round trip), each of `comment_lines` first as a
+/// "# " line. load_robot_file reads it back to the same values.
+std::string robot_yaml(const RobotSpec& robot, const std::vector<std::string>& comment_lines = {});
 
 }  // namespace huygens

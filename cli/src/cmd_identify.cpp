@@ -1,0 +1,117 @@
+// `huygens identify`: wheel log + robot geometry -> equation-error guess -> output-error fit (Ceres) -> covariance
+// -> held-out simulation (estimation/identify.hpp) -> robot.yaml, report.json, identify.png, identify.svg
+// (docs/cli.md). Files are staged and committed together; a fit that did not converge writes report.json and the
+// figure (what the solver returned) but no robot.yaml, and exits 4.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include "huygens/cli/output.hpp"
+#include "huygens/model/csv.hpp"
+#include "identify_run.hpp"
+#include "plot_blocks.hpp"
+
+namespace huygens {
+namespace {
+
+constexpr int kExitOk = 0;
+
+Status bad_flag(const std::string& flag, double x, const std::string& what) {
+  return Status::BadInput("identify: " + flag + " " + format_csv_number(x) + " " + what);
+}
+
+/// Flags first, then the robot file, then the log (one line naming row and column on a bad one).
+Status resolve(const IdentifyCommandOptions& c, IdentifyRun* run) {
+  run->command = c;
+  IdentifyOptions& o = run->options;
+  if (!parse_dynamics_model(c.model, &o.model)) {
+    return Status::BadInput("identify: --model '" + c.model + "' must be 'wheels' or 'unicycle'");
+  }
+  if (!(c.counts_per_rev >= 0.0 && std::isfinite(c.counts_per_rev))) {
+    return bad_flag("--counts-per-rev", c.counts_per_rev, "must be >= 0");
+  }
+  if (!(c.motor_constant_Nm_per_A >= 0.0 && std::isfinite(c.motor_constant_Nm_per_A))) {
+    return bad_flag("--motor-constant", c.motor_constant_Nm_per_A, "N m/A must be >= 0");
+  }
+  if (c.max_iterations < 1) return bad_flag("--max-iterations", c.max_iterations, "must be >= 1");
+  if (!(c.time_budget_s > 0.0 && std::isfinite(c.time_budget_s))) {
+    return bad_flag("--time-budget", c.time_budget_s, "s must be positive");
+  }
+  o.max_iterations = c.max_iterations;
+  o.time_budget_s = c.time_budget_s;
+  const RobotFileResult robot = load_robot_file(c.robot);
+  if (!robot.status.ok()) return robot.status;
+  run->robot = robot.robot;
+  o.geometry = robot.robot;
+  WheelLogReadOptions read;
+  read.counts_per_rev = c.counts_per_rev;
+  read.motor_constant_Nm_per_A = c.motor_constant_Nm_per_A;
+  read.min_rows = parameter_names(o.model).size();
+  return read_wheel_log(c.log_csv, read, &run->log);
+}
+
+Status write_outputs(const IdentifyRun& run) {
+  OutputDir dir(run.command.out_dir);
+  Status status = Status::Ok();
+  if (run.report.status.ok()) status = dir.stage("robot.yaml", identified_robot_yaml(run));
+  if (status.ok()) status = dir.stage("report.json", identify_report_json(run));
+  if (status.ok() && run.command.plot) status = plot::stage_figure(dir, identify_figure(run), "identify");
+  return status.ok() ? dir.commit() : status;
+}
+
+void print_summary(const IdentifyRun& run, std::ostream& out) {
+  const IdentifyReport& r = run.report;
+  const std::string flagged = not_identifiable_keys(r);
+  out << "identify: " << run.command.log_csv << " (" << run.log.size() << " rows), " << to_string(r.estimate.model)
+      << ": " << r.solver.termination << " after " << r.solver.iterations << " iterations, " << r.solver.time_s
+      << " s; held-out speed NRMSE " << r.held_out.nrmse_speed_left << " / " << r.held_out.nrmse_speed_right
+      << (flagged.empty() ? "" : "; not identifiable: " + flagged) << "\n"
+      << "identify: wrote " << run.command.out_dir << "/{" << (r.status.ok() ? "robot.yaml, " : "") << "report.json"
+      << (run.command.plot ? ", identify.png, identify.svg}" : "}") << "\n";
+}
+
+}  // namespace
+
+int run_identify(const IdentifyCommandOptions& options, std::ostream& out, std::ostream& err) {
+  IdentifyRun run;
+  const auto fail = [&](const Status& s) {
+    err << s.message << "\n";
+    return s.exit_code();
+  };
+  if (const Status s = resolve(options, &run); !s.ok()) return fail(s);
+  if (options.progress) {
+    err << "identify: fitting " << parameter_names(run.options.model).size() << " parameters to "
+        << run.log.size() << " rows (" << run.log.t_s.back() - run.log.t_s.front() << " s of log)...\n";
+  }
+  run.report = identify(run.log, run.options);
+  if (run.report.status.code == StatusCode::kBadInput) return fail(run.report.status);
+  if (options.progress) err << "identify: solved in " << run.report.solver.time_s << " s\n";
+  if (const Status s = write_outputs(run); !s.ok()) return fail(s);
+  print_summary(run, out);
+  if (!run.report.status.ok()) return fail(Status{run.report.status.code, run.report.status.message +
+                                                                            " (report.json written, no robot.yaml)"});
+  return kExitOk;
+}
+
+Command add_identify_command(CLI::App& app) {
+  auto o = std::make_shared<IdentifyCommandOptions>();
+  CLI::App* sub = app.add_subcommand("identify", "Identify wheel inertias and friction from a wheel log; write "
+                                                 "robot.yaml, report.json, identify.png and identify.svg to OUTDIR");
+  sub->add_option("log", o->log_csv, "wheel log CSV: t, phi_* or ticks_*, tau_* or current_* (docs/identification.md)")
+      ->required();
+  sub->add_option("--robot", o->robot, "robot file giving wheel_radius and track_width (docs/scenario.md)")->required();
+  sub->add_option("-o,--out", o->out_dir, "output directory, created when the files are written")->required();
+  sub->add_option("--model", o->model, "wheels or unicycle")->capture_default_str();
+  sub->add_option("--counts-per-rev", o->counts_per_rev, "encoder counts per revolution (needed for ticks_* columns)");
+  sub->add_option("--motor-constant", o->motor_constant_Nm_per_A, "k_t [N m/A] (needed for current_* columns)");
+  sub->add_option("--max-iterations", o->max_iterations, "output-error solver iterations")->capture_default_str();
+  sub->add_option("--time-budget", o->time_budget_s, "output-error solver time limit [s]")->capture_default_str();
+  sub->add_flag_callback("--no-plot", [o] { o->plot = false; }, "do not write identify.png and identify.svg");
+  o->progress = ::isatty(STDERR_FILENO) != 0;
+  return {sub, [o] { return run_identify(*o, std::cout, std::cerr); }};
+}
+
+}  // namespace huygens

@@ -1,0 +1,33 @@
+#pragma once
+// The `robot:` block of the scenario schema (private to cli/; part of the one scenario parser): geometry and the
+// optional `robot.dynamics` block, read by scenarios and by robot.yaml files alike. One table names each dynamics
+// key with its unit, its bound and the parameter it sets; the reader, the robot.yaml writer and the identify
+// report all use it, so a key is spelled once.
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <vector>
+
+#include "huygens/cli/scenario.hpp"
+
+namespace huygens {
+
+/// The bound a dynamics value must satisfy (docs/scenario.md, `robot.dynamics`).
+enum class DynamicsBound { kPositive, kNonNegative, kFinite };
+
+/// One key of `robot.dynamics`.
+struct DynamicsKey {
+  const char* key;        ///< as written in the file: "H_left", "m12"
+  const char* unit;       ///< "kg m^2"
+  const char* parameter;  ///< the library's parameter name (identify.hpp parameter_names): "left.inertia_kgm2"
+  DynamicsBound bound;
+  double* (*field)(RobotDynamics*);  ///< the value it sets
+};
+
+/// The keys of one model in parameter_names() order (torque_limit excluded: it is not identified).
+const std::vector<DynamicsKey>& dynamics_keys(DynamicsModel model);
+
+/// Reads `root["robot"]` (optional: the default geometry without dynamics); throws schema::SchemaError.
+RobotSpec read_robot(const YAML::Node& root);
+
+}  // namespace huygens

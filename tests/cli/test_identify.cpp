@@ -1,0 +1,179 @@
+// `huygens simulate-log`, `excite` and `identify` end to end: a 20 s synthetic log of the synchronization paper's
+// wheel robot identified through the CLI recovers the inertias within 2 % and writes robot.yaml, report.json and
+// the figure; that robot.yaml drives simulate-log again; the unicycle's redundant b1 is flagged; bad logs exit 2
+// with one line naming the row and the column and write nothing; a fit stopped early exits 4 with its report.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "huygens/cli/scenario.hpp"
+#include "huygens/model/csv.hpp"
+#include "run_huygens.hpp"
+#include "support/temp_dir.hpp"
+
+namespace huygens {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::RunResult;
+
+constexpr double kInertiaTolerance = 0.02;  // relative, on a 20 s log (the 60 s campaign: docs/identification.md)
+
+std::string data(const std::string& name) { return std::string(HUYGENS_SOURCE_DIR) + "/data/" + name; }
+
+class IdentifyCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { dir_ = std::make_unique<testing::TempDir>("test_identify"); }
+  static void TearDownTestSuite() { dir_.reset(); }
+
+  static RunResult run(const std::string& args) { return testing::run_huygens(*dir_, args); }
+  static std::string file(const std::string& name) { return dir_->file(name); }
+
+  /// A 20 s log of `robot` (seed 7) the first time it is asked for.
+  static std::string log_of(const std::string& robot, const std::string& name) {
+    if (!fs::exists(file(name))) {
+      const RunResult r = run("simulate-log " + robot + " --duration 20 --seed 7 -o " + file(name));
+      EXPECT_EQ(r.exit_code, 0) << r.err;
+    }
+    return file(name);
+  }
+  static std::string wheels_log() { return log_of(data("sync_wheels.robot.yaml"), "wheels.csv"); }
+
+  /// OUTDIR of `identify LOG --robot ROBOT --model MODEL` the first time it is asked for; expects exit 0.
+  static std::string identified(const std::string& log, const std::string& robot, const std::string& model) {
+    const std::string out = file("id_" + model);
+    if (!fs::exists(out)) {
+      const RunResult r = run("identify " + log + " --robot " + robot + " --model " + model + " -o " + out);
+      EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+      EXPECT_TRUE(r.err.empty()) << r.err;  // progress only on a terminal
+    }
+    return out;
+  }
+  /// report.json of identified(..., model).
+  static nlohmann::json report(const std::string& model) {
+    return nlohmann::json::parse(dir_->read("id_" + model + "/report.json"));
+  }
+
+  /// Writes `text` as a log, identifies it, and expects exit 2, one line containing `where`, and no OUTDIR.
+  static void expect_bad_log(const std::string& name, const std::string& text, const std::string& where) {
+    const std::string log = dir_->write(name, text);
+    const std::string out = file("out_" + name);
+    const RunResult r = run("identify " + log + " --robot " + data("sync_wheels.robot.yaml") + " -o " + out);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(testing::line_count(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(log + ":" + where), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+
+  /// Line `n` of the wheels log (1-based: the header is line 1), without its newline.
+  static std::string wheels_line(std::size_t n) {
+    const std::string text = dir_->read("wheels.csv");
+    std::size_t begin = 0;
+    for (std::size_t k = 1; k < n; ++k) begin = text.find('\n', begin) + 1;
+    return text.substr(begin, text.find('\n', begin) - begin);
+  }
+  /// The header and the first `rows` data lines of the wheels log, line `line` replaced by `replacement` if given.
+  static std::string wheels_lines(std::size_t rows, std::size_t line = 0, const std::string& replacement = "") {
+    std::string out;
+    for (std::size_t n = 1; n <= rows + 1; ++n) out += (n == line ? replacement : wheels_line(n)) + "\n";
+    return out;
+  }
+
+  static std::unique_ptr<testing::TempDir> dir_;
+};
+
+std::unique_ptr<testing::TempDir> IdentifyCli::dir_;
+
+TEST_F(IdentifyCli, WheelsRoundTripRecoversTheInertiasAndWritesEveryOutput) {
+  const std::string out = identified(wheels_log(), data("sync_wheels.robot.yaml"), "wheels");
+  for (const char* name : {"robot.yaml", "report.json", "identify.png", "identify.svg"}) {
+    EXPECT_TRUE(fs::exists(out + "/" + name)) << name;
+  }
+  const nlohmann::json j = report("wheels");
+  EXPECT_EQ(j["status"], "converged");
+  EXPECT_NEAR(j["parameters"]["H_left"]["estimate"].get<double>(), 0.50, kInertiaTolerance * 0.50);
+  EXPECT_NEAR(j["parameters"]["H_right"]["estimate"].get<double>(), 0.52, kInertiaTolerance * 0.52);
+  EXPECT_TRUE(j["parameters"]["H_left"]["identifiable"].get<bool>());
+  EXPECT_GT(j["parameters"]["H_left"]["std"].get<double>(), 0.0);
+  EXPECT_TRUE(j["parameters"]["coulomb_right"].contains("equation_error"));
+  EXPECT_LT(j["held_out"]["nrmse_speed_left"].get<double>(), 0.1);
+  EXPECT_GT(j["solver"]["iterations"].get<int>(), 0);
+  EXPECT_EQ(j["solver"]["termination"], "CONVERGENCE");
+  EXPECT_TRUE(j["not_identifiable"].empty());
+
+  const RobotFileResult written = load_robot_file(out + "/robot.yaml");  // the estimate, at full precision
+  ASSERT_TRUE(written.status.ok()) << written.status.message;
+  EXPECT_EQ(written.robot.dynamics->wheels.left.inertia_kgm2, j["parameters"]["H_left"]["estimate"].get<double>());
+}
+
+TEST_F(IdentifyCli, TheWrittenRobotFileDrivesSimulateLog) {
+  const std::string out = identified(wheels_log(), data("sync_wheels.robot.yaml"), "wheels");
+  const RunResult r = run("simulate-log " + out + "/robot.yaml --duration 2 --ticks -o " + file("again.csv"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  CsvTable t;
+  ASSERT_TRUE(read_csv(file("again.csv"), &t).ok());
+  EXPECT_EQ(t.columns, (std::vector<std::string>{"t", "ticks_left", "ticks_right", "tau_left", "tau_right"}));
+  EXPECT_EQ(t.rows(), 201u);
+}
+
+TEST_F(IdentifyCli, UnicycleFlagsTheRedundantViscousTerm) {
+  const std::string robot = data("table1_unicycle.robot.yaml");
+  const std::string out = identified(log_of(robot, "unicycle.csv"), robot, "unicycle");
+  const nlohmann::json j = report("unicycle");
+  EXPECT_EQ(j["not_identifiable"], nlohmann::json::array({"b1"}));
+  EXPECT_NEAR(j["parameters"]["m11"]["estimate"].get<double>(), 0.37955, 0.02 * 0.37955);
+  EXPECT_NE(dir_->read("id_unicycle/robot.yaml").find("# not identifiable from this log"), std::string::npos);
+}
+
+TEST_F(IdentifyCli, BadLogsExitTwoNamingRowAndColumn) {
+  wheels_log();
+  expect_bad_log("repeated.csv", wheels_lines(40, 5, wheels_line(4)), "5:t:");  // line 4 twice
+  expect_bad_log("nan.csv", wheels_lines(40, 7, "0.06,nan,0,0.1,0.1"), "7:phi_left:");
+  expect_bad_log("missing.csv", "t,phi_left,phi_right,tau_left\n0,0,0,0\n0.01,0,0,0\n", "1:tau_right:");
+  expect_bad_log("short.csv", wheels_lines(3), "");  // fewer rows than the 6 parameters
+}
+
+TEST_F(IdentifyCli, AFitThatDoesNotConvergeExitsFourWithItsReport) {
+  const std::string out = file("not_converged");
+  const RunResult r = run("identify " + wheels_log() + " --robot " + data("sync_wheels.robot.yaml") +
+                          " --max-iterations 1 --no-plot -o " + out);
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_EQ(testing::line_count(r.err), 1) << r.err;
+  EXPECT_FALSE(fs::exists(out + "/robot.yaml"));
+  const nlohmann::json j = nlohmann::json::parse(dir_->read("not_converged/report.json"));
+  EXPECT_EQ(j["status"], "not_converged");
+  EXPECT_EQ(j["solver"]["termination"], "NO_CONVERGENCE");
+  EXPECT_TRUE(j["parameters"]["H_left"]["estimate"].is_number());  // what the solver returned
+}
+
+TEST_F(IdentifyCli, BadFlagsAndRobotsExitTwo) {
+  const RunResult model = run("identify " + wheels_log() + " --robot " + data("sync_wheels.robot.yaml") +
+                              " --model bicycle -o " + file("bad_model"));
+  EXPECT_EQ(model.exit_code, 2);
+  EXPECT_NE(model.err.find("--model 'bicycle'"), std::string::npos) << model.err;
+  const std::string geometry_only = dir_->write("geometry.yaml", "robot: {wheel_radius: 0.05, track_width: 0.4}\n");
+  const RunResult no_dynamics = run("simulate-log " + geometry_only + " -o " + file("none.csv"));
+  EXPECT_EQ(no_dynamics.exit_code, 2);
+  EXPECT_NE(no_dynamics.err.find("needs robot.dynamics"), std::string::npos) << no_dynamics.err;
+  EXPECT_FALSE(fs::exists(file("none.csv")));
+  const RunResult jitter = run("simulate-log " + data("sync_wheels.robot.yaml") + " --jitter 0.01 -o " + file("j.csv"));
+  EXPECT_EQ(jitter.exit_code, 2);
+  EXPECT_NE(jitter.err.find("--jitter 0.01 s must be"), std::string::npos) << jitter.err;
+}
+
+TEST_F(IdentifyCli, ExciteWritesTheTorqueSequence) {
+  const RunResult r = run("excite --excitation steps --duration 3 --rate 50 --seed 4 -o " + file("excite.csv"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  CsvTable t;
+  ASSERT_TRUE(read_csv(file("excite.csv"), &t).ok());
+  EXPECT_EQ(t.columns, (std::vector<std::string>{"t", "tau_left", "tau_right"}));
+  EXPECT_EQ(t.rows(), 151u);
+  EXPECT_EQ(run("excite --rate -1 -o " + file("bad_excite.csv")).exit_code, 2);
+  EXPECT_FALSE(fs::exists(file("bad_excite.csv")));
+}
+
+}  // namespace
+}  // namespace huygens
