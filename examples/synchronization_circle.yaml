@@ -3,16 +3,21 @@
 # plant H phi'' = tau (22), a clockwise circle of radius 2 m driven by s(t) = r_w (0.3571 t^2 - 0.0119 t^3), which
 # comes to rest at t = 20.006 s after s = 1.905 m (0.953 rad of the arc), initial wheel errors e(0) = (0.2, 0.1) rad
 # with the body at the reference's start pose, gains K_p = 1000, K_d = 100, beta = 500, mu1 = 20, mu2 = 500.
-# NOTE: `reference`, `robot.dynamics`, `tracking.controller: synchronization`, `tracking.initial_wheel_error`,
-# `gains.synchronization` and `counts_per_rev: 0` are proposed keys (docs/synchronization.md, "Scenario keys");
-# the parser does not accept them yet.
+# Run: huygens track examples/synchronization_circle.yaml -o OUTDIR (docs/cli.md; keys in docs/scenario.md).
+# The controller's model H_i, C_i is robot.dynamics (H_left, H_right, viscous_*); coulomb_* is plant friction that
+# the controller does not model.
 robot:
   wheel_radius: 0.04
   track_width: 0.29
   dynamics:
     model: wheels
-    left: {inertia: 0.50, viscous: 0.0, coulomb: 0.0}
-    right: {inertia: 0.52, viscous: 0.0, coulomb: 0.0}
+    H_left: 0.50       # kg m^2
+    H_right: 0.52
+    viscous_left: 0.0  # N m s
+    viscous_right: 0.0
+    coulomb_left: 0.0  # N m
+    coulomb_right: 0.0
+    # torque_limit omitted: the paper's torques are not clipped (peak about 4141 N m at t = 0)
 limits: {v_max: 0.2, a_max: 0.2, omega_max: 1.0, alpha_max: 1.0}   # the time law ignores them (peak v 0.095 m/s)
 start: {x: 0, y: 0, theta: 0}
 transitions: stop
@@ -31,5 +36,8 @@ tracking:
   gains:
     synchronization:
       beta_form: coupling_weighted
-      left: {k_p: 1000, k_d: 100, beta: 500, mu1: 20, mu2: 500, inertia: 0.50, viscous: 0.0}
-      right: {k_p: 1000, k_d: 100, beta: 500, mu1: 20, mu2: 500, inertia: 0.52, viscous: 0.0}
+      k_p: 1000   # both wheels; left: {...} / right: {...} override per wheel
+      k_d: 100
+      beta: 500
+      mu1: 20
+      mu2: 500

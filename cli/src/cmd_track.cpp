@@ -2,7 +2,8 @@
 // -> closed-loop simulation of one controller within the actuator limits -> checker on the true motion
 // -> tracking.csv, summary.json, tracking.png, tracking.svg, and with --paper-figures paper_figures.png and
 // paper_figures.svg (docs/cli.md). A run that diverged is written too (the files show what happened) and
-// exits 4. Files are staged and committed together.
+// exits 4. Files are staged and committed together. `--controller synchronization` runs the torque-level wheel
+// synchronization controller instead (track_sync.cpp); its body motion exceeding the scenario's limits exits 1.
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
@@ -26,11 +27,12 @@ void print_summary(const TrackCommandOptions& o, const TrackSetup& setup, const 
   os << "track: " << o.scenario << ", " << run.controller << ": " << run.status_name() << "; lateral error RMS "
      << kMm * m.rms_lateral_m << " mm, max " << kMm * m.max_lateral_m << " mm; max heading error "
      << kDeg * m.max_heading_rad << " deg; settled at " << value_text("%.3f", m.settling_time_s) << " s, completed at "
-     << value_text("%.3f", m.completion_time_s) << " s (reference " << setup.reference->duration()
+     << value_text("%.3f", m.completion_time_s) << " s (reference " << setup.reference_duration()
      << " s); final distance " << kMm * m.final_position_error_m << " mm; " << m.clipped_commands
      << " clipped commands\n"
      << "track: wrote " << o.out_dir << "/{tracking.csv, summary.json"
      << (o.plot ? ", tracking.png, tracking.svg" : "")
+     << (o.plot && run.wheels ? ", synchronization.png, synchronization.svg" : "")
      << (o.paper_figures ? ", paper_figures.png, paper_figures.svg}" : "}") << "\n";
   out << os.str();
 }
@@ -50,6 +52,9 @@ int run_track(const TrackCommandOptions& options, std::ostream& out, std::ostrea
   OutputDir dir(options.out_dir);
   Status status = stage_run_files(dir, "", setup, run);
   if (status.ok() && options.plot) status = plot::stage_figure(dir, track_figure(setup, run), "tracking");
+  if (status.ok() && options.plot && run.wheels) {
+    status = plot::stage_figure(dir, synchronization_figure(setup, run), "synchronization");
+  }
   if (status.ok() && options.paper_figures) {
     status = plot::stage_figure(dir, paper_figure(setup, run), "paper_figures");
   }
@@ -57,7 +62,9 @@ int run_track(const TrackCommandOptions& options, std::ostream& out, std::ostrea
   if (!status.ok()) return report_failure(err, status);
   print_summary(options, setup, run, out);
   if (!run.report.ok) {
-    err << "track: internal error: the true motion fails the checker (files written)\n"
+    err << (run.wheels ? "track: the synchronization run's true motion exceeds the scenario's limits (the torque-level "
+                         "plant is not bounded by them; files written)\n"
+                       : "track: internal error: the true motion fails the checker (files written)\n")
         << format_check_report(run.report, setup.scenario.limits);
     return kExitViolation;
   }
@@ -74,7 +81,9 @@ Command add_track_command(CLI::App& app) {
       "Track the scenario's reference with one controller in closed-loop simulation; write "
       "tracking.csv, summary.json, tracking.png and tracking.svg to OUTDIR";
   CLI::App* sub = add_tracking_subcommand(app, "track", what, "tracking", o.get());
-  sub->add_option("--controller", o->controller, "linear, pure_pursuit or bang_bang (overrides tracking.controller)");
+  sub->add_option("--controller", o->controller,
+                  "linear, pure_pursuit, bang_bang or synchronization (the torque-level wheel synchronization "
+                  "controller, docs/synchronization.md; overrides tracking.controller)");
   sub->add_flag("--paper-figures", o->paper_figures,
                 "also write paper_figures.png and paper_figures.svg: y(x), x(t), y(t), v(t), ω(t), φ(t) with the "
                 "reference, as the planned-trajectories paper plots them");

@@ -17,7 +17,8 @@ namespace huygens {
 /// docs/scenario.md; empty for a name that is not a controller.
 std::vector<std::pair<std::string, double>> controller_gains(const std::string& name, const TrackingSettings& settings);
 
-/// Ok when `name` is a controller, else kBadInput "WHAT 'NAME' is not a controller; did you mean ...".
-Status check_controller_name(const std::string& name, const std::string& what);
+/// Ok when `name` is a controller (or, with `synchronization_too`, kSynchronizationController, which only
+/// `huygens track` runs), else kBadInput "WHAT 'NAME' is not a controller; did you mean ...".
+Status check_controller_name(const std::string& name, const std::string& what, bool synchronization_too = false);
 
 }  // namespace huygens

@@ -38,7 +38,7 @@ plot::Panel notes_panel(const TrackSetup& setup, const ControllerRun& run, const
                       number_text("%.4g", kDeg * m.max_heading_rad) + "°",
                   "settling time " + value_text("%.2f", m.settling_time_s) + " s, completion time " +
                       value_text("%.2f", m.completion_time_s) + " s (reference " +
-                      number_text("%.2f", setup.reference->duration()) + " s)",
+                      number_text("%.2f", setup.reference_duration()) + " s)",
                   "at the end: e#dy#u " + number_text("%.3g", kMm * m.final_errors.e_y_m) + " mm, e#dθ#u " +
                       number_text("%.3g", kDeg * m.final_errors.e_theta_rad) + "°, " +
                       number_text("%.3g", kMm * m.final_position_error_m) + " mm to the end pose",

@@ -51,7 +51,7 @@ void add_run_path(plot::Panel& panel, const ControllerRun& run) {
 }
 
 plot::Panel reference_path_panel(const TrackSetup& setup, const plot::Cell& cell) {
-  const CompositePath& path = setup.reference->path();
+  const CompositePath& path = setup.built.path;
   plot::Panel p = plot::path_panel(cell);
   plot::Series reference = plot::path_series(path, kPathStepM, plot::colour::kGrey, "reference");
   reference.width = kReferenceWidth;
@@ -69,8 +69,8 @@ plot::Panel start_zoom_panel(const TrackSetup& setup, const plot::Cell& cell) {
   p.title = "near the start (to scale)";
   p.legend = plot::LegendPlace::kNone;
   p.arrows.resize(1);
-  const Pose2 ahead = setup.reference->path().eval(half_width_m).pose;  // the box holds the start and what follows it
-  const Pose2& start = setup.reference->path().start_pose();
+  const Pose2 ahead = setup.built.path.eval(half_width_m).pose;  // the box holds the start and what follows it
+  const Pose2& start = setup.built.path.start_pose();
   const double cx = 0.5 * (start.x_m + ahead.x_m), cy = 0.5 * (start.y_m + ahead.y_m);
   p.x_range = plot::Range{cx - half_width_m, cx + half_width_m};
   p.y_range = plot::Range{cy - 0.5 * half_width_m, cy + 0.5 * half_width_m};
@@ -89,7 +89,7 @@ plot::Series reference_velocity_series(const std::vector<TrackingSample>& sample
 }
 
 double run_end_time(const TrackSetup& setup) {
-  return setup.reference->duration() + setup.scenario.tracking.simulation.settle_time_s;
+  return setup.reference_duration() + setup.scenario.tracking.simulation.settle_time_s;
 }
 
 std::string value_text(const char* format, double x) {

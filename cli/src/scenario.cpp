@@ -117,9 +117,9 @@ std::vector<SegmentSpec> read_path(const YAML::Node& root) {
 
 Scenario read_scenario(const YAML::Node& root, const std::string& source) {
   if (!root.IsMap()) {
-    fail(root, "a scenario is a map with keys robot, limits, start, transitions, path, tracking; got " + schema::kind_of(root));
+    fail(root, "a scenario is a map with keys robot, limits, start, transitions, path, reference, tracking; got " + schema::kind_of(root));
   }
-  check_keys(root, {"robot", "limits", "start", "transitions", "path", "tracking"}, kTopLevel, root);
+  check_keys(root, {"robot", "limits", "start", "transitions", "path", "reference", "tracking"}, kTopLevel, root);
   Scenario s;
   s.source = source;
   s.robot = read_robot(root);
@@ -127,6 +127,7 @@ Scenario read_scenario(const YAML::Node& root, const std::string& source) {
   s.path.start = read_start(root);
   s.path.transitions = read_transitions(root);
   s.path.segments = read_path(root);
+  s.time_law = read_time_law(root);
   s.tracking = read_tracking(root, s.limits);
   return s;
 }

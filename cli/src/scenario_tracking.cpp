@@ -33,8 +33,8 @@ EncoderOptions read_encoder(const YAML::Node& t) {
   const std::string ctx = "tracking.encoder";
   check_keys(node, {"counts_per_rev", "noise_std", "seed"}, ctx, key_node(t, "encoder"));
   const schema::Number cpr = read_number(node, "counts_per_rev", ctx, "counts", e.counts_per_rev);
-  schema::require(cpr.value >= 1.0 && cpr.value == std::floor(cpr.value) && cpr.value < 1e9, cpr, ctx,
-                  "must be a positive whole number");
+  schema::require(cpr.value >= 0.0 && cpr.value == std::floor(cpr.value) && cpr.value < 1e9, cpr, ctx,
+                  "must be a whole number >= 1 (0: exact angles, synchronization controller only)");
   e.counts_per_rev = static_cast<int>(cpr.value);
   const schema::Number noise = read_number(node, "noise_std", ctx, "rad", e.noise_std_rad);
   schema::require(noise.value >= 0.0, noise, ctx, "must be >= 0");
@@ -107,8 +107,12 @@ const GainFields<BangBangGains>& bang_bang_gain_fields() {
   return fields;
 }
 
-void read_gains_block(const YAML::Node& gains, const std::string& context, const YAML::Node& owner, ControllerGains* out) {
-  check_keys(gains, {"linear", "pure_pursuit", "bang_bang"}, context, owner);
+void read_gains_block(const YAML::Node& gains, const std::string& context, const YAML::Node& owner, ControllerGains* out,
+                      SynchronizationOptions* sync) {
+  schema::Keys keys{"linear", "pure_pursuit", "bang_bang"};
+  if (sync) keys.push_back(kSynchronizationController);
+  check_keys(gains, keys, context, owner);
+  if (sync) read_synchronization_gains(gains, context, sync);
   read_gains(gains, context, "linear", linear_gain_fields(), &out->linear);
   read_gains(gains, context, "pure_pursuit", pure_pursuit_gain_fields(), &out->pure_pursuit);
   read_gains(gains, context, "bang_bang", bang_bang_gain_fields(), &out->bang_bang);
@@ -120,11 +124,13 @@ TrackingSettings read_tracking(const YAML::Node& root, const Limits& limits) {
   const YAML::Node t = root["tracking"];
   if (!t) return s;
   const std::string ctx = "tracking";
-  check_keys(t, {"controller", "sample_time", "reference_limits", "encoder", "start_offset", "settle_time", "gains"}, ctx,
+  check_keys(t, {"controller", "sample_time", "reference_limits", "encoder", "start_offset", "settle_time", "gains",
+                "initial_wheel_error"},
+             ctx,
              key_node(root, "tracking"));
   if (const YAML::Node c = t["controller"]) {
     const std::string name = c.IsScalar() ? c.Scalar() : "";
-    if (const Status known = check_controller_name(name, "tracking.controller"); !known.ok()) fail(c, known.message);
+    if (const Status known = check_controller_name(name, "tracking.controller", true); !known.ok()) fail(c, known.message);
     s.controller = name;
   }
   s.simulation.sample_time_s = schema::read_positive(t, "sample_time", ctx, "s", s.simulation.sample_time_s);
@@ -133,10 +139,15 @@ TrackingSettings read_tracking(const YAML::Node& root, const Limits& limits) {
   s.simulation.settle_time_s = settle.value;
   s.reference_limits = read_reference_limits(t, limits);
   s.simulation.encoder = read_encoder(t);
+  if (s.simulation.encoder.counts_per_rev == 0 && s.controller != kSynchronizationController) {
+    fail(t["encoder"]["counts_per_rev"],
+         "tracking.encoder: counts_per_rev 0 (exact angles) needs tracking.controller synchronization");
+  }
   s.simulation.start_offset = read_offset(t);
   if (const YAML::Node gains = t["gains"]) {
-    read_gains_block(gains, "tracking.gains", key_node(t, "gains"), &s.gains);
+    read_gains_block(gains, "tracking.gains", key_node(t, "gains"), &s.gains, &s.synchronization);
   }
+  read_initial_wheel_error(t, s.initial_wheel_error_rad);
   return s;
 }
 

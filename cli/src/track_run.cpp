@@ -28,7 +28,8 @@ Status check_flags(const std::string& command, const TrackingFlags& flags, const
   if (const auto& n = flags.counts_per_rev; n && !(*n >= 1.0 && *n < 1e9 && *n == std::floor(*n))) {
     return Status::BadInput(command + ": --counts-per-rev " + str(*n) + " must be a whole number >= 1");
   }
-  return controller.empty() ? Status::Ok() : check_controller_name(controller, command + ": --controller");
+  return controller.empty() ? Status::Ok()
+                            : check_controller_name(controller, command + ": --controller", command == "track");
 }
 
 void apply_flags(const TrackingFlags& flags, const std::string& controller, TrackingSettings* t) {
@@ -80,19 +81,37 @@ Status prepare_tracking(const std::string& command, const std::string& scenario_
   for (const std::string& file : flags.gains_files) {
     if (Status s = load_gains_file(file, &t.gains); !s.ok()) return s;
   }
-  if (std::string why; !t.simulation.IsValid(&why)) return Status::BadInput(command + ": tracking: " + why);
+  const bool synchronization = command == "track" && t.controller == kSynchronizationController;
+  if (!synchronization) {
+    if (setup->scenario.time_law) {
+      return Status::BadInput(scenario_file + ": reference.time_law needs tracking.controller synchronization (" +
+                              "huygens track only)");
+    }
+    if (std::string why; !t.simulation.IsValid(&why)) return Status::BadInput(command + ": tracking: " + why);
+  }
 
   setup->built = build_path(setup->scenario.path, t.reference_limits);
   if (!setup->built.status.ok()) return {setup->built.status.code, scenario_file + ": " + setup->built.status.message};
+  if (synchronization) return prepare_synchronization(command, setup);
   ProfileResult profile = compute_speed_profile(setup->built.path, t.reference_limits);
   if (!profile.status.ok()) return {profile.status.code, command + ": reference: " + profile.status.message};
-  const double simulated_s = profile.duration_s + t.simulation.settle_time_s;
-  if (simulated_s / t.simulation.sample_time_s > kMaxSamples) {
-    return Status::BadInput(command + ": sample time " + str(t.simulation.sample_time_s) + " s gives more than " +
-                            str(kMaxSamples) + " samples over " + str(simulated_s) + " s");
+  if (Status s = check_sample_count(command, profile.duration_s + t.simulation.settle_time_s,
+                                    t.simulation.sample_time_s);
+      !s.ok()) {
+    return s;
   }
   setup->reference.emplace(setup->built.path, std::move(profile));
   return Status::Ok();
+}
+
+Status check_sample_count(const std::string& command, double simulated_s, double sample_time_s) {
+  if (simulated_s / sample_time_s <= kMaxSamples) return Status::Ok();
+  return Status::BadInput(command + ": sample time " + str(sample_time_s) + " s gives more than " + str(kMaxSamples) +
+                          " samples over " + str(simulated_s) + " s");
+}
+
+Pose2 TrackSetup::reference_end_pose() const {
+  return motion ? motion->at(motion->duration()).pose : reference->path().end_pose();
 }
 
 const char* ControllerRun::status_name() const {
@@ -103,14 +122,15 @@ const char* ControllerRun::status_name() const {
 std::string ControllerRun::message() const {
   if (!report.ok) {
     const std::string first = report.violations.empty() ? "" : ": " + report.violations.front();
-    return controller + ": the true motion fails the checker (" + std::to_string(report.violation_count) +
-           " violations)" + first;
+    const char* what = wheels ? ": the true motion exceeds the scenario's limits (" : ": the true motion fails the checker (";
+    return controller + what + std::to_string(report.violation_count) + " violations)" + first;
   }
   return result.status.message;
 }
 
 ControllerRun run_controller(const TrackSetup& setup, const std::string& controller) {
   const Scenario& sc = setup.scenario;
+  if (controller == kSynchronizationController) return run_synchronization(setup);
   ControllerRun run;
   run.controller = controller;
   const std::unique_ptr<KinematicController> law = make_controller(controller, sc.tracking.gains);
@@ -166,7 +186,9 @@ CsvTable tracking_table(const SimulationResult& result) {
 }
 
 Status stage_run_files(OutputDir& dir, const std::string& prefix, const TrackSetup& setup, const ControllerRun& run) {
-  const Status status = dir.stage(prefix + "tracking.csv", write_csv_string(tracking_table(run.result)));
+  CsvTable table = tracking_table(run.result);
+  if (run.wheels) add_synchronization_columns(*run.wheels, &table);
+  const Status status = dir.stage(prefix + "tracking.csv", write_csv_string(table));
   return status.ok() ? dir.stage(prefix + "summary.json", track_summary_json(setup, run)) : status;
 }
 

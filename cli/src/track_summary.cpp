@@ -29,6 +29,31 @@ Json used_json(const TrackSetup& setup, const std::string& controller) {
       {"gains", gains}};
 }
 
+/// The synchronization run's own figures (docs/cli.md), and what it used beyond the common keys.
+Json synchronization_json(const TrackSetup& setup, const WheelSimResult& wheels) {
+  const WheelSimMetrics& m = wheels.metrics;
+  const TrackingSettings& t = setup.scenario.tracking;
+  Json law = nullptr;
+  if (setup.scenario.time_law) {
+    law = {{"coefficients", setup.scenario.time_law->coefficients}, {"duration_s", number(setup.motion->duration())}};
+  }
+  return {{"epsilon0_rad", number(m.eps0_rad)},
+          {"peak_torque_Nm", number(m.peak_torque_Nm)},
+          {"e_settle_s", number(m.e_settle_s)},
+          {"epsilon_settle_s", number(m.eps_settle_s)},
+          {"settle_threshold_rad", number(WheelSimOptions{}.threshold_rad)},
+          {"max_abs_e_after_2s_rad", number(m.max_abs_e_after_2s_rad)},
+          {"max_abs_epsilon_rad", number(m.max_abs_eps_rad)},
+          {"max_abs_epsilon_after_1s_rad", number(m.max_abs_eps_after_1s_rad)},
+          {"max_velocity_error_radps", number(m.max_velocity_error_radps)},
+          {"max_velocity_error_after_1s_radps", number(m.max_velocity_error_after_1s_radps)},
+          {"clamped_torques", m.clamped_torques},
+          {"beta_form", t.synchronization.beta_form == BetaForm::kCouplingWeighted ? "coupling_weighted" : "extraction"},
+          {"initial_wheel_error_rad", {{"left", number(t.initial_wheel_error_rad[0])},
+                                       {"right", number(t.initial_wheel_error_rad[1])}}},
+          {"time_law", law}};
+}
+
 }  // namespace
 
 std::string track_summary_json(const TrackSetup& setup, const ControllerRun& run) {
@@ -45,11 +70,12 @@ std::string track_summary_json(const TrackSetup& setup, const ControllerRun& run
   json["final_errors"] = errors_json(m.final_errors);
   json["final_distance_m"] = number(m.final_position_error_m);
   json["clipped_commands"] = m.clipped_commands;
-  json["reference_duration_s"] = number(setup.reference->duration());
-  json["reference_length_m"] = number(setup.reference->path().length());
+  json["reference_duration_s"] = number(setup.reference_duration());
+  json["reference_length_m"] = number(setup.built.path.length());
   json["simulated_s"] = number(samples.empty() ? 0.0 : samples.back().t_s);
   json["rows"] = samples.size();
   json["used"] = used_json(setup, run.controller);
+  if (run.wheels) json["synchronization"] = synchronization_json(setup, *run.wheels);
   return summary::dump(json);
 }
 

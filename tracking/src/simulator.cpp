@@ -42,10 +42,19 @@ void advance(Drive& d, const Twist& cmd, const Limits& l, const DiffDriveGeometr
 bool beyond(double value, double limit) { return std::abs(value) > limit * (1.0 + kClipRel); }
 
 void finish_metrics(SimulationResult& r, const PlannedReference& ref, const SimulationOptions& o) {
-  TrackingMetrics& m = r.metrics;
+  const int clipped = r.metrics.clipped_commands;
+  r.metrics = tracking_metrics(r.samples, ref.path().end_pose(), ref.duration(), o);
+  r.metrics.clipped_commands = clipped;
+}
+
+}  // namespace
+
+TrackingMetrics tracking_metrics(const std::vector<TrackingSample>& samples, const Pose2& goal, double reference_duration_s,
+                                 const SimulationOptions& o) {
+  TrackingMetrics m;
   double sum = 0.0;
   double settled_since = NAN;
-  for (const TrackingSample& s : r.samples) {
+  for (const TrackingSample& s : samples) {
     const double ey = std::abs(s.errors.e_y_m), eth = std::abs(s.errors.e_theta_rad);
     sum += ey * ey;
     m.max_lateral_m = std::max(m.max_lateral_m, ey);
@@ -54,25 +63,24 @@ void finish_metrics(SimulationResult& r, const PlannedReference& ref, const Simu
     if (!ok) settled_since = NAN;
     else if (std::isnan(settled_since)) settled_since = s.t_s;
   }
-  m.rms_lateral_m = r.samples.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(r.samples.size()));
+  m.rms_lateral_m = samples.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(samples.size()));
   m.settling_time_s = settled_since;
   m.completion_time_s = NAN;
-  const Pose2 goal = ref.path().end_pose();
-  for (const TrackingSample& s : r.samples) {
-    if (s.t_s < ref.duration()) continue;
+  for (const TrackingSample& s : samples) {
+    if (s.t_s < reference_duration_s) continue;
     if (std::hypot(s.truth.x_m - goal.x_m, s.truth.y_m - goal.y_m) < o.goal_position_m &&
         std::abs(wrap_angle(s.truth.theta_rad - goal.theta_rad)) < o.goal_heading_rad) {
       m.completion_time_s = s.t_s;
       break;
     }
   }
-  if (!r.samples.empty()) {
-    m.final_errors = r.samples.back().errors;
-    m.final_position_error_m = std::hypot(r.samples.back().truth.x_m - goal.x_m, r.samples.back().truth.y_m - goal.y_m);
+  if (!samples.empty()) {
+    m.final_errors = samples.back().errors;
+    m.final_position_error_m = std::hypot(samples.back().truth.x_m - goal.x_m, samples.back().truth.y_m - goal.y_m);
   }
+  return m;
 }
 
-}  // namespace
 
 bool SimulationOptions::IsValid(std::string* error) const {
   std::ostringstream os;

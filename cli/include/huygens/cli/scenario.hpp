@@ -11,13 +11,21 @@
 #include "huygens/planner/path_spec.hpp"
 #include "huygens/tracking/controllers.hpp"
 #include "huygens/tracking/simulator.hpp"
+#include "huygens/tracking/synchronization.hpp"
 
 namespace huygens {
 
+/// The torque-level controller `huygens track` (only) runs: not a kinematic controller of kTrackingControllers.
+inline constexpr const char* kSynchronizationController = "synchronization";
+
 /// The `tracking:` block (docs/scenario.md): which controller, its gains, and the simulation set-up.
 struct TrackingSettings {
-  std::string controller = "linear";   ///< linear | pure_pursuit | bang_bang
+  std::string controller = "linear";   ///< linear | pure_pursuit | bang_bang | synchronization (track only)
   ControllerGains gains;                ///< tracking.gains.{linear, pure_pursuit, bang_bang}
+  /// tracking.gains.synchronization (the model's inertia and viscous fields are set from robot.dynamics when the
+  /// run is prepared, not here).
+  SynchronizationOptions synchronization;
+  double initial_wheel_error_rad[2] = {0.0, 0.0};  ///< tracking.initial_wheel_error {left, right}
   Limits reference_limits;              ///< the reference is planned under these (default: half of `limits`)
   SimulationOptions simulation;         ///< sample_time, start_offset, encoder, settle_time
 };
@@ -31,12 +39,20 @@ struct RobotSpec : DiffDriveGeometry {
   std::optional<RobotDynamics> dynamics;
 };
 
+/// `reference.time_law`: s(t) = sum_k coefficients[k] t^k [m] along the path, replacing the time-optimal profile
+/// (synchronization controller only).
+struct TimeLawSpec {
+  std::vector<double> coefficients;
+  double duration_s = 0.0;  ///< 0: the first rest point of s(t)
+};
+
 struct Scenario {
   std::string source;          ///< file the scenario was read from (for messages)
   RobotSpec robot;             ///< `robot:` block
   Limits limits;               ///< `limits:` block (hard actuator limits)
   PathSpec path;               ///< `start:`, `path:` and `transitions:`
   TrackingSettings tracking;   ///< `tracking:` block
+  std::optional<TimeLawSpec> time_law;  ///< `reference.time_law`
 };
 
 struct ScenarioResult {

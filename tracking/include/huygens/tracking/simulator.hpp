@@ -68,6 +68,12 @@ struct SimulationResult {
   Trajectory truth() const;      ///< the true motion as a Trajectory (for the checker)
 };
 
+/// The metrics of a run's samples (their errors and true poses) against a reference that ends at `goal` after
+/// `reference_duration_s`, with the settling and goal thresholds of `options`; clipped_commands is left 0.
+/// simulate_tracking uses it; public for other closed loops (the CLI's synchronization runs).
+TrackingMetrics tracking_metrics(const std::vector<TrackingSample>& samples, const Pose2& goal, double reference_duration_s,
+                                 const SimulationOptions& options);
+
 SimulationResult simulate_tracking(const PlannedReference& reference, const DiffDriveGeometry& geometry,
                                    const Limits& actuator_limits, KinematicController& controller,
                                    const SimulationOptions& options = {});

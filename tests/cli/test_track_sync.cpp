@@ -1,0 +1,148 @@
+// `huygens track --controller synchronization` end to end on examples/synchronization_circle.yaml (the paper's
+// circle, docs/synchronization.md): the documented exit code (1: the torque-level body motion exceeds the scenario's
+// a, omega and alpha limits in the first milliseconds, a finding that is written, not hidden), the extra
+// tracking.csv columns, the summary's synchronization figures, and bad inputs exiting 2 with one line.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "huygens/model/csv.hpp"
+#include "run_huygens.hpp"
+#include "support/temp_dir.hpp"
+
+namespace huygens {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::example;
+using testing::RunResult;
+
+class TrackSyncTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { dir_ = std::make_unique<testing::TempDir>("test_track_sync"); }
+  static void TearDownTestSuite() { dir_.reset(); }
+
+  static RunResult run(const std::string& args) { return testing::run_huygens(*dir_, args); }
+  static std::string out(const std::string& name) { return dir_->file(name); }
+  static std::string text(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }
+  /// The example with `from` replaced by `to` (which must occur), written as NAME.yaml.
+  static std::string variant(const std::string& name, const std::string& from, const std::string& to) {
+    std::string yaml = text(example("synchronization_circle.yaml"));
+    const std::size_t at = yaml.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) yaml.replace(at, from.size(), to);
+    return dir_->write(name + ".yaml", yaml);
+  }
+  /// OUTDIR of the example's run (once per process).
+  static const std::string& circle() {
+    static const std::string dir = [] {
+      const std::string d = out("circle");
+      circle_result_ = run("track " + example("synchronization_circle.yaml") + " --controller synchronization -o " + d);
+      return d;
+    }();
+    return dir;
+  }
+
+  static std::unique_ptr<testing::TempDir> dir_;
+  static RunResult circle_result_;
+};
+std::unique_ptr<testing::TempDir> TrackSyncTest::dir_;
+RunResult TrackSyncTest::circle_result_;
+
+TEST_F(TrackSyncTest, PaperCircleWritesItsFilesAndReportsTheLimitViolation) {
+  const std::string dir = circle();
+  // The paper's torques (4141 N m at t = 0) accelerate the body far beyond a_max, omega_max, alpha_max for a few
+  // milliseconds: exit 1 with the files written, as `track` does for a violation.
+  EXPECT_EQ(circle_result_.exit_code, 1) << circle_result_.out << circle_result_.err;
+  EXPECT_NE(circle_result_.err.find("exceeds the scenario's limits"), std::string::npos) << circle_result_.err;
+  for (const char* file : {"tracking.csv", "summary.json", "tracking.png", "tracking.svg", "synchronization.png",
+                           "synchronization.svg"}) {
+    EXPECT_TRUE(fs::exists(dir + "/" + file)) << file;
+  }
+  const nlohmann::json s = nlohmann::json::parse(text(dir + "/summary.json"));
+  EXPECT_EQ(s["status"], "violation");
+  EXPECT_EQ(s["controller"], "synchronization");
+  for (const char* key : {"rms_lateral_error_m", "max_lateral_error_m", "max_heading_error_rad", "final_distance_m",
+                          "reference_duration_s"}) {
+    EXPECT_TRUE(s[key].is_number()) << key;
+  }
+  EXPECT_NEAR(s["reference_duration_s"].get<double>(), 20.006, 1e-3);
+  const nlohmann::json& sync = s["synchronization"];
+  EXPECT_NEAR(sync["epsilon0_rad"].get<double>(), 0.0787, 2e-4);
+  EXPECT_LT(sync["e_settle_s"].get<double>(), 2.0);
+  EXPECT_LT(sync["epsilon_settle_s"].get<double>(), 1.0);
+  EXPECT_LT(sync["max_abs_e_after_2s_rad"].get<double>(), 0.01);
+  EXPECT_GT(sync["peak_torque_Nm"].get<double>(), 1000.0);  // not clipped
+  EXPECT_EQ(sync["clamped_torques"].get<int>(), 0);
+  EXPECT_EQ(s["used"]["gains"]["right.beta"].get<double>(), 500.0);
+}
+
+TEST_F(TrackSyncTest, TrackingCsvHasTheWheelColumns) {
+  CsvTable t;
+  ASSERT_TRUE(read_csv(circle() + "/tracking.csv", &t).ok());
+  for (const char* column : {"t", "x", "y", "theta", "x_ref", "e_y", "e_theta", "phi_left", "phi_right",
+                             "phi_left_ref", "phi_right_ref", "tau_left", "tau_right", "epsilon", "e_left", "e_right"}) {
+    EXPECT_GE(t.column_index(column), 0) << column;
+  }
+  const std::vector<double>& time = *t.column("t");
+  EXPECT_NEAR(time[1] - time[0], 0.001, 1e-12);
+  EXPECT_NEAR((*t.column("epsilon"))[0], 0.0787, 2e-4);
+  EXPECT_NEAR((*t.column("phi_left"))[0] - (*t.column("phi_left_ref"))[0], 0.2, 1e-12);
+}
+
+TEST_F(TrackSyncTest, BadInputExitsTwoWithOneLineAndWritesNothing) {
+  const std::string args[] = {
+      variant("form", "beta_form: coupling_weighted", "beta_form: weighted"),
+      variant("negative", "k_d: 100", "k_d: -100"),
+      variant("decreasing", "[0.0, 0.0, 0.014284, -0.000476]", "[0.0, 0.0, 0.014284, -0.000476]\n    duration: 30"),
+      variant("law_kinematic", "controller: synchronization", "controller: linear"),
+      variant("fast_sample", "sample_time: 0.001", "sample_time: 0.01"),
+      variant("left_key", "k_p: 1000", "k_p: 1000\n      left: {k_q: 1}"),
+  };
+  std::string no_dynamics = text(example("synchronization_circle.yaml"));
+  const std::size_t from = no_dynamics.find("  dynamics:"), to = no_dynamics.find("\nlimits:");
+  ASSERT_TRUE(from != std::string::npos && to != std::string::npos);
+  no_dynamics.erase(from, to + 1 - from);
+  std::vector<std::string> files(std::begin(args), std::end(args));
+  files.push_back(dir_->write("no_dynamics.yaml", no_dynamics));
+  for (const std::string& file : files) {
+    const RunResult r = run("track " + file + " --no-plot -o " + out("bad/nested"));
+    EXPECT_EQ(r.exit_code, 2) << file << ": " << r.err;
+    EXPECT_EQ(testing::line_count(r.err), 1) << file << ": " << r.err;
+    EXPECT_FALSE(fs::exists(out("bad"))) << file;
+  }
+  // compare runs the kinematic controllers only: a time law is not for them.
+  const RunResult c = run("compare " + example("synchronization_circle.yaml") + " --no-plot -o " + out("bad"));
+  EXPECT_EQ(c.exit_code, 2) << c.err;
+  const RunResult f = run("track " + example("default.yaml") + " --controller synchronisation -o " + out("bad"));
+  EXPECT_EQ(f.exit_code, 2);
+  EXPECT_NE(f.err.find("did you mean 'synchronization'"), std::string::npos) << f.err;
+}
+
+TEST_F(TrackSyncTest, WithoutATimeLawThePlannedProfileDrivesTheWheels) {
+  // No reference.time_law: the time-optimal profile of the path (under the reference limits) drives the wheels.
+  std::string yaml = text(example("synchronization_circle.yaml"));
+  const std::size_t a = yaml.find("reference:"), b = yaml.find("tracking:");
+  ASSERT_TRUE(a != std::string::npos && b != std::string::npos);
+  yaml.erase(a, b - a);
+  const std::string file = dir_->write("planned.yaml", yaml);
+  const RunResult r = run("track " + file + " --no-plot -o " + out("planned"));
+  EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;  // 1: the start transient beyond the limits again
+  const nlohmann::json s = nlohmann::json::parse(text(out("planned") + "/summary.json"));
+  EXPECT_TRUE(s["synchronization"]["time_law"].is_null());
+  EXPECT_NEAR(s["synchronization"]["epsilon0_rad"].get<double>(), 0.0787, 2e-4);
+}
+
+}  // namespace
+}  // namespace huygens
