@@ -214,6 +214,7 @@ ProfileResult compute_speed_profile(const CompositePath& path, const Limits& lim
     if (j == n) break;
     const Span& sp = L.spans[j];
     for (const LocalArc& a : detail::lower_envelope(sp, fwd[j], bwd[j])) {
+      if (!(a.x1 - a.x0 > tol::kLengthEps)) continue;  // a touch point (the passes step past ties), not an arc
       result.arcs.push_back(curve_arc(sp, a, t));
       t = result.arcs.back().t1_s;
     }
@@ -291,33 +292,6 @@ ProfileState ProfileResult::at(double t) const {
   auto it = std::upper_bound(arcs.begin(), arcs.end(), t, [](double value, const ProfileArc& a) { return value < a.t0_s; });
   const std::size_t i = (it == arcs.begin()) ? 0 : static_cast<std::size_t>(it - arcs.begin()) - 1;
   return at_arc(i, t - arcs[i].t0_s);
-}
-
-}  // namespace huygens
-
-namespace huygens {
-
-double ProfileResult::v_at_s(double s) const {
-  // Last curve arc starting at or before s.
-  const ProfileArc* arc = nullptr;
-  for (auto it = std::upper_bound(arcs.begin(), arcs.end(), s, [](double value, const ProfileArc& a) { return value < a.s0_m; });
-       it != arcs.begin();) {
-    --it;
-    if (it->kind != ProfileArc::Kind::kTurn && it->s1_m > it->s0_m) {
-      arc = &*it;
-      break;
-    }
-  }
-  if (!arc) return 0.0;
-  const double x = std::clamp(s - arc->s0_m, 0.0, arc->s1_m - arc->s0_m);
-  double u;
-  if (arc->kind == ProfileArc::Kind::kLinear) {
-    u = arc->v0_mps * arc->v0_mps + arc->m * x;
-  } else {
-    const double k = arc->k0 + arc->ks * x;
-    u = k > 0.0 ? (arc->k0 * arc->k0 * arc->v0_mps * arc->v0_mps + arc->B * x * (k + arc->k0)) / (k * k) : arc->v0_mps * arc->v0_mps;
-  }
-  return std::sqrt(std::max(0.0, u));
 }
 
 }  // namespace huygens

@@ -46,6 +46,7 @@ void expect_profile_within_limits(const ProfileResult& p, const Limits& l, int p
     if (i > 0) {
       ASSERT_NEAR(p.arcs[i].v0_mps, p.arcs[i - 1].v1_mps, 1e-9 * l.v_max_mps) << "case " << c;
     }
+    ASSERT_GT(d, 0.0) << "case " << c << ": arc " << i << " has no duration";
   }
 }
 

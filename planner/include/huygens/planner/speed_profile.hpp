@@ -81,8 +81,6 @@ struct ProfileResult {
   ProfileState at(double t) const;
   /// Exact state at time t0 + tau of arc i (tau clamped to the arc).
   ProfileState at_arc(std::size_t i, double tau) const;
-  /// Planned speed at arc length s (the speed law u(s) of the arc covering s; 0 at a turn in place).
-  double v_at_s(double s) const;
 };
 
 ProfileResult compute_speed_profile(const CompositePath& path, const Limits& limits, const ProfileOptions& options = {});
