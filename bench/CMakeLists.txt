@@ -1,7 +1,7 @@
 # Google Benchmark programs: one executable per bench/*.cpp (bench_<name>), linked with every huygens library
 # (huygens::planner among them).
 set(HUYGENS_BENCH_LIBS)
-foreach(lib model solvers planner tracking estimation)
+foreach(lib model solvers planner tracking estimation cli)
   if(TARGET huygens::${lib})
     list(APPEND HUYGENS_BENCH_LIBS huygens::${lib})
   endif()
@@ -15,5 +15,6 @@ foreach(source ${HUYGENS_BENCH_SOURCES})
   target_link_libraries(bench_${stem} PRIVATE ${HUYGENS_BENCH_LIBS} benchmark::benchmark)
   # The seeded random paths and grid references of the tests (tests/support/*.hpp, header-only).
   target_include_directories(bench_${stem} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(bench_${stem} PRIVATE HUYGENS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   huygens_target_options(bench_${stem})
 endforeach()
