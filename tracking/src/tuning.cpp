@@ -22,13 +22,11 @@ CheckOptions truth_check_options() {
 }
 
 double run_cost(const SimulationResult& r) {
-  double ey = 0.0, eth = 0.0;
-  for (const TrackingSample& s : r.samples) {
-    ey += s.errors.e_y_m * s.errors.e_y_m;
-    eth += s.errors.e_theta_rad * s.errors.e_theta_rad;
-  }
+  // rms(e_y) and the final distance are in the run's metrics; rms(e_theta) is not (the metrics keep its max).
+  double eth = 0.0;
+  for (const TrackingSample& s : r.samples) eth += s.errors.e_theta_rad * s.errors.e_theta_rad;
   const double n = static_cast<double>(r.samples.size());
-  return std::sqrt(ey / n) / kLateralScale_m + std::sqrt(eth / n) / kHeadingScale_rad +
+  return r.metrics.rms_lateral_m / kLateralScale_m + std::sqrt(eth / n) / kHeadingScale_rad +
          r.metrics.final_position_error_m / kFinalScale_m;
 }
 
