@@ -11,7 +11,7 @@ namespace {
 template <typename Gains>
 std::vector<std::pair<std::string, double>> listed(const GainFields<Gains>& fields, const Gains& gains) {
   std::vector<std::pair<std::string, double>> out;
-  for (const auto& [key, field] : fields) out.emplace_back(key, gains.*field);
+  for (const auto& f : fields) out.emplace_back(f.name, gains.*(f.field));
   return out;
 }
 

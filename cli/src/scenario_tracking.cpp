@@ -63,49 +63,18 @@ void read_gains(const YAML::Node& gains, const std::string& prefix, const char* 
   if (!node) return;
   const std::string ctx = prefix + "." + name;
   schema::Keys keys;
-  for (const auto& f : fields) keys.push_back(f.first);
+  for (const auto& f : fields) keys.push_back(f.name);
   check_keys(node, keys, ctx, key_node(gains, name));
-  for (const auto& [key, field] : fields) {
-    const schema::Number n = read_number(node, key, ctx, "", out->*field);
+  for (const auto& f : fields) {
+    const schema::Number n = read_number(node, f.name, ctx, "", out->*(f.field));
     schema::require(n.value >= 0.0, n, ctx, "must be >= 0");
-    out->*field = n.value;
+    out->*(f.field) = n.value;
   }
   std::string why;
   if (!out->IsValid(&why)) fail(key_node(gains, name), ctx + ": " + why);
 }
 
 }  // namespace
-
-const GainFields<LinearGains>& linear_gain_fields() {
-  static const GainFields<LinearGains> fields = {
-      {"k_x", &LinearGains::k_x_per_s}, {"k_y", &LinearGains::k_y_per_ms}, {"k_phi", &LinearGains::k_phi_per_s}};
-  return fields;
-}
-
-const GainFields<PurePursuitGains>& pure_pursuit_gain_fields() {
-  static const GainFields<PurePursuitGains> fields = {{"lookahead_time", &PurePursuitGains::lookahead_time_s},
-                                                      {"lookahead_min", &PurePursuitGains::lookahead_min_m},
-                                                      {"lookahead_max", &PurePursuitGains::lookahead_max_m},
-                                                      {"regulation_radius", &PurePursuitGains::regulation_radius_m},
-                                                      {"k_progress", &PurePursuitGains::k_progress_per_s},
-                                                      {"rotate_threshold", &PurePursuitGains::rotate_threshold_rad},
-                                                      {"rotate_release", &PurePursuitGains::rotate_release_rad},
-                                                      {"k_rotate", &PurePursuitGains::k_rotate_per_s}};
-  return fields;
-}
-
-const GainFields<BangBangGains>& bang_bang_gain_fields() {
-  static const GainFields<BangBangGains> fields = {{"cx_fraction", &BangBangGains::cx_fraction},
-                                                   {"cx_min_fraction", &BangBangGains::cx_min_fraction},
-                                                   {"v_floor", &BangBangGains::v_floor_mps},
-                                                   {"v_rest", &BangBangGains::v_rest_mps},
-                                                   {"landing_layer", &BangBangGains::landing_layer_m},
-                                                   {"settle_samples", &BangBangGains::settle_samples},
-                                                   {"park_enter", &BangBangGains::park_enter_m},
-                                                   {"park_leave", &BangBangGains::park_leave_m},
-                                                   {"park_drive_bearing", &BangBangGains::park_drive_bearing_rad}};
-  return fields;
-}
 
 void read_gains_block(const YAML::Node& gains, const std::string& context, const YAML::Node& owner, ControllerGains* out,
                       SynchronizationOptions* sync) {

@@ -12,14 +12,8 @@
 
 namespace huygens {
 
-/// The keys of one `tracking.gains.NAME` block, each paired with the field it sets. The parser reads them;
-/// summary.json writes the values used under the same keys.
-template <typename Gains>
-using GainFields = std::vector<std::pair<const char*, double Gains::*>>;
-
-const GainFields<LinearGains>& linear_gain_fields();        ///< tracking.gains.linear
-const GainFields<PurePursuitGains>& pure_pursuit_gain_fields();  ///< tracking.gains.pure_pursuit
-const GainFields<BangBangGains>& bang_bang_gain_fields();   ///< tracking.gains.bang_bang
+// The keys of each `tracking.gains.NAME` block are the controllers' gain tables (GainFields in
+// huygens/tracking/controllers.hpp), shared with the summaries and the tuner.
 
 /// Reads a gains block {linear: {...}, pure_pursuit: {...}, bang_bang: {...}} (every part optional) into
 /// `out`: `tracking.gains` of a scenario, or a gains.yaml written by `huygens tune`. With `sync` the block may

@@ -23,6 +23,24 @@ struct ControllerGains {
 /// nullptr for an unknown name.
 std::unique_ptr<KinematicController> make_controller(const std::string& name, const ControllerGains& gains);
 
+/// One gain of a controller: its key in the scenario's `tracking.gains.<controller>` block (and in gains files),
+/// the field it sets, and, for the gains `huygens tune` searches, the search box.
+template <typename Gains>
+struct GainField {
+  const char* name;
+  double Gains::*field;
+  bool tunable = false;
+  double lower = 0.0, upper = 0.0;
+};
+template <typename Gains>
+using GainFields = std::vector<GainField<Gains>>;
+
+/// Every gain of each controller, in the order of docs/scenario.md: the one table the scenario parser, the
+/// summaries and the tuner read.
+const GainFields<LinearGains>& linear_gain_fields();
+const GainFields<PurePursuitGains>& pure_pursuit_gain_fields();
+const GainFields<BangBangGains>& bang_bang_gain_fields();
+
 /// One controller's tunable gains: names as in the scenario's `tracking.gains.<controller>` block, values,
 /// and the search box.
 struct GainVector {
