@@ -50,7 +50,7 @@ void read_synchronization_gains(const YAML::Node& gains, const std::string& cont
   const YAML::Node node = gains["synchronization"];
   if (!node) return;
   const std::string ctx = context + ".synchronization";
-  schema::Keys keys{"beta_form", "left", "right"};
+  schema::Keys keys{"beta_form", "coupling", "left", "right"};
   for (const SyncGainKey& k : kSyncGainKeys) keys.push_back(k.key);
   schema::check_keys(node, keys, ctx, schema::key_node(gains, "synchronization"));
   if (const YAML::Node form = node["beta_form"]) {
@@ -60,6 +60,20 @@ void read_synchronization_gains(const YAML::Node& gains, const std::string& cont
     else {
       schema::fail(form, ctx + ": unknown beta_form '" + text + "'" +
                      schema::suggestion(text, {"coupling_weighted", "extraction"}, "beta forms"));
+    }
+  }
+  if (const YAML::Node form = node["coupling"]) {
+    const std::string text = form.IsScalar() ? form.Scalar() : "";
+    bool known = false;
+    for (CouplingForm f : {CouplingForm::kAuto, CouplingForm::kCurvature, CouplingForm::kAngle}) {
+      if (text == coupling_form_name(f)) {
+        out->coupling = f;
+        known = true;
+      }
+    }
+    if (!known) {
+      schema::fail(form, ctx + ": unknown coupling '" + text + "'" +
+                             schema::suggestion(text, {"auto", "curvature", "angle"}, "coupling forms"));
     }
   }
   read_wheel_gains(node, ctx, &out->left, &out->right);  // common values first, per-wheel blocks over them

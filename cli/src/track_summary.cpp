@@ -49,6 +49,7 @@ Json synchronization_json(const TrackSetup& setup, const WheelSimResult& wheels)
           {"max_velocity_error_after_1s_radps", number(m.max_velocity_error_after_1s_radps)},
           {"clamped_torques", m.clamped_torques},
           {"beta_form", t.synchronization.beta_form == BetaForm::kCouplingWeighted ? "coupling_weighted" : "extraction"},
+          {"coupling", coupling_form_name(wheels.coupling)},
           {"initial_wheel_error_rad", {{"left", number(t.initial_wheel_error_rad[0])},
                                        {"right", number(t.initial_wheel_error_rad[1])}}},
           {"time_law", law}};

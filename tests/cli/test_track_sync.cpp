@@ -85,6 +85,7 @@ TEST_F(TrackSyncTest, PaperCircleWritesItsFilesAndReportsTheLimitViolation) {
   EXPECT_LT(sync["max_abs_e_after_2s_rad"].get<double>(), 0.01);
   EXPECT_GT(sync["peak_torque_Nm"].get<double>(), 1000.0);  // not clipped
   EXPECT_EQ(sync["clamped_torques"].get<int>(), 0);
+  EXPECT_EQ(sync["coupling"], "curvature");  // auto: the paper's (11) on its circle
   EXPECT_EQ(s["used"]["gains"]["right.beta"].get<double>(), 500.0);
 }
 
@@ -104,6 +105,7 @@ TEST_F(TrackSyncTest, TrackingCsvHasTheWheelColumns) {
 TEST_F(TrackSyncTest, BadInputExitsTwoWithOneLineAndWritesNothing) {
   const std::string args[] = {
       variant("form", "beta_form: coupling_weighted", "beta_form: weighted"),
+      variant("coupling", "beta_form: coupling_weighted", "beta_form: coupling_weighted\n      coupling: angel"),
       variant("negative", "k_d: 100", "k_d: -100"),
       variant("decreasing", "[0.0, 0.0, 0.014284, -0.000476]", "[0.0, 0.0, 0.014284, -0.000476]\n    duration: 30"),
       variant("law_kinematic", "controller: synchronization", "controller: linear"),
@@ -142,6 +144,30 @@ TEST_F(TrackSyncTest, WithoutATimeLawThePlannedProfileDrivesTheWheels) {
   const nlohmann::json s = nlohmann::json::parse(text(out("planned") + "/summary.json"));
   EXPECT_TRUE(s["synchronization"]["time_law"].is_null());
   EXPECT_NEAR(s["synchronization"]["epsilon0_rad"].get<double>(), 0.0787, 2e-4);
+}
+
+TEST_F(TrackSyncTest, TurnsInPlaceRunWithTheAngleCoupling) {
+  // A planned path with a turn in place and an arc tighter than the half track (|kappa| R = 1.21): coupling auto
+  // takes the angle form; the curvature form (11) is refused with exit 2.
+  std::string yaml = text(example("synchronization_circle.yaml"));
+  const std::size_t a = yaml.find("path:"), b = yaml.find("tracking:");
+  ASSERT_TRUE(a != std::string::npos && b != std::string::npos);
+  yaml.replace(a, b - a,
+               "path:\n  - line: {length: 0.3}\n  - turn: {angle_deg: 90}\n  - line: {length: 0.3}\n"
+               "  - arc: {radius: 0.12, angle_deg: -90}\n  - line: {length: 0.3}\n");
+  const std::string file = dir_->write("turns.yaml", yaml);
+  const RunResult r = run("track " + file + " --no-plot -o " + out("turns"));
+  EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;  // 1: the paper's start transient, as above
+  const nlohmann::json s = nlohmann::json::parse(text(out("turns") + "/summary.json"));
+  EXPECT_EQ(s["synchronization"]["coupling"], "angle");
+  EXPECT_LT(s["synchronization"]["max_abs_e_after_2s_rad"].get<double>(), 0.01);
+  const std::size_t g = yaml.find("beta_form: coupling_weighted");
+  ASSERT_NE(g, std::string::npos);
+  yaml.insert(g, "coupling: curvature\n      ");
+  const RunResult refused = run("track " + dir_->write("turns_eq11.yaml", yaml) + " --no-plot -o " + out("bad_eq11"));
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_NE(refused.err.find("coupling 'curvature'"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(out("bad_eq11")));
 }
 
 }  // namespace

@@ -43,28 +43,46 @@ inline WheelSimOptions paper_sim(double e1 = 0.2, double e2 = 0.1) {
   return o;
 }
 
-/// Line 1 m, CCW arc r = 1 m by 90 deg, lane change 0.4 m over 2 m, CW arc r = 1.5 m by 90 deg, line 1 m, with
-/// clothoid transitions, time-optimal under v 0.3 m/s, a 0.5 m/s^2, omega 0.6 rad/s, alpha 1 rad/s^2.
-inline std::shared_ptr<PlannedMotion> composite_motion() {
+/// `segments` from the origin with clothoid transitions, time-optimal under v 0.3 m/s, a 0.5 m/s^2, omega 0.6 rad/s,
+/// alpha 1 rad/s^2.
+inline SegmentSpec segment(SegmentType type, double length, double radius, double angle, double offset) {
+  SegmentSpec s;
+  s.type = type;
+  s.length_m = length;
+  s.radius_m = radius;
+  s.angle_rad = angle;
+  s.offset_m = offset;
+  return s;
+}
+
+inline std::shared_ptr<PlannedMotion> planned_motion(const std::vector<SegmentSpec>& segments) {
   PathSpec spec;
-  auto seg = [](SegmentType type, double length, double radius, double angle, double offset) {
-    SegmentSpec s;
-    s.type = type;
-    s.length_m = length;
-    s.radius_m = radius;
-    s.angle_rad = angle;
-    s.offset_m = offset;
-    return s;
-  };
-  spec.segments = {seg(SegmentType::kLine, 1.0, 0, 0, 0), seg(SegmentType::kArc, 0, 1.0, M_PI / 2, 0),
-                   seg(SegmentType::kLaneChange, 2.0, 0, 0, 0.4), seg(SegmentType::kArc, 0, 1.5, -M_PI / 2, 0),
-                   seg(SegmentType::kLine, 1.0, 0, 0, 0)};
+  spec.segments = segments;
   const Limits limits{0.3, 0.5, 0.6, 1.0};
   BuildPathResult b = build_path(spec, limits);
   EXPECT_TRUE(b.status.ok()) << b.status.message;
   ProfileResult p = compute_speed_profile(b.path, limits);
   EXPECT_TRUE(p.status.ok()) << p.status.message;
   return std::make_shared<PlannedMotion>(PlannedReference(std::move(b.path), std::move(p)));
+}
+
+/// Line 1 m, CCW arc r = 1 m by 90 deg, lane change 0.4 m over 2 m, CW arc r = 1.5 m by 90 deg, line 1 m.
+inline std::shared_ptr<PlannedMotion> composite_motion() {
+  const auto seg = segment;
+  return planned_motion({seg(SegmentType::kLine, 1.0, 0, 0, 0), seg(SegmentType::kArc, 0, 1.0, M_PI / 2, 0),
+                         seg(SegmentType::kLaneChange, 2.0, 0, 0, 0.4), seg(SegmentType::kArc, 0, 1.5, -M_PI / 2, 0),
+                         seg(SegmentType::kLine, 1.0, 0, 0, 0)});
+}
+
+/// A path the coefficients (11) cannot take: line 0.5 m, turn in place +90 deg, line 0.5 m, clockwise arc r = 0.12 m by 90 deg
+/// (|kappa| R = 1.21 with the paper's R = 0.145 m: the inner wheel turns backwards), line 0.3 m, turn -45 deg,
+/// CCW arc r = 0.145 m (|kappa| R = 1: the left wheel stands still) by 60 deg, line 0.5 m.
+inline std::shared_ptr<PlannedMotion> tight_motion() {
+  const auto seg = segment;
+  return planned_motion({seg(SegmentType::kLine, 0.5, 0, 0, 0), seg(SegmentType::kTurn, 0, 0, M_PI / 2, 0),
+                         seg(SegmentType::kLine, 0.5, 0, 0, 0), seg(SegmentType::kArc, 0, 0.12, -M_PI / 2, 0),
+                         seg(SegmentType::kLine, 0.3, 0, 0, 0), seg(SegmentType::kTurn, 0, 0, -M_PI / 4, 0),
+                         seg(SegmentType::kArc, 0, 0.145, M_PI / 3, 0), seg(SegmentType::kLine, 0.5, 0, 0, 0)});
 }
 
 }  // namespace huygens::testing

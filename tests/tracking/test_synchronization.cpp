@@ -59,6 +59,78 @@ TEST(Synchronization, WheelReferenceDerivativesOnACompositePath) {
   }
 }
 
+// The angle form measures the same cross component as (11): c_angle = c_(11) (1 - k^2 R^2) / sqrt(1 + k^2 R^2) for
+// |kappa| R < 1, c1^2 + c2^2 = 2 everywhere, and its derivatives match central differences on the tight path
+// (turns in place, |kappa| R = 1.21 and 1).
+TEST(Synchronization, AngleCouplingScalesEquation11AndIsDefinedEverywhere) {
+  const DiffDriveGeometry g = testing::paper_robot();
+  const double R = 0.5 * g.track_width_m;
+  for (double kR : {-0.95, -0.5, -0.0725, 0.0, 0.3, 0.9}) {
+    BodyMotion m;
+    m.kappa_per_m = kR / R;
+    const WheelReference a = wheel_reference(m, g, CouplingForm::kAngle), c = wheel_reference(m, g);
+    const double scale = (1.0 - kR * kR) / std::sqrt(1.0 + kR * kR);
+    EXPECT_NEAR(a.c[0], scale * c.c[0], 1e-14) << kR;
+    EXPECT_NEAR(a.c[1], scale * c.c[1], 1e-14) << kR;
+  }
+  const auto motion = testing::tight_motion();
+  EXPECT_EQ(resolve_coupling_form(CouplingForm::kAuto, motion->path(), g), CouplingForm::kAngle);
+  EXPECT_EQ(resolve_coupling_form(CouplingForm::kAuto, testing::composite_motion()->path(), g),
+            CouplingForm::kCurvature);
+  const double h = 1e-5;
+  int compared = 0, turning = 0;
+  for (double t = 0.05; t < motion->duration(); t += 0.011) {
+    const BodyMotion mb = motion->at(t);
+    const WheelReference b = wheel_reference(mb, g, CouplingForm::kAngle);
+    EXPECT_NEAR(b.c[0] * b.c[0] + b.c[1] * b.c[1], 2.0, 1e-12) << t;
+    if (mb.turning_in_place) {
+      ++turning;
+      EXPECT_NEAR(b.c[0], mb.turn_sign, 1e-15) << t;  // (1, 1) counter-clockwise, (-1, -1) clockwise
+      EXPECT_NEAR(b.c[1], mb.turn_sign, 1e-15) << t;
+    }
+    const BodyMotion ma = motion->at(t - h), mc = motion->at(t + h);
+    if (ma.turning_in_place != mc.turning_in_place || ma.dkappa_ds_per_m2 != mc.dkappa_ds_per_m2) continue;
+    const WheelReference a = wheel_reference(ma, g, CouplingForm::kAngle), c = wheel_reference(mc, g, CouplingForm::kAngle);
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_NEAR((c.c[i] - a.c[i]) / (2 * h), b.dc[i], 1e-5) << t;
+      EXPECT_NEAR((c.dc[i] - a.dc[i]) / (2 * h), b.ddc[i], 1e-3) << t;
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, 500);
+  EXPECT_GT(turning, 50);
+}
+
+// The tight path at the paper's gains with e(0) = (0.2, 0.1): kAuto runs it with the angle form and it settles like
+// the circle; the curvature form (11) is refused with a line that says why. Where a turn in place begins or ends, c
+// jumps (at rest) from (1, -1) to +-(1, 1) and back, so the along-path part of e (e1 = e2 on a line) becomes cross
+// error for a moment: |eps| <= |c| |e| <= 2 max |e_i| there, decaying at ~2 beta (measured: 10 ms above 2e-4 rad); away
+// from those instants |eps| stays below 1e-4 rad after 1 s (measured 5.2e-5).
+TEST(Synchronization, TurnsInPlaceAndTightArcsWithTheAngleForm) {
+  const auto motion = testing::tight_motion();
+  const WheelSimResult r =
+      simulate_synchronization(*motion, testing::paper_robot(), testing::paper_gains(), testing::paper_sim());
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_EQ(r.coupling, CouplingForm::kAngle);
+  EXPECT_LT(r.metrics.max_abs_e_after_2s_rad, kSettled);
+  EXPECT_LT(r.metrics.eps_settle_s, 0.05);
+  double eps_smooth = 0.0, eps_at_jumps = 0.0, e_max = 0.0;
+  for (const WheelSimSample& smp : r.samples) {
+    if (smp.t_s < 1.0) continue;
+    const bool near_jump = motion->at(smp.t_s).turning_in_place != motion->at(smp.t_s - 0.03).turning_in_place;
+    (near_jump ? eps_at_jumps : eps_smooth) = std::fmax(near_jump ? eps_at_jumps : eps_smooth, std::abs(smp.eps_rad));
+    e_max = std::fmax(e_max, std::fmax(std::abs(smp.e_rad[0]), std::abs(smp.e_rad[1])));
+  }
+  EXPECT_LT(eps_smooth, 1e-4);
+  EXPECT_LE(eps_at_jumps, 2.0 * e_max);  // |c| |e|_2 <= sqrt(2) sqrt(2) max |e_i|
+  EXPECT_GT(eps_at_jumps, eps_smooth);  // the jumps are where the largest |eps| comes from
+  SynchronizationOptions eq11 = testing::paper_gains();
+  eq11.coupling = CouplingForm::kCurvature;
+  const WheelSimResult refused = simulate_synchronization(*motion, testing::paper_robot(), eq11, testing::paper_sim());
+  EXPECT_EQ(refused.status.code, StatusCode::kBadInput);
+  EXPECT_NE(refused.status.message.find("coupling 'curvature'"), std::string::npos) << refused.status.message;
+}
+
 TEST(Synchronization, ObserverConvergesOnAKnownTorque) {
   WheelObserverOptions o;  // H = 0.5, mu = (20, 500), T = 1 ms
   WheelObserver obs(o, 0.0, 0.0);

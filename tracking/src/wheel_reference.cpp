@@ -43,6 +43,7 @@ BodyMotion PlannedMotion::at(double t) const {
   m.kappa_per_m = row.kappa_per_m;
   const PathPiece& piece = path.pieces()[st.piece];
   m.turning_in_place = piece.kind == PieceKind::kTurn && t > 0.0 && t < ref_.duration();
+  if (m.turning_in_place) m.turn_sign = piece.turn_angle_rad > 0.0 ? 1.0 : -1.0;
   if (piece.kind == PieceKind::kCurve) m.dkappa_ds_per_m2 = piece.sigma_per_m2;
   if (t > 0.0 && t < ref_.duration()) {
     m.v_mps = row.v_mps;
@@ -121,7 +122,28 @@ TimeLawResult make_time_law(CompositePath path, std::vector<double> c, double du
   return r;
 }
 
-WheelReference wheel_reference(const BodyMotion& m, const DiffDriveGeometry& g) {
+const char* coupling_form_name(CouplingForm form) {
+  switch (form) {
+    case CouplingForm::kAuto: return "auto";
+    case CouplingForm::kCurvature: return "curvature";
+    case CouplingForm::kAngle: return "angle";
+  }
+  return "?";
+}
+
+CouplingForm resolve_coupling_form(CouplingForm form, const CompositePath& path, const DiffDriveGeometry& g) {
+  if (form != CouplingForm::kAuto) return form;
+  const double R = 0.5 * g.track_width_m;
+  for (const PathPiece& piece : path.pieces()) {
+    if (piece.kind == PieceKind::kTurn) return CouplingForm::kAngle;
+    // Curvature is linear along a piece: its largest magnitude is at an end.
+    if (std::fmax(std::abs(piece.kappa0_per_m), std::abs(piece.kappa1())) * R > kMaxCurvatureTrack)
+      return CouplingForm::kAngle;
+  }
+  return CouplingForm::kCurvature;
+}
+
+WheelReference wheel_reference(const BodyMotion& m, const DiffDriveGeometry& g, CouplingForm form) {
   WheelReference w;
   const double R = 0.5 * g.track_width_m, rw = g.wheel_radius_m;
   w.t_s = m.t_s;
@@ -133,8 +155,27 @@ WheelReference wheel_reference(const BodyMotion& m, const DiffDriveGeometry& g) 
     w.dphi[i] = (m.v_mps + sign[i] * R * m.omega_radps) / rw;
     w.ddphi[i] = (m.a_mps2 + sign[i] * R * m.alpha_radps2) / rw;
   }
-  // Eqs. (11), (25) with signed curvature, and their time derivatives.
   const double k = m.kappa_per_m, dk = m.dkappa_ds_per_m2 * m.v_mps, ddk = m.dkappa_ds_per_m2 * m.a_mps2;
+  if (form == CouplingForm::kAngle) {
+    double psi = 0.0, dpsi = 0.0, ddpsi = 0.0;
+    if (m.turning_in_place) {
+      psi = m.turn_sign > 0.0 ? 0.75 * M_PI : -0.25 * M_PI;  // the limits kappa -> +inf, -inf
+    } else {
+      const double q = 1.0 + k * k * R * R;
+      psi = std::atan2(1.0 + k * R, 1.0 - k * R);
+      dpsi = R * dk / q;
+      ddpsi = R * ddk / q - 2.0 * R * R * R * k * dk * dk / (q * q);
+    }
+    const double sn = std::sin(psi), cs = std::cos(psi);
+    w.c[0] = M_SQRT2 * sn;
+    w.c[1] = -M_SQRT2 * cs;
+    w.dc[0] = M_SQRT2 * dpsi * cs;
+    w.dc[1] = M_SQRT2 * dpsi * sn;
+    w.ddc[0] = M_SQRT2 * (ddpsi * cs - dpsi * dpsi * sn);
+    w.ddc[1] = M_SQRT2 * (ddpsi * sn + dpsi * dpsi * cs);
+    return w;
+  }
+  // Eqs. (11), (25) with signed curvature, and their time derivatives.
   const double dl = 1.0 - k * R, dr = 1.0 + k * R;
   w.c[0] = 1.0 / dl;
   w.c[1] = -1.0 / dr;

@@ -45,10 +45,20 @@ WheelSimResult simulate_synchronization(const MotionReference& reference, const 
   auto read = [&](double phi) { return count_rad > 0.0 ? std::floor(phi / count_rad) * count_rad : phi; };
   const double p[6] = {o.plant.left.inertia_kgm2,  o.plant.left.viscous_Nms,  o.plant.left.coulomb_Nm,
                        o.plant.right.inertia_kgm2, o.plant.right.viscous_Nms, o.plant.right.coulomb_Nm};
-  const double R = 0.5 * geometry.track_width_m;
 
   SynchronizationController controller(controller_options);
-  WheelReference ref = wheel_reference(reference.at(0.0), geometry);
+  const CouplingForm form = resolve_coupling_form(controller_options.coupling, reference.path(), geometry);
+  result.coupling = form;
+  if (form == CouplingForm::kCurvature &&
+      resolve_coupling_form(CouplingForm::kAuto, reference.path(), geometry) != CouplingForm::kCurvature) {
+    std::ostringstream m;
+    m << "synchronization: coupling 'curvature' (eq. 11) needs |kappa| R <= " << kMaxCurvatureTrack
+      << " and no turn in place on the whole path; this one has a turn in place or a tighter curve (use coupling: "
+         "angle or auto)";
+    result.status = Status::BadInput(m.str());
+    return result;
+  }
+  WheelReference ref = wheel_reference(reference.at(0.0), geometry, form);
   double x[4] = {ref.phi[0] + o.initial_error_rad[0], ref.phi[1] + o.initial_error_rad[1], 0.0, 0.0};
   controller.reset(read(x[0]), read(x[1]));
   Pose2 pose = reference.path().start_pose();
@@ -56,15 +66,7 @@ WheelSimResult simulate_synchronization(const MotionReference& reference, const 
   for (long k = 0; k <= n; ++k) {
     const double t = static_cast<double>(k) * T;
     const BodyMotion motion = reference.at(t);
-    if (motion.turning_in_place || std::abs(motion.kappa_per_m) * R > kMaxCurvatureTrack) {
-      std::ostringstream m;
-      m << "synchronization: at t = " << t << " s the reference " << (motion.turning_in_place ? "turns in place" : "")
-        << " has |kappa| R = " << std::abs(motion.kappa_per_m) * R << "; the coupling coefficients (11) need |kappa| R <= "
-        << kMaxCurvatureTrack << " and no turn in place";
-      result.status = Status::BadInput(m.str());
-      return result;
-    }
-    ref = wheel_reference(motion, geometry);
+    ref = wheel_reference(motion, geometry, form);
     WheelSimSample s;
     s.t_s = t;
     for (int i = 0; i < 2; ++i) {

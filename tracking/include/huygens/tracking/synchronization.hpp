@@ -51,6 +51,7 @@ struct SynchronizationOptions {
   SyncWheelGains left;                                                ///< wheel 1
   SyncWheelGains right{1000.0, 100.0, 500.0, 20.0, 500.0, 0.52, 0.0};  ///< wheel 2
   BetaForm beta_form = BetaForm::kCouplingWeighted;
+  CouplingForm coupling = CouplingForm::kAuto;  ///< scaling of c_i (wheel_reference.hpp)
   double sample_time_s = 1e-3;  ///< T > 0, T (beta_1 + beta_2) < 2
 
   bool IsValid(std::string* error) const;

@@ -13,8 +13,19 @@
 //   c1'' = R kappa'' / (1 - kappa R)^2 + 2 R^2 kappa'^2 / (1 - kappa R)^3,
 //   c2'' = R kappa'' / (1 + kappa R)^2 - 2 R^2 kappa'^2 / (1 + kappa R)^3,  kappa'' = (dkappa/ds) a
 // (dkappa/ds is constant on every piece; the impulses of kappa'' where it jumps between pieces are dropped).
-// The coefficients are singular where a wheel stands still (|kappa| R = 1) and undefined for turns in place:
-// the synchronization controller rejects references with |kappa| R > kMaxCurvatureTrack or a turn in place.
+// These coefficients (CouplingForm::kCurvature) are singular where a wheel stands still (|kappa| R = 1) and undefined
+// for turns in place. What eps must measure is only the wheel error across the reference's wheel-velocity direction
+// d = (1 - kappa R, 1 + kappa R) (e along d is a displacement along the path: eps = 0 there); (11) is one scaling of
+// that cross component. CouplingForm::kAngle uses the scaling that is defined everywhere:
+//   psi = atan2(1 + kappa R, 1 - kappa R) in (-pi/4, 3pi/4),  c = sqrt(2) (sin psi, -cos psi),
+//   psi' = R kappa' / (1 + kappa^2 R^2),  psi'' = R kappa'' / (1 + kappa^2 R^2) - 2 R^3 kappa kappa'^2 / (1 + kappa^2 R^2)^2,
+// c1^2 + c2^2 = 2 on every reference, c = (1, -1) on a straight line (as (11)), c = sqrt(2) (1, 0) where the left
+// wheel stands still, and on a turn in place (d = (-1, 1), the limit kappa -> +-inf) psi = 3pi/4, c = (1, 1)
+// counter-clockwise, psi = -pi/4, c = (-1, -1) clockwise. It differs from (11) by the positive factor
+// (1 - kappa^2 R^2) / sqrt(1 + kappa^2 R^2) (0.990 on the paper's circle), so on gentle paths both agree to first
+// order. c jumps (at rest) where a turn in place begins or ends; the impulses of c' there are dropped, like those of
+// kappa''. CouplingForm::kAuto (default) takes (11) when the whole path has |kappa| R <= kMaxCurvatureTrack and no
+// turn in place, kAngle otherwise.
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,8 +38,21 @@
 
 namespace huygens {
 
-/// Largest |kappa| R the coupling coefficients are used at (c1 or c2 = 10 there).
+/// Largest |kappa| R the coupling coefficients (11) are used at (c1 or c2 = 10 there).
 inline constexpr double kMaxCurvatureTrack = 0.9;
+
+/// Which scaling of the synchronization error's coupling coefficients (see above).
+enum class CouplingForm {
+  kAuto,       ///< kCurvature when the path allows it, kAngle otherwise
+  kCurvature,  ///< eq. (11): c1 = 1 / (1 - kappa R), c2 = -1 / (1 + kappa R); |kappa| R <= 0.9, no turn in place
+  kAngle,      ///< c = sqrt(2) (sin psi, -cos psi): every path, turns in place included
+};
+
+/// The scenario's spelling: "auto", "curvature", "angle".
+const char* coupling_form_name(CouplingForm form);
+
+/// kAuto resolved for `path` (the other forms are returned as they are).
+CouplingForm resolve_coupling_form(CouplingForm form, const CompositePath& path, const DiffDriveGeometry& geometry);
 
 /// Body motion of the reference at one time.
 struct BodyMotion {
@@ -38,6 +62,7 @@ struct BodyMotion {
   Pose2 pose;                       ///< theta unwrapped
   double heading_change_rad = 0.0;  ///< theta - theta(0)
   bool turning_in_place = false;
+  double turn_sign = 0.0;           ///< while turning in place: +1 counter-clockwise, -1 clockwise
 };
 
 /// A reference motion: one of the two sources below.
@@ -94,8 +119,10 @@ struct WheelReference {
   double kappa_per_m = 0.0;
 };
 
-/// The wheel mapping above. Requires |kappa| R < 1.
-WheelReference wheel_reference(const BodyMotion& m, const DiffDriveGeometry& geometry);
+/// The wheel mapping above. kCurvature requires |kappa| R < 1 and no turn in place; kAuto is read as kCurvature
+/// (resolve it for the path first).
+WheelReference wheel_reference(const BodyMotion& m, const DiffDriveGeometry& geometry,
+                               CouplingForm form = CouplingForm::kCurvature);
 
 /// Synchronization error (10): eps = c1 e1 + c2 e2.
 inline double synchronization_error(const WheelReference& r, double e_left_rad, double e_right_rad) {

@@ -61,6 +61,7 @@ struct WheelSimMetrics {
 
 struct WheelSimResult {
   Status status;                        ///< kNotConverged when |e_i| passed divergence_rad (with when)
+  CouplingForm coupling = CouplingForm::kCurvature;  ///< the form the run used (kAuto resolved for the path)
   std::vector<WheelSimSample> samples;
   WheelSimMetrics metrics;
 };
