@@ -1,2 +1,3 @@
 file(GLOB HUYGENS_PLANNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-huygens_library(planner SOURCES ${HUYGENS_PLANNER_SOURCES} PUBLIC_DEPS huygens::model)
+# OMPL (route_planner.cpp) is PRIVATE: its headers stay in planner/src.
+huygens_library(planner SOURCES ${HUYGENS_PLANNER_SOURCES} PUBLIC_DEPS huygens::model PRIVATE_DEPS huygens_ompl)

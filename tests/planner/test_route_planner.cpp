@@ -1,0 +1,214 @@
+// The OMPL route search (route_planner.hpp) on seeded random maps: every route it returns is collision-free by a
+// dense, independent check (footprint included), within the limits after the exact profile (the project's checker,
+// as `huygens check` runs it), and ends at the goal pose; blocked maps and bad endpoints give kNoSolution; the same
+// seed gives the same route, many seeds in one process.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "huygens/model/trajectory_check.hpp"
+#include "huygens/planner/route_planner.hpp"
+#include "huygens/planner/speed_profile.hpp"
+#include "huygens/planner/trajectory_sampler.hpp"
+#include "support/random_maps.hpp"
+#include "support/trajectory_properties.hpp"
+
+namespace huygens {
+namespace {
+
+constexpr double kGoalPositionTolM = 1e-9;   ///< the path ends at the goal position within this [m]
+constexpr double kGoalHeadingTolRad = 1e-9;  ///< ... and at its heading (modulo 2 pi) within this [rad]
+constexpr double kDenseStepM = 1e-3;         ///< independent collision check: one point per millimetre of path
+constexpr double kDistanceTolM = 1e-9;       ///< rounding allowed on the required distance [m]
+constexpr int kRandomMaps = 60;
+
+const Limits kLimits{0.2, 0.2, M_PI / 4, M_PI / 4};  // the planned-trajectories paper's robot
+
+RoutePlannerOptions fast_options(std::uint32_t seed) {
+  RoutePlannerOptions o;
+  o.iterations = 1500;
+  o.time_budget_s = 60.0;  // a cap only: these runs stop on the iteration count
+  o.seed = seed;
+  return o;
+}
+
+RouteResult plan(const testing::RandomMapCase& c, const RoutePlannerOptions& o) {
+  return plan_route({c.map, c.start, c.goal, c.footprint_radius_m}, kLimits, o);
+}
+
+/// Smallest independent clearance over the path, one point per kDenseStepM (turns in place sit at points).
+double dense_min_clearance(const ObstacleMap& map, const CompositePath& path) {
+  const int n = std::max(1, static_cast<int>(std::ceil(path.length() / kDenseStepM)));
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= n; ++i) {
+    const Pose2 p = path.eval(path.length() * i / n).pose;
+    best = std::min(best, testing::independent_clearance(map, {p.x_m, p.y_m}));
+  }
+  return best;
+}
+
+TEST(RoutePlanner, RandomMapsGiveCollisionFreeTrajectoriesWithinLimitsToTheGoal) {
+  const int cases = testing::random_case_count(kRandomMaps);
+  int found = 0, fillets = 0, turns = 0;
+  for (int seed = 1; seed <= cases; ++seed) {
+    SCOPED_TRACE("map seed " + std::to_string(seed));
+    const testing::RandomMapCase c = testing::random_map(static_cast<std::uint64_t>(seed));
+    const RouteResult r = plan(c, fast_options(static_cast<std::uint32_t>(seed)));
+    if (!r.status.ok()) {  // a random map may enclose its start or goal: then it must say so, not fail otherwise
+      EXPECT_EQ(r.status.code, StatusCode::kNoSolution) << r.status.message;
+      continue;
+    }
+    ++found;
+    const double required = c.footprint_radius_m + c.map.clearance_m;
+    EXPECT_EQ(r.required_distance_m, required);
+    EXPECT_FALSE(r.approximate);
+    // Exact start and goal poses.
+    const Pose2& s = r.path.start_pose();
+    EXPECT_EQ(s.x_m, c.start.x_m);
+    EXPECT_EQ(s.y_m, c.start.y_m);
+    EXPECT_EQ(s.theta_rad, c.start.theta_rad);
+    const Pose2& e = r.path.end_pose();
+    EXPECT_NEAR(e.x_m, c.goal.x_m, kGoalPositionTolM);
+    EXPECT_NEAR(e.y_m, c.goal.y_m, kGoalPositionTolM);
+    EXPECT_NEAR(std::remainder(e.theta_rad - c.goal.theta_rad, 2 * M_PI), 0.0, kGoalHeadingTolRad);
+    // Dense independent collision check, footprint included.
+    EXPECT_GE(dense_min_clearance(c.map, r.path), required - kDistanceTolM);
+    EXPECT_TRUE(r.clearance.ok);
+    // The exact profile, sampled as `huygens plan` writes it, passes the checker.
+    const ProfileResult profile = compute_speed_profile(r.path, kLimits);
+    ASSERT_TRUE(profile.status.ok()) << profile.status.message;
+    const Trajectory t = sample_trajectory(r.path, profile, {0.01});
+    EXPECT_TRUE(testing::TrajectoryWithinLimits(t, kLimits));
+    EXPECT_TRUE(testing::KinematicallyConsistent(t, kLimits));
+    for (const TrajectorySample& row : t.samples) {
+      ASSERT_GE(testing::independent_clearance(c.map, {row.x_m, row.y_m}), required - kDistanceTolM) << "t " << row.t_s;
+    }
+    const TrajectorySample& last = t.samples.back();
+    EXPECT_NEAR(last.x_m, c.goal.x_m, kGoalPositionTolM);
+    EXPECT_NEAR(last.y_m, c.goal.y_m, kGoalPositionTolM);
+    EXPECT_EQ(last.v_mps, 0.0);
+    for (const RouteCorner& corner : r.corners) (corner.fillet ? fillets : turns) += 1;
+  }
+  // The generator leaves most maps open; a search that finds few routes is broken.
+  EXPECT_GE(found, cases * 8 / 10) << found << " routes on " << cases << " maps";
+  EXPECT_GT(fillets, 0);
+  RecordProperty("routes", found);
+  RecordProperty("fillets", fillets);
+  RecordProperty("turn_corners", turns);
+}
+
+TEST(RoutePlanner, BlockedMapsHaveNoRoute) {
+  for (int seed = 1; seed <= 10; ++seed) {
+    SCOPED_TRACE("map seed " + std::to_string(seed));
+    const testing::RandomMapCase c = testing::blocked_map(static_cast<std::uint64_t>(seed));
+    RoutePlannerOptions o = fast_options(static_cast<std::uint32_t>(seed));
+    o.iterations = 300;
+    const RouteResult r = plan(c, o);
+    ASSERT_EQ(r.status.code, StatusCode::kNoSolution) << r.status.message;
+    EXPECT_NE(r.status.message.find("no route"), std::string::npos) << r.status.message;
+    EXPECT_EQ(r.stats.iterations, 300);
+    if (r.approximate) {  // the approximate route ends short of the wall, and says how far from the goal
+      EXPECT_GT(r.goal_distance_m, 0.2);
+      EXPECT_NE(r.status.message.find("m from it"), std::string::npos);
+      EXPECT_GE(dense_min_clearance(c.map, r.path), r.required_distance_m - kDistanceTolM);
+      EXPECT_LE(r.path.end_pose().x_m, 0.5 * c.map.x_max_m);
+    }
+  }
+}
+
+TEST(RoutePlanner, EndpointsOutsideOrInCollisionSayWhy) {
+  testing::RandomMapCase c;
+  c.map.x_max_m = 5;
+  c.map.y_max_m = 5;
+  c.map.circles.push_back({2.5, 2.5, 0.5});
+  c.footprint_radius_m = 0.2;
+  c.start = {1, 1, 0};
+  c.goal = {6, 1, 0};
+  RouteResult r = plan(c, fast_options(1));
+  EXPECT_EQ(r.status.code, StatusCode::kNoSolution);
+  EXPECT_NE(r.status.message.find("goal (6, 1) is outside map.bounds"), std::string::npos) << r.status.message;
+  c.goal = {2.5, 3.1, 0};  // 0.1 m from the circle, 0.2 needed
+  r = plan(c, fast_options(1));
+  EXPECT_EQ(r.status.code, StatusCode::kNoSolution);
+  EXPECT_NE(r.status.message.find("goal (2.5, 3.1) is in collision: 0.1 m from circle 0"), std::string::npos)
+      << r.status.message;
+  c.goal = {4, 4, 0};
+  c.start = {0.1, 1, 0};  // 0.1 m from the wall
+  r = plan(c, fast_options(1));
+  EXPECT_NE(r.status.message.find("start (0.1, 1) is in collision: 0.1 m from the walls"), std::string::npos)
+      << r.status.message;
+}
+
+TEST(RoutePlanner, SameSeedSameRouteManySeedsInOneProcess) {
+  const testing::RandomMapCase c = testing::random_map(7);
+  for (const char* name : {"rrt_star", "rrt_connect"}) {
+    RoutePlannerOptions o = fast_options(11);
+    o.name = name;
+    const RouteResult a = plan(c, o);
+    o.seed = 12;
+    const RouteResult other = plan(c, o);
+    o.seed = 11;
+    const RouteResult b = plan(c, o);
+    ASSERT_TRUE(a.status.ok()) << a.status.message;
+    ASSERT_TRUE(other.status.ok()) << other.status.message;
+    ASSERT_EQ(a.raw_route.size(), b.raw_route.size()) << name;
+    for (std::size_t i = 0; i < a.raw_route.size(); ++i) {
+      EXPECT_EQ(a.raw_route[i].x_m, b.raw_route[i].x_m);
+      EXPECT_EQ(a.raw_route[i].y_m, b.raw_route[i].y_m);
+    }
+    EXPECT_EQ(a.stats.iterations, b.stats.iterations);
+    EXPECT_EQ(a.stats.tree_vertices, b.stats.tree_vertices);
+    EXPECT_EQ(a.path.length(), b.path.length());
+    // Another seed draws other samples: its tree differs.
+    EXPECT_NE(a.stats.raw_length_m, other.stats.raw_length_m) << name;
+  }
+}
+
+TEST(RoutePlanner, RrtStarShortensTheRouteWithMoreIterations) {
+  const testing::RandomMapCase c = testing::random_map(3);
+  RoutePlannerOptions o = fast_options(5);
+  o.iterations = 200;
+  const RouteResult few = plan(c, o);
+  o.iterations = 4000;
+  const RouteResult many = plan(c, o);
+  ASSERT_TRUE(few.status.ok()) << few.status.message;
+  ASSERT_TRUE(many.status.ok()) << many.status.message;
+  EXPECT_LE(many.stats.raw_length_m, few.stats.raw_length_m);
+  EXPECT_LE(many.stats.route_length_m, many.stats.raw_length_m + 1e-12);  // the shortcut never lengthens
+}
+
+TEST(RoutePlanner, StopModeTurnsInPlaceAtEveryCorner) {
+  const testing::RandomMapCase c = testing::random_map(2);
+  RoutePlannerOptions o = fast_options(3);
+  o.fillets = false;
+  const RouteResult r = plan(c, o);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  for (const RouteCorner& corner : r.corners) EXPECT_FALSE(corner.fillet);
+  for (const PathPiece& p : r.path.pieces()) {
+    if (p.kind == PieceKind::kCurve) {
+      EXPECT_EQ(p.kappa0_per_m, 0.0);
+    }
+  }
+  EXPECT_NEAR(r.path.length(), r.stats.route_length_m, 1e-9);
+}
+
+TEST(RoutePlanner, RejectsBadOptions) {
+  const testing::RandomMapCase c = testing::random_map(1);
+  RoutePlannerOptions o;
+  o.name = "prm";
+  EXPECT_EQ(plan(c, o).status.code, StatusCode::kBadInput);
+  o = {};
+  o.iterations = 0;
+  EXPECT_EQ(plan(c, o).status.code, StatusCode::kBadInput);
+  o = {};
+  o.goal_bias = 1.0;
+  EXPECT_EQ(plan(c, o).status.code, StatusCode::kBadInput);
+  testing::RandomMapCase bad = c;
+  bad.map.circles.push_back({1, 1, -1});
+  const RouteResult r = plan(bad, {});
+  EXPECT_EQ(r.status.code, StatusCode::kBadInput);
+  EXPECT_NE(r.status.message.find("radius -1 m must be positive"), std::string::npos) << r.status.message;
+}
+
+}  // namespace
+}  // namespace huygens
