@@ -16,6 +16,7 @@
 #include "huygens/model/csv.hpp"
 #include "huygens/planner/trajectory_sampler.hpp"
 #include "limit_flags.hpp"
+#include "plan_route.hpp"
 #include "plan_run.hpp"
 #include "plot_blocks.hpp"
 
@@ -35,7 +36,7 @@ int fail(std::ostream& err, const Status& status) {
 std::string str(double x) { return format_csv_number(x); }
 
 /// Flags first (no file needed), then the scenario, each overridden by the flags of the same meaning.
-Status resolve_inputs(const PlanCommandOptions& o, PathSpec* spec, PlanInputs* used) {
+Status resolve_inputs(const PlanCommandOptions& o, Scenario* scenario, PlanInputs* used) {
   if (!std::isfinite(o.dt_s) || o.dt_s <= 0.0) {
     return Status::BadInput("plan: --dt " + str(o.dt_s) + " s must be positive");
   }
@@ -49,7 +50,8 @@ Status resolve_inputs(const PlanCommandOptions& o, PathSpec* spec, PlanInputs* u
   }
   const ScenarioResult loaded = load_scenario_file(o.scenario);
   if (!loaded.status.ok()) return loaded.status;
-  *spec = loaded.scenario.path;
+  *scenario = loaded.scenario;
+  PathSpec* spec = &scenario->path;
   if (!o.transitions.empty()) {
     spec->transitions = o.transitions == "stop" ? TransitionMode::kStop : TransitionMode::kClothoid;
   }
@@ -64,7 +66,7 @@ Status resolve_inputs(const PlanCommandOptions& o, PathSpec* spec, PlanInputs* u
 /// Stages every file, then commits them together (OutputDir removes what it staged on failure).
 Status write_outputs(const PlanCommandOptions& o, const PlanRun& run) {
   OutputDir dir(o.out_dir);
-  Status status = dir.stage("trajectory.csv", write_csv_string(trajectory_to_csv(run.trajectory)));
+  Status status = dir.stage(trajectory_file_name(run), write_csv_string(trajectory_to_csv(run.trajectory)));
   if (status.ok()) status = dir.stage("summary.json", plan_summary_json(run));
   if (status.ok() && o.plot) status = plot::stage_figure(dir, plan_figure(run), "plan");
   return status.ok() ? dir.commit() : status;
@@ -77,7 +79,8 @@ void print_summary(const PlanCommandOptions& o, const PlanRun& run, std::ostream
   for (const char* q : {"v", "a", "omega", "alpha"}) {
     if (const QuantityWorst* w = run.report.find(q)) os << " " << q << " " << w->worst_abs / w->limit;
   }
-  os << "\nplan: wrote " << o.out_dir << "/{trajectory.csv, summary.json" << (o.plot ? ", plan.png, plan.svg}" : "}") << "\n";
+  if (run.route) os << "\n" << route_summary_line(*run.route);
+  os << "\nplan: wrote " << o.out_dir << "/{" << trajectory_file_name(run) << ", summary.json" << (o.plot ? ", plan.png, plan.svg}" : "}") << "\n";
   out << os.str();
 }
 
@@ -85,11 +88,18 @@ void print_summary(const PlanCommandOptions& o, const PlanRun& run, std::ostream
 
 int run_plan(const PlanCommandOptions& options, std::ostream& out, std::ostream& err) {
   PlanRun run;
-  PathSpec spec;
-  if (const Status s = resolve_inputs(options, &spec, &run.used); !s.ok()) return fail(err, s);
-  run.built = build_path(spec, run.used.limits);
-  if (!run.built.status.ok()) {
-    return fail(err, Status{run.built.status.code, options.scenario + ": " + run.built.status.message});
+  Scenario scenario;
+  if (const Status s = resolve_inputs(options, &scenario, &run.used); !s.ok()) return fail(err, s);
+  Status route_status;  // a route search without an exact route: its files are written, then this is the exit
+  if (scenario.route) {
+    route_status = plan_route_run(scenario, &run);
+    const bool approximate = route_status.code == StatusCode::kNoSolution && run.route->result.approximate;
+    if (!route_status.ok() && !approximate) return fail(err, route_status);
+  } else {
+    run.built = build_path(scenario.path, run.used.limits);
+    if (!run.built.status.ok()) {
+      return fail(err, Status{run.built.status.code, options.scenario + ": " + run.built.status.message});
+    }
   }
   run.profile = compute_speed_profile(run.built.path, run.used.limits, run.used.speeds);
   if (!run.profile.status.ok()) return fail(err, Status{run.profile.status.code, "plan: " + run.profile.status.message});
@@ -106,7 +116,7 @@ int run_plan(const PlanCommandOptions& options, std::ostream& out, std::ostream&
   }
   if (const Status s = write_outputs(options, run); !s.ok()) return fail(err, s);
   print_summary(options, run, out);
-  return kExitOk;
+  return route_status.ok() ? kExitOk : fail(err, route_status);
 }
 
 Command add_plan_command(CLI::App& app) {

@@ -2,6 +2,7 @@
 // What `huygens plan` computed, in one struct that its writers read: the summary (plan_summary.cpp)
 // and the figure (plot_plan.cpp). The pipeline itself is in cmd_plan.cpp.
 #include <map>
+#include <optional>
 #include <string>
 
 #include "huygens/model/limits.hpp"
@@ -9,6 +10,7 @@
 #include "huygens/model/trajectory_check.hpp"
 #include "huygens/planner/path_builder.hpp"
 #include "huygens/planner/path_spec.hpp"
+#include "huygens/planner/route_planner.hpp"
 #include "huygens/planner/speed_profile.hpp"
 #include "plot.hpp"
 
@@ -23,8 +25,16 @@ struct PlanInputs {
   ProfileOptions speeds;  ///< v_start, v_end
 };
 
+/// A route search (`goal` and `map` in the scenario): what was asked and what the search returned.
+struct PlanRoute {
+  RouteRequest request;
+  RoutePlannerOptions options;
+  RouteResult result;
+};
+
 struct PlanRun {
   PlanInputs used;
+  std::optional<PlanRoute> route;  ///< set for a scenario with `goal` and `map`
   BuildPathResult built;    ///< the path, its transitions, requested vs realised end pose
   ProfileResult profile;
   Trajectory trajectory;    ///< the rows of trajectory.csv

@@ -1,6 +1,7 @@
 // summary.json of `huygens plan` (docs/cli.md lists every key; conventions in summary_json.hpp).
 #include <cmath>
 
+#include "plan_route.hpp"
 #include "plan_run.hpp"
 #include "summary_json.hpp"
 
@@ -85,7 +86,8 @@ const char* transition_mode_name(TransitionMode mode) {
 }
 
 std::string plan_summary_json(const PlanRun& run) {
-  Json json = {{"status", run.report.ok ? "ok" : "violation"},
+  const bool approximate = run.route && run.route->result.approximate;
+  Json json = {{"status", !run.report.ok ? "violation" : approximate ? "approximate" : "ok"},
                {"duration_s", number(run.profile.duration_s)},
                {"length_m", number(run.profile.length_m)},
                {"rows", run.trajectory.samples.size()}};
@@ -94,6 +96,7 @@ std::string plan_summary_json(const PlanRun& run) {
   json["end_pose"] = end_pose_json(run.built);
   json["profile"] = profile_json(run.profile);
   json["used"] = used_json(run.used);
+  if (run.route) json["route"] = route_summary_json(*run.route);
   return summary::dump(json);
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "plan_route.hpp"
 #include "plan_run.hpp"
 #include "plot_blocks.hpp"
 
@@ -51,6 +52,18 @@ plot::Panel time_panel(const PlanRun& run, const TimeQuantity& q, int row, bool 
   return p;
 }
 
+/// The route search in one line.
+std::string route_notes(const PlanRoute& route) {
+  const RouteResult& r = route.result;
+  std::size_t fillets = 0;
+  for (const RouteCorner& c : r.corners) fillets += c.fillet ? 1 : 0;
+  return route.options.name + " seed " + std::to_string(route.options.seed) + ", " + std::to_string(r.stats.iterations) +
+         " iterations" + (r.stats.time_budget_hit ? " (time budget hit)" : "") + "; " + std::to_string(fillets) +
+         " fillets, " + std::to_string(r.corners.size() - fillets) + " turns at corners; clearance ≥ " +
+         fmt("%.3g", r.clearance.certified_lower_m) + " m (needs " + fmt("%.3g", r.required_distance_m) + " m)" +
+         (r.approximate ? "; APPROXIMATE: ends " + fmt("%.3g", r.goal_distance_m) + " m from the goal" : "");
+}
+
 /// The key numbers of the plan, as text under the path.
 plot::Panel notes_panel(const PlanRun& run, const plot::Cell& cell) {
   const Limits& l = run.used.limits;
@@ -86,7 +99,8 @@ plot::Panel notes_panel(const PlanRun& run, const plot::Cell& cell) {
       "limits: v " + fmt("%.4g", l.v_max_mps) + " m/s, a " + fmt("%.4g", l.a_max_mps2) + " m/s², ω " +
           fmt("%.4g", l.omega_max_radps) + " rad/s, α " + fmt("%.4g", l.alpha_max_radps2) + " rad/s²",
       peaks,
-      run.used.transitions == TransitionMode::kStop
+      run.route ? route_notes(*run.route)
+      : run.used.transitions == TransitionMode::kStop
           ? std::string("transitions: stop (exact geometry; the profile stops at every curvature jump)")
           : std::to_string(run.built.transitions.size()) + " clothoid transitions (" + std::to_string(shortened) +
                 " shortened), end pose moved " + fmt("%.3g", 1000.0 * run.built.end_position_shift_m) + " mm, " +

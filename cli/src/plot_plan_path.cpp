@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "plan_route.hpp"
 #include "plan_run.hpp"
 #include "plot_blocks.hpp"
 
@@ -74,6 +75,7 @@ plot::Panel plan_path_panel(const PlanRun& run, const plot::Cell& cell) {
   const Pose2& b = path.end_pose();
   p.arrows = {{a.x_m, a.y_m, a.theta_rad, plot::colour::kGreen, "start pose"},
               {b.x_m, b.y_m, b.theta_rad, plot::colour::kBlack, "end pose"}};
+  if (run.route) add_route_layers(*run.route, &p);
   return p;
 }
 

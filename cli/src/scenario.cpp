@@ -11,6 +11,7 @@
 #include <functional>
 #include <vector>
 
+#include "scenario_map.hpp"
 #include "scenario_robot.hpp"
 #include "scenario_tracking.hpp"
 #include "yaml_schema.hpp"
@@ -106,7 +107,8 @@ SegmentSpec read_segment(const YAML::Node& item, int index) {
 }
 
 std::vector<SegmentSpec> read_path(const YAML::Node& root) {
-  const YAML::Node path = require_key(root, "path", kTopLevel);
+  if (!root["path"]) fail(root, std::string(kTopLevel) + ": missing required key 'path' (or goal and map: a route search)");
+  const YAML::Node path = root["path"];
   if (!path.IsSequence()) fail(key_node(root, "path"), "path must be a list of segments, got " + schema::kind_of(path));
   if (path.size() == 0) fail(path, "path is empty: give at least one segment");
   std::vector<SegmentSpec> segments;
@@ -117,16 +119,18 @@ std::vector<SegmentSpec> read_path(const YAML::Node& root) {
 
 Scenario read_scenario(const YAML::Node& root, const std::string& source) {
   if (!root.IsMap()) {
-    fail(root, "a scenario is a map with keys robot, limits, start, transitions, path, reference, tracking; got " + schema::kind_of(root));
+    fail(root, "a scenario is a map with keys robot, limits, start, transitions, path (or goal, map, planner), reference, tracking; got " + schema::kind_of(root));
   }
-  check_keys(root, {"robot", "limits", "start", "transitions", "path", "reference", "tracking"}, kTopLevel, root);
+  check_keys(root, {"robot", "limits", "start", "transitions", "path", "goal", "map", "planner", "reference", "tracking"},
+             kTopLevel, root);
   Scenario s;
   s.source = source;
   s.robot = read_robot(root);
   s.limits = read_limits(root);
   s.path.start = read_start(root);
   s.path.transitions = read_transitions(root);
-  s.path.segments = read_path(root);
+  s.route = read_route_scenario(root);
+  if (!s.route) s.path.segments = read_path(root);
   s.time_law = read_time_law(root);
   s.tracking = read_tracking(root, s.limits);
   return s;

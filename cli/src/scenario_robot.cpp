@@ -99,9 +99,14 @@ RobotSpec read_robot(const YAML::Node& root) {
   const DiffDriveGeometry defaults;
   const YAML::Node robot = root["robot"];
   if (!robot) return spec;
-  check_keys(robot, {"wheel_radius", "track_width", "dynamics"}, "robot", key_node(root, "robot"));
+  check_keys(robot, {"wheel_radius", "track_width", "footprint_radius", "dynamics"}, "robot", key_node(root, "robot"));
   spec.wheel_radius_m = schema::read_positive(robot, "wheel_radius", "robot", "m", defaults.wheel_radius_m);
   spec.track_width_m = schema::read_positive(robot, "track_width", "robot", "m", defaults.track_width_m);
+  if (robot["footprint_radius"]) {
+    const schema::Number r = read_number(robot, "footprint_radius", "robot", "m");
+    schema::require(r.value >= 0.0, r, "robot", "must be >= 0");
+    spec.footprint_radius_m = r.value;
+  }
   if (robot["dynamics"]) spec.dynamics = read_dynamics(robot, spec);
   return spec;
 }
@@ -112,6 +117,7 @@ std::string robot_yaml(const RobotSpec& robot, const std::vector<std::string>& c
   const auto number = [](double x) { return format_csv_number(x); };
   text += "robot:\n  wheel_radius: " + number(robot.wheel_radius_m) + "\n  track_width: " + number(robot.track_width_m) +
           "\n";
+  if (robot.footprint_radius_m) text += "  footprint_radius: " + number(*robot.footprint_radius_m) + "\n";
   if (!robot.dynamics) return text;
   RobotDynamics d = *robot.dynamics;
   text += std::string("  dynamics:\n    model: ") + to_string(d.model) + "\n";

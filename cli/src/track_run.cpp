@@ -90,6 +90,9 @@ Status prepare_tracking(const std::string& command, const std::string& scenario_
     if (std::string why; !t.simulation.IsValid(&why)) return Status::BadInput(command + ": tracking: " + why);
   }
 
+  if (setup->scenario.route) {  // tracking a searched route: not yet (huygens plan writes its trajectory)
+    return Status::BadInput(scenario_file + ": goal and map (route search) are read by huygens plan only; give path");
+  }
   setup->built = build_path(setup->scenario.path, t.reference_limits);
   if (!setup->built.status.ok()) return {setup->built.status.code, scenario_file + ": " + setup->built.status.message};
   if (synchronization) return prepare_synchronization(command, setup);

@@ -8,7 +8,9 @@
 #include "huygens/model/limits.hpp"
 #include "huygens/model/plant.hpp"
 #include "huygens/model/status.hpp"
+#include "huygens/planner/obstacle_map.hpp"
 #include "huygens/planner/path_spec.hpp"
+#include "huygens/planner/route_planner.hpp"
 #include "huygens/tracking/controllers.hpp"
 #include "huygens/tracking/simulator.hpp"
 #include "huygens/tracking/synchronization.hpp"
@@ -37,6 +39,17 @@ inline constexpr auto& kTrackingControllers = kControllerNames;
 /// asked for) and, when `robot.dynamics` is given, the plant (model/plant.hpp) that `simulate-log` drives.
 struct RobotSpec : DiffDriveGeometry {
   std::optional<RobotDynamics> dynamics;
+  std::optional<double> footprint_radius_m;  ///< `robot.footprint_radius` [m]; absent: half the track width
+
+  /// The radius of the disc that holds the robot [m]: `footprint_radius`, or half the track width.
+  double footprint_radius() const { return footprint_radius_m ? *footprint_radius_m : 0.5 * track_width_m; }
+};
+
+/// `goal`, `map` and `planner` (docs/scenario.md, "Route search"): the route is searched instead of given as `path`.
+struct RouteScenario {
+  Pose2 goal;
+  ObstacleMap map;
+  RoutePlannerOptions planner;  ///< name, iterations, time_budget, seed (the rest keeps its defaults)
 };
 
 /// `reference.time_law`: s(t) = sum_k coefficients[k] t^k [m] along the path, replacing the time-optimal profile
@@ -50,7 +63,8 @@ struct Scenario {
   std::string source;          ///< file the scenario was read from (for messages)
   RobotSpec robot;             ///< `robot:` block
   Limits limits;               ///< `limits:` block (hard actuator limits)
-  PathSpec path;               ///< `start:`, `path:` and `transitions:`
+  PathSpec path;               ///< `start:`, `path:` and `transitions:` (no segments when `route` is set)
+  std::optional<RouteScenario> route;  ///< `goal`, `map`, `planner`: exclusive with `path`
   TrackingSettings tracking;   ///< `tracking:` block
   std::optional<TimeLawSpec> time_law;  ///< `reference.time_law`
 };
