@@ -52,15 +52,21 @@ plot::Panel time_panel(const PlanRun& run, const TimeQuantity& q, int row, bool 
   return p;
 }
 
-/// The route search in one line.
+/// The route search in one line: planner, seed, iterations, corners.
 std::string route_notes(const PlanRoute& route) {
   const RouteResult& r = route.result;
   std::size_t fillets = 0;
   for (const RouteCorner& c : r.corners) fillets += c.fillet ? 1 : 0;
   return route.options.name + " seed " + std::to_string(route.options.seed) + ", " + std::to_string(r.stats.iterations) +
          " iterations" + (r.stats.time_budget_hit ? " (time budget hit)" : "") + "; " + std::to_string(fillets) +
-         " fillets, " + std::to_string(r.corners.size() - fillets) + " turns at corners; clearance ≥ " +
-         fmt("%.3g", r.clearance.certified_lower_m) + " m (needs " + fmt("%.3g", r.required_distance_m) + " m)" +
+         " fillets, " + std::to_string(r.corners.size() - fillets) + " turns in place at corners";
+}
+
+/// The route's certified clearance (and how far an approximate route ends from the goal) in one line.
+std::string route_clearance_note(const PlanRoute& route) {
+  const RouteResult& r = route.result;
+  return "clearance ≥ " + fmt("%.4g", r.clearance.certified_lower_m) + " m along the path (needs " +
+         fmt("%.4g", r.required_distance_m) + " m)" +
          (r.approximate ? "; APPROXIMATE: ends " + fmt("%.3g", r.goal_distance_m) + " m from the goal" : "");
 }
 
@@ -105,6 +111,7 @@ plot::Panel notes_panel(const PlanRun& run, const plot::Cell& cell) {
           : std::to_string(run.built.transitions.size()) + " clothoid transitions (" + std::to_string(shortened) +
                 " shortened), end pose moved " + fmt("%.3g", 1000.0 * run.built.end_position_shift_m) + " mm, " +
                 fmt("%.3g", run.built.end_heading_shift_rad) + " rad"};
+  if (run.route) p.text_lines.push_back(route_clearance_note(*run.route));
   p.text_lines.insert(p.text_lines.end(), time.begin(), time.end());
   return p;
 }

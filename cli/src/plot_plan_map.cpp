@@ -44,7 +44,7 @@ plot::Series offset_polygon(const PolygonObstacle& poly, double d, const plot::R
     const Point2& v = poly.vertices[k];
     const double from = normal_angle((k + n - 1) % n);
     double sweep = std::remainder(normal_angle(k) - from, 2.0 * M_PI);
-    if (sweep * out > 0) sweep = 0.0;  // reflex vertex: no arc
+    if (sweep * out < 0) sweep = 0.0;  // reflex vertex: no arc
     for (int j = 0; j <= kCornerPoints; ++j) {
       const double a = from + sweep * j / kCornerPoints;
       s.x.push_back(v.x_m + d * std::cos(a));
@@ -71,7 +71,7 @@ void add_route_layers(const PlanRoute& route, plot::Panel* panel) {
   const double d = route.result.required_distance_m;
   const double r = route.request.footprint_radius_m;
   std::vector<plot::Series> layers;
-  const std::string clearance = "clearance (footprint + map.clearance)";
+  const std::string clearance = "footprint + clearance";
   layers.push_back(polyline({{map.x_min_m, map.y_min_m}, {map.x_max_m, map.y_min_m}, {map.x_max_m, map.y_max_m},
                              {map.x_min_m, map.y_max_m}, {map.x_min_m, map.y_min_m}},
                             plot::colour::kBlack, "obstacle", plot::LineStyle::kSolid, 2.5));
