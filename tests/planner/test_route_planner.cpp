@@ -177,6 +177,20 @@ TEST(RoutePlanner, RrtStarShortensTheRouteWithMoreIterations) {
   EXPECT_LE(many.stats.route_length_m, many.stats.raw_length_m + 1e-12);  // the shortcut never lengthens
 }
 
+TEST(RoutePlanner, TheTimeBudgetStopsTheSearchAndSaysSo) {
+  const testing::RandomMapCase c = testing::random_map(4);
+  RoutePlannerOptions o = fast_options(1);
+  o.iterations = 100000000;
+  o.time_budget_s = 0.02;
+  const RouteResult r = plan(c, o);
+  EXPECT_TRUE(r.stats.time_budget_hit);
+  EXPECT_LT(r.stats.iterations, o.iterations);
+  EXPECT_GT(r.stats.iterations, 0);
+  o.time_budget_s = 60.0;
+  o.iterations = 50;
+  EXPECT_FALSE(plan(c, o).stats.time_budget_hit);
+}
+
 TEST(RoutePlanner, StopModeTurnsInPlaceAtEveryCorner) {
   const testing::RandomMapCase c = testing::random_map(2);
   RoutePlannerOptions o = fast_options(3);
