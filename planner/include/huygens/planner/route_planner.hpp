@@ -36,7 +36,7 @@ inline constexpr const char* kRoutePlannerNames[] = {"rrt_star", "rrt_connect"};
 /// The scenario's `planner:` block plus what the conversion needs (docs/scenario.md).
 struct RoutePlannerOptions {
   std::string name = "rrt_star";   ///< rrt_star (asymptotically optimal) | rrt_connect
-  int iterations = 3000;           ///< planner iterations (samples drawn); > 0
+  int iterations = 3000;           ///< planner iterations (evaluations of its termination condition; RRT*: samples); > 0
   double time_budget_s = 5.0;      ///< safety cap on the search's wall time [s]; > 0
   std::uint32_t seed = 1;          ///< seed of the sampler
   double goal_bias = 0.05;         ///< probability that a sample is the goal; in [0, 1)
