@@ -3,10 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <random>
 
 #include "huygens/planner/path_builder.hpp"
 #include "huygens/tracking/bang_bang.hpp"
 #include "huygens/tracking/simulator.hpp"
+#include "chatter.hpp"
+#include "support/random_paths.hpp"
 
 namespace huygens {
 namespace {
@@ -114,32 +118,134 @@ TEST(BangBangTracker, LandsOnAStraightLineWithoutOvershootOrChattering) {
   for (const TrackingSample& s : r.samples) EXPECT_GT(s.errors.e_y_m, -1e-4) << s.t_s;
   // After landing the commanded angular acceleration does not flip sign at the sample rate: no +,-,+ or
   // -,+,- over three consecutive samples (one switch is the bang-bang law itself). Changes below 1 % of what
-  // a sample allows (alpha_max T) are the sensor's resolution, not the law.
-  const double significant = 0.01 * kPaper.alpha_max_radps2 * 0.02;
-  int chatter = 0;
-  for (std::size_t k = 3; k < r.samples.size(); ++k) {
-    if (r.samples[k].t_s < landed) continue;
-    double a[3];
-    for (int j = 0; j < 3; ++j) a[j] = r.samples[k - j].command.omega_radps - r.samples[k - j - 1].command.omega_radps;
-    const bool all_significant = std::abs(a[0]) > significant && std::abs(a[1]) > significant && std::abs(a[2]) > significant;
-    if (all_significant && (a[0] > 0) != (a[1] > 0) && (a[1] > 0) != (a[2] > 0)) ++chatter;
-  }
-  EXPECT_EQ(chatter, 0);
+  // a sample allows (alpha_max T) are round-off, not the law.
+  EXPECT_EQ(testing::count_chatter(r.samples, landed, 0.01 * kPaper.alpha_max_radps2 * 0.02).alternations, 0);
 }
 
-TEST(BangBangTracker, QuantisedEncodersOnlyDitherTheLandedRobot) {
-  // With 4096 counts/rev the heading estimate moves in steps of about 0.4 mrad; the landed robot stays
-  // within 1 mm of the line and its commands within a small band.
+TEST(BangBangTracker, LandsOnAStraightLineWithoutChatteringWithQuantisedEncoders) {
+  // 4096 counts/rev: the odometry heading moves in steps of 0.19 mrad (one count of wheel difference) and
+  // jitters within two; the law sees the banded pose (BandedPose), so the landing is that of ideal encoders:
+  // no crossing, no alternation of the commanded angular acceleration.
   const SimulationResult r = straight_line_run(4096);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_EQ(r.metrics.clipped_commands, 0);
   const double landed = land(r);
   ASSERT_FALSE(std::isnan(landed));
   EXPECT_LT(landed, 5.0);
+  for (const TrackingSample& s : r.samples) EXPECT_GT(s.errors.e_y_m, -1e-4) << s.t_s;
+  EXPECT_EQ(testing::count_chatter(r.samples, landed, 0.01 * kPaper.alpha_max_radps2 * 0.02).alternations, 0);
   for (const TrackingSample& s : r.samples)
-    if (s.t_s > landed) {
-      EXPECT_LT(std::abs(s.command.omega_radps), 0.05) << s.t_s;
-    }
+    if (s.t_s > landed) EXPECT_LT(std::abs(s.command.omega_radps), 0.05) << s.t_s;
 }
+
+TEST(BandedPose, FollowsTheMotionWithinTheBandAndTheMeasurementOutsideIt) {
+  // A robot turning at 0.5 rad/s and driving at 0.1 m/s, measured with a heading error that jumps within
+  // +-0.3 mrad (inside the 0.4 mrad band) and a position error within 50 um (inside 100 um): the estimate
+  // is the true motion, to round-off.
+  const double T = 0.02, band = 4e-4, pband = 1e-4;
+  BandedPose est;
+  Pose2 truth;
+  const Twist tw{0.1, 0.5};
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> jitter(-3e-4, 3e-4);
+  for (int k = 0; k < 200; ++k) {
+    if (k > 0) truth = {truth.x_m + 0.1 / 0.5 * (std::sin(truth.theta_rad + 0.5 * T) - std::sin(truth.theta_rad)),
+                        truth.y_m - 0.1 / 0.5 * (std::cos(truth.theta_rad + 0.5 * T) - std::cos(truth.theta_rad)), truth.theta_rad + 0.5 * T};
+    // (The first reading is exact: odometry starts from the true pose.)
+    const double dx = k > 0 ? jitter(rng) / 6 : 0.0, dth = k > 0 ? jitter(rng) : 0.0;
+    const Pose2& e = est.update({truth.x_m + dx, truth.y_m, truth.theta_rad + dth}, tw, T, band, pband);
+    ASSERT_NEAR(e.theta_rad, truth.theta_rad, 1e-12) << k;
+    ASSERT_NEAR(e.x_m, truth.x_m, 1e-12) << k;
+    ASSERT_NEAR(e.y_m, truth.y_m, 1e-12) << k;
+  }
+  // The robot slips: the measurement turns away from the motion; the estimate stays within the bands.
+  Pose2 slipped = truth;
+  for (int k = 0; k < 50; ++k) {
+    slipped.theta_rad += 0.5 * T + 1e-3;
+    slipped.x_m += 1e-3;
+    const Pose2& e = est.update(slipped, tw, T, band, pband);
+    ASSERT_LE(std::abs(e.theta_rad - slipped.theta_rad), band * (1 + 1e-12)) << k;
+    ASSERT_LE(std::hypot(e.x_m - slipped.x_m, e.y_m - slipped.y_m), pband * (1 + 1e-9)) << k;
+    if (k == 49) EXPECT_GT(std::abs(e.theta_rad - slipped.theta_rad), 0.5 * band);  // it did lag the slip
+  }
+  // No bands: the measurement itself.
+  est.reset();
+  EXPECT_EQ(est.update(slipped, tw, T, band, pband).theta_rad, slipped.theta_rad);
+  const Pose2 other{1.0, 2.0, 3.0};
+  const Pose2& e = est.update(other, tw, T, 0.0, 0.0);
+  EXPECT_EQ(e.x_m, 1.0);
+  EXPECT_EQ(e.y_m, 2.0);
+  EXPECT_EQ(e.theta_rad, 3.0);
+}
+
+// First time at which the robot is within 4 mm of the target (the law's parking tolerance, park_enter) and
+// 10 mrad of its heading (NaN if never): it has landed once; everything after it counts, corners included.
+double first_landing(const SimulationResult& r) {
+  for (const TrackingSample& s : r.samples)
+    if (std::hypot(s.errors.e_x_m, s.errors.e_y_m) < 4e-3 && std::abs(s.errors.e_theta_rad) < 1e-2) return s.t_s;
+  return NAN;
+}
+
+struct ChatterCampaign {
+  int runs = 0, never_landed = 0, alternations = 0, worst_run = 0, runs_with_any = 0;
+  double latest_landing_s = 0.0;
+};
+
+// The campaign of test_tracking.cpp (same seed, paths, limits and start offsets) with encoders of
+// `counts_per_rev`, each run 15 s past the reference's end (so that every park on the end point completes).
+ChatterCampaign chatter_campaign(int counts_per_rev) {
+  std::mt19937_64 rng(424242);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  ChatterCampaign out;
+  out.runs = testing::random_case_count(200);
+  for (int c = 0; c < out.runs; ++c) {
+    const PathSpec spec = testing::random_path_spec(rng, 4);
+    const Limits limits = testing::random_limits(rng);
+    const PlannedReference ref = plan(spec, limits.scaled(0.5));
+    SimulationOptions opt;
+    opt.start_offset = {0.05 * u(rng), 0.05 * u(rng), 0.15 * u(rng)};
+    opt.encoder.seed = c;
+    opt.encoder.counts_per_rev = counts_per_rev;
+    opt.settle_time_s = 15.0;
+    BangBangTracker ctl;
+    const SimulationResult r = simulate_tracking(ref, kRobot, limits, ctl, opt);
+    EXPECT_TRUE(r.status.ok()) << "case " << c << ": " << r.status.message;
+    EXPECT_EQ(r.metrics.clipped_commands, 0) << "case " << c;
+    const double landed = first_landing(r);
+    if (std::isnan(landed)) {
+      ++out.never_landed;
+      continue;
+    }
+    out.latest_landing_s = std::max(out.latest_landing_s, landed);
+    const int n = testing::count_chatter(r.samples, landed, 0.01 * limits.alpha_max_radps2 * opt.sample_time_s).alternations;
+    out.alternations += n;
+    out.worst_run = std::max(out.worst_run, n);
+    out.runs_with_any += n > 0;
+  }
+  std::printf("%d counts/rev: %d alternations after landing in all (worst run %d, %d runs with any); %d of %d runs never "
+              "land, the latest lands at %.2f s\n",
+              counts_per_rev, out.alternations, out.worst_run, out.runs_with_any, out.never_landed, out.runs, out.latest_landing_s);
+  return out;
+}
+
+// Issue 5: no chattering after landing, on random composite paths with the scenarios' 4096-count encoders.
+// Before the banded pose the law saw the odometry's quantised heading through its near-zero gain 1/(3T):
+// 78,168 alternations over these 200 runs (worst run 5,248, every run). What remains is not the sensor: the
+// same campaign with ideal encoders (next test) has about as many. Each is a single reaction to an event of
+// the reference or a switch of the law — the target stopping (the landing curve hands over to the heading
+// law, whose first step is a full alpha_max T kick and then brakes: -,+,- after the target's own ramp),
+// a stop-mode corner, or the landing curve's C_x leaving its band — never a sustained alternation. The bound:
+// at most one run in twenty has one, and no run more than three (8 in 6 runs, worst 3, measured).
+void expect_no_chattering(const ChatterCampaign& c) {
+  EXPECT_EQ(c.never_landed, 0);
+  EXPECT_LE(c.alternations, c.runs / 20);
+  EXPECT_LE(c.worst_run, 3);
+}
+
+TEST(BangBangCampaign, NoChatteringAfterLandingWithQuantisedEncoders) { expect_no_chattering(chatter_campaign(4096)); }
+
+// The same paths with ideal encoders (2^24 counts/rev): what the law itself does at reference events.
+TEST(BangBangCampaign, NoChatteringAfterLandingWithIdealEncoders) { expect_no_chattering(chatter_campaign(1 << 24)); }
 
 }  // namespace
 }  // namespace huygens

@@ -57,32 +57,75 @@ LandingCurve landing_curve(double e_y, double cx, double layer_m) {
   return {std::atan(slope), 6.0 * cx * x / (q * std::sqrt(q)), dheading};
 }
 
+const Pose2& BandedPose::update(const Pose2& measured, const Twist& now, double dt_s, double heading_band_rad,
+                               double position_band_m) {
+  if (!started_) {
+    pose_ = measured;
+  } else {
+    // theta(tau) = theta + omega0 tau + (omega1 - omega0) tau^2 / (2T), v(tau) linear, over tau in [0, T].
+    static const double x[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
+    static const double w[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
+    const double dv = now.v_mps - twist_.v_mps, dw = now.omega_radps - twist_.omega_radps;
+    Pose2 p = pose_;
+    for (int i = 0; i < 3; ++i) {
+      const double tau = 0.5 * dt_s * (1.0 + x[i]);
+      const double v = twist_.v_mps + dv * tau / dt_s;
+      const double th = pose_.theta_rad + twist_.omega_radps * tau + 0.5 * dw * tau * tau / dt_s;
+      p.x_m += 0.5 * dt_s * w[i] * v * std::cos(th);
+      p.y_m += 0.5 * dt_s * w[i] * v * std::sin(th);
+    }
+    p.theta_rad += 0.5 * dt_s * (twist_.omega_radps + now.omega_radps);
+    pose_.theta_rad = heading_band_rad > 0.0
+                          ? std::clamp(p.theta_rad, measured.theta_rad - heading_band_rad, measured.theta_rad + heading_band_rad)
+                          : measured.theta_rad;
+    const double ex = p.x_m - measured.x_m, ey = p.y_m - measured.y_m, d = std::hypot(ex, ey);
+    double keep = 0.0;  // no band: the measurement
+    if (position_band_m > 0.0) keep = d > position_band_m ? position_band_m / d : 1.0;
+    pose_.x_m = measured.x_m + keep * ex;
+    pose_.y_m = measured.y_m + keep * ey;
+  }
+  started_ = true;
+  twist_ = now;
+  return pose_;
+}
+
 Twist BangBangTracker::step(const TrackingContext& ctx) {
   const ReferenceState target = ctx.reference->at(ctx.t_s);
-  const TrackingErrors e = tracking_errors(target.pose, ctx.estimate);
   const Limits& l = ctx.limits;
   const double T = ctx.dt_s;
   const Twist& prev = ctx.previous_command;
+  // The pose the laws see: the robot's own motion within the sensor's bands around the odometry (BandedPose).
+  const Pose2 estimate = pose_.update(ctx.estimate, prev, T, ctx.heading_band_rad, ctx.position_band_m);
+  const TrackingErrors e = tracking_errors(target.pose, estimate);
 
   double theta_p = target.pose.theta_rad, omega_p = target.omega_radps;
   // Feedforward: the target's speed along the robot's heading (none while the robot faces away).
   double v_ref = target.v_mps * std::max(0.0, std::cos(e.e_theta_rad)), e_long = e.e_x_m;
+  // The command is reached at the end of the sample: feed the target's change over the sample forward
+  // (the sampled law works on the rates relative to the target's, which ramp with it).
+  const ReferenceState ahead = ctx.reference->at(ctx.t_s + T);
+  const double dv_ref = (ahead.v_mps - target.v_mps) * std::max(0.0, std::cos(e.e_theta_rad));
+  double domega_p = ahead.omega_radps - target.omega_radps;
   if (std::abs(target.v_mps) < gains_.v_rest_mps) {
     // Target at rest or turning in place: no landing curve. At rest, park on the target point (turn toward
     // it, or away from it to back up when it is behind; drive with the sampled law on the distance;
     // hysteresis between park_enter and park_leave), then take its heading.
-    const double dx = target.pose.x_m - ctx.estimate.x_m, dy = target.pose.y_m - ctx.estimate.y_m;
+    const double dx = target.pose.x_m - estimate.x_m, dy = target.pose.y_m - estimate.y_m;
     const double dist = std::hypot(dx, dy);
     const bool turning = std::abs(target.omega_radps) > 0.0;
     parking_ = !turning && dist > (parking_ ? gains_.park_leave_m : gains_.park_enter_m);
+    // Not parking: drive only along the robot's own heading toward the point's foot on it (the distance then
+    // never grows). e_x, along the target's heading, would push a robot that faces across it sideways, out of
+    // the parking band and back in: a limit cycle at the end of every path whose last park left it turned.
+    e_long = dx * std::cos(estimate.theta_rad) + dy * std::sin(estimate.theta_rad);
     if (parking_) {
-      double bearing = wrap_angle(std::atan2(dy, dx) - ctx.estimate.theta_rad), direction = 1.0;
+      double bearing = wrap_angle(std::atan2(dy, dx) - estimate.theta_rad), direction = 1.0;
       if (std::abs(bearing) > 0.5 * M_PI) {
         bearing = wrap_angle(bearing + M_PI);
         direction = -1.0;
       }
-      theta_p = ctx.estimate.theta_rad + bearing;
-      omega_p = 0.0;
+      theta_p = estimate.theta_rad + bearing;
+      omega_p = domega_p = 0.0;
       e_long = std::abs(bearing) < gains_.park_drive_bearing_rad ? direction * dist * std::cos(bearing) : 0.0;
     }
   } else {
@@ -106,10 +149,10 @@ Twist BangBangTracker::step(const TrackingContext& ctx) {
     omega_p += std::clamp(c.dheading_per_m * ey_rate, -l.omega_max_radps, l.omega_max_radps);
   }
   // Heading error to the landing heading, in the estimate's unwrapped frame.
-  const double dtheta = wrap_angle(theta_p - ctx.estimate.theta_rad);
+  const double dtheta = wrap_angle(theta_p - estimate.theta_rad);
   const double tau = gains_.settle_samples * T;
-  const double omega = omega_p + sampled_bang_bang(dtheta, prev.omega_radps - omega_p, l.alpha_max_radps2, T, tau);
-  const double v = v_ref + sampled_bang_bang(e_long, prev.v_mps - v_ref, l.a_max_mps2, T, tau);
+  const double omega = omega_p + domega_p + sampled_bang_bang(dtheta, prev.omega_radps - omega_p, l.alpha_max_radps2, T, tau);
+  const double v = v_ref + dv_ref + sampled_bang_bang(e_long, prev.v_mps - v_ref, l.a_max_mps2, T, tau);
   return shape_command({v, omega}, prev, l, T);
 }
 

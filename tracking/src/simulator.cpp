@@ -118,6 +118,8 @@ SimulationResult simulate_tracking(const PlannedReference& ref, const DiffDriveG
     return m;
   };
   Odometry odo(g, d.pose, read(d.phi_l), read(d.phi_r));
+  const double heading_band = g.wheel_radius_m / g.track_width_m * (2.0 * count + 6.0 * o.encoder.noise_std_rad);
+  const double position_band = g.wheel_radius_m * (count + 3.0 * o.encoder.noise_std_rad);
   controller.reset();
   Twist previous;
   const int steps = static_cast<int>(std::ceil((ref.duration() + o.settle_time_s) / T));
@@ -133,7 +135,7 @@ SimulationResult simulate_tracking(const PlannedReference& ref, const DiffDriveG
     s.estimate = k == 0 ? odo.pose() : odo.update(read(d.phi_l), read(d.phi_r));
     s.target = ref.at(s.t_s);
     s.errors = tracking_errors(s.target.pose, s.truth);
-    TrackingContext ctx{s.t_s, T, s.estimate, previous, &ref, limits};
+    TrackingContext ctx{s.t_s, T, s.estimate, previous, &ref, limits, heading_band, position_band};
     s.command = controller.step(ctx);
     if (!std::isfinite(s.command.v_mps) || !std::isfinite(s.command.omega_radps) ||
         std::hypot(s.target.pose.x_m - s.truth.x_m, s.target.pose.y_m - s.truth.y_m) > o.divergence_distance_m) {

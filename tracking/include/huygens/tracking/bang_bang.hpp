@@ -79,16 +79,41 @@ struct LandingCurve {
 /// Within `layer_m` of the line the offset is replaced by its chord k |e_y| (k = offset(layer)/layer).
 LandingCurve landing_curve(double e_y, double cx, double layer_m = 0.0);
 
+/// The pose the laws use: the robot's own motion, kept within the band the sensor guarantees around the
+/// measurement. Each sample the prediction advances along the drives' motion (v and omega ramp linearly
+/// between consecutive commands, which the drives follow exactly, controller.hpp; 3-point Gauss-Legendre
+/// along the ramp); while it lies within the bands around the measured pose it is kept, otherwise it is
+/// projected onto them (heading: an interval; position: a disc). While the true pose lies in the bands, a
+/// projection never moves the estimate away from it: the error never grows and the sum of all corrections is
+/// at most the first error; and the estimate never leaves the bands around the measurement, whatever the
+/// motion does (slip, an unmodelled disturbance, odometry drift). Bands of 0 (exact or unknown sensor): the
+/// measurement itself.
+class BandedPose {
+ public:
+  void reset() { started_ = false; }
+  /// measured: the odometry pose (heading unwrapped); now: the robot's twist now; returns the estimate.
+  const Pose2& update(const Pose2& measured, const Twist& now, double dt_s, double heading_band_rad, double position_band_m);
+
+ private:
+  bool started_ = false;
+  Pose2 pose_;
+  Twist twist_;
+};
+
 class BangBangTracker final : public KinematicController {
  public:
   explicit BangBangTracker(const BangBangGains& gains = {}) : gains_(gains) {}
   std::string name() const override { return "bang_bang"; }
-  void reset() override { parking_ = false; }
+  void reset() override {
+    parking_ = false;
+    pose_.reset();
+  }
   Twist step(const TrackingContext& ctx) override;
 
  private:
   BangBangGains gains_;
   bool parking_ = false;
+  BandedPose pose_;
 };
 
 }  // namespace huygens

@@ -19,6 +19,11 @@ struct TrackingContext {
   Twist previous_command;          ///< what it commanded one sample ago (the drives track it exactly)
   const PlannedReference* reference = nullptr;
   Limits limits;                   ///< actuator limits the command must respect
+  /// The sensor's resolution, as bands around the estimate (0: exact or unknown; the simulator derives them
+  /// from the encoders, simulator.hpp): |true heading - estimate.theta_rad| <= heading_band_rad, and the
+  /// distance travelled since the start is known within position_band_m.
+  double heading_band_rad = 0.0;
+  double position_band_m = 0.0;
 };
 
 class KinematicController {

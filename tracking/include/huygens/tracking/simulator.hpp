@@ -9,6 +9,14 @@
 // alpha_max T_s) is clipped and counted. The pose is integrated over each sample with 8-point
 // Gauss-Legendre quadrature of (v cos theta, v sin theta), theta quadratic in time: exact to round-off
 // for the sample times used (the integrand's phase changes by at most omega_max T_s).
+//
+// The controller is told the encoders' resolution as bands (TrackingContext::heading_band_rad and
+// position_band_m). Odometry starts from the true pose; its heading is (R/l_A) times the change of the
+// wheel-angle difference since the first reading, its distance travelled R/2 times the change of their sum.
+// Each reading is quantised down by less than one count c, so the change of each wheel's error lies in
+// (-c, c): the heading's in (-2c, 2c) R/l_A, the distance's in (-c, c) R. With encoder noise sigma (four
+// readings enter) each band adds three standard deviations: 3 (2 sigma) R/l_A and 3 sigma R. The position
+// also drifts with the heading error (at most 2c R/l_A per metre travelled), which no band bounds.
 #include <cstdint>
 #include <vector>
 
