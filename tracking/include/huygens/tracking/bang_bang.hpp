@@ -37,11 +37,26 @@
 //    C_x up to 20 % of the bound lands in about 4 s without overshoot and stays within 10 um; 30 % lands,
 //    then drifts by millimetres; 50 % and more overshoot into a limit cycle of 1-3 cm. The default band is
 //    [5 %, 20 %] of the bound.
+//  * Sensor resolution. The near-zero gain 1/(settle_samples T) turns every jump of the odometry pose into a
+//    kick of the command: with 4096-count encoders the heading estimate jitters by a count of wheel
+//    difference (R 2 pi / (4096 l_A), 0.19 mrad on the paper's robot) every sample, and the command's
+//    acceleration alternated sign at the sample rate (78,168 alternations on the 200 campaign paths). The
+//    laws therefore see a BandedPose: the robot's own motion (which the drives follow exactly), kept within
+//    the bands the encoders guarantee around the odometry (TrackingContext; derived in simulator.hpp) and
+//    projected onto them when it leaves them. With the motion exact it never leaves them, so the law sees
+//    what ideal encoders would show; with slip it stays within the sensor's resolution of the odometry.
+//  * Feedforward over the sample. The command is reached at the end of the sample, so the target's change
+//    over the sample (its v and omega at t + T minus at t) is fed forward; the sampled law works on the
+//    rates relative to the target's. Without it the robot reacts one sample late at each corner of the
+//    target's omega profile (a +,-,+ of the acceleration there).
 //  * The bounds (10) divide by the target speed. With v = max(|v_t|, v_floor) the curve is defined whenever
 //    the target moves; while the target is at rest or turns in place (|v_t| < v_rest) the landing curve is
 //    undefined. A differential drive can still reach the target's point: it parks (turns toward the point,
 //    drives to it with the sampled law on the distance, within park_enter / park_leave), then takes the
-//    target's heading (theta_p = phi_t, omega_p = omega_t) with the same sampled laws.
+//    target's heading (theta_p = phi_t, omega_p = omega_t) with the same sampled laws. While the target rests
+//    the linear law drives along the robot's own heading toward the foot of the target's point on it (the
+//    distance never grows); e_x, along the target's heading, pushed a robot that faced across it out of the
+//    parking band and back in, a limit cycle seen on 5 of the 200 campaign paths.
 #include <string>
 
 #include "huygens/tracking/controller.hpp"
