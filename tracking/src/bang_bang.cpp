@@ -116,7 +116,7 @@ Twist BangBangTracker::step(const TrackingContext& ctx) {
     parking_ = !turning && dist > (parking_ ? gains_.park_leave_m : gains_.park_enter_m);
     // Not parking: drive only along the robot's own heading toward the point's foot on it (the distance then
     // never grows). e_x, along the target's heading, would push a robot that faces across it sideways, out of
-    // the parking band and back in: a limit cycle at the end of every path whose last park left it turned.
+    // the parking band and back in: a limit cycle at full omega (seen at the end of 5 of the 200 campaign paths).
     e_long = dx * std::cos(estimate.theta_rad) + dy * std::sin(estimate.theta_rad);
     if (parking_) {
       double bearing = wrap_angle(std::atan2(dy, dx) - estimate.theta_rad), direction = 1.0;
