@@ -37,11 +37,26 @@
 //    C_x up to 20 % of the bound lands in about 4 s without overshoot and stays within 10 um; 30 % lands,
 //    then drifts by millimetres; 50 % and more overshoot into a limit cycle of 1-3 cm. The default band is
 //    [5 %, 20 %] of the bound.
+//  * Sensor resolution. The near-zero gain 1/(settle_samples T) turns every jump of the odometry pose into a
+//    kick of the command: with 4096-count encoders the heading estimate jitters by a count of wheel
+//    difference (R 2 pi / (4096 l_A), 0.19 mrad on the paper's robot) every sample, and the command's
+//    acceleration alternated sign at the sample rate (78,168 alternations on the 200 campaign paths). The
+//    laws therefore see a BandedPose: the robot's own motion (which the drives follow exactly), kept within
+//    the bands the encoders guarantee around the odometry (TrackingContext; derived in simulator.hpp) and
+//    projected onto them when it leaves them. With the motion exact it never leaves them, so the law sees
+//    what ideal encoders would show; with slip it stays within the sensor's resolution of the odometry.
+//  * Feedforward over the sample. The command is reached at the end of the sample, so the target's change
+//    over the sample (its v and omega at t + T minus at t) is fed forward; the sampled law works on the
+//    rates relative to the target's. Without it the robot reacts one sample late at each corner of the
+//    target's omega profile (a +,-,+ of the acceleration there).
 //  * The bounds (10) divide by the target speed. With v = max(|v_t|, v_floor) the curve is defined whenever
 //    the target moves; while the target is at rest or turns in place (|v_t| < v_rest) the landing curve is
 //    undefined. A differential drive can still reach the target's point: it parks (turns toward the point,
 //    drives to it with the sampled law on the distance, within park_enter / park_leave), then takes the
-//    target's heading (theta_p = phi_t, omega_p = omega_t) with the same sampled laws.
+//    target's heading (theta_p = phi_t, omega_p = omega_t) with the same sampled laws. While the target rests
+//    the linear law drives along the robot's own heading toward the foot of the target's point on it (the
+//    distance never grows); e_x, along the target's heading, pushed a robot that faced across it out of the
+//    parking band and back in, a limit cycle seen on 5 of the 200 campaign paths.
 #include <string>
 
 #include "huygens/tracking/controller.hpp"
@@ -79,16 +94,41 @@ struct LandingCurve {
 /// Within `layer_m` of the line the offset is replaced by its chord k |e_y| (k = offset(layer)/layer).
 LandingCurve landing_curve(double e_y, double cx, double layer_m = 0.0);
 
+/// The pose the laws use: the robot's own motion, kept within the band the sensor guarantees around the
+/// measurement. Each sample the prediction advances along the drives' motion (v and omega ramp linearly
+/// between consecutive commands, which the drives follow exactly, controller.hpp; 3-point Gauss-Legendre
+/// along the ramp); while it lies within the bands around the measured pose it is kept, otherwise it is
+/// projected onto them (heading: an interval; position: a disc). While the true pose lies in the bands, a
+/// projection never moves the estimate away from it: the error never grows and the sum of all corrections is
+/// at most the first error; and the estimate never leaves the bands around the measurement, whatever the
+/// motion does (slip, an unmodelled disturbance, odometry drift). Bands of 0 (exact or unknown sensor): the
+/// measurement itself.
+class BandedPose {
+ public:
+  void reset() { started_ = false; }
+  /// measured: the odometry pose (heading unwrapped); now: the robot's twist now; returns the estimate.
+  const Pose2& update(const Pose2& measured, const Twist& now, double dt_s, double heading_band_rad, double position_band_m);
+
+ private:
+  bool started_ = false;
+  Pose2 pose_;
+  Twist twist_;
+};
+
 class BangBangTracker final : public KinematicController {
  public:
   explicit BangBangTracker(const BangBangGains& gains = {}) : gains_(gains) {}
   std::string name() const override { return "bang_bang"; }
-  void reset() override { parking_ = false; }
+  void reset() override {
+    parking_ = false;
+    pose_.reset();
+  }
   Twist step(const TrackingContext& ctx) override;
 
  private:
   BangBangGains gains_;
   bool parking_ = false;
+  BandedPose pose_;
 };
 
 }  // namespace huygens
