@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
       huygens::add_simulate_log_command(app),
       huygens::add_excite_command(app),
       huygens::add_identify_command(app),
+      huygens::add_fleet_command(app),
   };
 
   if (argc > 1 && argv[1][0] != '-' && !is_command(commands, argv[1])) {

@@ -11,6 +11,7 @@
 #include <functional>
 #include <vector>
 
+#include "scenario_fleet.hpp"
 #include "scenario_robot.hpp"
 #include "scenario_tracking.hpp"
 #include "yaml_schema.hpp"
@@ -60,6 +61,8 @@ TransitionMode read_transitions(const YAML::Node& root) {
   fail(node, "transitions '" + text + "' must be 'clothoid' or 'stop'");
 }
 
+}  // namespace
+
 /// One entry of `path:`, a single-key map such as `- arc: {radius: 1, angle_deg: 90}`; `index` is 1-based.
 SegmentSpec read_segment(const YAML::Node& item, int index) {
   const std::string at = "segment " + std::to_string(index);
@@ -105,6 +108,8 @@ SegmentSpec read_segment(const YAML::Node& item, int index) {
   return seg;
 }
 
+namespace {
+
 std::vector<SegmentSpec> read_path(const YAML::Node& root) {
   const YAML::Node path = require_key(root, "path", kTopLevel);
   if (!path.IsSequence()) fail(key_node(root, "path"), "path must be a list of segments, got " + schema::kind_of(path));
@@ -119,16 +124,17 @@ Scenario read_scenario(const YAML::Node& root, const std::string& source) {
   if (!root.IsMap()) {
     fail(root, "a scenario is a map with keys robot, limits, start, transitions, path, reference, tracking; got " + schema::kind_of(root));
   }
-  check_keys(root, {"robot", "limits", "start", "transitions", "path", "reference", "tracking"}, kTopLevel, root);
+  check_keys(root, {"robot", "limits", "start", "transitions", "path", "reference", "tracking", "fleet"}, kTopLevel, root);
   Scenario s;
   s.source = source;
   s.robot = read_robot(root);
   s.limits = read_limits(root);
   s.path.start = read_start(root);
   s.path.transitions = read_transitions(root);
-  s.path.segments = read_path(root);
+  if (!root["fleet"] || root["path"]) s.path.segments = read_path(root);  // a fleet's robots have their own paths
   s.time_law = read_time_law(root);
   s.tracking = read_tracking(root, s.limits);
+  if (root["fleet"]) s.fleet = read_fleet(root, s);
   return s;
 }
 

@@ -129,4 +129,19 @@ struct TuneCommandOptions {
 int run_tune(const TuneCommandOptions& options, std::ostream& out, std::ostream& err);
 Command add_tune_command(CLI::App& app);
 
+/// `huygens fleet SCENARIO.yaml -o OUTDIR [--delay S] [--duration S] [--no-plot]`: docs/cli.md, docs/fleet.md.
+struct FleetCommandOptions {
+  std::string scenario;                 ///< scenario file with a `fleet:` block (docs/scenario.md)
+  std::string out_dir;                  ///< created only when the files are about to be written
+  std::optional<double> delay_s;        ///< overrides fleet.communication.delay, >= 0
+  std::optional<double> duration_s;     ///< overrides fleet.duration, > 0
+  bool plot = true;                     ///< write fleet.png and fleet.svg
+};
+
+/// Simulates the fleet and writes OUTDIR/{robot_<id>.csv..., coordination.csv, summary.json, fleet.png, fleet.svg},
+/// all or none. Returns 0, 2 (bad input, nothing written) or 4 when the run diverged (files written, summary
+/// status "diverged").
+int run_fleet(const FleetCommandOptions& options, std::ostream& out, std::ostream& err);
+Command add_fleet_command(CLI::App& app);
+
 }  // namespace huygens

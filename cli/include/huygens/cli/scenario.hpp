@@ -10,6 +10,7 @@
 #include "huygens/model/status.hpp"
 #include "huygens/planner/path_spec.hpp"
 #include "huygens/tracking/controllers.hpp"
+#include "huygens/tracking/fleet.hpp"
 #include "huygens/tracking/simulator.hpp"
 #include "huygens/tracking/synchronization.hpp"
 
@@ -53,6 +54,7 @@ struct Scenario {
   PathSpec path;               ///< `start:`, `path:` and `transitions:`
   TrackingSettings tracking;   ///< `tracking:` block
   std::optional<TimeLawSpec> time_law;  ///< `reference.time_law`
+  std::optional<FleetOptions> fleet;    ///< `fleet:` block (huygens fleet; `path` is then optional)
 };
 
 struct ScenarioResult {

@@ -1,0 +1,300 @@
+// The scenario keys of `huygens fleet` (docs/scenario.md "fleet", docs/fleet.md): robots with their paths and
+// starts, the communication graph (connectivity checked here), gains, the leader's speed, the formation schedule,
+// noise, friction, communication delay and loss, and the divergence bounds.
+#include "scenario_fleet.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "huygens/planner/path_builder.hpp"
+#include "huygens/tracking/fleet_graph.hpp"
+#include "yaml_schema.hpp"
+
+namespace huygens {
+namespace {
+
+using schema::check_keys;
+using schema::fail;
+using schema::key_node;
+using schema::Number;
+using schema::read_angle;
+using schema::read_number;
+using schema::read_positive;
+using schema::require;
+
+constexpr const char* kFleet = "fleet";
+
+double read_nonnegative(const YAML::Node& map, const std::string& key, const std::string& ctx, const std::string& unit,
+                        double fallback) {
+  const Number x = read_number(map, key, ctx, unit, fallback);
+  require(x.value >= 0.0, x, ctx, "must be >= 0");
+  return x.value;
+}
+
+bool read_bool(const YAML::Node& map, const std::string& key, const std::string& ctx, bool fallback) {
+  const YAML::Node node = map[key];
+  if (!node) return fallback;
+  bool value = false;
+  if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) {
+    fail(node, ctx + ": " + key + " '" + (node.IsScalar() ? node.Scalar() : schema::kind_of(node)) +
+                   "' must be true or false");
+  }
+  return value;
+}
+
+Pose2 read_pose(const YAML::Node& map, const std::string& key, const std::string& ctx) {
+  const YAML::Node node = map[key];
+  if (!node) return {};
+  const std::string c = ctx + "." + key;
+  check_keys(node, {"x", "y", "theta", "theta_deg"}, c, key_node(map, key));
+  return {read_number(node, "x", c, "m", 0.0).value, read_number(node, "y", c, "m", 0.0).value,
+          read_angle(node, "theta", c, 0.0).value};
+}
+
+/// A robot's path: a single-key map {line | sinusoid | tanh | circle | segments: ...}.
+FleetPath read_fleet_path(const YAML::Node& robot, const std::string& ctx, const Scenario& scenario) {
+  const YAML::Node node = schema::require_key(robot, "path", ctx);
+  const std::string pctx = ctx + ".path";
+  if (!node.IsMap() || node.size() != 1) {
+    fail(key_node(robot, "path"), pctx + " must be one entry such as 'sinusoid: {amplitude: 10, wavenumber: 0.1}' "
+                                         "or 'segments: [...]', got " + schema::kind_of(node));
+  }
+  const YAML::Node type_node = node.begin()->first;
+  const YAML::Node body = node.begin()->second;
+  const std::string type = type_node.Scalar();
+  const std::string c = pctx + " (" + type + ")";
+  FleetPath p;
+  if (type == "line") {
+    check_keys(body, {"x0", "y0", "heading", "heading_deg"}, c, type_node);
+    p.type = FleetPathType::kLine;
+    p.x0_m = read_number(body, "x0", c, "m", 0.0).value;
+    p.y0_m = read_number(body, "y0", c, "m", 0.0).value;
+    p.theta0_rad = read_angle(body, "heading", c, 0.0).value;
+  } else if (type == "sinusoid" || type == "tanh") {
+    check_keys(body, {"amplitude", "wavenumber", "phase", "phase_deg", "x0", "y0"}, c, type_node);
+    p.type = type == "sinusoid" ? FleetPathType::kSinusoid : FleetPathType::kTanh;
+    p.amplitude_m = read_number(body, "amplitude", c, "m").value;
+    p.wavenumber = read_number(body, "wavenumber", c, "rad/m").value;
+    if (type == "tanh" && (body["phase"] || body["phase_deg"])) fail(type_node, c + ": a tanh path has no phase");
+    p.phase_rad = read_angle(body, "phase", c, 0.0).value;
+    p.x0_m = read_number(body, "x0", c, "m", 0.0).value;
+    p.y0_m = read_number(body, "y0", c, "m", 0.0).value;
+  } else if (type == "circle") {
+    check_keys(body, {"cx", "cy", "radius", "rate", "phase", "phase_deg"}, c, type_node);
+    p.type = FleetPathType::kCircle;
+    p.cx_m = read_number(body, "cx", c, "m", 0.0).value;
+    p.cy_m = read_number(body, "cy", c, "m", 0.0).value;
+    p.radius_m = read_positive(body, "radius", c, "m");
+    const Number rate = read_number(body, "rate", c, "rad/m", 1.0 / p.radius_m);
+    require(rate.value != 0.0, rate, c, "must be nonzero");
+    p.rate = rate.value;
+    p.phase_rad = read_angle(body, "phase", c, 0.0).value;
+  } else if (type == "segments") {
+    if (!body.IsSequence() || body.size() == 0) fail(type_node, c + " must be a non-empty list of segments");
+    PathSpec spec;
+    spec.start = read_pose(robot, "path_start", ctx);
+    spec.transitions = scenario.path.transitions;
+    int index = 0;
+    for (const YAML::Node& item : body) spec.segments.push_back(read_segment(item, ++index));
+    const BuildPathResult built = build_path(spec, scenario.limits);
+    if (!built.status.ok()) fail(type_node, c + ": " + built.status.message);
+    p.type = FleetPathType::kComposite;
+    p.composite = built.path;
+  } else {
+    fail(type_node, pctx + ": unknown path type '" + type + "'" +
+                        schema::suggestion(type, {"line", "sinusoid", "tanh", "circle", "segments"}, "path types"));
+  }
+  return p;
+}
+
+/// `graph`: line | ring | complete, or a list of [i, j] pairs of 1-based robot ids; must be connected.
+std::vector<std::pair<int, int>> read_graph(const YAML::Node& fleet, int n) {
+  const YAML::Node node = schema::require_key(fleet, "graph", kFleet);
+  const std::string ctx = "fleet.graph";
+  std::vector<std::pair<int, int>> edges;
+  if (node.IsScalar()) {
+    const std::string name = node.Scalar();
+    if (name == "line") edges = line_edges(n);
+    else if (name == "ring") edges = ring_edges(n);
+    else if (name == "complete") edges = complete_edges(n);
+    else fail(node, ctx + ": unknown graph '" + name + "'" + schema::suggestion(name, {"line", "ring", "complete"}, "graphs") +
+                        ", or give a list of edges [[1, 2], ...]");
+  } else if (node.IsSequence()) {
+    for (const YAML::Node& e : node) {
+      int a = 0, b = 0;
+      if (!e.IsSequence() || e.size() != 2 || !YAML::convert<int>::decode(e[0], a) ||
+          !YAML::convert<int>::decode(e[1], b)) {
+        fail(e, ctx + ": an edge is a pair of robot ids such as [1, 2], got " + schema::kind_of(e));
+      }
+      if (a < 1 || b < 1 || a > n || b > n) {
+        fail(e, ctx + ": edge [" + std::to_string(a) + ", " + std::to_string(b) + "] names a robot outside 1.." +
+                    std::to_string(n));
+      }
+      edges.emplace_back(a - 1, b - 1);
+    }
+  } else {
+    fail(key_node(fleet, "graph"), ctx + " must be line, ring, complete or a list of edges, got " + schema::kind_of(node));
+  }
+  CommGraph graph;
+  if (const Status s = CommGraph::Make(n, edges, &graph); !s.ok()) fail(node, "fleet." + s.message);
+  if (const std::vector<int> cut = graph.unreachable(); !cut.empty()) {
+    fail(node, ctx + ": the graph is not connected: robot " + std::to_string(cut.front() + 1) +
+                   " cannot be reached from robot 1 (" + std::to_string(cut.size()) + " robot(s) cut off)");
+  }
+  return edges;
+}
+
+void read_gains(const YAML::Node& fleet, FleetOptions* o) {
+  const YAML::Node g = fleet["gains"];
+  if (!g) return;
+  const std::string c = "fleet.gains";
+  check_keys(g, {"k1", "k2", "k3", "k_wheel", "k_xi", "k_cc", "gamma"}, c, key_node(fleet, "gains"));
+  PathFollowingGains& p = o->path_following;
+  CoordinationGains& q = o->coordination;
+  p.k1_per_s = read_positive(g, "k1", c, "1/s", p.k1_per_s);
+  p.k2_per_m2 = read_positive(g, "k2", c, "1/m^2", p.k2_per_m2);
+  p.k3_per_s = read_positive(g, "k3", c, "1/s", p.k3_per_s);
+  p.k_wheel_per_s = read_positive(g, "k_wheel", c, "1/s", p.k_wheel_per_s);
+  q.k_xi_per_s = read_positive(g, "k_xi", c, "1/s", q.k_xi_per_s);
+  q.k_cc_per_s2 = read_positive(g, "k_cc", c, "1/s^2", q.k_cc_per_s2);
+  q.gamma = read_positive(g, "gamma", c, "", q.gamma);
+}
+
+void read_leader(const YAML::Node& fleet, LeaderSpeed* l) {
+  const YAML::Node node = fleet["leader"];
+  if (!node) return;
+  const std::string c = "fleet.leader";
+  check_keys(node, {"theta", "w", "estimate", "theta_hat0"}, c, key_node(fleet, "leader"));
+  l->theta = read_number(node, "theta", c, "", l->theta).value;
+  if (const YAML::Node w = node["w"]) {
+    const std::string wc = c + ".w";
+    check_keys(w, {"constant", "amplitude", "frequency", "phase", "phase_deg"}, wc, key_node(node, "w"));
+    l->w0 = read_number(w, "constant", wc, "", 0.0).value;
+    l->w_amplitude = read_number(w, "amplitude", wc, "", 0.0).value;
+    l->w_frequency_radps = read_number(w, "frequency", wc, "rad/s", 0.0).value;
+    l->w_phase_rad = read_angle(w, "phase", wc, 0.0).value;
+  }
+  l->followers_know_theta = !read_bool(node, "estimate", c, false);
+  l->theta_hat0 = read_number(node, "theta_hat0", c, "", 0.0).value;
+}
+
+void read_formation(const YAML::Node& fleet, int n, FormationSchedule* f) {
+  const YAML::Node node = fleet["formation"];
+  if (!node) return;
+  const std::string c = "fleet.formation";
+  check_keys(node, {"switch_duration", "schedule"}, c, key_node(fleet, "formation"));
+  f->switch_duration_s = read_positive(node, "switch_duration", c, "s", f->switch_duration_s);
+  const YAML::Node list = schema::require_key(node, "schedule", c);
+  if (!list.IsSequence() || list.size() == 0) fail(key_node(node, "schedule"), c + ".schedule must be a non-empty list");
+  int index = 0;
+  for (const YAML::Node& item : list) {
+    const std::string ic = c + ".schedule[" + std::to_string(++index) + "]";
+    check_keys(item, {"t", "offsets"}, ic, item);
+    FormationStep step;
+    const Number t = read_number(item, "t", ic, "s");
+    require(t.value >= 0.0, t, ic, "must be >= 0");
+    if (!f->steps.empty()) {
+      require(t.value >= f->steps.back().t_s + f->switch_duration_s, t, ic,
+              "must be at least switch_duration after the step before it (" + std::to_string(f->steps.back().t_s) + " s)");
+    }
+    step.t_s = t.value;
+    const YAML::Node offsets = schema::require_key(item, "offsets", ic);
+    if (!offsets.IsSequence() || static_cast<int>(offsets.size()) != n) {
+      fail(key_node(item, "offsets"), ic + ".offsets must be a list of " + std::to_string(n) + " numbers (one per robot), got " +
+                                          (offsets.IsSequence() ? std::to_string(offsets.size()) + " entries" : schema::kind_of(offsets)));
+    }
+    for (const YAML::Node& v : offsets) {
+      double x = 0.0;
+      if (!v.IsScalar() || !YAML::convert<double>::decode(v, x) || !std::isfinite(x)) {
+        fail(v, ic + ".offsets: '" + (v.IsScalar() ? v.Scalar() : schema::kind_of(v)) + "' is not a finite number");
+      }
+      step.offsets.push_back(x);
+    }
+    f->steps.push_back(step);
+  }
+}
+
+void read_disturbances(const YAML::Node& fleet, FleetOptions* o) {
+  if (const YAML::Node node = fleet["noise"]) {
+    const std::string c = "fleet.noise";
+    check_keys(node, {"position_variance", "position_std", "seed"}, c, key_node(fleet, "noise"));
+    if (node["position_variance"] && node["position_std"]) fail(node, c + ": give position_variance or position_std, not both");
+    if (node["position_variance"]) o->position_noise_std_m = std::sqrt(read_nonnegative(node, "position_variance", c, "m^2", 0.0));
+    else o->position_noise_std_m = read_nonnegative(node, "position_std", c, "m", 0.0);
+    o->noise_seed = static_cast<std::uint64_t>(read_nonnegative(node, "seed", c, "", 1.0));
+  }
+  if (const YAML::Node node = fleet["friction"]) {
+    const std::string c = "fleet.friction";
+    check_keys(node, {"a1", "b1", "a2", "b2"}, c, key_node(fleet, "friction"));
+    BodyFriction& f = o->plant.friction;
+    f.a1_N = read_nonnegative(node, "a1", c, "N", 0.0);
+    f.b1_Nspm = read_nonnegative(node, "b1", c, "N s/m", 0.0);
+    f.a2_Nm = read_nonnegative(node, "a2", c, "N m", 0.0);
+    f.b2_Nms = read_nonnegative(node, "b2", c, "N m s", 0.0);
+  }
+  if (const YAML::Node node = fleet["communication"]) {
+    const std::string c = "fleet.communication";
+    check_keys(node, {"delay", "packet_loss", "seed", "predict"}, c, key_node(fleet, "communication"));
+    o->channel.delay_s = read_nonnegative(node, "delay", c, "s", 0.0);
+    const Number loss = read_number(node, "packet_loss", c, "", 0.0);
+    require(loss.value >= 0.0 && loss.value < 1.0, loss, c, "must be in [0, 1)");
+    o->channel.packet_loss = loss.value;
+    o->channel.seed = static_cast<std::uint64_t>(read_nonnegative(node, "seed", c, "", 1.0));
+    o->predict_neighbours = read_bool(node, "predict", c, false);
+  }
+  if (const YAML::Node node = fleet["divergence"]) {
+    const std::string c = "fleet.divergence";
+    check_keys(node, {"position", "coordination"}, c, key_node(fleet, "divergence"));
+    o->divergence_position_m = read_positive(node, "position", c, "m", o->divergence_position_m);
+    o->divergence_coordination = read_positive(node, "coordination", c, "", o->divergence_coordination);
+  }
+}
+
+}  // namespace
+
+FleetOptions read_fleet(const YAML::Node& root, const Scenario& scenario) {
+  const YAML::Node fleet = root["fleet"];
+  check_keys(fleet, {"duration", "sample_time", "metrics_from", "robots", "graph", "gains", "leader", "formation",
+                     "noise", "friction", "communication", "divergence"},
+             kFleet, key_node(root, "fleet"));
+  FleetOptions o;
+  if (scenario.robot.dynamics) {
+    if (scenario.robot.dynamics->model != DynamicsModel::kUnicycle) {
+      fail(key_node(root, "robot"), "robot.dynamics: huygens fleet needs model unicycle (eq. (1) of the coordination "
+                                    "paper), got " + std::string(to_string(scenario.robot.dynamics->model)));
+    }
+    const double limit = o.plant.torque_limit_Nm;
+    o.plant = scenario.robot.dynamics->unicycle;
+    if (!std::isfinite(o.plant.torque_limit_Nm)) o.plant.torque_limit_Nm = limit;
+  }
+  o.limits = scenario.limits;
+  o.duration_s = read_positive(fleet, "duration", kFleet, "s", o.duration_s);
+  o.sample_time_s = read_positive(fleet, "sample_time", kFleet, "s", o.sample_time_s);
+  const Number from = read_number(fleet, "metrics_from", kFleet, "s", 0.5 * o.duration_s);
+  require(from.value >= 0.0 && from.value <= o.duration_s, from, kFleet, "must be within [0, duration]");
+  o.metrics_from_s = from.value;
+
+  const YAML::Node robots = schema::require_key(fleet, "robots", kFleet);
+  if (!robots.IsSequence() || robots.size() == 0) {
+    fail(key_node(fleet, "robots"), "fleet.robots must be a non-empty list of robots, got " + schema::kind_of(robots));
+  }
+  int index = 0;
+  for (const YAML::Node& r : robots) {
+    const std::string c = "fleet.robots[" + std::to_string(++index) + "]";
+    check_keys(r, {"start", "s0", "path", "path_start"}, c, r);
+    FleetRobotSpec spec;
+    spec.start = read_pose(r, "start", c);
+    spec.s0 = read_number(r, "s0", c, "", 0.0).value;
+    spec.path = read_fleet_path(r, c, scenario);
+    o.robots.push_back(spec);
+  }
+  const int n = static_cast<int>(o.robots.size());
+  o.edges = read_graph(fleet, n);
+  read_gains(fleet, &o);
+  read_leader(fleet, &o.leader);
+  read_formation(fleet, n, &o.formation);
+  read_disturbances(fleet, &o);
+  return o;
+}
+
+}  // namespace huygens
