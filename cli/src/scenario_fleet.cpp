@@ -254,8 +254,8 @@ void read_disturbances(const YAML::Node& fleet, FleetOptions* o) {
 
 FleetOptions read_fleet(const YAML::Node& root, const Scenario& scenario) {
   const YAML::Node fleet = root["fleet"];
-  check_keys(fleet, {"duration", "sample_time", "metrics_from", "robots", "graph", "gains", "leader", "formation",
-                     "noise", "friction", "communication", "divergence"},
+  check_keys(fleet, {"duration", "sample_time", "metrics_from", "torque_limit", "robots", "graph", "gains", "leader",
+                     "formation", "noise", "friction", "communication", "divergence"},
              kFleet, key_node(root, "fleet"));
   FleetOptions o;
   if (scenario.robot.dynamics) {
@@ -268,6 +268,7 @@ FleetOptions read_fleet(const YAML::Node& root, const Scenario& scenario) {
     if (!std::isfinite(o.plant.torque_limit_Nm)) o.plant.torque_limit_Nm = limit;
   }
   o.limits = scenario.limits;
+  o.plant.torque_limit_Nm = read_positive(fleet, "torque_limit", kFleet, "N m", o.plant.torque_limit_Nm);
   o.duration_s = read_positive(fleet, "duration", kFleet, "s", o.duration_s);
   o.sample_time_s = read_positive(fleet, "sample_time", kFleet, "s", o.sample_time_s);
   const Number from = read_number(fleet, "metrics_from", kFleet, "s", 0.5 * o.duration_s);

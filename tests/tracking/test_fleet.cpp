@@ -1,0 +1,314 @@
+// Coordinated path following (tracking/fleet.hpp, docs/fleet.md): consensus of the path parameters on seeded random
+// connected graphs of 2-50 robots, formation offsets reached, the leader's theta recovered under persistent
+// excitation, no command beyond its limit, smooth formation switches, and a delay beyond the threshold reported as
+// diverged.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "huygens/tracking/fleet.hpp"
+#include "huygens/tracking/fleet_graph.hpp"
+#include "support/random_paths.hpp"
+
+namespace huygens {
+namespace {
+
+constexpr double kConsensusTol = 1e-3;     // |s_i - s_j - (d_i - d_j)| at the end [units of s]
+constexpr double kPositionTol_m = 1e-2;    // robot-target distance at the end
+constexpr double kThetaTol = 1e-3;
+
+/// n robots on parallel lines 4 m apart, each starting at rest at its target (s0 random in [-5, 5]).
+FleetOptions parallel_lines(int n, std::mt19937_64& rng) {
+  FleetOptions o;
+  std::uniform_real_distribution<double> s0(-5.0, 5.0);
+  for (int i = 0; i < n; ++i) {
+    FleetRobotSpec r;
+    r.path.type = FleetPathType::kLine;
+    r.path.y0_m = 4.0 * i;
+    r.s0 = s0(rng);
+    r.start = {r.s0, r.path.y0_m, 0.0};
+    o.robots.push_back(r);
+  }
+  o.coordination = {2.0, 2.0, 1.0};
+  o.sample_time_s = 0.02;
+  o.max_step_s = 0.01;
+  o.metrics_from_s = 0.0;
+  return o;
+}
+
+void expect_within_limits(const FleetOptions& o, const FleetResult& r, const std::string& name) {
+  for (std::size_t i = 0; i < r.robots.size(); ++i) {
+    EXPECT_LE(r.robots[i].max_abs_tau_Nm, o.plant.torque_limit_Nm) << name << " robot " << i + 1;
+    EXPECT_LE(r.robots[i].max_abs_v_cmd_mps, o.limits.v_max_mps) << name << " robot " << i + 1;
+    EXPECT_LE(r.robots[i].max_abs_omega_cmd_radps, o.limits.omega_max_radps) << name << " robot " << i + 1;
+  }
+}
+
+/// Every pair, not only the edges: s_i - s_j - (d_i - d_j) at the end.
+double worst_pair_error(const FleetOptions& o, const FleetResult& r) {
+  double worst = 0.0;
+  const double t = r.end_time_s;
+  for (std::size_t i = 0; i < r.samples.size(); ++i) {
+    for (std::size_t j = i + 1; j < r.samples.size(); ++j) {
+      double di = 0, dj = 0, x = 0, y = 0;
+      o.formation.offset(static_cast<int>(i), t, &di, &x, &y);
+      o.formation.offset(static_cast<int>(j), t, &dj, &x, &y);
+      worst = std::max(worst, std::abs(r.samples[i].back().s - r.samples[j].back().s - (di - dj)));
+    }
+  }
+  return worst;
+}
+
+TEST(Fleet, ConsensusAndOffsetsOnRandomConnectedGraphs) {
+  const int cases = testing::random_case_count(6);
+  for (int c = 0; c < cases; ++c) {
+    std::mt19937_64 rng(1000 + c);
+    const int n = c == 0 ? 2 : c == 1 ? 50 : std::uniform_int_distribution<int>(2, 50)(rng);
+    FleetOptions o = parallel_lines(n, rng);
+    o.edges = random_connected_edges(n, n, 77 + c);
+    o.duration_s = 60.0;
+    const bool offsets = c % 2 == 1;
+    if (offsets) {
+      FormationStep step;
+      std::uniform_real_distribution<double> d(-3.0, 3.0);
+      for (int i = 0; i < n; ++i) step.offsets.push_back(d(rng));
+      o.formation.steps = {step};
+    }
+    const std::string name = "case " + std::to_string(c) + ": " + std::to_string(n) + " robots, " +
+                             std::to_string(o.edges.size()) + " edges" + (offsets ? ", offsets" : "");
+    const FleetResult r = simulate_fleet(o);
+    ASSERT_TRUE(r.status.ok()) << name << ": " << r.status.message;
+    EXPECT_LT(worst_pair_error(o, r), kConsensusTol) << name;
+    for (int i = 0; i < n; ++i) {
+      EXPECT_LT(r.robots[i].final_position_error_m, kPositionTol_m) << name << " robot " << i + 1;
+      EXPECT_NEAR(r.samples[i].back().s_dot, o.leader.v_L(r.end_time_s), kConsensusTol) << name;
+    }
+    expect_within_limits(o, r, name);
+  }
+}
+
+TEST(Fleet, LeaderThetaRecoveredUnderPersistentExcitation) {
+  const int cases = testing::random_case_count(3);
+  for (int c = 0; c < cases; ++c) {
+    std::mt19937_64 rng(2000 + c);
+    const int n = std::uniform_int_distribution<int>(2, 6)(rng);
+    FleetOptions o = parallel_lines(n, rng);
+    o.edges = random_connected_edges(n, n, 5 + c);
+    o.leader.theta = std::uniform_real_distribution<double>(1.0, 4.0)(rng);
+    o.leader.w0 = 0.0;
+    o.leader.w_amplitude = 1.0;       // w = sin t: persistently exciting (16)
+    o.leader.w_frequency_radps = 1.0;
+    o.leader.followers_know_theta = false;
+    o.leader.theta_hat0 = 0.0;
+    o.limits.v_max_mps = 6.0;
+    o.plant.torque_limit_Nm = 40.0;
+    o.duration_s = 150.0;  // the slowest seeded graphs need ~120 s to bring theta^ within 1e-3
+    const std::string name = "case " + std::to_string(c) + ": theta " + std::to_string(o.leader.theta);
+    const FleetResult r = simulate_fleet(o);
+    ASSERT_TRUE(r.status.ok()) << name << ": " << r.status.message;
+    for (int i = 1; i < n; ++i) EXPECT_NEAR(r.robots[i].final_theta_hat, o.leader.theta, kThetaTol) << name;
+    EXPECT_EQ(r.robots[0].final_theta_hat, o.leader.theta);  // the leader knows it
+    EXPECT_LT(worst_pair_error(o, r), kConsensusTol) << name;
+    expect_within_limits(o, r, name);
+  }
+}
+
+TEST(Fleet, WithoutExcitationThetaIsNotIdentified) {
+  // w = 0 from t = 0: the followers' estimate has nothing to learn from and stays where it started.
+  std::mt19937_64 rng(3);
+  FleetOptions o = parallel_lines(3, rng);
+  o.edges = line_edges(3);
+  o.leader = {};
+  o.leader.theta = 2.0;
+  o.leader.w0 = 0.0;
+  o.leader.followers_know_theta = false;
+  o.leader.theta_hat0 = 0.5;
+  o.duration_s = 20.0;
+  const FleetResult r = simulate_fleet(o);
+  ASSERT_TRUE(r.status.ok());
+  EXPECT_EQ(r.robots[1].final_theta_hat, 0.5);
+}
+
+/// Largest change of any torque between consecutive samples over [t0, t1].
+double max_torque_step(const FleetResult& r, double t0, double t1) {
+  double worst = 0.0;
+  for (const std::vector<FleetSample>& s : r.samples) {
+    for (std::size_t k = 1; k < s.size(); ++k) {
+      if (s[k].t_s < t0 || s[k].t_s > t1) continue;
+      worst = std::max({worst, std::abs(s[k].tau_left_Nm - s[k - 1].tau_left_Nm),
+                        std::abs(s[k].tau_right_Nm - s[k - 1].tau_right_Nm)});
+    }
+  }
+  return worst;
+}
+
+TEST(Fleet, FormationSwitchIsSmoothAndReached) {
+  std::mt19937_64 rng(4);
+  FleetOptions o = parallel_lines(3, rng);
+  for (FleetRobotSpec& r : o.robots) {
+    r.s0 = 0.0;
+    r.start.x_m = 0.0;
+  }
+  o.edges = complete_edges(3);
+  o.duration_s = 50.0;
+  o.sample_time_s = 0.01;
+  o.formation.steps = {{0.0, {0.0, 0.0, 0.0}}, {10.0, {3.0, 0.0, 0.0}}};
+  o.formation.switch_duration_s = 5.0;
+  const FleetResult smooth = simulate_fleet(o);
+  ASSERT_TRUE(smooth.status.ok()) << smooth.status.message;
+  EXPECT_LT(worst_pair_error(o, smooth), kConsensusTol);
+  EXPECT_NEAR(smooth.samples[0].back().s - smooth.samples[1].back().s, 3.0, kConsensusTol);
+  // The same switch made abruptly (over one sample) jumps the torques; the smooth one keeps each step small.
+  FleetOptions abrupt = o;
+  abrupt.formation.switch_duration_s = o.sample_time_s;
+  const FleetResult jump = simulate_fleet(abrupt);
+  const double smooth_step = max_torque_step(smooth, 9.0, 20.0), jump_step = max_torque_step(jump, 9.0, 20.0);
+  EXPECT_LT(smooth_step, 0.05 * jump_step) << "smooth " << smooth_step << " N m, abrupt " << jump_step << " N m";
+  EXPECT_LT(smooth_step, 0.05);  // N m per sample
+}
+
+TEST(Fleet, DelayBeyondThresholdDiverges) {
+  // Three robots on parallel lines, complete graph, k_xi = 0.5, k_cc = 1: the linear analysis of docs/fleet.md puts
+  // the threshold at tau* = 0.581 s. Below it the coordination converges, beyond it the run is reported diverged.
+  std::mt19937_64 rng(5);
+  FleetOptions o = parallel_lines(3, rng);
+  o.robots[0].s0 = o.robots[0].start.x_m = 0.0;
+  o.robots[1].s0 = o.robots[1].start.x_m = 6.0;
+  o.robots[2].s0 = o.robots[2].start.x_m = -6.0;
+  o.edges = complete_edges(3);
+  o.coordination.k_xi_per_s = 0.5;
+  o.coordination.k_cc_per_s2 = 1.0;
+  o.sample_time_s = 0.01;
+  o.duration_s = 120.0;
+  o.divergence_coordination = 30.0;
+  o.channel.delay_s = 0.3;
+  const FleetResult stable = simulate_fleet(o);
+  ASSERT_TRUE(stable.status.ok()) << stable.status.message;
+  EXPECT_LT(std::abs(stable.edges[0].final_error), 1e-3);
+  o.channel.delay_s = 0.7;
+  const FleetResult unstable = simulate_fleet(o);
+  EXPECT_TRUE(unstable.diverged);
+  EXPECT_EQ(unstable.status.code, StatusCode::kNotConverged);
+  EXPECT_NE(unstable.status.message.find("coordination error"), std::string::npos) << unstable.status.message;
+  // Predicting the neighbours' s_j from their s_j' (the message's optional field) removes most of the delay's effect.
+  o.predict_neighbours = true;
+  const FleetResult predicted = simulate_fleet(o);
+  EXPECT_TRUE(predicted.status.ok()) << predicted.status.message;
+}
+
+TEST(Fleet, DisconnectedGraphIsBadInput) {
+  std::mt19937_64 rng(6);
+  FleetOptions o = parallel_lines(4, rng);
+  o.edges = {{0, 1}, {2, 3}};
+  const FleetResult r = simulate_fleet(o);
+  EXPECT_EQ(r.status.code, StatusCode::kBadInput);
+  EXPECT_NE(r.status.message.find("not connected"), std::string::npos) << r.status.message;
+}
+
+TEST(Fleet, PacketLossLeavesALagUnlessNeighboursArePredicted) {
+  // A lost message leaves the receiver with a neighbour's s_j that lags by about v_L times its age: the coordination
+  // error keeps fluctuating at that size. Predicting s_j + s_j' (t - stamp) from the message removes the lag.
+  std::mt19937_64 rng(8);
+  FleetOptions o = parallel_lines(3, rng);
+  o.edges = line_edges(3);
+  o.channel.packet_loss = 0.3;
+  o.sample_time_s = 0.01;
+  o.duration_s = 60.0;
+  o.metrics_from_s = 30.0;
+  const FleetResult lagged = simulate_fleet(o);
+  ASSERT_TRUE(lagged.status.ok()) << lagged.status.message;
+  EXPECT_GT(lagged.messages_lost, 1000);
+  EXPECT_GT(lagged.edges[0].max_abs_error, kConsensusTol);
+  EXPECT_LT(lagged.edges[0].max_abs_error, 0.1);  // a few samples' travel at v_L = 1 m/s
+  o.predict_neighbours = true;
+  const FleetResult predicted = simulate_fleet(o);
+  ASSERT_TRUE(predicted.status.ok()) << predicted.status.message;
+  EXPECT_LT(predicted.edges[0].max_abs_error, kConsensusTol);
+}
+
+TEST(Fleet, NoiseAndFrictionKeepTheFormation) {
+  std::mt19937_64 rng(7);
+  FleetOptions o = parallel_lines(3, rng);
+  o.edges = line_edges(3);
+  o.position_noise_std_m = std::sqrt(0.2);
+  o.plant.friction = {0.05, 0.01, 0.25, 0.3};
+  o.sample_time_s = 0.01;
+  o.duration_s = 60.0;
+  o.metrics_from_s = 30.0;
+  const FleetResult r = simulate_fleet(o);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_LT(worst_pair_error(o, r), kConsensusTol);
+  for (const FleetRobotMetrics& m : r.robots) {
+    EXPECT_LT(m.rms_position_error_m, 0.2);  // bounded (UUB), well below the noise's std 0.45 m
+    EXPECT_GT(m.rms_position_error_m, 1e-3); // and not zero: the noise does reach the robots
+  }
+  expect_within_limits(o, r, "noise");
+}
+
+TEST(FleetGraph, AdjacencyAndConnectivity) {
+  CommGraph g;
+  ASSERT_TRUE(CommGraph::Make(5, ring_edges(5), &g).ok());
+  EXPECT_TRUE(g.connected());
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(g.degree(i), 2);
+  ASSERT_TRUE(CommGraph::Make(4, {{0, 1}, {2, 3}}, &g).ok());
+  EXPECT_FALSE(g.connected());
+  EXPECT_EQ(g.unreachable(), (std::vector<int>{2, 3}));
+  EXPECT_EQ(CommGraph::Make(3, {{0, 0}}, &g).code, StatusCode::kBadInput);
+  EXPECT_EQ(CommGraph::Make(3, {{0, 1}, {1, 0}}, &g).code, StatusCode::kBadInput);
+  EXPECT_EQ(CommGraph::Make(3, {{0, 3}}, &g).code, StatusCode::kBadInput);
+  for (int seed = 0; seed < 20; ++seed) {
+    const int n = 2 + seed * 2;
+    ASSERT_TRUE(CommGraph::Make(n, random_connected_edges(n, n / 2, seed), &g).ok());
+    EXPECT_TRUE(g.connected()) << seed;
+  }
+}
+
+TEST(FleetChannel, DelayAndLoss) {
+  CommGraph g;
+  ASSERT_TRUE(CommGraph::Make(2, {{0, 1}}, &g).ok());
+  MessageChannel ch(g, {0.05, 0.0, 1}, {{1, 0.0, 10.0}, {2, 0.0, 20.0}});
+  EXPECT_EQ(ch.latest(1, 0).s, 10.0);  // the hand-shake value
+  for (int k = 0; k <= 10; ++k) {
+    const double t = 0.01 * k;
+    ch.send(0, {1, t, 100.0 + k});
+    ch.deliver(t);
+    // At t the receiver holds what was sent at t - 0.05 (or the hand-shake before that).
+    EXPECT_EQ(ch.latest(1, 0).s, k >= 5 ? 100.0 + (k - 5) : 10.0) << "t = " << t;
+  }
+  MessageChannel lossy(g, {0.0, 0.25, 9}, {{1, 0.0, 0.0}, {2, 0.0, 0.0}});
+  const int sent = 20000;
+  for (int k = 0; k < sent; ++k) lossy.send(0, {1, 0.0, 0.0});
+  EXPECT_NEAR(static_cast<double>(lossy.lost()) / sent, 0.25, 0.015);
+}
+
+TEST(FleetPath, DerivativesMatchFiniteDifferences) {
+  std::vector<FleetPath> paths(4);
+  paths[0].type = FleetPathType::kSinusoid;
+  paths[0].amplitude_m = 10.0;
+  paths[0].wavenumber = 0.1;
+  paths[0].phase_rad = 0.3;
+  paths[1].type = FleetPathType::kTanh;
+  paths[1].amplitude_m = 20.0;
+  paths[1].wavenumber = 0.1;
+  paths[2].type = FleetPathType::kCircle;
+  paths[2].radius_m = 20.0;
+  paths[2].rate = -0.04;
+  paths[3].type = FleetPathType::kLine;
+  paths[3].theta0_rad = 0.7;
+  const double h = 1e-4;
+  for (const FleetPath& p : paths) {
+    for (double s : {-7.0, 0.0, 3.0, 12.5, 40.0}) {
+      const PathGeometry g = p.eval(s), gp = p.eval(s + h), gm = p.eval(s - h);
+      const std::string at = std::string(to_string(p.type)) + " at s = " + std::to_string(s);
+      EXPECT_NEAR(g.sigma, std::hypot(gp.x_m - gm.x_m, gp.y_m - gm.y_m) / (2 * h), 1e-6) << at;
+      EXPECT_NEAR(g.dsigma, (gp.sigma - gm.sigma) / (2 * h), 1e-6) << at;
+      EXPECT_NEAR(g.dpsi, std::remainder(gp.psi_rad - gm.psi_rad, 2 * M_PI) / (2 * h), 1e-6) << at;
+      EXPECT_NEAR(g.ddpsi, (gp.dpsi - gm.dpsi) / (2 * h), 1e-6) << at;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace huygens
