@@ -130,8 +130,8 @@ plot::Figure fleet_figure(const std::string& scenario_file, const FleetOptions& 
   plot::Figure f;
   f.rows = 4;
   f.cols = 2;
-  f.width_px = 1600;
-  f.height_px = 1000;
+  f.width_px = 1280;  // keeps the PNG near 100 kB
+  f.height_px = 800;
   f.title = "huygens fleet: " + plot::literal(std::filesystem::path(scenario_file).filename().string()) + " — " +
             (r.diverged ? "diverged" : "ok") + ", τ = " + plot::number_text("%g", o.channel.delay_s) + " s";
   const double t_end = r.end_time_s > 0.0 ? r.end_time_s : o.duration_s;
