@@ -35,7 +35,7 @@ TEST(FleetCli, AdaptiveExampleWritesEveryFileAndRecoversTheta) {
   }
   CsvTable robot;
   ASSERT_TRUE(read_csv(out + "/robot_2.csv", &robot).ok());
-  for (const char* c : {"t", "x", "y", "theta", "x_d", "y_d", "theta_d", "e_x", "e_y", "e_theta", "v", "omega",
+  for (const char* c : {"t", "x", "y", "theta", "x_ref", "y_ref", "theta_ref", "e_x", "e_y", "e_theta", "v", "omega",
                         "tau_left", "tau_right", "v_cmd", "omega_cmd", "s", "s_dot", "xi", "theta_hat", "v_L_hat"}) {
     EXPECT_NE(robot.column(c), nullptr) << c;
   }
@@ -56,7 +56,7 @@ TEST(FleetCli, AdaptiveExampleWritesEveryFileAndRecoversTheta) {
 TEST(FleetCli, EveryExampleRuns) {
   testing::TempDir dir("fleet_examples");
   for (const char* e : {"fleet_sinusoid_inline.yaml", "fleet_circles_reconfigure.yaml", "fleet_noise_friction.yaml",
-                        "fleet_delay.yaml"}) {
+                        "fleet_delay.yaml", "fleet_composite.yaml"}) {
     const RunResult r = testing::run_huygens(dir, std::string("fleet ") + example(e) + " -o " + dir.file(e) + " --no-plot");
     EXPECT_EQ(r.exit_code, 0) << e << ": " << r.err;
     EXPECT_EQ(read_json(dir.file(e) + "/summary.json")["status"], "ok") << e;
