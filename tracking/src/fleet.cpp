@@ -1,6 +1,7 @@
 #include "huygens/tracking/fleet.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -50,6 +51,36 @@ struct Rms {
   }
   double rms() const { return n > 0 ? std::sqrt(sum2 / static_cast<double>(n)) : 0.0; }
 };
+
+/// The recorded sample of one robot at t; `errors` = (e_x, e_y, e_theta) of (4), `psi_d` the unwrapped target heading.
+FleetSample make_sample(double t, const Body& b, const PathGeometry& g, double psi_d, const std::array<double, 3>& errors,
+                        const PathFollowingCommand& cmd, const CoordinationState& x, const CoordinationRates& rates,
+                        double d, const UnicycleDynamics& plant) {
+  FleetSample smp;
+  smp.t_s = t;
+  smp.truth = {b.x, b.y, b.psi};
+  smp.x_d_m = g.x_m;
+  smp.y_d_m = g.y_m;
+  smp.theta_d_rad = psi_d;
+  smp.e_x_m = errors[0];
+  smp.e_y_m = errors[1];
+  smp.e_theta_rad = errors[2];
+  smp.v_mps = 0.5 * plant.wheel_radius_m * (b.wl + b.wr);
+  smp.omega_radps = (plant.wheel_radius_m / (2.0 * plant.half_track_m)) * (b.wr - b.wl);
+  smp.w_left_radps = b.wl;
+  smp.w_right_radps = b.wr;
+  smp.tau_left_Nm = cmd.tau_left_Nm;
+  smp.tau_right_Nm = cmd.tau_right_Nm;
+  smp.v_cmd_mps = cmd.v_cmd_mps;
+  smp.omega_cmd_radps = cmd.omega_cmd_radps;
+  smp.s = x.s;
+  smp.s_dot = rates.s_dot;
+  smp.xi = x.xi;
+  smp.theta_hat = x.theta_hat;
+  smp.v_L_hat_mps = rates.v_L_hat;
+  smp.d = d;
+  return smp;
+}
 
 }  // namespace
 
@@ -197,30 +228,8 @@ FleetResult simulate_fleet(const FleetOptions& o) {
       psi_d_prev[i] = first[i] ? geo[i].psi_rad : unwrap_near(geo[i].psi_rad, psi_d_prev[i]);
       first[i] = 0;
       if (o.record_every > 0 && k % o.record_every == 0) {
-        FleetSample smp;
-        smp.t_s = t;
-        smp.truth = {body[i].x, body[i].y, body[i].psi};
-        smp.x_d_m = geo[i].x_m;
-        smp.y_d_m = geo[i].y_m;
-        smp.theta_d_rad = psi_d_prev[i];
-        smp.e_x_m = ex;
-        smp.e_y_m = ey;
-        smp.e_theta_rad = eth;
-        smp.v_mps = 0.5 * o.plant.wheel_radius_m * (body[i].wl + body[i].wr);
-        smp.omega_radps = (o.plant.wheel_radius_m / (2.0 * o.plant.half_track_m)) * (body[i].wr - body[i].wl);
-        smp.w_left_radps = body[i].wl;
-        smp.w_right_radps = body[i].wr;
-        smp.tau_left_Nm = cmd[i].tau_left_Nm;
-        smp.tau_right_Nm = cmd[i].tau_right_Nm;
-        smp.v_cmd_mps = cmd[i].v_cmd_mps;
-        smp.omega_cmd_radps = cmd[i].omega_cmd_radps;
-        smp.s = coord[i].s;
-        smp.s_dot = rates[i].s_dot;
-        smp.xi = coord[i].xi;
-        smp.theta_hat = coord[i].theta_hat;
-        smp.v_L_hat_mps = rates[i].v_L_hat;
-        smp.d = d[3 * i];
-        result.samples[i].push_back(smp);
+        result.samples[i].push_back(
+            make_sample(t, body[i], geo[i], psi_d_prev[i], {ex, ey, eth}, cmd[i], coord[i], rates[i], d[3 * i], o.plant));
       }
     }
     // Coordination errors per edge (true values, not the delayed ones a robot sees).
