@@ -11,6 +11,7 @@
 #include <functional>
 #include <vector>
 
+#include "scenario_fleet.hpp"
 #include "scenario_map.hpp"
 #include "scenario_robot.hpp"
 #include "scenario_tracking.hpp"
@@ -61,6 +62,8 @@ TransitionMode read_transitions(const YAML::Node& root) {
   fail(node, "transitions '" + text + "' must be 'clothoid' or 'stop'");
 }
 
+}  // namespace
+
 /// One entry of `path:`, a single-key map such as `- arc: {radius: 1, angle_deg: 90}`; `index` is 1-based.
 SegmentSpec read_segment(const YAML::Node& item, int index) {
   const std::string at = "segment " + std::to_string(index);
@@ -106,6 +109,8 @@ SegmentSpec read_segment(const YAML::Node& item, int index) {
   return seg;
 }
 
+namespace {
+
 std::vector<SegmentSpec> read_path(const YAML::Node& root) {
   if (!root["path"]) fail(root, std::string(kTopLevel) + ": missing required key 'path' (or goal and map: a route search)");
   const YAML::Node path = root["path"];
@@ -121,7 +126,8 @@ Scenario read_scenario(const YAML::Node& root, const std::string& source) {
   if (!root.IsMap()) {
     fail(root, "a scenario is a map with keys robot, limits, start, transitions, path (or goal, map, planner), reference, tracking; got " + schema::kind_of(root));
   }
-  check_keys(root, {"robot", "limits", "start", "transitions", "path", "goal", "map", "planner", "reference", "tracking"},
+  check_keys(root,
+             {"robot", "limits", "start", "transitions", "path", "goal", "map", "planner", "reference", "tracking", "fleet"},
              kTopLevel, root);
   Scenario s;
   s.source = source;
@@ -130,9 +136,11 @@ Scenario read_scenario(const YAML::Node& root, const std::string& source) {
   s.path.start = read_start(root);
   s.path.transitions = read_transitions(root);
   s.route = read_route_scenario(root);
-  if (!s.route) s.path.segments = read_path(root);
+  // A route search replaces `path`; a fleet's robots have their own paths.
+  if (!s.route && (!root["fleet"] || root["path"])) s.path.segments = read_path(root);
   s.time_law = read_time_law(root);
   s.tracking = read_tracking(root, s.limits);
+  if (root["fleet"]) s.fleet = read_fleet(root, s);
   return s;
 }
 

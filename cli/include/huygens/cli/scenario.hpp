@@ -12,6 +12,7 @@
 #include "huygens/planner/path_spec.hpp"
 #include "huygens/planner/route_planner.hpp"
 #include "huygens/tracking/controllers.hpp"
+#include "huygens/tracking/fleet.hpp"
 #include "huygens/tracking/simulator.hpp"
 #include "huygens/tracking/synchronization.hpp"
 
@@ -67,6 +68,7 @@ struct Scenario {
   std::optional<RouteScenario> route;  ///< `goal`, `map`, `planner`: exclusive with `path`
   TrackingSettings tracking;   ///< `tracking:` block
   std::optional<TimeLawSpec> time_law;  ///< `reference.time_law`
+  std::optional<FleetOptions> fleet;    ///< `fleet:` block (huygens fleet; `path` is then optional)
 };
 
 struct ScenarioResult {
