@@ -134,8 +134,11 @@ TEST(BangBangTracker, LandsOnAStraightLineWithoutChatteringWithQuantisedEncoders
   EXPECT_LT(landed, 5.0);
   for (const TrackingSample& s : r.samples) EXPECT_GT(s.errors.e_y_m, -1e-4) << s.t_s;
   EXPECT_EQ(testing::count_chatter(r.samples, landed, 0.01 * kPaper.alpha_max_radps2 * 0.02).alternations, 0);
-  for (const TrackingSample& s : r.samples)
-    if (s.t_s > landed) EXPECT_LT(std::abs(s.command.omega_radps), 0.05) << s.t_s;
+  for (const TrackingSample& s : r.samples) {
+    if (s.t_s > landed) {
+      EXPECT_LT(std::abs(s.command.omega_radps), 0.05) << s.t_s;
+    }
+  }
 }
 
 TEST(BandedPose, FollowsTheMotionWithinTheBandAndTheMeasurementOutsideIt) {
@@ -166,7 +169,9 @@ TEST(BandedPose, FollowsTheMotionWithinTheBandAndTheMeasurementOutsideIt) {
     const Pose2& e = est.update(slipped, tw, T, band, pband);
     ASSERT_LE(std::abs(e.theta_rad - slipped.theta_rad), band * (1 + 1e-12)) << k;
     ASSERT_LE(std::hypot(e.x_m - slipped.x_m, e.y_m - slipped.y_m), pband * (1 + 1e-9)) << k;
-    if (k == 49) EXPECT_GT(std::abs(e.theta_rad - slipped.theta_rad), 0.5 * band);  // it did lag the slip
+    if (k == 49) {
+      EXPECT_GT(std::abs(e.theta_rad - slipped.theta_rad), 0.5 * band);  // it did lag the slip
+    }
   }
   // No bands: the measurement itself.
   est.reset();
