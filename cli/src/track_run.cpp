@@ -1,6 +1,8 @@
 // The set-up and the runs of `huygens track` and `huygens compare` (track_run.hpp).
 #include "track_run.hpp"
 
+#include "plan_route.hpp"
+
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <ostream>
@@ -8,6 +10,7 @@
 
 #include "controllers.hpp"
 #include "gains_file.hpp"
+#include "plan_route.hpp"
 #include "huygens/planner/speed_profile.hpp"
 
 namespace huygens {
@@ -90,11 +93,16 @@ Status prepare_tracking(const std::string& command, const std::string& scenario_
     if (std::string why; !t.simulation.IsValid(&why)) return Status::BadInput(command + ": tracking: " + why);
   }
 
-  if (setup->scenario.route) {  // tracking a searched route: not yet (huygens plan writes its trajectory)
-    return Status::BadInput(scenario_file + ": goal and map (route search) are read by huygens plan only; give path");
+  if (setup->scenario.route) {  // the searched route, as huygens plan finds it, but under the reference limits
+    PlanRun route;
+    route.used.limits = t.reference_limits;
+    route.used.transitions = setup->scenario.path.transitions;
+    if (Status s = plan_route_run(setup->scenario, &route); !s.ok()) return {s.code, command + ": " + s.message};
+    setup->built = std::move(route.built);
+  } else {
+    setup->built = build_path(setup->scenario.path, t.reference_limits);
+    if (!setup->built.status.ok()) return {setup->built.status.code, scenario_file + ": " + setup->built.status.message};
   }
-  setup->built = build_path(setup->scenario.path, t.reference_limits);
-  if (!setup->built.status.ok()) return {setup->built.status.code, scenario_file + ": " + setup->built.status.message};
   if (synchronization) return prepare_synchronization(command, setup);
   ProfileResult profile = compute_speed_profile(setup->built.path, t.reference_limits);
   if (!profile.status.ok()) return {profile.status.code, command + ": reference: " + profile.status.message};

@@ -128,6 +128,21 @@ TEST_F(PlanRouteTest, NoRouteExitsThreeAndWritesOnlyTheApproximateTrajectory) {
   EXPECT_EQ(run("check " + out("walled") + "/approximate_trajectory.csv --scenario " + scenario).exit_code, 0);
 }
 
+// huygens track follows the same route search (under tracking's reference limits) and tracks it; no route is exit 3
+// there too, with nothing written.
+TEST_F(PlanRouteTest, TrackFollowsTheSearchedRoute) {
+  const RunResult r = run("track " + example("map_circles.yaml") + " --controller linear --no-plot -o " + out("track_circles"));
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const nlohmann::json s = summary("track_circles");
+  EXPECT_EQ(s["status"], "ok");
+  EXPECT_LT(s["final_distance_m"].get<double>(), 0.02);
+  const std::string scenario = dir_->write("walled_track.yaml", walled_scenario("{x: 1, y: 2, theta: 0}", "{x: 5, y: 2, theta: 0}"));
+  const RunResult none = run("track " + scenario + " --no-plot -o " + out("walled_track"));
+  EXPECT_EQ(none.exit_code, 3) << none.err;
+  EXPECT_EQ(testing::line_count(none.err), 1) << none.err;
+  EXPECT_FALSE(fs::exists(out("walled_track")));
+}
+
 TEST_F(PlanRouteTest, StartOrGoalInCollisionOrOutsideExitsThreeAndWritesNothing) {
   const std::string in_wall = dir_->write("in_wall.yaml", walled_scenario("{x: 3, y: 2, theta: 0}", "{x: 5, y: 2, theta: 0}"));
   RunResult r = run("plan " + in_wall + " -o " + out("in_wall"));
