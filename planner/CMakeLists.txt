@@ -1,2 +1,2 @@
 file(GLOB HUYGENS_PLANNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-huygens_library(planner SOURCES ${HUYGENS_PLANNER_SOURCES} PUBLIC_DEPS huygens::model)
+huygens_library(planner SOURCES ${HUYGENS_PLANNER_SOURCES} PUBLIC_DEPS huygens::model huygens::solvers)

@@ -1,0 +1,119 @@
+#pragma once
+// Minimum-time refinement of a trajectory by direct transcription with free final time, solved by Ipopt through
+// solvers/nlp.hpp (no Ipopt header here or in planner/).
+//
+// Transcription (N intervals of equal duration h = T / N, T free):
+//   variables  T; at nodes k = 0..N the state (x, y, theta, v, omega); on intervals k = 0..N-1 the inputs (a, alpha),
+//              constant on the interval, so v and omega are linear in time there;
+//   bounds     0 <= v <= v_max, |omega| <= omega_max at the nodes, |a| <= a_max, |alpha| <= alpha_max on the
+//              intervals: hard variable bounds (Ipopt's bound_relax_factor 0), and because v, omega are linear on
+//              each interval and a, alpha constant, the four limits then hold at every instant, not only at nodes;
+//              start and goal poses fixed, at rest (v = omega = 0); the walls of the map as obstacles (below);
+//   dynamics   v_{k+1} = v_k + a_k h, omega_{k+1} = omega_k + alpha_k h, theta_{k+1} = theta_k + omega_k h + alpha_k h^2/2
+//              (exact), (x, y)_{k+1} = (x, y)_k + int_0^h v e^{i theta} (unicycle_interval.hpp: composite
+//              Gauss-Legendre, panels chosen so that the proven error bound is <= kPoseQuadratureTol);
+//   clearance  for each interval k and each obstacle (or wall) within `obstacle_reach_m` of the reference
+//              trajectory there, at both end nodes p of the interval:  d(p) - S_k / 2 >= required + kClearanceSlack,
+//              S_k = h (v_k + v_{k+1}) / 2 the interval's arc length. Every point of the interval lies within
+//              S_k / 2 of arc length of one of its end nodes and d is 1-Lipschitz, so the whole continuous
+//              interval keeps d >= required (the constraint carries the inter-node motion, not only the nodes);
+//   objective  minimise T.
+// First derivatives are exact and sparse (hand-derived, checked against finite differences in tests), and so is the
+// Hessian of the Lagrangian (RefineOptions::exact_hessian; otherwise Ipopt's L-BFGS).
+//
+// The solution is then rebuilt as a continuous motion: node speeds are kept, (a, alpha) recomputed from them, and a
+// time scale c = sqrt(max(1, |a|/a_max, |alpha|/alpha_max)) >= 1 applied (t -> c t, v -> v / c, a -> a / c^2: same
+// geometry) so that the equality residuals Ipopt leaves (<= constr_viol_tol) cannot push a or alpha over a limit;
+// the pose is re-integrated from the start, the end-pose error reported and bounded, and the clearance of the whole
+// curve certified by check_curve_clearance (Lipschitz constant v_max). The refinement is accepted only when Ipopt
+// converged, the rebuilt motion is clear, reaches the goal and is faster than the warm start.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "huygens/model/limits.hpp"
+#include "huygens/model/status.hpp"
+#include "huygens/model/trajectory.hpp"
+#include "huygens/planner/obstacle_map.hpp"
+#include "huygens/planner/unicycle_interval.hpp"
+#include "huygens/solvers/nlp.hpp"
+
+namespace huygens {
+
+/// Proven bound on the pose quadrature error of one interval [m] (unicycle_interval.hpp).
+inline constexpr double kPoseQuadratureTol = 1e-12;
+/// Clearance kept beyond the required distance at the constrained nodes [m], so the certified check has room.
+inline constexpr double kClearanceSlack = 1e-6;
+/// Largest distance of the refined end pose from the goal that is accepted [m] (and [rad] for the heading):
+/// the sum of the equality residuals Ipopt leaves, N * constr_viol_tol, with a wide margin.
+inline constexpr double kGoalTolerance = 1e-6;
+
+struct RefineOptions {
+  int intervals = 100;             ///< N, >= 2
+  bool exact_hessian = true;       ///< exact Hessian of the Lagrangian; false: Ipopt's limited-memory BFGS
+  int max_iterations = 1000;       ///< per Ipopt solve, >= 1
+  double time_budget_s = 10.0;     ///< Ipopt's CPU time budget over all solves [s], > 0
+  double tolerance = 1e-8;         ///< Ipopt tol, > 0
+  double constraint_tolerance = 1e-10;  ///< Ipopt constr_viol_tol [m, rad, m/s], > 0
+  /// An obstacle is constrained on an interval when it is nearer than required + this to the reference trajectory
+  /// (the warm start, then each solution) at one of the interval's nodes [m], > 0.
+  double obstacle_reach_m = 1.0;
+  /// Solves at most this many times, adding the obstacles a solution came near (>= 1).
+  int max_rounds = 3;
+  double sample_dt_s = 0.01;       ///< row spacing of the sampled trajectory [s], > 0 (rows also at every node)
+  int print_level = 0;             ///< Ipopt print_level
+
+  bool IsValid(std::string* error) const;
+};
+
+/// The map to keep clear of, and the robot's footprint (required distance = footprint + map.clearance).
+struct RefineClearance {
+  ObstacleMap map;
+  double footprint_radius_m = 0.0;
+};
+
+/// The refined motion, continuous: node k at time k h, inputs constant per interval.
+struct RefinedMotion {
+  double h_s = 0.0;                                  ///< interval duration
+  std::vector<double> x_m, y_m, theta_rad, v_mps, omega_radps, s_m;  ///< at nodes 0..N
+  std::vector<double> a_mps2, alpha_radps2;          ///< on intervals 0..N-1
+  int panels = 1;                                    ///< Gauss-Legendre panels per interval
+
+  double duration() const { return h_s * static_cast<double>(a_mps2.size()); }
+  /// Exact state at time t (clamped to [0, duration]).
+  TrajectorySample at(double t) const;
+  /// Rows every dt and at every node.
+  Trajectory sample(double dt_s) const;
+};
+
+struct RefineResult {
+  Status status;                 ///< ok: refined and accepted; otherwise why not (kNotConverged for solver failure,
+                                 ///< budget, a slower or an infeasible result; kBadInput for bad options or inputs)
+  RefinedMotion motion;          ///< the rebuilt solution (when Ipopt returned one, accepted or not)
+  Trajectory trajectory;         ///< motion.sample(sample_dt); empty unless ok
+  double warm_start_duration_s = 0.0;
+  double duration_s = 0.0;       ///< of the refined motion (when one was rebuilt)
+  double time_scale = 1.0;       ///< the c of the rebuild (>= 1)
+  double end_position_error_m = 0.0, end_heading_error_rad = 0.0;
+  int iterations = 0;            ///< Ipopt iterations over all rounds
+  int rounds = 0;
+  double solve_seconds = 0.0;    ///< wall-clock time in Ipopt
+  std::string solver_status;     ///< Ipopt's last return status
+  int variables = 0, constraints = 0, clearance_constraints = 0;  ///< of the last round's NLP
+  std::optional<ClearanceCheck> clearance;  ///< the certified check of the rebuilt motion (with a map)
+};
+
+/// Refines `warm_start` (a trajectory from rest to rest within `limits`, e.g. the composite-path trajectory) into
+/// a minimum-time one between the same end poses. Deterministic: same inputs, same result, bit for bit (unless the
+/// time budget cuts a solve).
+RefineResult refine_min_time(const Trajectory& warm_start, const Limits& limits, const RefineOptions& options,
+                             const std::optional<RefineClearance>& clearance = std::nullopt);
+
+/// The NLP of refine_min_time's first round (its start() is the warm start), for derivative checks and benchmarks;
+/// null with *status set on bad input.
+std::unique_ptr<solvers::NlpProblem> min_time_problem(const Trajectory& warm_start, const Limits& limits,
+                                                      const RefineOptions& options,
+                                                      const std::optional<RefineClearance>& clearance, Status* status);
+
+}  // namespace huygens

@@ -1,0 +1,70 @@
+#pragma once
+// The NLP of the minimum-time transcription (min_time_refine.hpp states it): variables, bounds, constraints and their
+// exact first and second derivatives. Private to planner/.
+#include <vector>
+
+#include "huygens/model/limits.hpp"
+#include "huygens/model/pose.hpp"
+#include "huygens/planner/obstacle_map.hpp"
+#include "huygens/solvers/nlp.hpp"
+
+namespace huygens::refine_detail {
+
+/// Fields of node k, at variable 1 + 7 k + field (node N has only the five state fields).
+enum Field { kX = 0, kY, kTheta, kV, kOmega, kA, kAlpha };
+inline int var_index(int k, int field) { return 1 + 7 * k + field; }
+inline constexpr int kVarT = 0;
+/// Defect rows of interval k: 5 k + {x, y, theta, v, omega}.
+inline constexpr int kDefects = 5;
+
+/// Obstacles of the map are indexed 0..obstacle_count()-1; the four walls follow (x_min, x_max, y_min, y_max).
+inline constexpr int kWallCount = 4;
+
+/// Signed distance from p to obstacle `index` (walls after the obstacles), its gradient and its Hessian.
+struct PointDistance {
+  double d = 0.0, gx = 0.0, gy = 0.0, hxx = 0.0, hxy = 0.0, hyy = 0.0;
+};
+PointDistance point_distance(const ObstacleMap& map, int index, double x, double y);
+
+/// One clearance constraint: obstacle `obstacle` at the node `interval + end` (end 0 or 1), with the margin of
+/// interval `interval`.
+struct ClearanceRow {
+  int interval = 0, end = 0, obstacle = 0;
+};
+
+struct MinTimeNlpData {
+  Limits limits;
+  int intervals = 0;
+  Pose2 start, goal;
+  double t_max_s = 0.0;                 ///< upper bound of T
+  int panels = 1;                       ///< Gauss-Legendre panels per interval
+  ObstacleMap map;                      ///< what the clearance rows refer to (a copy: the problem owns it)
+  double required_m = 0.0;              ///< required distance + kClearanceSlack
+  std::vector<ClearanceRow> rows;
+  std::vector<double> x0;               ///< start point
+};
+
+class MinTimeNlp : public solvers::NlpProblem {
+ public:
+  explicit MinTimeNlp(MinTimeNlpData data);
+
+  int variable_count() const override { return 1 + 7 * data_.intervals + 5; }
+  int constraint_count() const override { return kDefects * data_.intervals + static_cast<int>(data_.rows.size()); }
+  void bounds(std::vector<double>* xl, std::vector<double>* xu, std::vector<double>* gl,
+              std::vector<double>* gu) const override;
+  std::vector<double> start() const override { return data_.x0; }
+  double objective(const double* x) const override { return x[kVarT]; }
+  void objective_gradient(const double* x, double* g) const override;
+  void constraints(const double* x, double* g) const override;
+  std::vector<solvers::SparseIndex> jacobian_structure() const override;
+  void jacobian_values(const double* x, double* values) const override;
+  bool has_hessian() const override { return true; }
+  std::vector<solvers::SparseIndex> hessian_structure() const override;
+  void hessian_values(const double* x, double sigma_f, const double* lambda, double* values) const override;
+
+ private:
+  MinTimeNlpData data_;
+  std::vector<double> c_, w_;  ///< quadrature nodes and weights on [0, 1] (all panels)
+};
+
+}  // namespace huygens::refine_detail

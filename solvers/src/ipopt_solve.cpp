@@ -1,0 +1,239 @@
+// The Ipopt adapter behind solve_nlp(): an Ipopt::TNLP that forwards to an NlpProblem. The only file that includes
+// Ipopt's headers (solvers/CMakeLists.txt links PkgConfig::IPOPT privately).
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "huygens/solvers/nlp.hpp"
+
+namespace huygens::solvers {
+namespace {
+
+/// Ipopt reads |bound| >= 1e19 as "no bound" (its nlp_lower/upper_bound_inf defaults).
+constexpr double kIpoptInfinity = 1e19;
+
+double to_ipopt_bound(double b) {
+  if (b >= kIpoptInfinity) return kIpoptInfinity;
+  if (b <= -kIpoptInfinity) return -kIpoptInfinity;
+  return b;
+}
+
+class Adapter : public Ipopt::TNLP {
+ public:
+  Adapter(const NlpProblem& problem, bool exact_hessian, NlpResult* result)
+      : problem_(problem), exact_hessian_(exact_hessian), result_(result) {
+    jac_ = problem.jacobian_structure();
+    if (exact_hessian) hess_ = problem.hessian_structure();
+  }
+
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = problem_.variable_count();
+    m = problem_.constraint_count();
+    nnz_jac_g = static_cast<Ipopt::Index>(jac_.size());
+    nnz_h_lag = static_cast<Ipopt::Index>(hess_.size());
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m, Ipopt::Number* g_l,
+                       Ipopt::Number* g_u) override {
+    std::vector<double> xl, xu, gl, gu;
+    problem_.bounds(&xl, &xu, &gl, &gu);
+    if (static_cast<int>(xl.size()) != n || static_cast<int>(xu.size()) != n || static_cast<int>(gl.size()) != m ||
+        static_cast<int>(gu.size()) != m) {
+      return false;
+    }
+    for (int i = 0; i < n; ++i) {
+      x_l[i] = to_ipopt_bound(xl[i]);
+      x_u[i] = to_ipopt_bound(xu[i]);
+    }
+    for (int i = 0; i < m; ++i) {
+      g_l[i] = to_ipopt_bound(gl[i]);
+      g_u[i] = to_ipopt_bound(gu[i]);
+    }
+    return true;
+  }
+
+  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z, Ipopt::Number*, Ipopt::Number*,
+                          Ipopt::Index, bool init_lambda, Ipopt::Number*) override {
+    if (!init_x || init_z || init_lambda) return false;  // no warm start of the multipliers is asked for
+    const std::vector<double> x0 = problem_.start();
+    if (static_cast<int>(x0.size()) != n) return false;
+    std::copy(x0.begin(), x0.end(), x);
+    return true;
+  }
+
+  bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& obj_value) override {
+    obj_value = problem_.objective(x);
+    return std::isfinite(obj_value);
+  }
+  bool eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number* grad_f) override {
+    problem_.objective_gradient(x, grad_f);
+    return true;
+  }
+  bool eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Number* g) override {
+    problem_.constraints(x, g);
+    return true;
+  }
+  bool eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Index, Ipopt::Index* i_row,
+                  Ipopt::Index* j_col, Ipopt::Number* values) override {
+    if (values == nullptr) {
+      for (std::size_t k = 0; k < jac_.size(); ++k) {
+        i_row[k] = jac_[k].first;
+        j_col[k] = jac_[k].second;
+      }
+    } else {
+      problem_.jacobian_values(x, values);
+    }
+    return true;
+  }
+  bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index,
+              const Ipopt::Number* lambda, bool, Ipopt::Index, Ipopt::Index* i_row, Ipopt::Index* j_col,
+              Ipopt::Number* values) override {
+    if (!exact_hessian_) return false;
+    if (values == nullptr) {
+      for (std::size_t k = 0; k < hess_.size(); ++k) {
+        i_row[k] = hess_[k].first;
+        j_col[k] = hess_[k].second;
+      }
+    } else {
+      problem_.hessian_values(x, obj_factor, lambda, values);
+    }
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number*,
+                         const Ipopt::Number*, Ipopt::Index m, const Ipopt::Number*, const Ipopt::Number* lambda,
+                         Ipopt::Number obj_value, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    result_->x.assign(x, x + n);
+    result_->multipliers.assign(lambda, lambda + m);
+    result_->objective = obj_value;
+  }
+
+ private:
+  const NlpProblem& problem_;
+  bool exact_hessian_;
+  NlpResult* result_;
+  std::vector<SparseIndex> jac_, hess_;
+};
+
+/// Ipopt's ApplicationReturnStatus, in words, and as the toolkit's Status (model/status.hpp).
+void map_status(Ipopt::ApplicationReturnStatus s, NlpResult* r) {
+  using A = Ipopt::ApplicationReturnStatus;
+  struct Entry {
+    A code;
+    const char* name;
+  };
+  static const Entry kNames[] = {
+      {Ipopt::Solve_Succeeded, "Solve_Succeeded"},
+      {Ipopt::Solved_To_Acceptable_Level, "Solved_To_Acceptable_Level"},
+      {Ipopt::Infeasible_Problem_Detected, "Infeasible_Problem_Detected"},
+      {Ipopt::Search_Direction_Becomes_Too_Small, "Search_Direction_Becomes_Too_Small"},
+      {Ipopt::Diverging_Iterates, "Diverging_Iterates"},
+      {Ipopt::User_Requested_Stop, "User_Requested_Stop"},
+      {Ipopt::Feasible_Point_Found, "Feasible_Point_Found"},
+      {Ipopt::Maximum_Iterations_Exceeded, "Maximum_Iterations_Exceeded"},
+      {Ipopt::Restoration_Failed, "Restoration_Failed"},
+      {Ipopt::Error_In_Step_Computation, "Error_In_Step_Computation"},
+      {Ipopt::Maximum_CpuTime_Exceeded, "Maximum_CpuTime_Exceeded"},
+      {Ipopt::Not_Enough_Degrees_Of_Freedom, "Not_Enough_Degrees_Of_Freedom"},
+      {Ipopt::Invalid_Problem_Definition, "Invalid_Problem_Definition"},
+      {Ipopt::Invalid_Option, "Invalid_Option"},
+      {Ipopt::Invalid_Number_Detected, "Invalid_Number_Detected"},
+      {Ipopt::Unrecoverable_Exception, "Unrecoverable_Exception"},
+      {Ipopt::NonIpopt_Exception_Thrown, "NonIpopt_Exception_Thrown"},
+      {Ipopt::Insufficient_Memory, "Insufficient_Memory"},
+      {Ipopt::Internal_Error, "Internal_Error"},
+  };
+  r->ipopt_status = "status " + std::to_string(static_cast<int>(s));
+  for (const Entry& e : kNames) {
+    if (e.code == s) r->ipopt_status = e.name;
+  }
+  const std::string what = "Ipopt: " + r->ipopt_status;
+  switch (s) {
+    case A::Solve_Succeeded: r->status = Status::Ok(); break;
+    case A::Solved_To_Acceptable_Level:
+      r->status = Status::Ok();
+      r->acceptable = true;
+      break;
+    case A::Infeasible_Problem_Detected: r->status = Status::NoSolution(what + " (locally infeasible)"); break;
+    case A::Maximum_Iterations_Exceeded:
+      r->hit_iteration_limit = true;
+      r->status = Status::NotConverged(what);
+      break;
+    case A::Maximum_CpuTime_Exceeded:
+      r->hit_time_limit = true;
+      r->status = Status::NotConverged(what);
+      break;
+    case A::Not_Enough_Degrees_Of_Freedom:
+    case A::Invalid_Problem_Definition:
+    case A::Invalid_Option: r->status = Status::BadInput(what); break;
+    default: r->status = Status::NotConverged(what); break;
+  }
+}
+
+}  // namespace
+
+bool NlpOptions::IsValid(std::string* error) const {
+  std::ostringstream os;
+  if (max_iterations < 0) {
+    os << "max_iterations " << max_iterations << " must be >= 0";
+  } else if (!(max_cpu_time_s > 0.0) || !std::isfinite(max_cpu_time_s)) {
+    os << "max_cpu_time " << max_cpu_time_s << " s must be positive and finite";
+  } else if (!(tolerance > 0.0) || !(constraint_tolerance > 0.0)) {
+    os << "tolerance " << tolerance << " and constraint_tolerance " << constraint_tolerance << " must be positive";
+  } else if (print_level < 0 || print_level > 12) {
+    os << "print_level " << print_level << " must be in 0..12";
+  } else {
+    return true;
+  }
+  if (error) *error = os.str();
+  return false;
+}
+
+NlpResult solve_nlp(const NlpProblem& problem, const NlpOptions& options) {
+  NlpResult r;
+  std::string why;
+  if (!options.IsValid(&why)) {
+    r.status = Status::BadInput("solve_nlp: " + why);
+    return r;
+  }
+  if (options.hessian == HessianMode::kExact && !problem.has_hessian()) {
+    r.status = Status::BadInput("solve_nlp: hessian 'exact' asked for a problem without second derivatives");
+    return r;
+  }
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  Ipopt::OptionsList& o = *app->Options();
+  o.SetIntegerValue("print_level", options.print_level);
+  o.SetStringValue("sb", "yes");  // no banner
+  o.SetIntegerValue("max_iter", options.max_iterations);
+  o.SetNumericValue("max_cpu_time", options.max_cpu_time_s);
+  o.SetNumericValue("tol", options.tolerance);
+  o.SetNumericValue("constr_viol_tol", options.constraint_tolerance);
+  o.SetStringValue("linear_solver", "mumps");
+  o.SetStringValue("hessian_approximation", options.hessian == HessianMode::kExact ? "exact" : "limited-memory");
+  if (options.exact_bounds) o.SetNumericValue("bound_relax_factor", 0.0);
+  // Initialize() would read an "ipopt.opt" file from the working directory: the options above are the only ones.
+  if (app->Initialize("") != Ipopt::Solve_Succeeded) {
+    r.status = Status::NotConverged("Ipopt: initialisation failed");
+    return r;
+  }
+  Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new Adapter(problem, options.hessian == HessianMode::kExact, &r);
+  const auto t0 = std::chrono::steady_clock::now();
+  const Ipopt::ApplicationReturnStatus s = app->OptimizeTNLP(tnlp);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); Ipopt::IsValid(stats)) {
+    r.iterations = stats->IterationCount();
+  }
+  map_status(s, &r);
+  if (r.status.ok() && r.x.empty()) r.status = Status::NotConverged("Ipopt: reported success without a solution");
+  return r;
+}
+
+}  // namespace huygens::solvers

@@ -1,0 +1,231 @@
+// Minimum-time refinement (planner/min_time_refine.hpp): the pose quadrature against a long-double reference, the
+// NLP's derivatives against finite differences, and refined trajectories: within limits, kinematically consistent,
+// clear of obstacles (certified), never slower than the warm start, deterministic.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "huygens/planner/min_time_refine.hpp"
+#include "huygens/planner/path_builder.hpp"
+#include "huygens/planner/speed_profile.hpp"
+#include "huygens/planner/trajectory_sampler.hpp"
+#include "support/random_paths.hpp"
+#include "support/trajectory_properties.hpp"
+
+namespace huygens {
+namespace {
+
+const Limits kLimits{0.5, 0.5, 1.0, 1.0};
+
+/// The composite-path trajectory of `segments` from the origin: the warm start `huygens plan` writes.
+Trajectory warm_start(const std::vector<SegmentSpec>& segments, const Limits& limits) {
+  PathSpec spec;
+  spec.segments = segments;
+  const BuildPathResult built = build_path(spec, limits);
+  EXPECT_TRUE(built.status.ok()) << built.status.message;
+  const ProfileResult profile = compute_speed_profile(built.path, limits);
+  EXPECT_TRUE(profile.status.ok()) << profile.status.message;
+  return sample_trajectory(built.path, profile, {0.01});
+}
+
+SegmentSpec line(double l) {
+  SegmentSpec s;
+  s.type = SegmentType::kLine;
+  s.length_m = l;
+  return s;
+}
+SegmentSpec arc(double r, double angle) {
+  SegmentSpec s;
+  s.type = SegmentType::kArc;
+  s.radius_m = r;
+  s.angle_rad = angle;
+  return s;
+}
+SegmentSpec turn(double angle) {
+  SegmentSpec s;
+  s.type = SegmentType::kTurn;
+  s.angle_rad = angle;
+  return s;
+}
+
+/// An L-shaped corridor: the path runs 3 m along x, turns left by 90 deg on a 0.5 m arc and runs 2 m up; a circle
+/// sits inside the corner and a square outside it, so cutting the corner is limited by the circle.
+RefineClearance corridor_map() {
+  RefineClearance c;
+  c.map.x_min_m = -0.6;
+  c.map.x_max_m = 4.4;
+  c.map.y_min_m = -0.8;
+  c.map.y_max_m = 3.2;
+  c.map.circles.push_back({2.7, 0.9, 0.35});
+  c.map.polygons.push_back({{{1.2, -0.8}, {2.0, -0.8}, {2.0, -0.45}, {1.2, -0.45}}});
+  c.map.clearance_m = 0.05;
+  c.footprint_radius_m = 0.2;
+  return c;
+}
+std::vector<SegmentSpec> corridor_path() { return {line(3.0), arc(0.5, M_PI / 2), line(2.0)}; }
+
+/// x(tau) + i y(tau) by composite 6-node Gauss-Legendre with 400 panels in long double (an independent reference).
+void reference_displacement(const UnicycleInterval& in, double tau, long double* dx, long double* dy) {
+  static const long double xg[3] = {0.2386191860831969086305017L, 0.6612093864662645136613996L, 0.9324695142031520278123016L};
+  static const long double wg[3] = {0.4679139345726910473898703L, 0.3607615730481386075698335L, 0.1713244923791703450402961L};
+  const int panels = 400;
+  const long double l = static_cast<long double>(tau) / panels;
+  long double sx = 0, sy = 0;
+  for (int p = 0; p < panels; ++p) {
+    for (int j = 0; j < 6; ++j) {
+      const long double xj = j < 3 ? -xg[2 - j] : xg[j - 3], wj = j < 3 ? wg[2 - j] : wg[j - 3];
+      const long double u = l * (p + 0.5L * (1 + xj));
+      const long double v = in.v0_mps + static_cast<long double>(in.a_mps2) * u;
+      const long double th = in.theta0_rad + in.omega0_radps * u + 0.5L * in.alpha_radps2 * u * u;
+      sx += 0.5L * wj * v * std::cos(th);
+      sy += 0.5L * wj * v * std::sin(th);
+    }
+  }
+  *dx = l * sx;
+  *dy = l * sy;
+}
+
+TEST(UnicycleInterval, QuadratureIsWithinItsBoundOfALongDoubleReference) {
+  std::mt19937_64 rng(81);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  double worst = 0.0;
+  const int cases = testing::random_case_count(300);
+  for (int i = 0; i < cases; ++i) {
+    const double tau = 0.05 + 0.95 * (0.5 + 0.5 * u(rng));  // up to 1 s
+    const UnicycleInterval in{kLimits.v_max_mps * (0.5 + 0.5 * u(rng)), kLimits.a_max_mps2 * u(rng), 3.0 * u(rng),
+                              kLimits.omega_max_radps * u(rng), kLimits.alpha_max_radps2 * u(rng)};
+    const int panels = choose_panels(tau, kLimits, kPoseQuadratureTol);
+    double dx, dy;
+    unicycle_displacement(in, tau, panels, &dx, &dy);
+    long double rx, ry;
+    reference_displacement(in, tau, &rx, &ry);
+    const double err = static_cast<double>(std::hypot(dx - rx, dy - ry));
+    worst = std::max(worst, err);
+    // The proven bound plus the round-off of summing 6 * panels terms of size <= v_max tau.
+    EXPECT_LE(err, gauss_error_bound(tau, kLimits, panels) + 1e-15 * 6 * panels * kLimits.v_max_mps * tau + 1e-16)
+        << "case " << i;
+  }
+  EXPECT_LT(worst, 1e-13);
+  RecordProperty("worst_quadrature_error_m", std::to_string(worst));
+}
+
+TEST(UnicycleInterval, OnePanelIsNotEnoughForLongFastIntervals) {
+  // The bound must react to the interval: a 5 s interval at these limits needs several panels.
+  EXPECT_GT(gauss_error_bound(5.0, kLimits, 1), kPoseQuadratureTol);
+  EXPECT_GT(choose_panels(5.0, kLimits, kPoseQuadratureTol), 1);
+  EXPECT_LE(gauss_error_bound(5.0, kLimits, choose_panels(5.0, kLimits, kPoseQuadratureTol)), kPoseQuadratureTol);
+}
+
+TEST(MinTimeNlp, DerivativesMatchFiniteDifferences) {
+  const RefineClearance c = corridor_map();
+  const Trajectory warm = warm_start(corridor_path(), kLimits);
+  RefineOptions o;
+  o.intervals = 12;
+  o.obstacle_reach_m = 5.0;  // every obstacle and wall on every interval
+  Status status;
+  const auto problem = min_time_problem(warm, kLimits, o, c, &status);
+  ASSERT_TRUE(problem) << status.message;
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  for (int trial = 0; trial < 3; ++trial) {
+    std::vector<double> x = problem->start();
+    for (double& xi : x) xi += 0.05 * n01(rng);  // off the warm start, so no term is trivially zero
+    std::vector<double> lambda(problem->constraint_count());
+    for (double& l : lambda) l = n01(rng);
+    const solvers::DerivativeCheck d = solvers::check_derivatives(*problem, x, 1.0, lambda);
+    EXPECT_LT(d.gradient_error, 1e-8);
+    EXPECT_LT(d.jacobian_error, 1e-6) << "row " << d.worst_jacobian_row << " col " << d.worst_jacobian_col;
+    EXPECT_LT(d.hessian_error, 1e-5);
+  }
+}
+
+void expect_valid_refinement(const RefineResult& r, const Limits& limits) {
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_LT(r.duration_s, r.warm_start_duration_s);
+  EXPECT_TRUE(testing::TrajectoryWithinLimits(r.trajectory, limits));
+  EXPECT_TRUE(testing::KinematicallyConsistent(r.trajectory, limits));
+  EXPECT_TRUE(check_trajectory(r.trajectory, limits).ok);
+  EXPECT_LE(r.end_position_error_m, kGoalTolerance);
+  EXPECT_GE(r.time_scale, 1.0);
+  EXPECT_LT(r.time_scale - 1.0, 1e-6);  // the repair of Ipopt's residuals costs (almost) nothing
+}
+
+TEST(RefineMinTime, FreeSpaceIsFasterThanTheCompositePath) {
+  const Trajectory warm = warm_start({line(1.0), arc(0.6, M_PI / 2), line(0.5), turn(-M_PI / 2), line(1.0)}, kLimits);
+  RefineOptions o;
+  o.intervals = 40;
+  const RefineResult r = refine_min_time(warm, kLimits, o);
+  expect_valid_refinement(r, kLimits);
+  EXPECT_FALSE(r.clearance.has_value());
+  EXPECT_EQ(r.trajectory.samples.front().x_m, warm.samples.front().x_m);
+}
+
+TEST(RefineMinTime, CorridorStaysClearAndIsFaster) {
+  const RefineClearance c = corridor_map();
+  const Trajectory warm = warm_start(corridor_path(), kLimits);
+  for (bool exact : {true, false}) {
+    RefineOptions o;
+    o.intervals = 50;
+    o.exact_hessian = exact;
+    const RefineResult r = refine_min_time(warm, kLimits, o, c);
+    expect_valid_refinement(r, kLimits);
+    ASSERT_TRUE(r.clearance.has_value());
+    EXPECT_TRUE(r.clearance->ok);
+    EXPECT_GE(r.clearance->certified_lower_m, required_distance(c.map, c.footprint_radius_m));
+    EXPECT_GT(r.clearance_constraints, 0);
+    // Independently of the certificate: every sampled row keeps the required distance.
+    for (const TrajectorySample& s : r.trajectory.samples) {
+      ASSERT_GE(nearest_distance(c.map, {s.x_m, s.y_m}).distance_m, required_distance(c.map, c.footprint_radius_m));
+    }
+  }
+}
+
+TEST(RefineMinTime, SameInputsGiveTheSameTrajectory) {
+  const RefineClearance c = corridor_map();
+  const Trajectory warm = warm_start(corridor_path(), kLimits);
+  RefineOptions o;
+  o.intervals = 30;
+  const RefineResult a = refine_min_time(warm, kLimits, o, c), b = refine_min_time(warm, kLimits, o, c);
+  ASSERT_TRUE(a.status.ok()) << a.status.message;
+  ASSERT_EQ(a.trajectory.samples.size(), b.trajectory.samples.size());
+  for (std::size_t i = 0; i < a.trajectory.samples.size(); ++i) {
+    const TrajectorySample &p = a.trajectory.samples[i], &q = b.trajectory.samples[i];
+    ASSERT_EQ(p.t_s, q.t_s);
+    ASSERT_EQ(p.x_m, q.x_m);
+    ASSERT_EQ(p.y_m, q.y_m);
+    ASSERT_EQ(p.theta_rad, q.theta_rad);
+    ASSERT_EQ(p.v_mps, q.v_mps);
+    ASSERT_EQ(p.omega_radps, q.omega_radps);
+  }
+}
+
+TEST(RefineMinTime, IterationBudgetIsNotConverged) {
+  const Trajectory warm = warm_start(corridor_path(), kLimits);
+  RefineOptions o;
+  o.intervals = 30;
+  o.max_iterations = 2;
+  const RefineResult r = refine_min_time(warm, kLimits, o, corridor_map());
+  EXPECT_EQ(r.status.code, StatusCode::kNotConverged);
+  EXPECT_NE(r.status.message.find("Maximum_Iterations_Exceeded"), std::string::npos) << r.status.message;
+  EXPECT_TRUE(r.trajectory.empty());
+}
+
+TEST(RefineMinTime, BadInputsNameTheItem) {
+  const Trajectory warm = warm_start(corridor_path(), kLimits);
+  RefineOptions o;
+  o.intervals = 1;
+  EXPECT_EQ(refine_min_time(warm, kLimits, o).status.code, StatusCode::kBadInput);
+  o.intervals = 10;
+  Trajectory moving = warm;
+  moving.samples.back().v_mps = 0.1;
+  const RefineResult r = refine_min_time(moving, kLimits, o);
+  EXPECT_EQ(r.status.code, StatusCode::kBadInput);
+  EXPECT_NE(r.status.message.find("at rest"), std::string::npos) << r.status.message;
+  RefineClearance c = corridor_map();
+  c.map.circles[0].radius_m = -1;
+  EXPECT_EQ(refine_min_time(warm, kLimits, o, c).status.code, StatusCode::kBadInput);
+}
+
+}  // namespace
+}  // namespace huygens
