@@ -7,6 +7,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -16,6 +17,7 @@
 #include "huygens/model/csv.hpp"
 #include "huygens/planner/trajectory_sampler.hpp"
 #include "limit_flags.hpp"
+#include "plan_refine.hpp"
 #include "plan_run.hpp"
 #include "plot_blocks.hpp"
 
@@ -24,6 +26,7 @@ namespace {
 
 constexpr int kExitOk = 0;
 constexpr int kExitInternal = 4;  // the planner produced a trajectory that fails the checker
+constexpr int kExitNotConverged = 4;  // --refine: the refinement failed; the warm start is written
 /// Most rows a trajectory.csv may have (about 0.5 GB of text): beyond it --dt is too small for the path.
 constexpr double kMaxRows = 5e6;
 
@@ -62,10 +65,13 @@ Status resolve_inputs(const PlanCommandOptions& o, PathSpec* spec, PlanInputs* u
 }
 
 /// Stages every file, then commits them together (OutputDir removes what it staged on failure).
-Status write_outputs(const PlanCommandOptions& o, const PlanRun& run) {
+Status write_outputs(const PlanCommandOptions& o, const PlanRun& run, const PlanRefinement* refinement) {
   OutputDir dir(o.out_dir);
   Status status = dir.stage("trajectory.csv", write_csv_string(trajectory_to_csv(run.trajectory)));
-  if (status.ok()) status = dir.stage("summary.json", plan_summary_json(run));
+  if (status.ok() && refinement) {
+    status = dir.stage("warm_start.csv", write_csv_string(trajectory_to_csv(refinement->warm_start)));
+  }
+  if (status.ok()) status = dir.stage("summary.json", refinement ? refined_summary_json(run, *refinement) : plan_summary_json(run));
   if (status.ok() && o.plot) status = plot::stage_figure(dir, plan_figure(run), "plan");
   return status.ok() ? dir.commit() : status;
 }
@@ -77,7 +83,7 @@ void print_summary(const PlanCommandOptions& o, const PlanRun& run, std::ostream
   for (const char* q : {"v", "a", "omega", "alpha"}) {
     if (const QuantityWorst* w = run.report.find(q)) os << " " << q << " " << w->worst_abs / w->limit;
   }
-  os << "\nplan: wrote " << o.out_dir << "/{trajectory.csv, summary.json" << (o.plot ? ", plan.png, plan.svg}" : "}") << "\n";
+  os << "\nplan: wrote " << o.out_dir << "/{trajectory.csv, " << (o.refine.enabled ? "warm_start.csv, " : "") << "summary.json" << (o.plot ? ", plan.png, plan.svg}" : "}") << "\n";
   out << os.str();
 }
 
@@ -86,6 +92,9 @@ void print_summary(const PlanCommandOptions& o, const PlanRun& run, std::ostream
 int run_plan(const PlanCommandOptions& options, std::ostream& out, std::ostream& err) {
   PlanRun run;
   PathSpec spec;
+  if (options.refine.enabled) {
+    if (const Status s = validate_refine_flags(options.refine); !s.ok()) return fail(err, s);
+  }
   if (const Status s = resolve_inputs(options, &spec, &run.used); !s.ok()) return fail(err, s);
   run.built = build_path(spec, run.used.limits);
   if (!run.built.status.ok()) {
@@ -104,8 +113,17 @@ int run_plan(const PlanCommandOptions& options, std::ostream& out, std::ostream&
         << format_check_report(run.report, run.used.limits);
     return kExitInternal;
   }
-  if (const Status s = write_outputs(options, run); !s.ok()) return fail(err, s);
+  std::optional<PlanRefinement> refinement;
+  if (options.refine.enabled) refinement = refine_plan(options.refine, &run);
+  if (const Status s = write_outputs(options, run, refinement ? &*refinement : nullptr); !s.ok()) return fail(err, s);
   print_summary(options, run, out);
+  if (refinement) {
+    out << refine_summary_line(*refinement) << "\n";
+    if (!refinement->refined) {
+      err << refinement->reason << "\n";
+      return kExitNotConverged;
+    }
+  }
   return kExitOk;
 }
 
@@ -121,6 +139,10 @@ Command add_plan_command(CLI::App& app) {
   sub->add_option("--v-start", o->v_start_mps, "speed at the start [m/s]")->capture_default_str();
   sub->add_option("--v-end", o->v_end_mps, "speed at the end [m/s]")->capture_default_str();
   sub->add_flag_callback("--no-plot", [o] { o->plot = false; }, "do not write plan.png and plan.svg");
+  sub->add_flag("--refine", o->refine.enabled, "refine into a minimum-time trajectory with Ipopt (docs/cli.md)");
+  sub->add_option("--refine-intervals", o->refine.intervals, "transcription intervals, >= 2")->capture_default_str();
+  sub->add_option("--refine-hessian", o->refine.hessian, "exact or lbfgs")->capture_default_str();
+  sub->add_option("--refine-time-budget", o->refine.time_budget_s, "Ipopt CPU time budget [s]")->capture_default_str();
   return {sub, [o] { return run_plan(*o, std::cout, std::cerr); }};
 }
 

@@ -47,6 +47,15 @@ struct CheckCommandOptions {
 int run_check(const CheckCommandOptions& options, std::ostream& out, std::ostream& err);
 Command add_check_command(CLI::App& app);
 
+/// `--refine [--refine-intervals N] [--refine-hessian exact|lbfgs] [--refine-time-budget S]` of `plan`
+/// (cli/src/plan_refine.hpp): minimum-time refinement of the planned trajectory with Ipopt.
+struct RefineFlags {
+  bool enabled = false;         ///< --refine
+  int intervals = 100;          ///< transcription intervals N, >= 2
+  std::string hessian = "exact";  ///< exact or lbfgs
+  double time_budget_s = 10.0;  ///< Ipopt's CPU time budget [s], > 0
+};
+
 /// `huygens plan SCENARIO.yaml -o OUTDIR [--dt S] [--transitions clothoid|stop] [limit flags]
 /// [--v-start X --v-end X] [--no-plot]`: docs/cli.md.
 struct PlanCommandOptions {
@@ -58,6 +67,7 @@ struct PlanCommandOptions {
   double v_start_mps = 0.0;          ///< speed at the start [m/s], >= 0
   double v_end_mps = 0.0;            ///< speed at the end [m/s], >= 0
   bool plot = true;                  ///< write plan.png and plan.svg
+  RefineFlags refine;                ///< --refine and its settings
 };
 
 /// Plans the scenario and writes OUTDIR/{trajectory.csv, summary.json, plan.png, plan.svg}, all or none.

@@ -1,0 +1,37 @@
+#pragma once
+// `huygens plan --refine` (docs/cli.md): the planned (composite-path) trajectory is the warm start of the
+// minimum-time refinement (planner/min_time_refine.hpp). The refined trajectory, re-sampled at --dt, replaces it
+// only when Ipopt converged and the result passes the trajectory checker, the certified clearance check (with a
+// map), reaches the goal and is faster; otherwise the warm start is written, the reason given in one line and in
+// summary.json, and the command exits 4.
+#include <string>
+
+#include "huygens/cli/commands.hpp"
+#include "huygens/planner/min_time_refine.hpp"
+#include "plan_run.hpp"
+
+namespace huygens {
+
+struct PlanRefinement {
+  bool refined = false;        ///< the refined trajectory replaced the warm start in the PlanRun
+  std::string reason;          ///< why not, one line (empty when refined)
+  RefineOptions options;       ///< the options used
+  RefineResult result;
+  Trajectory warm_start;       ///< the composite-path trajectory (written as warm_start.csv)
+};
+
+/// --refine-intervals >= 2, --refine-hessian exact|lbfgs, --refine-time-budget > 0; names the flag and value.
+Status validate_refine_flags(const RefineFlags& flags);
+
+/// Refines run->trajectory (checked, planned under run->used.limits); on acceptance replaces run->trajectory and
+/// run->report by the refined trajectory and its checker report.
+PlanRefinement refine_plan(const RefineFlags& flags, PlanRun* run);
+
+/// plan_summary_json(run) with the refined duration and length and a "refine" block (docs/cli.md); "status" is
+/// "not_converged" when the warm start was kept.
+std::string refined_summary_json(const PlanRun& run, const PlanRefinement& refinement);
+
+/// One line for stdout: refined duration against the warm start, or why the warm start was kept.
+std::string refine_summary_line(const PlanRefinement& refinement);
+
+}  // namespace huygens
