@@ -93,7 +93,7 @@ int run_plan(const PlanCommandOptions& options, std::ostream& out, std::ostream&
   PlanRun run;
   PathSpec spec;
   if (options.refine.enabled) {
-    if (const Status s = validate_refine_flags(options.refine); !s.ok()) return fail(err, s);
+    if (const Status s = validate_refine_flags(options); !s.ok()) return fail(err, s);
   }
   if (const Status s = resolve_inputs(options, &spec, &run.used); !s.ok()) return fail(err, s);
   run.built = build_path(spec, run.used.limits);

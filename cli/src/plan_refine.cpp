@@ -58,7 +58,12 @@ Json refine_json(const PlanRefinement& r) {
 
 }  // namespace
 
-Status validate_refine_flags(const RefineFlags& f) {
+Status validate_refine_flags(const PlanCommandOptions& o) {
+  const RefineFlags& f = o.refine;
+  if (o.v_start_mps != 0.0 || o.v_end_mps != 0.0) {
+    return Status::BadInput("plan: --refine plans from rest to rest: --v-start " + str(o.v_start_mps) + " and --v-end " +
+                            str(o.v_end_mps) + " must be 0");
+  }
   if (f.intervals < 2) {
     return Status::BadInput("plan: --refine-intervals " + std::to_string(f.intervals) + " must be >= 2");
   }

@@ -20,8 +20,9 @@ struct PlanRefinement {
   Trajectory warm_start;       ///< the composite-path trajectory (written as warm_start.csv)
 };
 
-/// --refine-intervals >= 2, --refine-hessian exact|lbfgs, --refine-time-budget > 0; names the flag and value.
-Status validate_refine_flags(const RefineFlags& flags);
+/// --refine-intervals >= 2, --refine-hessian exact|lbfgs, --refine-time-budget > 0, --v-start = --v-end = 0 (the
+/// refinement goes from rest to rest); names the flag and value.
+Status validate_refine_flags(const PlanCommandOptions& options);
 
 /// Refines run->trajectory (checked, planned under run->used.limits); on acceptance replaces run->trajectory and
 /// run->report by the refined trajectory and its checker report.

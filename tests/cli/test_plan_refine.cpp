@@ -1,0 +1,96 @@
+// `huygens plan --refine` end to end: the refined trajectory passes `huygens check`, is faster than the warm start
+// (written beside it), the same inputs give byte-identical files, a failed refinement writes the warm start and
+// exits 4 with one line, and bad refine flags exit 2 with nothing written.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "run_huygens.hpp"
+#include "support/temp_dir.hpp"
+
+namespace huygens {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::example;
+using testing::RunResult;
+
+class PlanRefineTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { dir_ = std::make_unique<testing::TempDir>("test_plan_refine"); }
+  static void TearDownTestSuite() { dir_.reset(); }
+  static RunResult run(const std::string& args) { return testing::run_huygens(*dir_, args); }
+  static std::string out(const std::string& name) { return dir_->file(name); }
+  static nlohmann::json summary(const std::string& name) {
+    return nlohmann::json::parse(dir_->read(name + "/summary.json"));
+  }
+  static std::unique_ptr<testing::TempDir> dir_;
+};
+std::unique_ptr<testing::TempDir> PlanRefineTest::dir_;
+
+TEST_F(PlanRefineTest, RefinedTrajectoryPassesTheCheckerAndIsFaster) {
+  const RunResult r = run("plan " + example("default.yaml") + " -o " + out("default") + " --refine --no-plot");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  const RunResult check = run("check " + out("default") + "/trajectory.csv --scenario " + example("default.yaml"));
+  EXPECT_EQ(check.exit_code, 0) << check.out;
+  const RunResult check_warm = run("check " + out("default") + "/warm_start.csv --scenario " + example("default.yaml"));
+  EXPECT_EQ(check_warm.exit_code, 0) << check_warm.out;
+  const nlohmann::json s = summary("default");
+  EXPECT_EQ(s["status"], "ok");
+  const nlohmann::json& refine = s["refine"];
+  EXPECT_EQ(refine["status"], "ok");
+  EXPECT_EQ(refine["intervals"], 100);
+  EXPECT_LT(refine["duration_s"].get<double>(), refine["warm_start_duration_s"].get<double>());
+  EXPECT_GT(refine["time_gained_s"].get<double>(), 0.0);
+  EXPECT_EQ(s["duration_s"].get<double>(), refine["duration_s"].get<double>());
+  EXPECT_NE(dir_->read("default/trajectory.csv"), dir_->read("default/warm_start.csv"));
+}
+
+TEST_F(PlanRefineTest, SameInputsGiveByteIdenticalFiles) {
+  for (const char* name : {"same_a", "same_b"}) {
+    const RunResult r = run("plan " + example("default.yaml") + " -o " + out(name) + " --refine --no-plot --refine-intervals 60");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  EXPECT_EQ(dir_->read("same_a/trajectory.csv"), dir_->read("same_b/trajectory.csv"));
+  nlohmann::json a = summary("same_a"), b = summary("same_b");
+  a["refine"].erase("solve_time_s");  // wall-clock time, the one value that may differ
+  b["refine"].erase("solve_time_s");
+  EXPECT_EQ(a.dump(), b.dump());
+}
+
+TEST_F(PlanRefineTest, FailedRefinementWritesTheWarmStartAndExitsFour) {
+  // An iteration budget cannot be set from the command line; a CPU budget this small stops Ipopt at once.
+  const RunResult r = run("plan " + example("default.yaml") + " -o " + out("budget") +
+                          " --refine --no-plot --refine-time-budget 1e-9");
+  EXPECT_EQ(r.exit_code, 4) << r.out << r.err;
+  EXPECT_EQ(testing::line_count(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("Maximum_CpuTime_Exceeded"), std::string::npos) << r.err;
+  EXPECT_EQ(dir_->read("budget/trajectory.csv"), dir_->read("budget/warm_start.csv"));
+  const nlohmann::json s = summary("budget");
+  EXPECT_EQ(s["status"], "not_converged");
+  EXPECT_EQ(s["refine"]["status"], "not_converged");
+  EXPECT_FALSE(s["refine"]["reason"].get<std::string>().empty());
+  EXPECT_EQ(s["refine"]["duration_s"].get<double>(), s["refine"]["warm_start_duration_s"].get<double>());
+  const RunResult check = run("check " + out("budget") + "/trajectory.csv --scenario " + example("default.yaml"));
+  EXPECT_EQ(check.exit_code, 0) << check.out;
+}
+
+TEST_F(PlanRefineTest, BadRefineFlagsExitTwoAndWriteNothing) {
+  const std::string scenario = example("default.yaml") + " --refine";
+  for (const std::string& args : {scenario + " --refine-intervals 1", scenario + " --refine-hessian newton",
+                                  scenario + " --refine-time-budget 0", scenario + " --refine-time-budget -1",
+                                  scenario + " --v-end 0.1"}) {
+    const RunResult r = run("plan " + args + " -o " + out("bad/nested"));
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
+    EXPECT_EQ(testing::line_count(r.err), 1) << args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(out("bad"))) << args;
+  }
+}
+
+}  // namespace
+}  // namespace huygens
