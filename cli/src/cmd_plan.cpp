@@ -119,7 +119,7 @@ int run_plan(const PlanCommandOptions& options, std::ostream& out, std::ostream&
   print_summary(options, run, out);
   if (refinement) {
     out << refine_summary_line(*refinement) << "\n";
-    if (!refinement->refined) {
+    if (!refinement->refined && !refinement->no_gain) {
       err << refinement->reason << "\n";
       return kExitNotConverged;
     }

@@ -25,7 +25,7 @@ double gained_share(const PlanRefinement& r) {
 
 Json refine_json(const PlanRefinement& r) {
   const RefineResult& res = r.result;
-  Json j = {{"status", r.refined ? "ok" : "not_converged"},
+  Json j = {{"status", r.refined ? "ok" : r.no_gain ? "no_gain" : "not_converged"},
             {"reason", r.reason},
             {"intervals", r.options.intervals},
             {"hessian", r.options.exact_hessian ? "exact" : "lbfgs"},
@@ -88,6 +88,10 @@ PlanRefinement refine_plan(const RefineFlags& flags, PlanRun* run) {
     out.reason = out.result.status.message;
     return out;
   }
+  if (!out.result.gained) {  // not an error: the warm start is already as fast as the transcription can be
+    out.no_gain = true;
+    return out;
+  }
   CheckReport report = check_trajectory(out.result.trajectory, run->used.limits);
   if (!report.ok) {
     out.reason = "refine: the refined trajectory fails the checker: " +
@@ -105,7 +109,7 @@ std::string refined_summary_json(const PlanRun& run, const PlanRefinement& r) {
   if (r.refined) {
     json["duration_s"] = number(r.result.duration_s);
     json["length_m"] = number(r.result.trajectory.samples.back().s_m);
-  } else {
+  } else if (!r.no_gain) {
     json["status"] = "not_converged";
   }
   json["refine"] = refine_json(r);
@@ -118,6 +122,9 @@ std::string refine_summary_line(const PlanRefinement& r) {
     os << "plan: refined: " << r.result.duration_s << " s against " << r.result.warm_start_duration_s
        << " s for the warm start (" << 100.0 * gained_share(r) << " % shorter), " << r.options.intervals
        << " intervals, " << r.result.iterations << " Ipopt iterations in " << r.result.solve_seconds << " s";
+  } else if (r.no_gain) {
+    os << "plan: refinement gained nothing (" << r.result.duration_s << " s against " << r.result.warm_start_duration_s
+       << " s): the warm start is written";
   } else {
     os << "plan: refinement failed, the warm start is written: " << r.reason;
   }

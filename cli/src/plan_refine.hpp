@@ -2,8 +2,9 @@
 // `huygens plan --refine` (docs/cli.md): the planned (composite-path) trajectory is the warm start of the
 // minimum-time refinement (planner/min_time_refine.hpp). The refined trajectory, re-sampled at --dt, replaces it
 // only when Ipopt converged and the result passes the trajectory checker, the certified clearance check (with a
-// map), reaches the goal and is faster; otherwise the warm start is written, the reason given in one line and in
-// summary.json, and the command exits 4.
+// map), reaches the goal and is faster; when it converges to the warm start's duration (nothing to gain, e.g. a
+// straight line) the warm start is written and the command succeeds; otherwise the warm start is written, the
+// reason given in one line and in summary.json, and the command exits 4.
 #include <string>
 
 #include "huygens/cli/commands.hpp"
@@ -14,6 +15,7 @@ namespace huygens {
 
 struct PlanRefinement {
   bool refined = false;        ///< the refined trajectory replaced the warm start in the PlanRun
+  bool no_gain = false;        ///< Ipopt converged to the warm start's duration: the warm start is kept, exit 0
   std::string reason;          ///< why not, one line (empty when refined)
   RefineOptions options;       ///< the options used
   RefineResult result;

@@ -28,7 +28,7 @@ constexpr double kClearanceResolutionRel = 1e-9;
 
 std::string num(double x) {
   std::ostringstream os;
-  os.precision(6);
+  os.precision(10);
   os << x;
   return os.str();
 }
@@ -340,13 +340,15 @@ RefineResult refine_min_time(const Trajectory& warm_start, const Limits& limits,
                                       num(out.end_heading_error_rad) + " rad from the goal");
     return out;
   }
-  if (!(out.duration_s < T_ws)) {
+  if (out.duration_s > T_ws * (1.0 + kNoGainRel)) {
     out.status = Status::NotConverged("refine: the refined trajectory (" + num(out.duration_s) +
-                                      " s) is not faster than the warm start (" + num(T_ws) + " s)");
+                                      " s) is slower than the warm start (" + num(T_ws) + " s)");
     return out;
   }
-  out.trajectory = m.sample(options.sample_dt_s);
   out.status = Status::Ok();
+  if (out.duration_s >= T_ws * (1.0 - kNoGainRel)) return out;  // as fast as the warm start: nothing gained
+  out.gained = true;
+  out.trajectory = m.sample(options.sample_dt_s);
   return out;
 }
 

@@ -164,21 +164,36 @@ TEST(RefineMinTime, FreeSpaceIsFasterThanTheCompositePath) {
 TEST(RefineMinTime, CorridorStaysClearAndIsFaster) {
   const RefineClearance c = corridor_map();
   const Trajectory warm = warm_start(corridor_path(), kLimits);
-  for (bool exact : {true, false}) {
-    RefineOptions o;
-    o.intervals = 50;
-    o.exact_hessian = exact;
-    const RefineResult r = refine_min_time(warm, kLimits, o, c);
-    expect_valid_refinement(r, kLimits);
-    ASSERT_TRUE(r.clearance.has_value());
-    EXPECT_TRUE(r.clearance->ok);
-    EXPECT_GE(r.clearance->certified_lower_m, required_distance(c.map, c.footprint_radius_m));
-    EXPECT_GT(r.clearance_constraints, 0);
-    // Independently of the certificate: every sampled row keeps the required distance.
-    for (const TrajectorySample& s : r.trajectory.samples) {
-      ASSERT_GE(nearest_distance(c.map, {s.x_m, s.y_m}).distance_m, required_distance(c.map, c.footprint_radius_m));
-    }
+  RefineOptions o;
+  o.intervals = 50;
+  const RefineResult r = refine_min_time(warm, kLimits, o, c);
+  expect_valid_refinement(r, kLimits);
+  ASSERT_TRUE(r.clearance.has_value());
+  EXPECT_TRUE(r.clearance->ok);
+  EXPECT_GE(r.clearance->certified_lower_m, required_distance(c.map, c.footprint_radius_m));
+  EXPECT_GT(r.clearance_constraints, 0);
+  // Independently of the certificate: every sampled row keeps the required distance.
+  for (const TrajectorySample& s : r.trajectory.samples) {
+    ASSERT_GE(nearest_distance(c.map, {s.x_m, s.y_m}).distance_m, required_distance(c.map, c.footprint_radius_m));
   }
+  // The obstacles matter: without them the refinement cuts the corner and is faster still.
+  const RefineResult free = refine_min_time(warm, kLimits, o);
+  ASSERT_TRUE(free.status.ok()) << free.status.message;
+  EXPECT_LT(free.duration_s, r.duration_s - 1e-3);
+}
+
+TEST(RefineMinTime, LimitedMemoryBfgsReachesTheSameOptimum) {
+  const RefineClearance c = corridor_map();
+  const Trajectory warm = warm_start(corridor_path(), kLimits);
+  RefineOptions o;
+  o.intervals = 20;
+  const RefineResult exact = refine_min_time(warm, kLimits, o, c);
+  o.exact_hessian = false;
+  const RefineResult lbfgs = refine_min_time(warm, kLimits, o, c);
+  expect_valid_refinement(exact, kLimits);
+  expect_valid_refinement(lbfgs, kLimits);
+  EXPECT_NEAR(lbfgs.duration_s, exact.duration_s, 1e-6 * exact.duration_s);
+  EXPECT_GT(lbfgs.iterations, exact.iterations);  // measured: several times more (docs/performance.md)
 }
 
 TEST(RefineMinTime, SameInputsGiveTheSameTrajectory) {

@@ -26,7 +26,8 @@
 // geometry) so that the equality residuals Ipopt leaves (<= constr_viol_tol) cannot push a or alpha over a limit;
 // the pose is re-integrated from the start, the end-pose error reported and bounded, and the clearance of the whole
 // curve certified by check_curve_clearance (Lipschitz constant v_max). The refinement is accepted only when Ipopt
-// converged, the rebuilt motion is clear, reaches the goal and is faster than the warm start.
+// converged, the rebuilt motion is clear, reaches the goal and is not slower than the warm start
+// (RefineResult::gained says whether it is faster).
 #include <memory>
 #include <optional>
 #include <string>
@@ -45,6 +46,9 @@ namespace huygens {
 inline constexpr double kPoseQuadratureTol = 1e-12;
 /// Clearance kept beyond the required distance at the constrained nodes [m], so the certified check has room.
 inline constexpr double kClearanceSlack = 1e-6;
+/// A refined duration within this fraction of the warm start's gains nothing (the warm start is kept, status ok);
+/// one longer by more is "slower" (kNotConverged).
+inline constexpr double kNoGainRel = 1e-9;
 /// Largest distance of the refined end pose from the goal that is accepted [m] (and [rad] for the heading):
 /// the sum of the equality residuals Ipopt leaves, N * constr_viol_tol, with a wide margin.
 inline constexpr double kGoalTolerance = 1e-6;
@@ -90,8 +94,11 @@ struct RefinedMotion {
 struct RefineResult {
   Status status;                 ///< ok: refined and accepted; otherwise why not (kNotConverged for solver failure,
                                  ///< budget, a slower or an infeasible result; kBadInput for bad options or inputs)
+  /// ok and faster than the warm start by more than kNoGainRel: `trajectory` replaces it. ok and not gained: the
+  /// optimum is the warm start's duration (e.g. a straight line, already time-optimal); keep the warm start.
+  bool gained = false;
   RefinedMotion motion;          ///< the rebuilt solution (when Ipopt returned one, accepted or not)
-  Trajectory trajectory;         ///< motion.sample(sample_dt); empty unless ok
+  Trajectory trajectory;         ///< motion.sample(sample_dt); empty unless gained
   double warm_start_duration_s = 0.0;
   double duration_s = 0.0;       ///< of the refined motion (when one was rebuilt)
   double time_scale = 1.0;       ///< the c of the rebuild (>= 1)
