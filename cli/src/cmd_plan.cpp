@@ -18,6 +18,7 @@
 #include "huygens/planner/trajectory_sampler.hpp"
 #include "limit_flags.hpp"
 #include "plan_refine.hpp"
+#include "plan_route.hpp"
 #include "plan_run.hpp"
 #include "plot_blocks.hpp"
 
@@ -38,7 +39,7 @@ int fail(std::ostream& err, const Status& status) {
 std::string str(double x) { return format_csv_number(x); }
 
 /// Flags first (no file needed), then the scenario, each overridden by the flags of the same meaning.
-Status resolve_inputs(const PlanCommandOptions& o, PathSpec* spec, PlanInputs* used) {
+Status resolve_inputs(const PlanCommandOptions& o, Scenario* scenario, PlanInputs* used) {
   if (!std::isfinite(o.dt_s) || o.dt_s <= 0.0) {
     return Status::BadInput("plan: --dt " + str(o.dt_s) + " s must be positive");
   }
@@ -52,7 +53,8 @@ Status resolve_inputs(const PlanCommandOptions& o, PathSpec* spec, PlanInputs* u
   }
   const ScenarioResult loaded = load_scenario_file(o.scenario);
   if (!loaded.status.ok()) return loaded.status;
-  *spec = loaded.scenario.path;
+  *scenario = loaded.scenario;
+  PathSpec* spec = &scenario->path;
   if (!o.transitions.empty()) {
     spec->transitions = o.transitions == "stop" ? TransitionMode::kStop : TransitionMode::kClothoid;
   }
@@ -67,7 +69,7 @@ Status resolve_inputs(const PlanCommandOptions& o, PathSpec* spec, PlanInputs* u
 /// Stages every file, then commits them together (OutputDir removes what it staged on failure).
 Status write_outputs(const PlanCommandOptions& o, const PlanRun& run, const PlanRefinement* refinement) {
   OutputDir dir(o.out_dir);
-  Status status = dir.stage("trajectory.csv", write_csv_string(trajectory_to_csv(run.trajectory)));
+  Status status = dir.stage(trajectory_file_name(run), write_csv_string(trajectory_to_csv(run.trajectory)));
   if (status.ok() && refinement) {
     status = dir.stage("warm_start.csv", write_csv_string(trajectory_to_csv(refinement->warm_start)));
   }
@@ -76,14 +78,16 @@ Status write_outputs(const PlanCommandOptions& o, const PlanRun& run, const Plan
   return status.ok() ? dir.commit() : status;
 }
 
-void print_summary(const PlanCommandOptions& o, const PlanRun& run, std::ostream& out) {
+void print_summary(const PlanCommandOptions& o, const PlanRun& run, bool refined, std::ostream& out) {
   std::ostringstream os;
   os << "plan: " << o.scenario << ": " << run.profile.length_m << " m in " << run.profile.duration_s << " s, "
      << run.trajectory.samples.size() << " rows, " << run.built.transitions.size() << " transitions; peak/limit:";
   for (const char* q : {"v", "a", "omega", "alpha"}) {
     if (const QuantityWorst* w = run.report.find(q)) os << " " << q << " " << w->worst_abs / w->limit;
   }
-  os << "\nplan: wrote " << o.out_dir << "/{trajectory.csv, " << (o.refine.enabled ? "warm_start.csv, " : "") << "summary.json" << (o.plot ? ", plan.png, plan.svg}" : "}") << "\n";
+  if (run.route) os << "\n" << route_summary_line(*run.route);
+  os << "\nplan: wrote " << o.out_dir << "/{" << trajectory_file_name(run) << ", " << (refined ? "warm_start.csv, " : "")
+     << "summary.json" << (o.plot ? ", plan.png, plan.svg}" : "}") << "\n";
   out << os.str();
 }
 
@@ -91,14 +95,21 @@ void print_summary(const PlanCommandOptions& o, const PlanRun& run, std::ostream
 
 int run_plan(const PlanCommandOptions& options, std::ostream& out, std::ostream& err) {
   PlanRun run;
-  PathSpec spec;
+  Scenario scenario;
   if (options.refine.enabled) {
     if (const Status s = validate_refine_flags(options); !s.ok()) return fail(err, s);
   }
-  if (const Status s = resolve_inputs(options, &spec, &run.used); !s.ok()) return fail(err, s);
-  run.built = build_path(spec, run.used.limits);
-  if (!run.built.status.ok()) {
-    return fail(err, Status{run.built.status.code, options.scenario + ": " + run.built.status.message});
+  if (const Status s = resolve_inputs(options, &scenario, &run.used); !s.ok()) return fail(err, s);
+  Status route_status;  // a route search without an exact route: its files are written, then this is the exit
+  if (scenario.route) {
+    route_status = plan_route_run(scenario, &run);
+    const bool approximate = route_status.code == StatusCode::kNoSolution && run.route->result.approximate;
+    if (!route_status.ok() && !approximate) return fail(err, route_status);
+  } else {
+    run.built = build_path(scenario.path, run.used.limits);
+    if (!run.built.status.ok()) {
+      return fail(err, Status{run.built.status.code, options.scenario + ": " + run.built.status.message});
+    }
   }
   run.profile = compute_speed_profile(run.built.path, run.used.limits, run.used.speeds);
   if (!run.profile.status.ok()) return fail(err, Status{run.profile.status.code, "plan: " + run.profile.status.message});
@@ -113,10 +124,11 @@ int run_plan(const PlanCommandOptions& options, std::ostream& out, std::ostream&
         << format_check_report(run.report, run.used.limits);
     return kExitInternal;
   }
-  std::optional<PlanRefinement> refinement;
-  if (options.refine.enabled) refinement = refine_plan(options.refine, &run);
+  std::optional<PlanRefinement> refinement;  // not of an approximate route: it does not reach the goal
+  if (options.refine.enabled && route_status.ok()) refinement = refine_plan(options.refine, &run);
   if (const Status s = write_outputs(options, run, refinement ? &*refinement : nullptr); !s.ok()) return fail(err, s);
-  print_summary(options, run, out);
+  print_summary(options, run, refinement.has_value(), out);
+  if (!route_status.ok()) return fail(err, route_status);
   if (refinement) {
     out << refine_summary_line(*refinement) << "\n";
     if (!refinement->refined && !refinement->no_gain) {

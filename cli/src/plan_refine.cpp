@@ -83,7 +83,9 @@ PlanRefinement refine_plan(const RefineFlags& flags, PlanRun* run) {
   out.options.exact_hessian = flags.hessian == "exact";
   out.options.time_budget_s = flags.time_budget_s;
   out.options.sample_dt_s = run->used.dt_s;
-  out.result = refine_min_time(run->trajectory, run->used.limits, out.options);
+  std::optional<RefineClearance> clearance;  // a route's map: warm start = the route's trajectory, clear of its map
+  if (run->route) clearance = RefineClearance{run->route->request.map, run->route->request.footprint_radius_m};
+  out.result = refine_min_time(run->trajectory, run->used.limits, out.options, clearance);
   if (!out.result.status.ok()) {
     out.reason = out.result.status.message;
     return out;
