@@ -13,7 +13,7 @@
 #include "huygens/planner/speed_profile.hpp"
 #include "huygens/planner/trajectory_sampler.hpp"
 #include "support/random_paths.hpp"
-#include "support/trajectory_properties.hpp"
+#include "support/refine_checks.hpp"
 
 namespace huygens {
 namespace {
@@ -58,28 +58,10 @@ TEST(RefineMinTimeRandom, RefinementsAreValidClearAndFaster) {
     RefineOptions o;
     o.intervals = 40;
     const RefineResult r = refine_min_time(warm, limits, o, clearance);
-    if (!r.status.ok() && r.status.message.find("slower than the warm start") != std::string::npos) {
-      // A warm start that is already time-optimal (a line, a lane change) with switches between the grid's nodes:
-      // the transcription's optimum is a little longer; the caller keeps the warm start (never slower).
-      EXPECT_TRUE(r.trajectory.empty());
-      EXPECT_GT(r.duration_s, r.warm_start_duration_s);
+    const std::string label = "case " + std::to_string(i);
+    if (testing::check_refinement(r, limits, &clearance.map, clearance.footprint_radius_m, label) ==
+        testing::RefineOutcome::kKept) {
       ++not_gained;
-      continue;
-    }
-    ASSERT_TRUE(r.status.ok()) << "case " << i << ": " << r.status.message;
-    if (!r.gained) {  // as fast as the warm start: nothing to gain, no trajectory
-      EXPECT_TRUE(r.trajectory.empty());
-      ++not_gained;
-      continue;
-    }
-    EXPECT_LT(r.duration_s, r.warm_start_duration_s) << "case " << i;
-    EXPECT_TRUE(testing::TrajectoryWithinLimits(r.trajectory, limits)) << "case " << i;
-    EXPECT_TRUE(testing::KinematicallyConsistent(r.trajectory, limits)) << "case " << i;
-    ASSERT_TRUE(r.clearance.has_value());
-    EXPECT_TRUE(r.clearance->ok) << "case " << i;
-    for (const TrajectorySample& s : r.trajectory.samples) {
-      ASSERT_GE(nearest_distance(clearance.map, {s.x_m, s.y_m}).distance_m, clearance.footprint_radius_m)
-          << "case " << i << " t " << s.t_s;
     }
   }
   EXPECT_GT(with_obstacles, 0);  // the campaign does exercise clearance constraints
