@@ -1,0 +1,90 @@
+// Google Benchmark: the minimum-time refinement with Ipopt (issue 8, "Tests and benchmarks"). Figures and the command
+// that produced them: docs/performance.md, section "Trajectory optimisation (Ipopt)".
+//  * BM_Refine/MAP/N/HESSIAN: refine_min_time on a shipped scenario (0 map_office, 1 map_circles, 2 map_narrow: warm
+//    start = the route's composite-path trajectory, clearance from its map; 3 default: the explicit path, no map),
+//    N intervals, HESSIAN 1 exact / 0 L-BFGS. The route search and the warm start are outside the timed loop.
+//    Counters: iterations (Ipopt, all rounds), rounds, warm_start_s, refined_s, gained_share = 1 - refined/warm,
+//    ok (1 when the refinement was accepted and gained time), clearance_rows.
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "huygens/cli/scenario.hpp"
+#include "huygens/planner/min_time_refine.hpp"
+#include "huygens/planner/path_builder.hpp"
+#include "huygens/planner/route_planner.hpp"
+#include "huygens/planner/speed_profile.hpp"
+#include "huygens/planner/trajectory_sampler.hpp"
+
+namespace huygens::bench {
+namespace {
+
+const char* const kScenarios[] = {"map_office", "map_circles", "map_narrow", "default"};
+
+struct RefineCase {
+  std::string name;
+  Limits limits;
+  Trajectory warm_start;
+  std::optional<RefineClearance> clearance;
+};
+
+/// The scenario's planned trajectory as `huygens plan` makes it (route or path, exact profile, rows every 10 ms).
+RefineCase load(int index) {
+  RefineCase c;
+  c.name = kScenarios[index];
+  const ScenarioResult s = load_scenario_file(std::string(HUYGENS_SOURCE_DIR) + "/examples/" + c.name + ".yaml");
+  if (!s.status.ok()) return c;
+  c.limits = s.scenario.limits;
+  CompositePath path;
+  if (s.scenario.route) {
+    const RouteRequest request{s.scenario.route->map, s.scenario.path.start, s.scenario.route->goal,
+                               s.scenario.robot.footprint_radius()};
+    const RouteResult route = plan_route(request, c.limits, s.scenario.route->planner);
+    if (!route.status.ok()) return c;
+    path = route.path;
+    c.clearance = RefineClearance{request.map, request.footprint_radius_m};
+  } else {
+    path = build_path(s.scenario.path, c.limits).path;
+  }
+  c.warm_start = sample_trajectory(path, compute_speed_profile(path, c.limits), {0.01});
+  return c;
+}
+
+void BM_Refine(benchmark::State& state) {
+  static RefineCase cases[4] = {load(0), load(1), load(2), load(3)};
+  const RefineCase& c = cases[state.range(0)];
+  RefineOptions o;
+  o.intervals = static_cast<int>(state.range(1));
+  o.exact_hessian = state.range(2) == 1;
+  o.time_budget_s = 60.0;
+  RefineResult r;
+  for (auto _ : state) {
+    r = refine_min_time(c.warm_start, c.limits, o, c.clearance);
+    benchmark::ClobberMemory();  // (DoNotOptimize on a double member garbled it with this GCC and benchmark)
+  }
+  state.SetLabel(c.name + (o.exact_hessian ? " exact" : " lbfgs") + (r.status.ok() ? "" : " FAILED: " + r.status.message));
+  state.counters["iterations"] = r.iterations;
+  state.counters["rounds"] = r.rounds;
+  state.counters["warm_start_s"] = r.warm_start_duration_s;
+  state.counters["refined_s"] = r.duration_s;
+  state.counters["gained_share"] = r.gained ? 1.0 - r.duration_s / r.warm_start_duration_s : 0.0;
+  state.counters["ok"] = r.gained ? 1.0 : 0.0;
+  state.counters["clearance_rows"] = r.clearance_constraints;
+}
+BENCHMARK(BM_Refine)
+    ->ArgsProduct({{0, 1, 2, 3}, {50, 100, 200}, {1}})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+// L-BFGS: measured against the exact Hessian on the same problems (slow: one iteration each).
+BENCHMARK(BM_Refine)
+    ->ArgsProduct({{0, 1, 2, 3}, {50}, {0}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+}  // namespace
+}  // namespace huygens::bench
+
+BENCHMARK_MAIN();
