@@ -4,7 +4,8 @@
 //    start = the route's composite-path trajectory, clearance from its map; 3 default: the explicit path, no map),
 //    N intervals, HESSIAN 1 exact / 0 L-BFGS. The route search and the warm start are outside the timed loop.
 //    Counters: iterations (Ipopt, all rounds), rounds, warm_start_s, refined_s, gained_share = 1 - refined/warm,
-//    ok (1 when the refinement was accepted and gained time), clearance_rows.
+//    ok (1 when the refinement was accepted and gained time), clearance_rows, ipopt_wall_ms (Ipopt's solves alone; the
+//    rest is the set-up, the rebuild, the certified clearance check and the re-sampling at 10 ms).
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -70,6 +71,7 @@ void BM_Refine(benchmark::State& state) {
   state.counters["gained_share"] = r.gained ? 1.0 - r.duration_s / r.warm_start_duration_s : 0.0;
   state.counters["ok"] = r.gained ? 1.0 : 0.0;
   state.counters["clearance_rows"] = r.clearance_constraints;
+  state.counters["ipopt_wall_ms"] = 1e3 * r.solve_seconds;  // of the last iteration: Ipopt alone
 }
 BENCHMARK(BM_Refine)
     ->ArgsProduct({{0, 1, 2, 3}, {50, 100, 200}, {1}})

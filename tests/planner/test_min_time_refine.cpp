@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <sstream>
 
 #include "huygens/planner/min_time_refine.hpp"
 #include "huygens/planner/path_builder.hpp"
@@ -107,7 +108,9 @@ TEST(UnicycleInterval, QuadratureIsWithinItsBoundOfALongDoubleReference) {
         << "case " << i;
   }
   EXPECT_LT(worst, 1e-13);
-  RecordProperty("worst_quadrature_error_m", std::to_string(worst));
+  std::ostringstream os;
+  os << worst;
+  RecordProperty("worst_quadrature_error_m", os.str());
 }
 
 TEST(UnicycleInterval, OnePanelIsNotEnoughForLongFastIntervals) {

@@ -52,6 +52,8 @@ TEST(RefineMinTimeMaps, RefinementsAreValidCollisionFreeAndNeverSlower) {
   }
   ASSERT_GT(refined, 0);
   EXPECT_GE(3 * gained, 2 * refined) << gained << " of " << refined << " refinements gained time";
+  RecordProperty("refined", refined);
+  RecordProperty("gained", gained);
   RecordProperty("mean_time_gained_share", std::to_string(gained ? total_share / gained : 0.0));
 }
 
