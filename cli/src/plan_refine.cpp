@@ -101,6 +101,7 @@ PlanRefinement refine_plan(const RefineFlags& flags, PlanRun* run) {
     return out;
   }
   out.refined = true;
+  run->refined = true;
   run->trajectory = out.result.trajectory;
   run->report = std::move(report);
   return out;

@@ -38,6 +38,7 @@ struct PlanRun {
   BuildPathResult built;    ///< the path, its transitions, requested vs realised end pose
   ProfileResult profile;
   Trajectory trajectory;    ///< the rows of trajectory.csv
+  bool refined = false;     ///< plan --refine accepted: `trajectory` is the refined one, drawn over the warm start
   CheckReport report;       ///< check_trajectory of `trajectory` (row_base 0: rows are sample indices)
 };
 

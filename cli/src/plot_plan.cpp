@@ -29,6 +29,7 @@ struct TimeQuantity {
   const char* unit;
   double limit;
   double ProfileState::*value;
+  double TrajectorySample::*row;  ///< the same quantity in a trajectory row (the refined trajectory)
 };
 
 plot::Panel time_panel(const PlanRun& run, const TimeQuantity& q, int row, bool bottom) {
@@ -48,6 +49,14 @@ plot::Panel time_panel(const PlanRun& run, const TimeQuantity& q, int row, bool 
     }
   }
   p.series.push_back(std::move(s));
+  if (run.refined) {  // plan --refine: the refined trajectory's rows beside the warm start's profile
+    plot::Series r{{}, {}, plot::colour::kSky, "refined (Ipopt)", plot::LineStyle::kSolid, 2.0};
+    for (const TrajectorySample& row : run.trajectory.samples) {
+      r.x.push_back(row.t_s);
+      r.y.push_back(row.*q.row);
+    }
+    p.series.push_back(std::move(r));
+  }
   p.hlines = plot::limit_lines(q.limit, q.limit_name, q.unit);
   return p;
 }
@@ -124,15 +133,18 @@ plot::Figure plan_figure(const PlanRun& run) {
   f.cols = 5;
   f.title = "huygens plan: " + plot::literal(std::filesystem::path(run.used.scenario_file).filename().string()) + ", " +
             fmt("%.4g", run.profile.length_m) + " m in " + fmt("%.4g", run.profile.duration_s) + " s (transitions: " +
-            transition_mode_name(run.used.transitions) + ")";
+            transition_mode_name(run.used.transitions) + ")" +
+            (run.refined ? ", refined (Ipopt): " + fmt("%.4g", run.trajectory.duration()) + " s" : "");
   f.panels.push_back(plan_path_panel(run, {0, 0, 3, 2}));
   f.panels.push_back(notes_panel(run, {3, 0, 1, 2}));
   const Limits& l = run.used.limits;
   const TimeQuantity quantities[] = {
-      {"linear speed v", "v [m/s]", "v#dmax#u", "m/s", l.v_max_mps, &ProfileState::v_mps},
-      {"angular velocity ω", "ω [rad/s]", "ω#dmax#u", "rad/s", l.omega_max_radps, &ProfileState::omega_radps},
-      {"linear acceleration a", "a [m/s²]", "a#dmax#u", "m/s²", l.a_max_mps2, &ProfileState::a_mps2},
-      {"angular acceleration α", "α [rad/s²]", "α#dmax#u", "rad/s²", l.alpha_max_radps2, &ProfileState::alpha_radps2}};
+      {"linear speed v", "v [m/s]", "v#dmax#u", "m/s", l.v_max_mps, &ProfileState::v_mps, &TrajectorySample::v_mps},
+      {"angular velocity ω", "ω [rad/s]", "ω#dmax#u", "rad/s", l.omega_max_radps, &ProfileState::omega_radps,
+       &TrajectorySample::omega_radps},
+      {"linear acceleration a", "a [m/s²]", "a#dmax#u", "m/s²", l.a_max_mps2, &ProfileState::a_mps2, &TrajectorySample::a_mps2},
+      {"angular acceleration α", "α [rad/s²]", "α#dmax#u", "rad/s²", l.alpha_max_radps2, &ProfileState::alpha_radps2,
+       &TrajectorySample::alpha_radps2}};
   for (int i = 0; i < 4; ++i) f.panels.push_back(time_panel(run, quantities[i], i, i == 3));
   return f;
 }

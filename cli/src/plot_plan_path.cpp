@@ -76,6 +76,14 @@ plot::Panel plan_path_panel(const PlanRun& run, const plot::Cell& cell) {
   p.arrows = {{a.x_m, a.y_m, a.theta_rad, plot::colour::kGreen, "start pose"},
               {b.x_m, b.y_m, b.theta_rad, plot::colour::kBlack, "end pose"}};
   if (run.route) add_route_layers(*run.route, &p);
+  if (run.refined) {  // plan --refine: the refined trajectory over the warm start's path
+    plot::Series refined{{}, {}, plot::colour::kSky, "refined (Ipopt)", plot::LineStyle::kSolid, 2.5};
+    for (const TrajectorySample& row : run.trajectory.samples) {
+      refined.x.push_back(row.x_m);
+      refined.y.push_back(row.y_m);
+    }
+    p.series.push_back(std::move(refined));
+  }
   return p;
 }
 
