@@ -9,7 +9,10 @@
 #include <memory>
 #include <string>
 
+#include "huygens/cli/scenario.hpp"
+#include "huygens/model/csv.hpp"
 #include "run_huygens.hpp"
+#include "support/random_maps.hpp"
 #include "support/temp_dir.hpp"
 
 namespace huygens {
@@ -49,6 +52,32 @@ TEST_F(PlanRefineTest, RefinedTrajectoryPassesTheCheckerAndIsFaster) {
   EXPECT_GT(refine["time_gained_s"].get<double>(), 0.0);
   EXPECT_EQ(s["duration_s"].get<double>(), refine["duration_s"].get<double>());
   EXPECT_NE(dir_->read("default/trajectory.csv"), dir_->read("default/warm_start.csv"));
+}
+
+TEST_F(PlanRefineTest, RouteScenarioIsRefinedClearOfItsMap) {
+  const std::string scenario = example("map_narrow.yaml");
+  const RunResult r = run("plan " + scenario + " -o " + out("narrow") + " --refine --no-plot");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const RunResult check = run("check " + out("narrow") + "/trajectory.csv --scenario " + scenario);
+  EXPECT_EQ(check.exit_code, 0) << check.out;
+  const nlohmann::json s = summary("narrow");
+  const nlohmann::json& refine = s["refine"];
+  ASSERT_EQ(refine["status"], "ok") << refine.dump();
+  EXPECT_GT(refine["clearance_constraints"].get<int>(), 0);
+  const double required = s["route"]["required_distance_m"].get<double>();
+  EXPECT_TRUE(refine["clearance"]["ok"].get<bool>());
+  EXPECT_GE(refine["clearance"]["certified_lower_m"].get<double>(), required);
+  EXPECT_LT(refine["duration_s"].get<double>(), refine["warm_start_duration_s"].get<double>());
+  // Every row of the written file keeps the footprint + clearance, by the independent distance of the route tests.
+  const ScenarioResult loaded = load_scenario_file(scenario);
+  ASSERT_TRUE(loaded.status.ok() && loaded.scenario.route);
+  CsvTable table;
+  Trajectory trajectory;
+  ASSERT_TRUE(read_csv(out("narrow") + "/trajectory.csv", &table).ok());
+  ASSERT_TRUE(trajectory_from_csv(table, &trajectory, "trajectory.csv").ok());
+  for (const TrajectorySample& row : trajectory.samples) {
+    ASSERT_GE(testing::independent_clearance(loaded.scenario.route->map, {row.x_m, row.y_m}), required) << "t " << row.t_s;
+  }
 }
 
 TEST_F(PlanRefineTest, SameInputsGiveByteIdenticalFiles) {
