@@ -109,6 +109,26 @@ TEST_F(PlanRefineTest, FailedRefinementWritesTheWarmStartAndExitsFour) {
   EXPECT_EQ(check.exit_code, 0) << check.out;
 }
 
+TEST_F(PlanRefineTest, TimeOptimalWarmStartIsKept) {
+  // A 0.1 m line under v_max = a_max = 0.2: the warm start is the bang-bang triangle, switching at t = T/2. With an
+  // even N the transcription holds it exactly (no gain: exit 0); with N = 11 the switch falls inside an interval and
+  // the transcription's optimum is slower (exit 4). Both write the warm start.
+  const std::string scenario = dir_->write("line.yaml",
+                                           "limits: {v_max: 0.2, a_max: 0.2, omega_max: 0.8, alpha_max: 0.8}\n"
+                                           "path:\n  - line: {length: 0.1}\n");
+  const RunResult even = run("plan " + scenario + " -o " + out("line10") + " --refine --no-plot --refine-intervals 10");
+  EXPECT_EQ(even.exit_code, 0) << even.out << even.err;
+  EXPECT_EQ(summary("line10")["refine"]["status"], "no_gain");
+  EXPECT_EQ(summary("line10")["status"], "ok");
+  EXPECT_EQ(dir_->read("line10/trajectory.csv"), dir_->read("line10/warm_start.csv"));
+  const RunResult odd = run("plan " + scenario + " -o " + out("line11") + " --refine --no-plot --refine-intervals 11");
+  EXPECT_EQ(odd.exit_code, 4) << odd.out << odd.err;
+  EXPECT_NE(odd.err.find("slower than the warm start"), std::string::npos) << odd.err;
+  EXPECT_GT(summary("line11")["refine"]["refined_duration_s"].get<double>(),
+            summary("line11")["refine"]["warm_start_duration_s"].get<double>());
+  EXPECT_EQ(dir_->read("line11/trajectory.csv"), dir_->read("line11/warm_start.csv"));
+}
+
 TEST_F(PlanRefineTest, BadRefineFlagsExitTwoAndWriteNothing) {
   const std::string scenario = example("default.yaml") + " --refine";
   for (const std::string& args : {scenario + " --refine-intervals 1", scenario + " --refine-hessian newton",

@@ -47,8 +47,10 @@ inline constexpr double kPoseQuadratureTol = 1e-12;
 /// Clearance kept beyond the required distance at the constrained nodes [m], so the certified check has room.
 inline constexpr double kClearanceSlack = 1e-6;
 /// A refined duration within this fraction of the warm start's gains nothing (the warm start is kept, status ok);
-/// one longer by more is "slower" (kNotConverged).
-inline constexpr double kNoGainRel = 1e-9;
+/// one longer by more is "slower" (kNotConverged). Ipopt's interior point keeps an active bound (a = a_max on a
+/// bang-bang arc) O(mu) inside it, which lengthens T: measured 2e-8 (N = 10) to 1e-7 (N = 50) relative on a
+/// time-optimal straight line whose switch falls on a node; this is 10x the latter.
+inline constexpr double kNoGainRel = 1e-6;
 /// Largest distance of the refined end pose from the goal that is accepted [m] (and [rad] for the heading):
 /// the sum of the equality residuals Ipopt leaves, N * constr_viol_tol, with a wide margin.
 inline constexpr double kGoalTolerance = 1e-6;
