@@ -210,6 +210,8 @@ bool RefineOptions::IsValid(std::string* error) const {
     os << "obstacle reach " << obstacle_reach_m << " m must be positive";
   } else if (!(sample_dt_s > 0.0) || !std::isfinite(sample_dt_s)) {
     os << "sample dt " << sample_dt_s << " s must be positive";
+  } else if (print_level < 0 || print_level > 12) {
+    os << "print level " << print_level << " must be in 0..12";
   } else {
     return true;
   }
