@@ -51,9 +51,9 @@ plot::Panel time_panel(const PlanRun& run, const TimeQuantity& q, int row, bool 
   p.series.push_back(std::move(s));
   if (run.refined) {  // plan --refine: the refined trajectory's rows beside the warm start's profile
     plot::Series r{{}, {}, plot::colour::kSky, "refined (Ipopt)", plot::LineStyle::kSolid, 2.0};
-    for (const TrajectorySample& row : run.trajectory.samples) {
-      r.x.push_back(row.t_s);
-      r.y.push_back(row.*q.row);
+    for (const TrajectorySample& sample : run.trajectory.samples) {
+      r.x.push_back(sample.t_s);
+      r.y.push_back(sample.*q.row);
     }
     p.series.push_back(std::move(r));
   }
