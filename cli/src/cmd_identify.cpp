@@ -28,7 +28,7 @@ Status resolve(const IdentifyCommandOptions& c, IdentifyRun* run) {
   run->command = c;
   IdentifyOptions& o = run->options;
   if (!parse_dynamics_model(c.model, &o.model)) {
-    return Status::BadInput("identify: --model '" + c.model + "' must be 'wheels' or 'unicycle'");
+    return Status::BadInput("identify: --model '" + c.model + "' must be 'wheels', 'unicycle' or 'voltage'");
   }
   if (!(c.counts_per_rev >= 0.0 && std::isfinite(c.counts_per_rev))) {
     return bad_flag("--counts-per-rev", c.counts_per_rev, "must be >= 0");
@@ -81,6 +81,10 @@ int run_identify(const IdentifyCommandOptions& options, std::ostream& out, std::
     err << s.message << "\n";
     return s.exit_code();
   };
+  const std::string& path = options.log_csv;
+  if (path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0) return run_identify_sysid(options, out, err);
+  if (!options.reference.empty()) return fail(Status::BadInput("identify: --reference is for SysId .json logs only"));
+  if (options.robot.empty()) return fail(Status::BadInput("identify: --robot ROBOT.yaml is required for a CSV log"));
   if (const Status s = resolve(options, &run); !s.ok()) return fail(s);
   if (options.progress) {
     err << "identify: fitting " << parameter_names(run.options.model).size() << " parameters to "
@@ -100,11 +104,16 @@ Command add_identify_command(CLI::App& app) {
   auto o = std::make_shared<IdentifyCommandOptions>();
   CLI::App* sub = app.add_subcommand("identify", "Identify wheel inertias and friction from a wheel log; write "
                                                  "robot.yaml, report.json, identify.png and identify.svg to OUTDIR");
-  sub->add_option("log", o->log_csv, "wheel log CSV: t, phi_* or ticks_*, tau_* or current_* (docs/identification.md)")
+  sub->add_option("log", o->log_csv, "wheel log CSV: t, phi_* or ticks_*, tau_* or current_* (docs/identification.md), "
+                                     "or a WPILib SysId drivetrain log FILE.json (docs/real_logs.md)")
       ->required();
-  sub->add_option("--robot", o->robot, "robot file giving wheel_radius and track_width (docs/scenario.md)")->required();
+  sub->add_option("--robot", o->robot, "robot file giving wheel_radius and track_width (docs/scenario.md); required "
+                                       "for a CSV log");
+  sub->add_option("--reference", o->reference, "SysId log only: robot file with model: voltage (e.g. SysId's gains) "
+                                               "simulated on the same tests");
   sub->add_option("-o,--out", o->out_dir, "output directory, created when the files are written")->required();
-  sub->add_option("--model", o->model, "wheels or unicycle")->capture_default_str();
+  sub->add_option("--model", o->model, "wheels, unicycle or voltage (inputs in V); a SysId log is always voltage")
+      ->capture_default_str();
   sub->add_option("--counts-per-rev", o->counts_per_rev, "encoder counts per revolution (needed for ticks_* columns)");
   sub->add_option("--motor-constant", o->motor_constant_Nm_per_A, "k_t [N m/A] (needed for current_* columns)");
   sub->add_option("--max-iterations", o->max_iterations, "output-error solver iterations")->capture_default_str();

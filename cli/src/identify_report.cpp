@@ -27,7 +27,7 @@ Json parameters_json(const IdentifyReport& report) {
     if (!p) continue;
     const double relative = p->value != 0.0 ? p->std / std::abs(p->value) : std::numeric_limits<double>::infinity();
     parameters[k.key] = {{"name", p->name},          {"unit", k.unit},
-                         {"estimate", number(p->value)}, {"std", number(p->std)},
+                         {"estimate", number(p->value)}, {"std", number(p->std)}, {"std_white", number(p->std_white)},
                          {"relative_std", number(relative)}, {"identifiable", p->identifiable},
                          {"equation_error", number(p->initial)}};
   }
@@ -108,7 +108,8 @@ std::string identified_robot_yaml(const IdentifyRun& run) {
   RobotSpec robot = run.robot;
   RobotDynamics estimate = run.report.estimate;
   if (run.robot.dynamics) {  // the torque limit is not identified: keep the input's
-    estimate.wheels.torque_limit_Nm = estimate.unicycle.torque_limit_Nm = run.robot.dynamics->torque_limit_Nm();
+    estimate.wheels.torque_limit_Nm = estimate.unicycle.torque_limit_Nm = estimate.voltage.voltage_limit_V =
+        run.robot.dynamics->torque_limit_Nm();
   }
   robot.dynamics = estimate;
   const std::string flagged = not_identifiable_keys(run.report);

@@ -29,6 +29,9 @@ std::string identified_robot_yaml(const IdentifyRun& run);
 /// The robot.yaml keys of the parameters not identifiable from the log ("b1, a1"); empty when every one is.
 std::string not_identifiable_keys(const IdentifyReport& report);
 
+/// `huygens identify FILE.json` (a WPILib SysId log; identify_sysid.cpp): the voltage model, exit 0, 2 or 4.
+int run_identify_sysid(const IdentifyCommandOptions& options, std::ostream& out, std::ostream& err);
+
 /// Measured vs simulated wheel speeds on the held-out part, residuals below, the estimates as text.
 plot::Figure identify_figure(const IdentifyRun& run);
 

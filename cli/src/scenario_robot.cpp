@@ -39,10 +39,12 @@ RobotDynamics read_dynamics(const YAML::Node& robot, const DiffDriveGeometry& ge
   RobotDynamics d;
   if (!parse_dynamics_model(model_text, &d.model)) {
     fail(model_node, std::string(kContext) + ": unknown model '" + model_text + "'" +
-                         schema::suggestion(model_text, {"wheels", "unicycle"}, "models"));
+                         schema::suggestion(model_text, {"wheels", "unicycle", "voltage"}, "models"));
   }
   const std::vector<DynamicsKey>& keys = dynamics_keys(d.model);
-  schema::Keys allowed{"model", "torque_limit"};
+  const bool volts = d.model == DynamicsModel::kVoltage;  // its input limit is in V (voltage_dynamics.hpp)
+  const char* limit_key = volts ? "voltage_limit" : "torque_limit";
+  schema::Keys allowed{"model", limit_key};
   for (const DynamicsKey& k : keys) allowed.push_back(k.key);
   check_keys(node, allowed, std::string(kContext) + " (" + model_text + ")", owner);
   for (const DynamicsKey& k : keys) {
@@ -52,8 +54,9 @@ RobotDynamics read_dynamics(const YAML::Node& robot, const DiffDriveGeometry& ge
   }
   const double no_limit = std::numeric_limits<double>::infinity();
   double limit = no_limit;
-  if (node["torque_limit"]) limit = schema::read_positive(node, "torque_limit", kContext, "N m");
-  d.wheels.torque_limit_Nm = d.unicycle.torque_limit_Nm = limit;
+  if (node[limit_key]) limit = schema::read_positive(node, limit_key, kContext, volts ? "V" : "N m");
+  d.wheels.torque_limit_Nm = d.unicycle.torque_limit_Nm = d.voltage.voltage_limit_V = limit;
+  d.voltage.wheel_radius_m = geometry.wheel_radius_m;
   d.unicycle.wheel_radius_m = geometry.wheel_radius_m;
   d.unicycle.half_track_m = 0.5 * geometry.track_width_m;
   if (d.model == DynamicsModel::kUnicycle) {
@@ -91,6 +94,15 @@ const std::vector<DynamicsKey>& dynamics_keys(DynamicsModel model) {
       {"a2", "N m", "a2_Nm", B::kNonNegative, [](D* d) { return &d->unicycle.friction.a2_Nm; }},
       {"b2", "N m s", "b2_Nms", B::kNonNegative, [](D* d) { return &d->unicycle.friction.b2_Nms; }},
   };
+  static const std::vector<DynamicsKey> voltage = {  // issue 10, V = kS sgn(v) + kV v + kA a per side, in parameter_names() order
+      {"kA_left", "V s^2/m", "left.kA_Vs2pm", B::kPositive, [](D* d) { return &d->voltage.left.kA_Vs2pm; }},
+      {"kV_left", "V s/m", "left.kV_Vspm", B::kPositive, [](D* d) { return &d->voltage.left.kV_Vspm; }},
+      {"kS_left", "V", "left.kS_V", B::kNonNegative, [](D* d) { return &d->voltage.left.kS_V; }},
+      {"kA_right", "V s^2/m", "right.kA_Vs2pm", B::kPositive, [](D* d) { return &d->voltage.right.kA_Vs2pm; }},
+      {"kV_right", "V s/m", "right.kV_Vspm", B::kPositive, [](D* d) { return &d->voltage.right.kV_Vspm; }},
+      {"kS_right", "V", "right.kS_V", B::kNonNegative, [](D* d) { return &d->voltage.right.kS_V; }},
+  };
+  if (model == DynamicsModel::kVoltage) return voltage;
   return model == DynamicsModel::kWheels ? wheels : unicycle;
 }
 
@@ -118,7 +130,10 @@ std::string robot_yaml(const RobotSpec& robot, const std::vector<std::string>& c
   for (const DynamicsKey& k : dynamics_keys(d.model)) {
     text += std::string("    ") + k.key + ": " + number(*k.field(&d)) + "  # " + k.unit + "\n";
   }
-  if (std::isfinite(d.torque_limit_Nm())) text += "    torque_limit: " + number(d.torque_limit_Nm()) + "  # N m\n";
+  if (std::isfinite(d.torque_limit_Nm())) {
+    text += d.model == DynamicsModel::kVoltage ? "    voltage_limit: " + number(d.torque_limit_Nm()) + "  # V\n"
+                                               : "    torque_limit: " + number(d.torque_limit_Nm()) + "  # N m\n";
+  }
   return text;
 }
 

@@ -21,14 +21,14 @@ Eigen::VectorXd solve_scaled(const Eigen::MatrixXd& a, const Eigen::VectorXd& y)
 }  // namespace
 
 RobotDynamics equation_error_fit(const WheelLog& log, std::size_t n_fit, const IdentifyOptions& o, double b1) {
-  const std::vector<double> t(log.t_s.begin(), log.t_s.begin() + n_fit);
   std::vector<double> wl, wr, al, ar;
-  differentiate(t, std::vector<double>(log.phi_left_rad.begin(), log.phi_left_rad.begin() + n_fit),
-                o.filter_half_window, &wl, &al);
-  differentiate(t, std::vector<double>(log.phi_right_rad.begin(), log.phi_right_rad.begin() + n_fit),
-                o.filter_half_window, &wr, &ar);
-  const int edge = o.filter_half_window;
-  const int rows = std::max(0, static_cast<int>(n_fit) - 2 * edge);
+  differentiate_runs(log, n_fit, false, o.filter_half_window, &wl, &al);
+  differentiate_runs(log, n_fit, true, o.filter_half_window, &wr, &ar);
+  const int edge = o.filter_half_window;  // rows whose filter window is shifted at a run's ends are left out
+  std::vector<int> used;
+  for (auto [begin, end] : log.runs())
+    for (std::size_t k = begin + edge; k + edge < std::min(end, n_fit); ++k) used.push_back(static_cast<int>(k));
+  const int rows = static_cast<int>(used.size());
   auto tau = [&](const std::vector<double>& v, int k) { return 0.5 * (v[k - 1] + v[k]); };  // centred ZOH torque
   const double eps = o.coulomb_width_radps;
   std::vector<double> p;
@@ -40,7 +40,7 @@ RobotDynamics equation_error_fit(const WheelLog& log, std::size_t n_fit, const I
       Eigen::MatrixXd m(rows, 3);
       Eigen::VectorXd y(rows);
       for (int i = 0; i < rows; ++i) {
-        const int k = i + edge;
+        const int k = used[i];
         m.row(i) << a[k], w[k], coulomb_sign(w[k], eps);
         y(i) = tau(u, k);
       }
@@ -54,7 +54,7 @@ RobotDynamics equation_error_fit(const WheelLog& log, std::size_t n_fit, const I
   Eigen::MatrixXd m(2 * rows, 8);
   Eigen::VectorXd y(2 * rows);
   for (int i = 0; i < rows; ++i) {
-    const int k = i + edge;
+    const int k = used[i];
     const double psi = r / (2.0 * b) * (wr[k] - wl[k]), v = 0.5 * r * (wr[k] + wl[k]);
     const double sv = coulomb_sign(wr[k] + wl[k], 2.0 * eps), sw = coulomb_sign(wr[k] - wl[k], 2.0 * eps);
     const double h = 0.5 * r, g = r / (2.0 * b);

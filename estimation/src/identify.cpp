@@ -22,6 +22,7 @@ double nrmse(const std::vector<double>& sim, const std::vector<double>& meas) {
   return var > 0.0 ? std::sqrt(se / var) : std::numeric_limits<double>::infinity();
 }
 
+
 HeldOutFit held_out_fit(const WheelLog& log, std::size_t n_fit, const RobotDynamics& d, const IdentifyOptions& o) {
   HeldOutFit h;
   const WheelLog v = slice(log, n_fit, log.size());
@@ -79,7 +80,49 @@ bool IdentifyOptions::IsValid(std::string* error) const {
   return true;
 }
 
+namespace {
+
+/// The voltage model as the wheels model per wheel angle (voltage_dynamics.hpp): H = kA r, b = kV r, c = kS.
+RobotDynamics voltage_as_wheels(const RobotDynamics& d) {
+  RobotDynamics w;
+  w.wheels.left = d.voltage.as_wheel_params(d.voltage.left);
+  w.wheels.right = d.voltage.as_wheel_params(d.voltage.right);
+  w.wheels.torque_limit_Nm = d.voltage.voltage_limit_V;
+  return w;
+}
+
+/// The wheels report of a voltage log back in kA, kV, kS (r the wheel radius).
+void wheels_to_voltage(double r, IdentifyReport* rep) {
+  auto convert = [r](const RobotDynamics& w) {
+    RobotDynamics d;
+    d.model = DynamicsModel::kVoltage;
+    d.voltage.wheel_radius_m = r;
+    d.voltage.left = {w.wheels.left.coulomb_Nm, w.wheels.left.viscous_Nms / r, w.wheels.left.inertia_kgm2 / r};
+    d.voltage.right = {w.wheels.right.coulomb_Nm, w.wheels.right.viscous_Nms / r, w.wheels.right.inertia_kgm2 / r};
+    return d;
+  };
+  rep->estimate = convert(rep->estimate);
+  rep->equation_error = convert(rep->equation_error);
+  const std::vector<std::string> names = parameter_names(DynamicsModel::kVoltage);
+  for (std::size_t i = 0; i < rep->parameters.size(); ++i) {
+    ParameterEstimate& p = rep->parameters[i];
+    const double scale = i % 3 == 2 ? 1.0 : 1.0 / r;  // kS is in V already
+    p.name = names[i];
+    p.value *= scale, p.std *= scale, p.std_white *= scale, p.initial *= scale;
+  }
+}
+
+}  // namespace
+
 IdentifyReport identify(const WheelLog& log, const IdentifyOptions& o) {
+  if (o.model == DynamicsModel::kVoltage) {
+    IdentifyOptions w = o;
+    w.model = DynamicsModel::kWheels;
+    if (o.initial_guess) w.initial_guess = voltage_as_wheels(*o.initial_guess);
+    IdentifyReport rep = identify(log, w);
+    if (rep.status.code != StatusCode::kBadInput) wheels_to_voltage(o.geometry.wheel_radius_m, &rep);
+    return rep;
+  }
   IdentifyReport rep;
   std::string why;
   if (!o.IsValid(&why)) return rep.status = Status::BadInput("identify: " + why), rep;
@@ -88,7 +131,8 @@ IdentifyReport identify(const WheelLog& log, const IdentifyOptions& o) {
   const std::size_t min_rows = std::max<std::size_t>(names.size(), 2 * o.filter_half_window + 2);
   Status s = validate_wheel_log(log, "log", min_rows);
   if (!s.ok()) return rep.status = s, rep;
-  if (n_fit < min_rows || log.size() - n_fit < 2)
+  const bool hold_out = o.held_out_fraction > 0.0;  // 0: every row is fitted, no held-out fit
+  if (n_fit < min_rows || (hold_out && log.size() - n_fit < 2))
     return rep.status = Status::BadInput("identify: " + std::to_string(log.size()) +
                                          " rows leave too few to fit and to hold out"), rep;
   const double b1 = o.initial_guess && o.model == DynamicsModel::kUnicycle ? o.initial_guess->unicycle.friction.b1_Nspm : 0.0;
@@ -102,23 +146,26 @@ IdentifyReport identify(const WheelLog& log, const IdentifyOptions& o) {
   const double q = log.angle_resolution_rad;
   const double sigma = o.angle_noise_rad > 0.0 ? o.angle_noise_rad : q > 0.0 ? q / std::sqrt(12.0) : 1e-3;
 
-  std::vector<double> p = p0, stds(p0.size(), std::numeric_limits<double>::infinity());
+  std::vector<double> p = p0, stds(p0.size(), std::numeric_limits<double>::infinity()), white = stds;
   if (o.output_error) {
     const detail::OutputErrorResult oe = detail::output_error_fit(log, n_fit, o, p0, sigma);
     p = oe.p;
     rep.solver = oe.summary;
     rep.residual_sigma_rad = std::sqrt(oe.residual_variance) * sigma;
     if (oe.covariance_ok)
-      for (std::size_t i = 0; i < p.size(); ++i) stds[i] = std::sqrt(std::max(0.0, oe.covariance[i][i]));
-    if (o.model == DynamicsModel::kUnicycle) stds[6] = std::numeric_limits<double>::infinity();  // b1 held
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        stds[i] = std::sqrt(std::max(0.0, oe.covariance[i][i]));
+        white[i] = std::sqrt(std::max(0.0, oe.covariance_white[i][i]));
+      }
+    if (o.model == DynamicsModel::kUnicycle) stds[6] = white[6] = std::numeric_limits<double>::infinity();  // b1 held
   } else {
     rep.solver.termination = "EQUATION_ERROR_ONLY";
     rep.solver.converged = true;
   }
   rep.estimate = detail::to_dynamics(o.model, p, o.geometry);
   for (std::size_t i = 0; i < p.size(); ++i)
-    rep.parameters.push_back({names[i], p[i], stds[i], p0[i], stds[i] <= o.identifiable_rel_std * std::abs(p[i])});
-  if (rep.estimate.IsValid(&why)) rep.held_out = held_out_fit(log, n_fit, rep.estimate, o);
+    rep.parameters.push_back({names[i], p[i], stds[i], white[i], p0[i], stds[i] <= o.identifiable_rel_std * std::abs(p[i])});
+  if (hold_out && rep.estimate.IsValid(&why)) rep.held_out = held_out_fit(log, n_fit, rep.estimate, o);
   if (!rep.solver.converged)
     rep.status = Status::NotConverged("identify: the output-error fit stopped with " + rep.solver.termination +
                                       " after " + std::to_string(rep.solver.iterations) + " iterations; the estimate is its last iterate");

@@ -11,6 +11,10 @@ namespace huygens::detail {
 void differentiate(const std::vector<double>& t, const std::vector<double>& phi, int half, std::vector<double>* speed,
                    std::vector<double>* accel);
 
+/// differentiate() on each recording of `log` (WheelLog::runs) over rows [0, n): no window crosses a run start.
+void differentiate_runs(const WheelLog& log, std::size_t n, bool right, int half, std::vector<double>* speed,
+                        std::vector<double>* accel);
+
 /// Physical parameters (parameter_names order) -> dynamics, with the geometry of the options.
 RobotDynamics to_dynamics(DynamicsModel model, const std::vector<double>& p, const DiffDriveGeometry& g);
 
@@ -21,6 +25,8 @@ RobotDynamics equation_error_fit(const WheelLog& log, std::size_t n_fit, const I
 struct OutputErrorResult {
   std::vector<double> p;
   std::vector<std::vector<double>> covariance;  ///< physical parameters; b1's row/column zero (held)
+  /// The white-residual covariance sigma^2 (J^T J)^-1 (what Ceres gives), kept for comparison (docs/identification.md).
+  std::vector<std::vector<double>> covariance_white;
   bool covariance_ok = false;
   double residual_variance = 1.0;               ///< of the weighted residuals
   SolverSummary summary;

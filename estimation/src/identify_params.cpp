@@ -8,6 +8,8 @@
 namespace huygens {
 
 std::vector<std::string> parameter_names(DynamicsModel model) {
+  if (model == DynamicsModel::kVoltage)  // the order of the wheels model they map to (voltage_dynamics.hpp)
+    return {"left.kA_Vs2pm", "left.kV_Vspm", "left.kS_V", "right.kA_Vs2pm", "right.kV_Vspm", "right.kS_V"};
   if (model == DynamicsModel::kWheels)
     return {"left.inertia_kgm2",  "left.viscous_Nms",  "left.coulomb_Nm",
             "right.inertia_kgm2", "right.viscous_Nms", "right.coulomb_Nm"};
@@ -15,6 +17,10 @@ std::vector<std::string> parameter_names(DynamicsModel model) {
 }
 
 std::vector<double> parameter_values(const RobotDynamics& d) {
+  if (d.model == DynamicsModel::kVoltage) {
+    const VoltageDynamics& v = d.voltage;
+    return {v.left.kA_Vs2pm, v.left.kV_Vspm, v.left.kS_V, v.right.kA_Vs2pm, v.right.kV_Vspm, v.right.kS_V};
+  }
   if (d.model == DynamicsModel::kWheels) {
     const WheelDynamics& w = d.wheels;
     return {w.left.inertia_kgm2,  w.left.viscous_Nms,  w.left.coulomb_Nm,
@@ -69,6 +75,22 @@ void differentiate(const std::vector<double>& t, const std::vector<double>& phi,
     const Eigen::VectorXd c = a.colPivHouseholderQr().solve(y);
     (*speed)[k] = c(1) / scale;
     if (degree >= 2) (*accel)[k] = 2.0 * c(2) / (scale * scale);
+  }
+}
+
+void differentiate_runs(const WheelLog& log, std::size_t n, bool right, int half, std::vector<double>* speed,
+                        std::vector<double>* accel) {
+  const std::vector<double>& phi = right ? log.phi_right_rad : log.phi_left_rad;
+  speed->assign(n, 0.0);
+  accel->assign(n, 0.0);
+  std::vector<double> s, a;
+  for (auto [begin, end] : log.runs()) {
+    end = std::min(end, n);
+    if (end <= begin) continue;
+    differentiate(std::vector<double>(log.t_s.begin() + begin, log.t_s.begin() + end),
+                  std::vector<double>(phi.begin() + begin, phi.begin() + end), half, &s, &a);
+    std::copy(s.begin(), s.end(), speed->begin() + begin);
+    std::copy(a.begin(), a.end(), accel->begin() + begin);
   }
 }
 

@@ -1,6 +1,9 @@
 // Output-error multiple-shooting fit in Ceres and its covariance (identify.hpp, steps 2-3).
 #include <ceres/ceres.h>
 
+#include <Eigen/Sparse>
+#include <array>
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -68,6 +71,51 @@ std::vector<double> to_z(const std::vector<double>& p, bool unicycle) {
   return {p[0] + p[1], p[0] - p[1], p[2], p[3], p[4], p[5], p[7], p[8]};
 }
 
+/// Cluster-robust ("sandwich") covariance of z with the multiple-shooting segments as clusters
+/// (docs/identification.md, "Uncertainty"): the residuals of one segment are correlated (the logged torque's noise
+/// acts as process noise, integrated over the segment), those of different segments nearly independent (each
+/// segment starts from its own free state). With J the Jacobian over every parameter block (z and the segment
+/// states), B = J^T J and g_s = J_s^T r_s the gradient of segment s,
+///     Cov = B^-1 (sum_s g_s g_s^T) B^-1 * S / (S - 1)            (Liang & Zeger 1986; S segments),
+/// of which the z block is returned (row-major nz x nz); empty when B is singular (the caller keeps Ceres's).
+std::vector<double> cluster_robust_covariance(ceres::Problem& problem, const std::vector<ceres::ResidualBlockId>& ids,
+                                              std::vector<double>& z, std::vector<std::array<double, 4>>& x0) {
+  ceres::Problem::EvaluateOptions eo;
+  eo.residual_blocks = ids;
+  eo.parameter_blocks.push_back(z.data());
+  for (auto& x : x0) eo.parameter_blocks.push_back(x.data());
+  std::vector<double> r;
+  ceres::CRSMatrix jac;
+  if (!problem.Evaluate(eo, nullptr, &r, nullptr, &jac)) return {};
+  const int nz = static_cast<int>(z.size()), n = jac.num_cols, clusters = static_cast<int>(ids.size());
+  if (clusters < 2) return {};
+  std::vector<int> cluster_of_row(jac.num_rows);
+  for (int c = 0, row = 0; c < clusters; ++c)
+    for (int k = 0; k < problem.GetCostFunctionForResidualBlock(ids[c])->num_residuals(); ++k) cluster_of_row[row++] = c;
+  std::vector<Eigen::Triplet<double>> triplets;
+  Eigen::MatrixXd g = Eigen::MatrixXd::Zero(n, clusters);
+  for (int i = 0; i < jac.num_rows; ++i)
+    for (int k = jac.rows[i]; k < jac.rows[i + 1]; ++k) {
+      triplets.emplace_back(i, jac.cols[k], jac.values[k]);
+      g(jac.cols[k], cluster_of_row[i]) += jac.values[k] * r[i];
+    }
+  Eigen::SparseMatrix<double> j(jac.num_rows, n);
+  j.setFromTriplets(triplets.begin(), triplets.end());
+  const Eigen::SparseMatrix<double> b = Eigen::SparseMatrix<double>(j.transpose()) * j;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(b);
+  if (ldlt.info() != Eigen::Success) return {};
+  const Eigen::MatrixXd x = ldlt.solve(g);  // B^-1 g_s, one column per cluster
+  if (ldlt.info() != Eigen::Success || !x.allFinite()) return {};
+  const Eigen::VectorXd d = ldlt.vectorD();
+  if ((d.array() <= 1e-12 * d.cwiseAbs().maxCoeff()).any()) return {};  // (near) singular: not positive definite
+  const Eigen::MatrixXd xz = x.topRows(nz);
+  const Eigen::MatrixXd c = xz * xz.transpose() * (static_cast<double>(clusters) / (clusters - 1));
+  std::vector<double> out(nz * nz);
+  for (int a = 0; a < nz; ++a)
+    for (int e = 0; e < nz; ++e) out[a * nz + e] = c(a, e);
+  return out;
+}
+
 }  // namespace
 
 OutputErrorResult output_error_fit(const WheelLog& log, std::size_t n_fit, const IdentifyOptions& o,
@@ -77,33 +125,53 @@ OutputErrorResult output_error_fit(const WheelLog& log, std::size_t n_fit, const
   const int nz = static_cast<int>(z.size());
   const std::vector<double> t(log.t_s.begin(), log.t_s.begin() + n_fit);
   std::vector<double> wl, wr, acc;
-  differentiate(t, std::vector<double>(log.phi_left_rad.begin(), log.phi_left_rad.begin() + n_fit), o.filter_half_window, &wl, &acc);
-  differentiate(t, std::vector<double>(log.phi_right_rad.begin(), log.phi_right_rad.begin() + n_fit), o.filter_half_window, &wr, &acc);
-  // Segment boundaries: rows where t crosses multiples of segment_length_s.
-  std::vector<std::size_t> starts{0};
-  for (std::size_t k = 1; k + 1 < n_fit; ++k)
-    if (t[k] - t[starts.back()] >= o.segment_length_s && n_fit - k >= 4) starts.push_back(k);
+  differentiate_runs(log, n_fit, false, o.filter_half_window, &wl, &acc);
+  differentiate_runs(log, n_fit, true, o.filter_half_window, &wr, &acc);
+  // Segment boundaries: each run's first row, then rows where t crosses multiples of segment_length_s; a segment
+  // that ends at a run's end (or the fitted rows' end) has no continuity defect.
+  std::vector<std::size_t> starts;
+  std::vector<bool> linked;  // segment s continues into s + 1
+  for (auto [begin, end] : log.runs()) {
+    end = std::min(end, n_fit);
+    if (end < begin + 4) continue;
+    if (!linked.empty()) linked.back() = false;
+    starts.push_back(begin), linked.push_back(true);
+    for (std::size_t k = begin + 1; k + 1 < end; ++k)
+      if (t[k] - t[starts.back()] >= o.segment_length_s && end - k >= 4) starts.push_back(k), linked.push_back(true);
+  }
+  linked.back() = false;
+  std::vector<std::size_t> ends(starts.size());
+  for (std::size_t s = 0; s < starts.size(); ++s) {
+    std::size_t e = s + 1 < starts.size() ? starts[s + 1] : n_fit;
+    if (!linked[s])
+      for (auto [begin, end] : log.runs())
+        if (starts[s] >= begin && starts[s] < end) e = std::min(end, n_fit);
+    ends[s] = e;
+  }
   const std::size_t ns = starts.size();
   std::vector<std::array<double, 4>> x0(ns);
   const double half_q = 0.5 * log.angle_resolution_rad;  // floor() quantisation: the mean angle is half a count up
   for (std::size_t s = 0; s < ns; ++s)
     x0[s] = {log.phi_left_rad[starts[s]] + half_q, log.phi_right_rad[starts[s]] + half_q, wl[starts[s]], wr[starts[s]]};
-  const double dt_mean = (t.back() - t.front()) / static_cast<double>(n_fit - 1);
+  double dt_mean = 0.0;  // mean logged interval within runs
+  for (std::size_t s = 0; s < ns; ++s) dt_mean += t[ends[s] - 1] - t[starts[s]];
+  dt_mean /= static_cast<double>(n_fit - ns);
   ceres::Problem problem;
+  std::vector<ceres::ResidualBlockId> blocks_of_segment(ns);
   for (std::size_t s = 0; s < ns; ++s) {
-    const bool next = s + 1 < ns;
-    auto* f = new SegmentCost{&log, starts[s], (next ? starts[s + 1] : n_fit) - starts[s], next, uni, 1.0 / sigma,
+    const bool next = linked[s];
+    auto* f = new SegmentCost{&log, starts[s], ends[s] - starts[s], next, uni, 1.0 / sigma,
                               o.continuity_weight / sigma, o.continuity_weight * dt_mean / sigma, o.coulomb_width_radps,
                               o.geometry.wheel_radius_m, 0.5 * o.geometry.track_width_m, uni ? p0[6] : 0.0, o.substeps};
     const int nres = static_cast<int>(2 * f->count + (next ? 4 : 0));
     if (next) {
       ceres::CostFunction* c = uni ? static_cast<ceres::CostFunction*>(new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, 8, 4, 4>(f, nres))
                                    : new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, 6, 4, 4>(f, nres);
-      problem.AddResidualBlock(c, nullptr, z.data(), x0[s].data(), x0[s + 1].data());
+      blocks_of_segment[s] = problem.AddResidualBlock(c, nullptr, z.data(), x0[s].data(), x0[s + 1].data());
     } else {
       ceres::CostFunction* c = uni ? static_cast<ceres::CostFunction*>(new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, 8, 4>(f, nres))
                                    : new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, 6, 4>(f, nres);
-      problem.AddResidualBlock(c, nullptr, z.data(), x0[s].data());
+      blocks_of_segment[s] = problem.AddResidualBlock(c, nullptr, z.data(), x0[s].data());
     }
   }
   for (int i = 0; i < nz; ++i) {
@@ -163,11 +231,19 @@ OutputErrorResult output_error_fit(const WheelLog& log, std::size_t n_fit, const
   } else {
     for (int i = 0; i < np; ++i) jac[i][i] = 1.0;
   }
-  out.covariance.assign(np, std::vector<double>(np, 0.0));
-  for (int i = 0; i < np; ++i)
-    for (int j = 0; j < np; ++j)
-      for (int a = 0; a < nz; ++a)
-        for (int c = 0; c < nz; ++c) out.covariance[i][j] += jac[i][a] * cz[a * nz + c] * jac[j][c] * out.residual_variance;
+  const std::vector<double> cz_robust = cluster_robust_covariance(problem, blocks_of_segment, z, x0);
+  const bool robust = !cz_robust.empty();
+  auto to_physical = [&](const std::vector<double>& c, double scale) {
+    std::vector<std::vector<double>> cp(np, std::vector<double>(np, 0.0));
+    for (int i = 0; i < np; ++i)
+      for (int j = 0; j < np; ++j)
+        for (int a = 0; a < nz; ++a)
+          for (int b = 0; b < nz; ++b) cp[i][j] += jac[i][a] * c[a * nz + b] * jac[j][b] * scale;
+    return cp;
+  };
+  out.covariance_white = to_physical(cz, out.residual_variance);
+  out.covariance = robust ? to_physical(cz_robust, 1.0) : out.covariance_white;
+  out.covariance_ok = out.covariance_ok || robust;
   return out;
 }
 

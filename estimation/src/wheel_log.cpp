@@ -110,9 +110,21 @@ CsvTable wheel_log_to_csv(const WheelLog& log, bool as_ticks) {
   return table;
 }
 
+std::vector<std::pair<std::size_t, std::size_t>> WheelLog::runs() const {
+  std::vector<std::pair<std::size_t, std::size_t>> r;
+  std::size_t begin = 0;
+  for (std::size_t s : run_starts) {
+    if (s > begin && s < size()) r.emplace_back(begin, s), begin = s;
+  }
+  if (begin < size()) r.emplace_back(begin, size());
+  return r;
+}
+
 WheelLog slice(const WheelLog& log, std::size_t begin, std::size_t end) {
   WheelLog s;
   s.angle_resolution_rad = log.angle_resolution_rad;
+  for (std::size_t r : log.run_starts)
+    if (r > begin && r < end) s.run_starts.push_back(r - begin);
   auto cut = [&](const std::vector<double>& v) { return std::vector<double>(v.begin() + begin, v.begin() + end); };
   s.t_s = cut(log.t_s);
   s.phi_left_rad = cut(log.phi_left_rad);

@@ -5,20 +5,30 @@
 
 namespace huygens {
 
-const char* to_string(DynamicsModel model) { return model == DynamicsModel::kWheels ? "wheels" : "unicycle"; }
+const char* to_string(DynamicsModel model) {
+  switch (model) {
+    case DynamicsModel::kWheels: return "wheels";
+    case DynamicsModel::kUnicycle: return "unicycle";
+    case DynamicsModel::kVoltage: return "voltage";
+  }
+  return "";
+}
 
 bool parse_dynamics_model(const std::string& text, DynamicsModel* out) {
   if (text == "wheels") *out = DynamicsModel::kWheels;
   else if (text == "unicycle") *out = DynamicsModel::kUnicycle;
+  else if (text == "voltage") *out = DynamicsModel::kVoltage;
   else return false;
   return true;
 }
 
 bool RobotDynamics::IsValid(std::string* error) const {
+  if (model == DynamicsModel::kVoltage) return voltage.IsValid(error);
   return model == DynamicsModel::kWheels ? wheels.IsValid(error) : unicycle.IsValid(error);
 }
 
 double RobotDynamics::torque_limit_Nm() const {
+  if (model == DynamicsModel::kVoltage) return voltage.voltage_limit_V;
   return model == DynamicsModel::kWheels ? wheels.torque_limit_Nm : unicycle.torque_limit_Nm;
 }
 
@@ -26,6 +36,10 @@ void plant_accelerations(const RobotDynamics& d, const double* w, const double* 
   if (d.model == DynamicsModel::kWheels) {
     const double p[6] = {d.wheels.left.inertia_kgm2,  d.wheels.left.viscous_Nms,  d.wheels.left.coulomb_Nm,
                          d.wheels.right.inertia_kgm2, d.wheels.right.viscous_Nms, d.wheels.right.coulomb_Nm};
+    wheel_accelerations(p, w, tau, width, dw);
+  } else if (d.model == DynamicsModel::kVoltage) {  // eq. (6) per wheel angle, volts in (voltage_dynamics.hpp)
+    const WheelParams l = d.voltage.as_wheel_params(d.voltage.left), r = d.voltage.as_wheel_params(d.voltage.right);
+    const double p[6] = {l.inertia_kgm2, l.viscous_Nms, l.coulomb_Nm, r.inertia_kgm2, r.viscous_Nms, r.coulomb_Nm};
     wheel_accelerations(p, w, tau, width, dw);
   } else {
     const UnicycleDynamics& u = d.unicycle;

@@ -48,7 +48,8 @@ Command add_excite_command(CLI::App& app);
 /// [--motor-constant K] [--max-iterations N] [--time-budget S] [--no-plot]`.
 struct IdentifyCommandOptions {
   std::string log_csv;
-  std::string robot;               ///< geometry (its dynamics, if any, are not used)
+  std::string robot;               ///< geometry (its dynamics, if any, are not used); optional for a SysId .json log
+  std::string reference;           ///< SysId .json log only: a robot file (model: voltage) simulated beside ours
   std::string out_dir;
   std::string model = "wheels";
   double counts_per_rev = 0.0;     ///< needed for ticks_* columns; sets the encoder resolution q when > 0

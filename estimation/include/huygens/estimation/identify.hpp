@@ -13,9 +13,13 @@
 //    (M's eigenvalues). Coulomb sgn(w) is smoothed as tanh(w / coulomb_width_radps) (wheel_dynamics.hpp).
 //    Unicycle: D and (b1, b2) give only three viscous coefficients, so b1 is held at the initial guess's value
 //    (0 without one) and reported as not identifiable; d11, d22, b2 then absorb it (wheel_dynamics.hpp).
-// 3. Uncertainty: ceres::Covariance (SPARSE_QR; DENSE_SVD pseudo-inverse when the Jacobian is rank-deficient)
-//    scaled by the residual variance 2 cost / (residuals - parameters). std > identifiable_rel_std |value| means
-//    "not identifiable from this log".
+// 3. Uncertainty: a cluster-robust (sandwich) covariance with the shooting segments as clusters, which allows for
+//    residuals correlated within a segment (the input noise acts as process noise); when its J^T J is singular,
+//    ceres::Covariance (SPARSE_QR; DENSE_SVD pseudo-inverse when rank-deficient) scaled by the residual variance
+//    2 cost / (residuals - parameters), which assumes white residuals (kept as std_white: docs/identification.md).
+//    std > identifiable_rel_std |value| means "not identifiable from this log".
+// Model kVoltage (voltage_dynamics.hpp): the log's inputs are volts; it is fitted as the wheels model per wheel
+// angle (H = kA r, b = kV r, c = kS with r = geometry.wheel_radius_m) and reported as kA, kV, kS.
 // 4. Fit quality: the last held_out_fraction of the log is not fitted; from the state there (measured angle,
 //    filtered speed) the estimate is simulated over it; NRMSE = RMS(error) / std(measured) of angles and speeds.
 #include <optional>
@@ -50,7 +54,8 @@ struct IdentifyOptions {
 struct ParameterEstimate {
   std::string name;        ///< e.g. "left.inertia_kgm2", "m12_kgm2"
   double value = 0.0;
-  double std = 0.0;        ///< infinity when not estimated (held)
+  double std = 0.0;        ///< infinity when not estimated (held); cluster-robust (see step 3 above)
+  double std_white = 0.0;  ///< the white-residual std sigma^2 (J^T J)^-1 Ceres gives, for comparison
   double initial = 0.0;    ///< equation-error (or given) initial value
   bool identifiable = false;
 };

@@ -8,6 +8,7 @@
 // Rejected with one line "FILE:ROW:COLUMN: message" (ROW the 1-based line in the file): a missing column, NaN or
 // infinite value, a repeated or decreasing timestamp, fewer data rows than `min_rows`.
 #include <cstddef>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -22,8 +23,13 @@ struct WheelLog {
   std::vector<double> tau_left_Nm, tau_right_Nm;
   /// Encoder resolution q = 2 pi / counts_per_rev [rad]; 0 when unknown (angles logged in radians).
   double angle_resolution_rad = 0.0;
+  /// Rows (> 0, increasing) where an independent recording begins (the four tests of a SysId file, sysid_log.hpp):
+  /// no derivative filter, segment or continuity crosses them. Empty: one recording.
+  std::vector<std::size_t> run_starts;
 
   std::size_t size() const { return t_s.size(); }
+  /// [begin, end) of every recording, in order.
+  std::vector<std::pair<std::size_t, std::size_t>> runs() const;
 };
 
 struct WheelLogReadOptions {

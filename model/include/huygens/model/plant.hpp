@@ -10,15 +10,16 @@
 #include <vector>
 
 #include "huygens/model/status.hpp"
+#include "huygens/model/voltage_dynamics.hpp"
 #include "huygens/model/wheel_dynamics.hpp"
 
 namespace huygens {
 
-enum class DynamicsModel { kWheels, kUnicycle };
+enum class DynamicsModel { kWheels, kUnicycle, kVoltage };
 
-/// "wheels" / "unicycle".
+/// "wheels" / "unicycle" / "voltage".
 const char* to_string(DynamicsModel model);
-/// Parses "wheels" / "unicycle"; false otherwise.
+/// Parses "wheels" / "unicycle" / "voltage"; false otherwise.
 bool parse_dynamics_model(const std::string& text, DynamicsModel* out);
 
 /// The plant: `model` says which of the two parameter sets is used.
@@ -26,8 +27,10 @@ struct RobotDynamics {
   DynamicsModel model = DynamicsModel::kWheels;
   WheelDynamics wheels;
   UnicycleDynamics unicycle;
+  VoltageDynamics voltage;  ///< kVoltage: the inputs are motor voltages [V] (voltage_dynamics.hpp)
 
   bool IsValid(std::string* error) const;
+  /// The input limit: N m, or V for kVoltage.
   double torque_limit_Nm() const;
 };
 

@@ -1,0 +1,13 @@
+# SysId's published feedforward for ../shared/data/real/frc7028-2022-tank/sysid_data20220309-213510.json (as ../shared/data/real/*/README.md reports it;
+# the gains only, no data). Used as --reference by scripts/real_logs (docs/real_logs.md). One value for both sides.
+robot:
+  wheel_radius: 0.0762  # unused: huygens identify takes r from the log's unitsPerRotation
+  track_width: 0.60079
+  dynamics:
+    model: voltage
+    kA_left: 0.37041
+    kV_left: 2.8143
+    kS_left: 0.70098
+    kA_right: 0.37041
+    kV_right: 2.8143
+    kS_right: 0.70098

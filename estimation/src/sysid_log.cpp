@@ -1,0 +1,164 @@
+// WPILib SysId JSON logs: reading, the wheel log for identify(), and the track width of the spin tests
+// (sysid_log.hpp; format: ../shared/data/real/README.md).
+#include "huygens/estimation/sysid_log.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace huygens {
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586;
+constexpr std::size_t kColumns = 9;
+constexpr const char* kColumnNames[kColumns] = {"t", "VL", "VR", "pL", "pR", "vL", "vR", "theta", "omega"};
+
+Status bad(const std::string& source, const std::string& what) { return Status::BadInput(source + ": " + what); }
+
+std::string number(double x) {
+  std::ostringstream s;
+  s.precision(10);
+  s << x;
+  return s.str();
+}
+
+Status read_test(const nlohmann::json& rows, const std::string& source, const std::string& name, double upr,
+                 SysIdTest* t) {
+  const std::string at = "test '" + name + "'";
+  if (!rows.is_array()) return bad(source, at + " must be an array of rows");
+  if (rows.size() < 2) return bad(source, at + " has " + std::to_string(rows.size()) + " rows, fewer than 2");
+  t->name = name;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const nlohmann::json& row = rows[k];
+    const std::string where = at + " row " + std::to_string(k + 1);
+    if (!row.is_array() || row.size() != kColumns)
+      return bad(source, where + ": must be " + std::to_string(kColumns) + " numbers [t, VL, VR, pL, pR, vL, vR, theta, omega]");
+    double v[kColumns];
+    for (std::size_t c = 0; c < kColumns; ++c) {
+      if (!row[c].is_number()) return bad(source, where + " column " + kColumnNames[c] + ": not a number");
+      v[c] = row[c].get<double>();
+      if (!std::isfinite(v[c])) return bad(source, where + " column " + kColumnNames[c] + ": value is not finite");
+    }
+    if (k > 0 && !(v[0] > t->t_s.back()))
+      return bad(source, where + " column t: timestamp " + number(v[0]) +
+                             (v[0] == t->t_s.back() ? " repeats" : " goes back from " + number(t->t_s.back())) +
+                             ": timestamps must be strictly increasing");
+    t->t_s.push_back(v[0]);
+    t->volts_left_V.push_back(v[1]);
+    t->volts_right_V.push_back(v[2]);
+    t->position_left_m.push_back(upr * v[3]);
+    t->position_right_m.push_back(upr * v[4]);
+    t->speed_left_mps.push_back(upr * v[5]);
+    t->speed_right_mps.push_back(upr * v[6]);
+    t->heading_rad.push_back(-v[7]);  // SysId's gyro angle grows clockwise; REP-103 is counter-clockwise
+  }
+  return Status::Ok();
+}
+
+double smallest_step(const std::vector<double>& p) {
+  double q = 0.0;
+  for (std::size_t k = 1; k < p.size(); ++k) {
+    const double d = std::abs(p[k] - p[k - 1]);
+    if (d > 0.0 && (q == 0.0 || d < q)) q = d;
+  }
+  return q;
+}
+
+}  // namespace
+
+const std::array<const char*, 4>& sysid_test_names() {
+  static const std::array<const char*, 4> names = {"slow-forward", "slow-backward", "fast-forward", "fast-backward"};
+  return names;
+}
+
+double SysIdLog::wheel_radius_m() const { return units_per_rotation_m / kTwoPi; }
+
+Status parse_sysid_log(const std::string& text, const std::string& source, SysIdLog* out) {
+  *out = SysIdLog{};
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return bad(source, "not a JSON object (a SysId log is one)");
+  if (!j.contains("sysid") || j["sysid"] != true) return bad(source, "key 'sysid' must be true (not a SysId log?)");
+  if (!j.contains("test") || !j["test"].is_string()) return bad(source, "key 'test' is missing");
+  const std::string test = j["test"].get<std::string>();
+  if (test != "Drivetrain" && test != "Drivetrain (Angular)")
+    return bad(source, "test '" + test + "' is not a drivetrain test ('Drivetrain' or 'Drivetrain (Angular)')");
+  out->angular = test == "Drivetrain (Angular)";
+  if (!j.contains("unitsPerRotation") || !j["unitsPerRotation"].is_number())
+    return bad(source, "key 'unitsPerRotation' is missing");
+  const double upr = j["unitsPerRotation"].get<double>();
+  if (!(upr > 0.0 && std::isfinite(upr))) return bad(source, "unitsPerRotation " + number(upr) + " must be > 0");
+  out->units_per_rotation_m = upr;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const char* name = sysid_test_names()[i];
+    if (!j.contains(name)) return bad(source, std::string("test '") + name + "' is missing");
+    if (Status s = read_test(j[name], source, name, upr, &out->tests[i]); !s.ok()) return s;
+  }
+  double q = 0.0;
+  for (int i = 0; i < 2; ++i)
+    for (const auto* p : {&out->tests[i].position_left_m, &out->tests[i].position_right_m}) {
+      const double s = smallest_step(*p);
+      if (s > 0.0 && (q == 0.0 || s < q)) q = s;
+    }
+  out->position_resolution_m = q;
+  return Status::Ok();
+}
+
+Status read_sysid_log(const std::string& path, SysIdLog* out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Status::BadInput(path + ": cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_sysid_log(text.str(), path, out);
+}
+
+WheelLog sysid_wheel_log(const SysIdLog& log, const std::vector<int>& which) {
+  WheelLog w;
+  const double r = log.wheel_radius_m();
+  w.angle_resolution_rad = log.position_resolution_m / r;
+  for (int i : which) {
+    const SysIdTest& t = log.tests[i];
+    if (!w.t_s.empty()) w.run_starts.push_back(w.size());
+    const double shift = w.t_s.empty() ? 0.0 : w.t_s.back() + 1.0 - t.t_s.front();  // keep time increasing
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      w.t_s.push_back(t.t_s[k] + shift);
+      w.phi_left_rad.push_back(t.position_left_m[k] / r);
+      w.phi_right_rad.push_back(t.position_right_m[k] / r);
+      w.tau_left_Nm.push_back(t.volts_left_V[k]);
+      w.tau_right_Nm.push_back(t.volts_right_V[k]);
+    }
+  }
+  return w;
+}
+
+TrackWidthEstimate track_width_from_spin(const SysIdLog& log) {
+  TrackWidthEstimate e;
+  if (!log.angular) return e.status = Status::BadInput("track width: not an angular (spin-in-place) log"), e;
+  double wheels = 0.0, turned = 0.0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const SysIdTest& t = log.tests[i];
+    double dd = 0.0, pp = 0.0;
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      const double d = (t.position_right_m[k] - t.position_right_m[0]) - (t.position_left_m[k] - t.position_left_m[0]);
+      const double psi = t.heading_rad[k] - t.heading_rad[0];
+      dd += d * psi, pp += psi * psi;
+      if (k > 0) {
+        wheels += std::abs(t.position_left_m[k] - t.position_left_m[k - 1]) +
+                  std::abs(t.position_right_m[k] - t.position_right_m[k - 1]);
+        turned += std::abs(t.heading_rad[k] - t.heading_rad[k - 1]);
+      }
+    }
+    if (!(pp > 0.0)) return e.status = Status::BadInput(std::string("track width: the heading never changes in test '") + t.name + "'"), e;
+    e.per_test_m[i] = dd / pp;
+  }
+  double mean = 0.0, var = 0.0;
+  for (double w : e.per_test_m) mean += w / 4.0;
+  for (double w : e.per_test_m) var += (w - mean) * (w - mean) / 3.0;
+  e.track_width_m = mean;
+  e.std_m = std::sqrt(var / 4.0);
+  e.sysid_formula_m = wheels / turned;
+  return e;
+}
+
+}  // namespace huygens

@@ -1,0 +1,34 @@
+#pragma once
+// The voltage-driven drivetrain side of WPILib SysId (issue 10, docs/real_logs.md): per side
+//      V = kS sgn(v) + kV v + kA a,        v = r phi', a = r phi''  (wheel surface speed and acceleration)
+// with V the motor voltage [V], kS [V], kV [V s/m], kA [V s^2/m]. Per wheel angle it is eq. (6) of the
+// synchronization paper with the voltage as the input: H = kA r, b = kV r, c = kS (as_wheel_params), which is how
+// the plant (plant.hpp) integrates it; the inputs of the plant are then volts, not N m.
+#include <limits>
+#include <string>
+
+#include "huygens/model/wheel_dynamics.hpp"
+
+namespace huygens {
+
+/// One side: V = kS sgn(v) + kV v + kA a.
+struct VoltageSide {
+  double kS_V = 0.0;      ///< >= 0
+  double kV_Vspm = 1.0;   ///< > 0 [V s/m]
+  double kA_Vs2pm = 0.1;  ///< > 0 [V s^2/m]
+};
+
+struct VoltageDynamics {
+  VoltageSide left, right;
+  double wheel_radius_m = 0.0762;  ///< r (robot.wheel_radius): converts wheel angles to distances
+  double voltage_limit_V = std::numeric_limits<double>::infinity();  ///< |V| <= limit, applied by simulators
+
+  /// kA, kV > 0, kS >= 0, all finite, r > 0, limit > 0; otherwise names the first bad one.
+  bool IsValid(std::string* error) const;
+  /// The per-wheel-angle parameters of eq. (6) with the voltage as input: H = kA r, b = kV r, c = kS.
+  WheelParams as_wheel_params(const VoltageSide& side) const {
+    return {side.kA_Vs2pm * wheel_radius_m, side.kV_Vspm * wheel_radius_m, side.kS_V};
+  }
+};
+
+}  // namespace huygens

@@ -1,0 +1,196 @@
+// SysId drivetrain logs (issue 10): the JSON reader and its rejected cases, the REP-103 heading, the voltage model
+// recovered from a synthetic SysId-style log (ramps and steps from rest, quantised positions), the track width of
+// a synthetic spin, and on the real logs of ../shared/data/real (skipped when absent): the fit converges, agrees
+// with SysId on kV and the track width, and beats SysId's gains on held-out step tests.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <random>
+
+#include "huygens/estimation/sysid_fit.hpp"
+
+namespace huygens {
+namespace {
+
+std::string row(double t, double v, double p, double theta) {
+  const auto n = [](double x) { return std::to_string(x); };
+  return "[" + n(t) + "," + n(-v) + "," + n(v) + "," + n(-p) + "," + n(p) + ",0,0," + n(theta) + ",0]";
+}
+
+/// A tiny angular log: four tests of two rows; `tweak` edits the text before parsing.
+std::string tiny_log(const std::string& first_test = "[" + row(1.0, 0.0, 0.0, 0.0) + "," + row(1.005, 1.0, 0.1, -0.5) + "]") {
+  const std::string two = "[" + row(2.0, 0.0, 0.0, 0.0) + "," + row(2.005, 1.0, 0.1, -0.5) + "]";
+  return "{\"sysid\": true, \"test\": \"Drivetrain (Angular)\", \"units\": \"Meters\", \"unitsPerRotation\": 0.5, "
+         "\"slow-forward\": " + first_test + ", \"slow-backward\": " + two + ", \"fast-forward\": " + two +
+         ", \"fast-backward\": " + two + "}";
+}
+
+void expect_rejected(const std::string& text, const std::string& what) {
+  SysIdLog log;
+  const Status s = parse_sysid_log(text, "f.json", &log);
+  EXPECT_EQ(s.code, StatusCode::kBadInput) << text;
+  EXPECT_EQ(s.message.rfind("f.json: ", 0), 0u) << s.message;
+  EXPECT_NE(s.message.find(what), std::string::npos) << s.message;
+  EXPECT_EQ(s.message.find('\n'), std::string::npos) << s.message;
+}
+
+TEST(SysIdLog, ReadsUnitsAndTurnsTheHeadingIntoRep103) {
+  SysIdLog log;
+  ASSERT_TRUE(parse_sysid_log(tiny_log(), "f.json", &log).ok());
+  EXPECT_TRUE(log.angular);
+  const SysIdTest& t = log.tests[0];
+  EXPECT_EQ(t.name, "slow-forward");
+  EXPECT_DOUBLE_EQ(t.position_right_m[1], 0.05);  // 0.1 rotations of 0.5 m
+  EXPECT_DOUBLE_EQ(t.position_left_m[1], -0.05);
+  EXPECT_DOUBLE_EQ(t.heading_rad[1], 0.5);         // SysId's theta fell: counter-clockwise, +0.5 in REP-103
+  EXPECT_DOUBLE_EQ(log.position_resolution_m, 0.05);
+  EXPECT_NEAR(log.wheel_radius_m(), 0.5 / (2 * M_PI), 1e-15);
+}
+
+TEST(SysIdLog, RejectsBadFilesWithOneLineNamingTheItem) {
+  expect_rejected("[1, 2]", "not a JSON object");
+  expect_rejected("{\"sysid\": false}", "'sysid' must be true");
+  std::string t = tiny_log();
+  expect_rejected(std::string(t).replace(t.find("Drivetrain (Angular)"), 20, "Arm"), "test 'Arm' is not a drivetrain");
+  expect_rejected(std::string(t).replace(t.find("0.5, "), 3, "0.0"), "unitsPerRotation 0 must be > 0");
+  expect_rejected(std::string(t).replace(t.find("\"fast-backward\""), 15, "\"fast-backwards\""), "test 'fast-backward' is missing");
+  expect_rejected(tiny_log("[[1,2,3]," + row(1.005, 1.0, 0.1, 0.0) + "]"), "test 'slow-forward' row 1: must be 9 numbers");
+  expect_rejected(tiny_log("[" + row(1.0, 0, 0, 0) + "," + row(1.0, 1, 0.1, 0) + "]"), "row 2 column t: timestamp 1 repeats");
+  expect_rejected(tiny_log("[" + row(1.0, 0, 0, 0) + ",[1.1,0,0,\"x\",0,0,0,0,0]]"), "row 2 column pL: not a number");
+  expect_rejected(tiny_log("[" + row(1.0, 0, 0, 0) + "]"), "test 'slow-forward' has 1 rows, fewer than 2");
+}
+
+/// A SysId-style linear log of `truth` (both sides alike up to `right_scale` on kV): quasistatic ramps of 0.25 V/s
+/// for 12 s, steps of 6 V for 2.5 s, 200 Hz with +-0.5 ms jitter, positions floor-quantised to `q_m`, from rest.
+SysIdLog synthetic_linear_log(const VoltageDynamics& truth, double q_m, std::uint64_t seed) {
+  SysIdLog log;
+  log.units_per_rotation_m = 2 * M_PI * truth.wheel_radius_m;
+  log.position_resolution_m = q_m;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> jitter(-5e-4, 5e-4);
+  RobotDynamics d;
+  d.model = DynamicsModel::kVoltage;
+  d.voltage = truth;
+  const double r = truth.wheel_radius_m;
+  for (int i = 0; i < 4; ++i) {
+    SysIdTest& t = log.tests[i];
+    t.name = sysid_test_names()[i];
+    const bool slow = i < 2;
+    const double sign = i % 2 ? -1.0 : 1.0, duration = slow ? 12.0 : 2.5, t0 = 100.0 * (i + 1);
+    for (int k = 0; k * 0.005 <= duration; ++k) {
+      const double tk = t0 + k * 0.005 + (k ? jitter(rng) : 0.0);
+      t.t_s.push_back(tk);
+      const double v = k == 0 ? 0.0 : sign * (slow ? 0.25 * (tk - t0) : 6.0);
+      t.volts_left_V.push_back(v), t.volts_right_V.push_back(v);
+    }
+    std::vector<PlantState> x;
+    EXPECT_TRUE(simulate_plant(d, t.t_s, t.volts_left_V, t.volts_right_V, {0, 0, 0, 0}, {2.5e-4, 0.0}, &x).ok());
+    for (const PlantState& s : x) {
+      t.position_left_m.push_back(q_m * std::floor(r * s[0] / q_m));
+      t.position_right_m.push_back(q_m * std::floor(r * s[1] / q_m));
+      t.speed_left_mps.push_back(r * s[2]), t.speed_right_mps.push_back(r * s[3]);
+      t.heading_rad.push_back(0.0);
+    }
+  }
+  return log;
+}
+
+VoltageDynamics synthetic_truth() {
+  VoltageDynamics v;
+  v.wheel_radius_m = 0.0762;
+  v.left = {0.65, 2.5, 0.30};   // kS, kV, kA: a 2022 FRC drivetrain (frc7028's gains)
+  v.right = {0.70, 2.6, 0.25};
+  return v;
+}
+
+TEST(SysIdFit, RecoversTheVoltageModelFromASyntheticSysIdLog) {
+  const VoltageDynamics truth = synthetic_truth();
+  const SysIdLog log = synthetic_linear_log(truth, 2e-5, 3);  // Falcon 500 resolution on a 6 in wheel, ~11:1
+  SysIdFitOptions o;
+  o.reference = truth;
+  const SysIdFitReport r = identify_sysid(log, o);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  const double want[6] = {truth.left.kA_Vs2pm, truth.left.kV_Vspm, truth.left.kS_V,
+                          truth.right.kA_Vs2pm, truth.right.kV_Vspm, truth.right.kS_V};
+  for (int i = 0; i < 6; ++i) {
+    const ParameterEstimate& p = r.fit.parameters[i];
+    EXPECT_NEAR(p.value, want[i], 0.02 * want[i]) << p.name;  // 2 %: smoothing of sgn() and quantisation
+    EXPECT_TRUE(p.identifiable) << p.name;
+    EXPECT_GT(p.std, 0.0) << p.name;
+  }
+  ASSERT_EQ(r.tests.size(), 4u);
+  for (const SysIdTestSimulation& s : r.tests) {
+    EXPECT_TRUE(s.held_out_converged) << s.test;
+    EXPECT_LT(s.nrmse_position_held_out, 0.02) << s.test;  // the truth simulated open loop does as well
+    EXPECT_LT(s.nrmse_position_reference, 0.02) << s.test;
+  }
+  EXPECT_NEAR(r.logged_speed_lag_s, 0.0, 0.0051);  // the synthetic logged speed is the true one: no lag
+}
+
+TEST(SysIdFit, TrackWidthOfASyntheticSpin) {
+  SysIdLog log;
+  log.angular = true;
+  const double width = 0.62;
+  for (int i = 0; i < 4; ++i) {
+    SysIdTest& t = log.tests[i];
+    t.name = sysid_test_names()[i];
+    for (int k = 0; k < 100; ++k) {
+      const double psi = (i % 2 ? -1.0 : 1.0) * 0.01 * k * k;  // forward tests turn counter-clockwise
+      t.t_s.push_back(0.005 * k);
+      t.position_right_m.push_back(0.5 * width * psi + 1.0);
+      t.position_left_m.push_back(-0.5 * width * psi - 2.0);
+      t.heading_rad.push_back(psi + 0.3);
+    }
+  }
+  const TrackWidthEstimate e = track_width_from_spin(log);
+  ASSERT_TRUE(e.status.ok());
+  EXPECT_NEAR(e.track_width_m, width, 1e-12);
+  EXPECT_NEAR(e.sysid_formula_m, width, 1e-12);
+  log.angular = false;
+  EXPECT_EQ(track_width_from_spin(log).status.code, StatusCode::kBadInput);
+}
+
+// ---- The real logs (../shared/data/real; licence unknown, so never copied into the project) -----------------
+
+std::string real(const std::string& file) { return std::string(HUYGENS_SOURCE_DIR) + "/../shared/data/real/" + file; }
+
+#define REAL_LOG_OR_SKIP(path)                                                                        \
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "real SysId logs not found at " << (path) \
+                                                   << " (../shared/data/real is not in this checkout)"
+
+TEST(SysIdReal, Frc5409LinearAgreesWithSysIdOnKvAndBeatsItsGainsOnHeldOutSteps) {
+  const std::string path = real("frc5409-2022-tank/sysid_data20220224-162846.json");
+  REAL_LOG_OR_SKIP(path);
+  SysIdLog log;
+  ASSERT_TRUE(read_sysid_log(path, &log).ok());
+  EXPECT_FALSE(log.angular);
+  SysIdFitOptions o;
+  o.reference = synthetic_truth();
+  o.reference->left = o.reference->right = {0.61192, 5.041, 0.31042};  // SysId's GUI (README of the folder)
+  const SysIdFitReport r = identify_sysid(log, o);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  for (int side = 0; side < 2; ++side) {
+    EXPECT_NEAR(r.fit.parameters[3 * side + 1].value, 5.041, 0.05 * 5.041);  // kV: every method agrees within 5 %
+    EXPECT_TRUE(r.fit.parameters[3 * side + 1].identifiable);
+  }
+  for (int i = 2; i < 4; ++i)  // the step tests, each simulated with the fit that did not see it
+    EXPECT_LT(r.tests[i].nrmse_position_held_out, r.tests[i].nrmse_position_reference) << r.tests[i].test;
+  EXPECT_GT(r.logged_speed_lag_s, 0.02);  // TalonFX velocity: tens of ms behind the positions
+}
+
+TEST(SysIdReal, Frc5409AngularTrackWidthMatchesSysId) {
+  const std::string path = real("frc5409-2022-tank/sysid_data20220224-162456.json");
+  REAL_LOG_OR_SKIP(path);
+  SysIdLog log;
+  ASSERT_TRUE(read_sysid_log(path, &log).ok());
+  ASSERT_TRUE(log.angular);
+  const TrackWidthEstimate e = track_width_from_spin(log);
+  ASSERT_TRUE(e.status.ok());
+  EXPECT_NEAR(e.sysid_formula_m, 0.78089, 5e-5);            // SysId's own formula reproduces its number
+  EXPECT_NEAR(e.track_width_m, 0.78089, 0.01 * 0.78089);    // the regression agrees within 1 %
+  EXPECT_GT(e.track_width_m, 0.0);                          // REP-103 heading: positive width
+}
+
+}  // namespace
+}  // namespace huygens
