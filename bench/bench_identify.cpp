@@ -3,6 +3,7 @@
 // counts/rev, the equation-error fit alone, convergence from a crude initial guess.
 //   build-f/bench/bench_identify --benchmark_min_time=1      (timings)
 //   build-f/bench/bench_identify --campaign 20               (campaign table)
+//   build-f/bench/bench_identify --explore 20                (the 1024 counts/rev variants of issue 9 (b))
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -27,9 +28,9 @@ BENCHMARK_CAPTURE(BM_Identify, unicycle_60s, testing::unicycle_robot())->Unit(be
 
 /// Campaign statistics of one parameter over seeds.
 struct Stats {
-  double sum = 0, sum2 = 0, std_sum = 0;
+  double sum = 0, sum2 = 0, std_sum = 0, white_sum = 0;
   int n = 0;
-  void add(double v, double s) { sum += v, sum2 += v * v, std_sum += s, ++n; }
+  void add(double v, double s, double w) { sum += v, sum2 += v * v, std_sum += s, white_sum += w, ++n; }
   double mean() const { return sum / n; }
   double spread() const { return n > 1 ? std::sqrt(std::max(0.0, (sum2 - sum * sum / n) / (n - 1))) : 0.0; }
 };
@@ -60,7 +61,7 @@ void campaign(const RobotDynamics& truth, double counts, bool output_error, int 
     converged += r.status.ok();
     time += r.solver.time_s;
     nrmse = std::max({nrmse, r.held_out.nrmse_speed_left, r.held_out.nrmse_speed_right});
-    for (std::size_t i = 0; i < t.size(); ++i) stats[i].add(r.parameters[i].value, r.parameters[i].std);
+    for (std::size_t i = 0; i < t.size(); ++i) stats[i].add(r.parameters[i].value, r.parameters[i].std, r.parameters[i].std_white);
     if (output_error) {  // crude initial guess: alternately x2.5 and /2.5 (b1 stays 0)
       RobotDynamics guess = truth;
       std::vector<double> p = parameter_values(truth);
@@ -84,14 +85,54 @@ void campaign(const RobotDynamics& truth, double counts, bool output_error, int 
   std::printf("\n%s, %g counts/rev, %s, %d seeds: converged %d/%d, crude guess %d/%d, mean solve %.3f s, worst held-out speed NRMSE %.4f\n",
               to_string(truth.model), counts, output_error ? "output error" : "equation error alone", seeds, converged,
               seeds, crude_converged, output_error ? seeds : 0, time / seeds, nrmse);
-  std::printf("| parameter | truth | bias %% | spread %% | mean reported std %% | reported/spread |\n|---|---|---|---|---|---|\n");
+  std::printf("| parameter | truth | bias %% | spread %% | mean reported std %% | reported/spread | white std/spread |\n"
+              "|---|---|---|---|---|---|---|\n");
   const double scale_m = truth.model == DynamicsModel::kUnicycle ? t[0] : 0.0;  // m12 relative to m11
   for (std::size_t i = 0; i < t.size(); ++i) {
     const double ref = (i == 1 && scale_m > 0) ? scale_m : std::abs(t[i]);
     if (ref == 0.0) continue;
     const Stats& st = stats[i];
-    std::printf("| %s | %.6g | %+.3f | %.3f | %.3f | %.2f |\n", names[i].c_str(), t[i], 100 * (st.mean() - t[i]) / ref,
-                100 * st.spread() / ref, 100 * st.std_sum / st.n / ref, st.spread() > 0 ? st.std_sum / st.n / st.spread() : 0.0);
+    const double spread = st.spread();
+    std::printf("| %s | %.6g | %+.3f | %.3f | %.3f | %.2f | %.2f |\n", names[i].c_str(), t[i], 100 * (st.mean() - t[i]) / ref,
+                100 * spread / ref, 100 * st.std_sum / st.n / ref, spread > 0 ? st.std_sum / st.n / spread : 0.0,
+                spread > 0 ? st.white_sum / st.n / spread : 0.0);
+  }
+}
+
+/// Issue 9 (b): the H spread at 1024 counts/rev for variants of the output-error fit (segment length, continuity
+/// weight), against 4096 counts/rev with the defaults: `--explore N` (docs/identification.md).
+void explore(int seeds) {
+  struct Variant {
+    const char* name;
+    double counts, segment_s, continuity;
+    double excitation_scale;
+  };
+  const Variant variants[] = {{"4096, defaults", 4096, 1.0, 1.0, 1.0},       {"1024, defaults", 1024, 1.0, 1.0, 1.0},
+                              {"4096, 2 s segments", 4096, 2.0, 1.0, 1.0},
+                              {"1024, 2 s segments", 1024, 2.0, 1.0, 1.0},   {"1024, 4 s segments", 1024, 4.0, 1.0, 1.0},
+                              {"1024, 0.5 s segments", 1024, 0.5, 1.0, 1.0}, {"1024, continuity x10", 1024, 1.0, 10.0, 1.0},
+                              {"1024, excitation x2", 1024, 1.0, 1.0, 2.0}};
+  const RobotDynamics truth = testing::wheel_robot();
+  std::printf("| variant | H_left spread %% | H_right spread %% | mean reported std H %% | converged |\n|---|---|---|---|---|\n");
+  for (const Variant& v : variants) {
+    Stats hl, hr;
+    int converged = 0;
+    for (int s = 1; s <= seeds; ++s) {
+      WheelLog log;
+      SimulateLogOptions lo = testing::log_options(static_cast<std::uint64_t>(s), v.counts);
+      lo.excitation.amplitude_Nm *= v.excitation_scale;
+      lo.excitation.ramp_amplitude_Nm *= v.excitation_scale;
+      simulate_log(truth, lo, &log);
+      IdentifyOptions o = testing::identify_options(truth);
+      o.segment_length_s = v.segment_s;
+      o.continuity_weight = v.continuity;
+      const IdentifyReport r = identify(log, o);
+      converged += r.status.ok();
+      hl.add(r.parameters[0].value, r.parameters[0].std, r.parameters[0].std_white);
+      hr.add(r.parameters[3].value, r.parameters[3].std, r.parameters[3].std_white);
+    }
+    std::printf("| %s | %.3f | %.3f | %.3f | %d/%d |\n", v.name, 100 * hl.spread() / 0.5, 100 * hr.spread() / 0.52,
+                50 * (hl.std_sum / hl.n / 0.5 + hr.std_sum / hr.n / 0.52), converged, seeds);
   }
 }
 
@@ -104,6 +145,10 @@ int main(int argc, char** argv) {
     for (const huygens::RobotDynamics& d : {huygens::testing::wheel_robot(), huygens::testing::unicycle_robot()})
       for (double counts : {4096.0, 1024.0})
         for (bool oe : {true, false}) huygens::campaign(d, counts, oe, seeds);
+    return 0;
+  }
+  if (argc >= 3 && std::strcmp(argv[1], "--explore") == 0) {
+    huygens::explore(std::atoi(argv[2]));
     return 0;
   }
   benchmark::Initialize(&argc, argv);

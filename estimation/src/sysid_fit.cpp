@@ -13,6 +13,7 @@ namespace {
 
 constexpr int kFilterHalfWindow = 8;      // samples: speeds of the positions (identify.hpp, step 1)
 constexpr double kMaxLagS = 0.2;          // lag search range of the logged speed [s]
+constexpr double kStableStiffness = 2.0;  // h * stiffness kept below RK4's real-axis limit 2.785
 
 IdentifyOptions options_for(const SysIdLog& log, const SysIdFitOptions& o) {
   IdentifyOptions i;
@@ -82,12 +83,38 @@ double logged_speed_lag(const SysIdLog& log) {
   return dt * static_cast<double>(std::min_element(cost.begin(), cost.end()) - cost.begin());
 }
 
+/// identify() on the tests `which`, from the equation-error guess with each kA raised to the floor where explicit
+/// RK4 stays stable at v = 0 (h kS / (kA width) <= kStableStiffness, h the longest substep): lagged logged speeds
+/// make the equation-error kA small (docs/real_logs.md), and from an unstable start the fit cannot move. The
+/// report's `initial` values are the equation-error ones, before the floor.
+IdentifyReport fit_tests(const SysIdLog& log, const std::vector<int>& which, const IdentifyOptions& io,
+                         const SysIdFitOptions& o) {
+  const WheelLog w = sysid_wheel_log(log, which);
+  IdentifyOptions ee = io;
+  ee.output_error = false;
+  const IdentifyReport guess = identify(w, ee);
+  if (!guess.status.ok()) return guess;
+  double h = 0.0;
+  for (auto [begin, end] : w.runs())
+    for (std::size_t k = begin + 1; k < end; ++k) h = std::max(h, (w.t_s[k] - w.t_s[k - 1]) / o.substeps);
+  RobotDynamics start = guess.estimate;
+  for (VoltageSide* side : {&start.voltage.left, &start.voltage.right})
+    side->kA_Vs2pm = std::max(side->kA_Vs2pm, h * side->kS_V / (kStableStiffness * o.coulomb_width_mps));
+  IdentifyOptions oe = io;
+  oe.initial_guess = start;
+  IdentifyReport r = identify(w, oe);
+  r.equation_error = guess.estimate;
+  for (std::size_t i = 0; i < r.parameters.size() && i < guess.parameters.size(); ++i)
+    r.parameters[i].initial = guess.parameters[i].value;
+  return r;
+}
+
 }  // namespace
 
 SysIdFitReport identify_sysid(const SysIdLog& log, const SysIdFitOptions& o) {
   SysIdFitReport rep;
   const IdentifyOptions io = options_for(log, o);
-  rep.fit = identify(sysid_wheel_log(log, {0, 1, 2, 3}), io);
+  rep.fit = fit_tests(log, {0, 1, 2, 3}, io, o);
   rep.status = rep.fit.status;
   if (log.angular) rep.track_width = track_width_from_spin(log);
   if (rep.status.code == StatusCode::kBadInput) return rep;
@@ -98,7 +125,7 @@ SysIdFitReport identify_sysid(const SysIdLog& log, const SysIdFitOptions& o) {
     std::vector<int> others;
     for (int j = 0; j < 4; ++j)
       if (j != i) others.push_back(j);
-    const IdentifyReport h = identify(sysid_wheel_log(log, others), io);
+    const IdentifyReport h = fit_tests(log, others, io, o);
     SysIdTestSimulation s;
     s.test = t.name;
     s.held_out_converged = h.status.ok();

@@ -4,6 +4,7 @@
 // with one line naming the row and the column and write nothing; a fit stopped early exits 4 with its report.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -117,6 +118,26 @@ TEST_F(IdentifyCli, TheWrittenRobotFileDrivesSimulateLog) {
   ASSERT_TRUE(read_csv(file("again.csv"), &t).ok());
   EXPECT_EQ(t.columns, (std::vector<std::string>{"t", "ticks_left", "ticks_right", "tau_left", "tau_right"}));
   EXPECT_EQ(t.rows(), 201u);
+}
+
+TEST_F(IdentifyCli, FullRoundTripGivesConsistentParameters) {
+  // simulate-log (truth) -> identify -> robot.yaml -> simulate-log with the estimate (another seed) -> identify:
+  // each parameter of the second fit is within 3 combined standard deviations of the first (both reported stds
+  // are cluster-robust; docs/identification.md), and every parameter stays identifiable.
+  const std::string first = identified(wheels_log(), data("sync_wheels.robot.yaml"), "wheels");
+  const RunResult sim = run("simulate-log " + first + "/robot.yaml --duration 20 --seed 8 -o " + file("again20.csv"));
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  const std::string second = file("id_again");
+  const RunResult id = run("identify " + file("again20.csv") + " --robot " + first + "/robot.yaml --no-plot -o " + second);
+  ASSERT_EQ(id.exit_code, 0) << id.err;
+  const nlohmann::json a = report("wheels");
+  const nlohmann::json b = nlohmann::json::parse(dir_->read("id_again/report.json"));
+  for (const char* key : {"H_left", "viscous_left", "coulomb_left", "H_right", "viscous_right", "coulomb_right"}) {
+    const double va = a["parameters"][key]["estimate"], vb = b["parameters"][key]["estimate"];
+    const double sa = a["parameters"][key]["std"], sb = b["parameters"][key]["std"];
+    EXPECT_LE(std::abs(va - vb), 3.0 * std::hypot(sa, sb)) << key << ": " << va << " +- " << sa << " then " << vb << " +- " << sb;
+    EXPECT_TRUE(b["parameters"][key]["identifiable"].get<bool>()) << key;
+  }
 }
 
 TEST_F(IdentifyCli, UnicycleFlagsTheRedundantViscousTerm) {

@@ -1,0 +1,71 @@
+// `huygens identify FILE.json` (issue 10): a SysId log writes robot.yaml (model: voltage) that simulate-log drives,
+// report.json with the held-out tests and the reference, and the figure; bad files and flags exit 2 with one line
+// and write nothing. The real logs are read from ../shared/data/real and the test skips when they are absent.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "huygens/cli/scenario.hpp"
+#include "run_huygens.hpp"
+#include "support/temp_dir.hpp"
+
+namespace huygens {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::RunResult;
+
+const std::string kReal = std::string(HUYGENS_SOURCE_DIR) + "/../shared/data/real/";
+const std::string kReference = std::string(HUYGENS_SOURCE_DIR) + "/docs/data/sysid_reference/";
+
+TEST(IdentifySysIdCli, BadFilesAndFlagsExitTwoWithOneLine) {
+  testing::TempDir dir("test_identify_sysid_bad");
+  const std::string bad = dir.write("bad.json", "{\"sysid\": true, \"test\": \"Drivetrain\", \"unitsPerRotation\": 0.5}");
+  RunResult r = testing::run_huygens(dir, "identify " + bad + " -o " + dir.file("out"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(testing::line_count(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(bad + ": test 'slow-forward' is missing"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.file("out")));
+  const std::string wheels = std::string(HUYGENS_SOURCE_DIR) + "/data/sync_wheels.robot.yaml";
+  r = testing::run_huygens(dir, "identify " + bad + " --reference " + wheels + " -o " + dir.file("out"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--reference needs robot.dynamics with model: voltage"), std::string::npos) << r.err;
+  r = testing::run_huygens(dir, "identify " + bad + " --model unicycle -o " + dir.file("out"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("a SysId log identifies the voltage model"), std::string::npos) << r.err;
+  r = testing::run_huygens(dir, "identify log.csv -o " + dir.file("out"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--robot ROBOT.yaml is required for a CSV log"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.file("out")));
+}
+
+TEST(IdentifySysIdCli, RealLinearLogWritesAVoltageRobotTheSimulatorDrives) {
+  const std::string log = kReal + "frc8744-2023-tank/sysid_data20231029-134230.json";
+  if (!fs::exists(log)) GTEST_SKIP() << "real SysId logs not found at " << log << " (../shared/data/real is absent)";
+  testing::TempDir dir("test_identify_sysid");
+  const std::string out = dir.file("id");
+  const RunResult r = testing::run_huygens(dir, "identify " + log + " --reference " + kReference +
+                                                    "frc8744-134230.robot.yaml -o " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  for (const char* name : {"robot.yaml", "report.json", "identify.png", "identify.svg"})
+    EXPECT_TRUE(fs::exists(out + "/" + name)) << name;
+  const nlohmann::json j = nlohmann::json::parse(dir.read("id/report.json"));
+  EXPECT_EQ(j["model"], "voltage");
+  EXPECT_EQ(j["held_out_tests"].size(), 4u);
+  EXPECT_TRUE(j["held_out_tests"][2].contains("nrmse_position_reference"));
+  EXPECT_DOUBLE_EQ(j["reference"]["parameters"]["kV_left"].get<double>(), 2.2496);
+  const RobotFileResult robot = load_robot_file(out + "/robot.yaml");
+  ASSERT_TRUE(robot.status.ok()) << robot.status.message;
+  ASSERT_EQ(robot.robot.dynamics->model, DynamicsModel::kVoltage);
+  EXPECT_EQ(robot.robot.dynamics->voltage.left.kV_Vspm, j["parameters"]["kV_left"]["estimate"].get<double>());
+  EXPECT_NEAR(robot.robot.wheel_radius_m, 0.4787 / (2 * M_PI), 1e-12);  // from unitsPerRotation
+  const RunResult sim = testing::run_huygens(dir, "simulate-log " + out + "/robot.yaml --duration 2 --amplitude 6 -o " +
+                                                      dir.file("sim.csv"));
+  EXPECT_EQ(sim.exit_code, 0) << sim.err;
+}
+
+}  // namespace
+}  // namespace huygens
