@@ -4,14 +4,21 @@
 //   build-f/bench/bench_identify --benchmark_min_time=1      (timings)
 //   build-f/bench/bench_identify --campaign 20               (campaign table)
 //   build-f/bench/bench_identify --explore 20                (the 1024 counts/rev variants of issue 9 (b))
+//   build-f/bench/bench_identify --sysid-lag                 (SysId's kA against the lag of the logged speed)
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Dense>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <string>
 
+#include <filesystem>
+
+#include "huygens/estimation/sysid_fit.hpp"
 #include "support/identify_cases.hpp"
+#include "support/sysid_cases.hpp"
 
 namespace huygens {
 namespace {
@@ -25,6 +32,33 @@ void BM_Identify(benchmark::State& state, RobotDynamics truth) {
 }
 BENCHMARK_CAPTURE(BM_Identify, wheels_60s, testing::wheel_robot())->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Identify, unicycle_60s, testing::unicycle_robot())->Unit(benchmark::kMillisecond);
+
+/// Issue 10: the voltage model from a SysId log, the four-test fit alone (cross_validate off) and with the four
+/// leave-one-test-out fits and simulations (what `huygens identify FILE.json` runs). `synthetic`: the 2 x 12 s
+/// ramps and 2 x 2.5 s steps of tests/support/sysid_cases.hpp; `frc7028`: the real 195249 log (about 38 s of
+/// tests at 200 Hz), when ../shared/data/real is there.
+void BM_IdentifySysId(benchmark::State& state, bool real, bool cross_validate) {
+  SysIdLog log;
+  if (real) {
+    const std::string path = std::string(HUYGENS_SOURCE_DIR) + "/../shared/data/real/frc7028-2022-tank/sysid_data20220317-195249.json";
+    if (!std::filesystem::exists(path) || !read_sysid_log(path, &log).ok()) {
+      state.SkipWithError("../shared/data/real is absent");
+      return;
+    }
+  } else {
+    log = testing::synthetic_linear_log(testing::synthetic_truth(), 2e-5, 3);
+  }
+  SysIdFitOptions o;
+  o.cross_validate = cross_validate;
+  double seconds = 0.0;
+  for (const SysIdTest& t : log.tests) seconds += t.t_s.back() - t.t_s.front();
+  for (auto _ : state) benchmark::DoNotOptimize(identify_sysid(log, o).fit.solver.iterations);
+  state.counters["log_s"] = seconds;
+}
+BENCHMARK_CAPTURE(BM_IdentifySysId, synthetic_fit, false, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_IdentifySysId, synthetic_fit_and_held_out, false, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_IdentifySysId, frc7028_fit, true, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_IdentifySysId, frc7028_fit_and_held_out, true, true)->Unit(benchmark::kMillisecond);
 
 /// Campaign statistics of one parameter over seeds.
 struct Stats {
@@ -136,6 +170,70 @@ void explore(int seeds) {
   }
 }
 
+/// SysId's regression (../shared/data/real/README.md, steps 1-5, one side, the dynamic tests' end not trimmed):
+/// a = alpha v + beta V + gamma sgn(v) by OLS with a the central difference of the logged speed; kA = 1 / beta.
+std::array<double, 3> sysid_style_ols(const SysIdLog& log) {
+  auto noise_floor = [](const std::vector<double>& v) {  // RMS of v minus its 9-sample moving average
+    double se = 0.0;
+    int n = 0;
+    for (std::size_t k = 4; k + 4 < v.size(); ++k, ++n) {
+      double m = 0.0;
+      for (std::size_t j = k - 4; j <= k + 4; ++j) m += v[j] / 9.0;
+      se += (v[k] - m) * (v[k] - m);
+    }
+    return std::sqrt(se / std::max(1, n));
+  };
+  const double floor = std::min(noise_floor(log.tests[0].speed_left_mps), noise_floor(log.tests[1].speed_left_mps));
+  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d aty = Eigen::Vector3d::Zero();
+  for (int i = 0; i < 4; ++i) {
+    const SysIdTest& t = log.tests[i];
+    std::vector<std::size_t> keep;
+    for (std::size_t k = 0; k < t.size(); ++k)
+      if (t.volts_left_V[k] != 0.0 && std::abs(t.speed_left_mps[k]) >= floor) keep.push_back(k);
+    if (keep.size() < 3) continue;
+    const double dt = (t.t_s[keep.back()] - t.t_s[keep.front()]) / static_cast<double>(keep.size() - 1);
+    std::vector<double> a(keep.size(), 0.0);
+    for (std::size_t j = 1; j + 1 < keep.size(); ++j)
+      a[j] = (t.speed_left_mps[keep[j + 1]] - t.speed_left_mps[keep[j - 1]]) / (2.0 * dt);
+    std::size_t first = 0;
+    if (i >= 2)
+      for (std::size_t j = 0; j < a.size(); ++j)
+        if (std::abs(a[j]) > std::abs(a[first])) first = j;
+    for (std::size_t j = first; j < keep.size(); ++j) {
+      const double v = t.speed_left_mps[keep[j]];
+      const Eigen::Vector3d x(v, std::copysign(std::abs(t.volts_left_V[keep[j]]), v), v > 0 ? 1.0 : -1.0);
+      ata += x * x.transpose(), aty += x * a[j];
+    }
+  }
+  const Eigen::Vector3d c = ata.ldlt().solve(aty);
+  return {-c(2) / c(1), -c(0) / c(1), 1.0 / c(1)};  // kS, kV, kA
+}
+
+/// Issue 10: SysId's kA with the logged speed lagged like a TalonFX's (a trailing moving average over
+/// `window_s`, delay window / 2), on the synthetic log of tests/support/sysid_cases.hpp (truth kA = 0.30):
+/// `--sysid-lag` (docs/real_logs.md). Our fit uses the positions only, which the lag does not touch.
+void sysid_lag() {
+  const VoltageDynamics truth = testing::synthetic_truth();
+  std::printf("| logged speed | SysId-style kS | kV | kA | truth kS, kV, kA (left) |\n|---|---|---|---|---|\n");
+  for (double window : {0.0, 0.01, 0.05, 0.1}) {
+    SysIdLog log = testing::synthetic_linear_log(truth, 2e-5, 3);
+    for (SysIdTest& t : log.tests) {
+      const std::vector<double> v = t.speed_left_mps;
+      for (std::size_t k = 0; k < t.size(); ++k) {
+        double sum = 0.0;
+        int n = 0;
+        for (std::size_t j = k + 1; j-- > 0 && t.t_s[k] - t.t_s[j] <= window;) sum += v[j], ++n;
+        t.speed_left_mps[k] = sum / n;
+      }
+    }
+    const std::array<double, 3> k = sysid_style_ols(log);
+    std::printf("| %s | %.4f | %.4f | %.4f | %.2f, %.2f, %.2f |\n",
+                window > 0 ? (std::to_string(static_cast<int>(1000 * window)) + " ms moving average").c_str() : "exact",
+                k[0], k[1], k[2], truth.left.kS_V, truth.left.kV_Vspm, truth.left.kA_Vs2pm);
+  }
+}
+
 }  // namespace
 }  // namespace huygens
 
@@ -145,6 +243,10 @@ int main(int argc, char** argv) {
     for (const huygens::RobotDynamics& d : {huygens::testing::wheel_robot(), huygens::testing::unicycle_robot()})
       for (double counts : {4096.0, 1024.0})
         for (bool oe : {true, false}) huygens::campaign(d, counts, oe, seeds);
+    return 0;
+  }
+  if (argc >= 2 && std::strcmp(argv[1], "--sysid-lag") == 0) {
+    huygens::sysid_lag();
     return 0;
   }
   if (argc >= 3 && std::strcmp(argv[1], "--explore") == 0) {

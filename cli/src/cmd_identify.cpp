@@ -40,8 +40,12 @@ Status resolve(const IdentifyCommandOptions& c, IdentifyRun* run) {
   if (!(c.time_budget_s > 0.0 && std::isfinite(c.time_budget_s))) {
     return bad_flag("--time-budget", c.time_budget_s, "s must be positive");
   }
+  if (!(c.segment_length_s > 0.0 && std::isfinite(c.segment_length_s))) {
+    return bad_flag("--segment-length", c.segment_length_s, "s must be positive");
+  }
   o.max_iterations = c.max_iterations;
   o.time_budget_s = c.time_budget_s;
+  o.segment_length_s = c.segment_length_s;
   const RobotFileResult robot = load_robot_file(c.robot);
   if (!robot.status.ok()) return robot.status;
   run->robot = robot.robot;
@@ -118,6 +122,7 @@ Command add_identify_command(CLI::App& app) {
   sub->add_option("--motor-constant", o->motor_constant_Nm_per_A, "k_t [N m/A] (needed for current_* columns)");
   sub->add_option("--max-iterations", o->max_iterations, "output-error solver iterations")->capture_default_str();
   sub->add_option("--time-budget", o->time_budget_s, "output-error solver time limit [s]")->capture_default_str();
+  sub->add_option("--segment-length", o->segment_length_s, "multiple-shooting segment length [s]")->capture_default_str();
   sub->add_flag_callback("--no-plot", [o] { o->plot = false; }, "do not write identify.png and identify.svg");
   o->progress = ::isatty(STDERR_FILENO) != 0;
   return {sub, [o] { return run_identify(*o, std::cout, std::cerr); }};

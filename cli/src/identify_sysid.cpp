@@ -35,6 +35,9 @@ Status resolve(const IdentifyCommandOptions& c, SysIdRun* run) {
   if (c.max_iterations < 1) return Status::BadInput("identify: --max-iterations " + std::to_string(c.max_iterations) + " must be >= 1");
   if (!(c.time_budget_s > 0.0 && std::isfinite(c.time_budget_s)))
     return Status::BadInput("identify: --time-budget " + format_csv_number(c.time_budget_s) + " s must be positive");
+  if (!(c.segment_length_s > 0.0 && std::isfinite(c.segment_length_s)))
+    return Status::BadInput("identify: --segment-length " + format_csv_number(c.segment_length_s) + " s must be positive");
+  run->options.segment_length_s = c.segment_length_s;
   run->options.max_iterations = c.max_iterations;
   run->options.time_budget_s = c.time_budget_s;
   if (!c.robot.empty()) {
@@ -148,18 +151,22 @@ plot::Figure sysid_figure(const SysIdRun& run) {
   f.title = "huygens identify (SysId log): measured vs simulated speed on the step tests";
   f.rows = 3;
   f.cols = 2;
-  f.width_px = 1200;
-  f.height_px = 800;
+  f.width_px = 1100;
+  f.height_px = 720;
   for (int i = 0; i < 2 && 2 + i < static_cast<int>(run.report.tests.size()); ++i)
     for (bool right : {false, true}) f.panels.push_back(speed_panel(run, run.report.tests[2 + i], i, right));
   plot::Panel notes;
   notes.cell = {2, 0, 1, 2};
   notes.title = "estimate (voltage model, per side)";
-  std::string line;
-  for (const ParameterEstimate& e : run.report.fit.parameters)
-    line += (line.empty() ? "" : ";  ") + plot::literal(e.name) + " = " + plot::number_text("%.4g", e.value) + " ± " +
-            plot::number_text("%.2g", e.std);
-  notes.text_lines.push_back(line);
+  for (int side = 0; side < 2; ++side) {  // one line per side
+    std::string line;
+    for (int i = 3 * side; i < 3 * side + 3 && i < static_cast<int>(run.report.fit.parameters.size()); ++i) {
+      const ParameterEstimate& e = run.report.fit.parameters[i];
+      line += (line.empty() ? "" : ";  ") + plot::literal(e.name) + " = " + plot::number_text("%.4g", e.value) +
+              " ± " + plot::number_text("%.2g", e.std);
+    }
+    notes.text_lines.push_back(line);
+  }
   std::string nr = "position NRMSE per test, held out";
   for (const SysIdTestSimulation& s : run.report.tests)
     nr += "  " + s.test + " " + plot::number_text("%.3g", s.nrmse_position_held_out) +

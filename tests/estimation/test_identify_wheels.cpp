@@ -5,7 +5,12 @@
 #include <cmath>
 #include <cstdlib>
 
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
 #include "support/identify_cases.hpp"
+#include "support/random_cases.hpp"
 
 namespace huygens {
 namespace {
@@ -126,6 +131,42 @@ TEST(IdentifyWheels, RandomSeedsFromTheEnvironment) {
     ASSERT_TRUE(simulate_log(wheel_robot(), log_options(100 + static_cast<std::uint64_t>(s)), &log).ok());
     SCOPED_TRACE(100 + s);
     expect_recovered(identify(log, identify_options(wheel_robot())), wheel_robot());
+  }
+}
+
+}  // namespace
+}  // namespace huygens
+
+namespace huygens {
+namespace {
+
+TEST(IdentifyWheels, ReportedStdMatchesTheSpreadOverSeeds) {
+  // Issue 9: the reported (cluster-robust) std within a factor 2 of the spread of the estimates over seeds. With
+  // n seeds the spread itself has a relative standard error of about 1/sqrt(2 (n - 1)) (27 % for 8), so the bound
+  // is the target widened by that much: [0.4, 2.5]. The white-residual std, for contrast, is 2-5 times too small
+  // at 4096 counts/rev (docs/identification.md, "Uncertainty"); the test checks that it stays below the robust one.
+  const RobotDynamics truth = wheel_robot();
+  const int seeds = std::max(3, testing::random_case_count(8));
+  const std::size_t np = parameter_values(truth).size();
+  std::vector<double> sum(np, 0.0), sum2(np, 0.0), reported(np, 0.0), white(np, 0.0);
+  for (int s = 1; s <= seeds; ++s) {
+    WheelLog log;
+    ASSERT_TRUE(simulate_log(truth, log_options(static_cast<std::uint64_t>(100 + s)), &log).ok());
+    const IdentifyReport r = identify(log, identify_options(truth));
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    for (std::size_t i = 0; i < np; ++i) {
+      const double v = r.parameters[i].value;
+      sum[i] += v, sum2[i] += v * v, reported[i] += r.parameters[i].std / seeds, white[i] += r.parameters[i].std_white / seeds;
+    }
+  }
+  for (std::size_t i = 0; i < np; ++i) {
+    const double spread = std::sqrt((sum2[i] - sum[i] * sum[i] / seeds) / (seeds - 1));
+    const double ratio = reported[i] / spread;
+    std::printf("%-20s spread %.3g  reported %.3g (x%.2f)  white %.3g (x%.2f)\n", parameter_names(truth.model)[i].c_str(),
+                spread, reported[i], ratio, white[i], white[i] / spread);
+    EXPECT_GT(ratio, 0.4) << parameter_names(truth.model)[i];
+    EXPECT_LT(ratio, 2.5) << parameter_names(truth.model)[i];
+    EXPECT_LT(white[i], reported[i]) << parameter_names(truth.model)[i];
   }
 }
 

@@ -8,17 +8,9 @@
 
 #include "huygens/model/limits.hpp"
 #include "huygens/planner/path_spec.hpp"
+#include "support/random_cases.hpp"
 
 namespace huygens::testing {
-
-/// `default_count`, or HUYGENS_RANDOM_CASES when it is set to a positive integer.
-inline int random_case_count(int default_count) {
-  if (const char* env = std::getenv("HUYGENS_RANDOM_CASES")) {
-    const long n = std::strtol(env, nullptr, 10);
-    if (n > 0) return static_cast<int>(n);
-  }
-  return default_count;
-}
 
 inline Limits random_limits(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> v(0.1, 2.0), a(0.1, 2.0), w(0.3, 3.0), al(0.3, 5.0);
