@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "huygens/cli/output.hpp"
+#include "huygens/estimation/sysid_fit.hpp"
 #include "huygens/model/csv.hpp"
 #include "identify_run.hpp"
 #include "plot_blocks.hpp"
@@ -50,6 +51,11 @@ Status resolve(const IdentifyCommandOptions& c, IdentifyRun* run) {
   if (!robot.status.ok()) return robot.status;
   run->robot = robot.robot;
   o.geometry = robot.robot;
+  if (o.model == DynamicsModel::kVoltage) {  // volts in: the smoothing and substeps of the SysId logs (sysid_fit.hpp)
+    const SysIdFitOptions sysid;
+    o.coulomb_width_radps = sysid.coulomb_width_mps / o.geometry.wheel_radius_m;
+    o.substeps = sysid.substeps;
+  }
   WheelLogReadOptions read;
   read.counts_per_rev = c.counts_per_rev;
   read.motor_constant_Nm_per_A = c.motor_constant_Nm_per_A;

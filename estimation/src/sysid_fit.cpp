@@ -120,7 +120,8 @@ SysIdFitReport identify_sysid(const SysIdLog& log, const SysIdFitOptions& o) {
   if (rep.status.code == StatusCode::kBadInput) return rep;
   rep.logged_speed_lag_s = logged_speed_lag(log);
   if (!o.cross_validate) return rep;
-  for (int i = 0; i < 4; ++i) {
+  for (int i : o.held_out_tests) {
+    if (i < 0 || i > 3) continue;
     const SysIdTest& t = log.tests[i];
     std::vector<int> others;
     for (int j = 0; j < 4; ++j)

@@ -7,6 +7,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 #include "huygens/cli/scenario.hpp"
 #include "run_huygens.hpp"
@@ -40,6 +41,27 @@ TEST(IdentifySysIdCli, BadFilesAndFlagsExitTwoWithOneLine) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--robot ROBOT.yaml is required for a CSV log"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir.file("out")));
+}
+
+TEST(IdentifySysIdCli, VoltageModelRoundTripOnACsvLog) {
+  // simulate-log of a voltage robot (SysId's 7028 gains; inputs in V) -> identify --model voltage: every gain
+  // within 2 % (the sgn() smoothing of 20 mm/s biases them by about 1 %: docs/real_logs.md).
+  testing::TempDir dir("test_identify_voltage_csv");
+  const std::string robot = kReference + "frc7028-195249.robot.yaml";
+  RunResult r = testing::run_huygens(dir, "simulate-log " + robot + " --amplitude 6 --duration 30 --torque-noise 0.05 -o " +
+                                              dir.file("v.csv"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = testing::run_huygens(dir, "identify " + dir.file("v.csv") + " --robot " + robot +
+                                    " --model voltage --counts-per-rev 4096 --no-plot -o " + dir.file("id"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(dir.read("id/report.json"));
+  const std::pair<const char*, double> truth[] = {{"kA", 0.29679}, {"kV", 2.4834}, {"kS", 0.70888}};
+  for (const char* side : {"_left", "_right"})
+    for (const auto& [key, value] : truth) {
+      const nlohmann::json& p = j["parameters"][std::string(key) + side];
+      EXPECT_NEAR(p["estimate"].get<double>(), value, 0.02 * value) << key << side;
+      EXPECT_TRUE(p["identifiable"].get<bool>()) << key << side;
+    }
 }
 
 TEST(IdentifySysIdCli, RealLinearLogWritesAVoltageRobotTheSimulatorDrives) {

@@ -131,14 +131,16 @@ TEST(SysIdReal, Frc5409LinearAgreesWithSysIdOnKvAndBeatsItsGainsOnHeldOutSteps) 
   SysIdFitOptions o;
   o.reference = synthetic_truth();
   o.reference->left = o.reference->right = {0.61192, 5.041, 0.31042};  // SysId's GUI (README of the folder)
+  o.held_out_tests = {2, 3};  // the step tests
   const SysIdFitReport r = identify_sysid(log, o);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   for (int side = 0; side < 2; ++side) {
     EXPECT_NEAR(r.fit.parameters[3 * side + 1].value, 5.041, 0.05 * 5.041);  // kV: every method agrees within 5 %
     EXPECT_TRUE(r.fit.parameters[3 * side + 1].identifiable);
   }
-  for (int i = 2; i < 4; ++i)  // the step tests, each simulated with the fit that did not see it
-    EXPECT_LT(r.tests[i].nrmse_position_held_out, r.tests[i].nrmse_position_reference) << r.tests[i].test;
+  ASSERT_EQ(r.tests.size(), 2u);
+  for (const SysIdTestSimulation& s : r.tests)  // each step test simulated with the fit that did not see it
+    EXPECT_LT(s.nrmse_position_held_out, s.nrmse_position_reference) << s.test;
   EXPECT_GT(r.logged_speed_lag_s, 0.02);  // TalonFX velocity: tens of ms behind the positions
 }
 

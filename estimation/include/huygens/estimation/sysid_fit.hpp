@@ -21,7 +21,8 @@ struct SysIdFitOptions {
   double coulomb_width_mps = 0.02;
   int substeps = 4;
   double segment_length_s = 1.0;
-  bool cross_validate = true;                ///< the four leave-one-test-out fits (else held_out is empty)
+  bool cross_validate = true;                ///< the leave-one-test-out fits (else `tests` is empty)
+  std::vector<int> held_out_tests{0, 1, 2, 3};  ///< which tests (SysIdLog::tests indices) to hold out in turn
   std::optional<VoltageDynamics> reference;  ///< simulated on every test beside ours
   int max_iterations = 100;
   double time_budget_s = 30.0;
@@ -46,7 +47,7 @@ struct SysIdFitReport {
   Status status;                     ///< of the four-test fit (kNotConverged: estimate is the last iterate)
   IdentifyReport fit;                ///< four tests; parameters in parameter_names(kVoltage) order
   std::optional<TrackWidthEstimate> track_width;  ///< angular logs
-  std::vector<SysIdTestSimulation> tests;         ///< one per test (cross_validate), SysIdLog::tests order
+  std::vector<SysIdTestSimulation> tests;         ///< one per held_out_tests entry (cross_validate), in its order
   /// Lag of the logged speed behind the speed of the positions [s]: the shift that best aligns them on the
   /// fast tests (evidence for kA: docs/real_logs.md).
   double logged_speed_lag_s = 0.0;
