@@ -94,6 +94,7 @@ int run_identify(const IdentifyCommandOptions& options, std::ostream& out, std::
   const std::string& path = options.log_csv;
   if (path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0) return run_identify_sysid(options, out, err);
   if (!options.reference.empty()) return fail(Status::BadInput("identify: --reference is for SysId .json logs only"));
+  if (options.input_delay_s != 0.0) return fail(Status::BadInput("identify: --input-delay is for SysId .json logs only"));
   if (options.robot.empty()) return fail(Status::BadInput("identify: --robot ROBOT.yaml is required for a CSV log"));
   if (const Status s = resolve(options, &run); !s.ok()) return fail(s);
   if (options.progress) {
@@ -128,6 +129,8 @@ Command add_identify_command(CLI::App& app) {
   sub->add_option("--motor-constant", o->motor_constant_Nm_per_A, "k_t [N m/A] (needed for current_* columns)");
   sub->add_option("--max-iterations", o->max_iterations, "output-error solver iterations")->capture_default_str();
   sub->add_option("--time-budget", o->time_budget_s, "output-error solver time limit [s]")->capture_default_str();
+  sub->add_option("--input-delay", o->input_delay_s, "SysId log only: dead time between the logged voltage and "
+                                                     "the motor [s], >= 0")->capture_default_str();
   sub->add_option("--segment-length", o->segment_length_s, "multiple-shooting segment length [s]")->capture_default_str();
   sub->add_flag_callback("--no-plot", [o] { o->plot = false; }, "do not write identify.png and identify.svg");
   o->progress = ::isatty(STDERR_FILENO) != 0;

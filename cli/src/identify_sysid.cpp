@@ -37,6 +37,9 @@ Status resolve(const IdentifyCommandOptions& c, SysIdRun* run) {
     return Status::BadInput("identify: --time-budget " + format_csv_number(c.time_budget_s) + " s must be positive");
   if (!(c.segment_length_s > 0.0 && std::isfinite(c.segment_length_s)))
     return Status::BadInput("identify: --segment-length " + format_csv_number(c.segment_length_s) + " s must be positive");
+  if (!(c.input_delay_s >= 0.0 && c.input_delay_s < 1.0))
+    return Status::BadInput("identify: --input-delay " + format_csv_number(c.input_delay_s) + " s must be in [0, 1)");
+  run->options.input_delay_s = c.input_delay_s;
   run->options.segment_length_s = c.segment_length_s;
   run->options.max_iterations = c.max_iterations;
   run->options.time_budget_s = c.time_budget_s;
@@ -125,6 +128,7 @@ std::string report_json(const SysIdRun& run) {
   j["solver"] = {{"iterations", s.iterations}, {"time_s", number(s.time_s)}, {"termination", s.termination},
                  {"converged", s.converged}, {"segments", s.num_segments}};
   j["used"] = {{"coulomb_width_mps", run.options.coulomb_width_mps}, {"substeps", run.options.substeps},
+               {"input_delay_s", run.options.input_delay_s},
                {"segment_length_s", run.options.segment_length_s}};
   return summary::dump(j);
 }

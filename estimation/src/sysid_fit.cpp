@@ -30,7 +30,7 @@ IdentifyOptions options_for(const SysIdLog& log, const SysIdFitOptions& o) {
 }
 
 /// Open-loop simulation of test `t` from its first sample; speeds and positions per side [m/s, m].
-bool simulate_test(const VoltageDynamics& v, const SysIdTest& t, double width_mps, int substeps,
+bool simulate_test(const VoltageDynamics& v, const SysIdTest& t, double width_mps, int substeps, double delay_s,
                    std::vector<double>* sl, std::vector<double>* sr, std::vector<double>* pl, std::vector<double>* pr) {
   RobotDynamics d;
   d.model = DynamicsModel::kVoltage;
@@ -40,7 +40,9 @@ bool simulate_test(const VoltageDynamics& v, const SysIdTest& t, double width_mp
                       t.speed_right_mps[0] / r};
   std::vector<PlantState> x;
   const double step = (t.t_s.back() - t.t_s.front()) / static_cast<double>(t.size() - 1) / substeps;
-  if (!simulate_plant(d, t.t_s, t.volts_left_V, t.volts_right_V, x0, {step, width_mps / r}, &x).ok()) return false;
+  if (!simulate_plant(d, t.t_s, delayed_volts(t, false, delay_s), delayed_volts(t, true, delay_s), x0,
+                      {step, width_mps / r}, &x).ok())
+    return false;
   sl->clear(), sr->clear(), pl->clear(), pr->clear();
   for (const PlantState& s : x) pl->push_back(r * s[0]), pr->push_back(r * s[1]), sl->push_back(r * s[2]), sr->push_back(r * s[3]);
   return true;
@@ -89,7 +91,7 @@ double logged_speed_lag(const SysIdLog& log) {
 /// report's `initial` values are the equation-error ones, before the floor.
 IdentifyReport fit_tests(const SysIdLog& log, const std::vector<int>& which, const IdentifyOptions& io,
                          const SysIdFitOptions& o) {
-  const WheelLog w = sysid_wheel_log(log, which);
+  const WheelLog w = sysid_wheel_log(log, which, o.input_delay_s);
   IdentifyOptions ee = io;
   ee.output_error = false;
   const IdentifyReport guess = identify(w, ee);
@@ -136,23 +138,24 @@ SysIdFitReport identify_sysid(const SysIdLog& log, const SysIdFitOptions& o) {
     std::vector<double> a;
     detail::differentiate(t.t_s, t.position_left_m, kFilterHalfWindow, &s.speed_positions_left_mps, &a);
     detail::differentiate(t.t_s, t.position_right_m, kFilterHalfWindow, &s.speed_positions_right_mps, &a);
-    auto judge = [&](const VoltageDynamics& v, std::vector<double>* sl, std::vector<double>* sr, double* np, double* ns) {
+    auto judge = [&](const VoltageDynamics& v, double delay, std::vector<double>* sl, std::vector<double>* sr,
+                     double* np, double* ns) {
       std::vector<double> pl, pr;
-      if (!v.IsValid(nullptr) || !simulate_test(v, t, o.coulomb_width_mps, o.substeps, sl, sr, &pl, &pr)) {
+      if (!v.IsValid(nullptr) || !simulate_test(v, t, o.coulomb_width_mps, o.substeps, delay, sl, sr, &pl, &pr)) {
         *np = *ns = std::numeric_limits<double>::infinity();
         return;
       }
       *np = nrmse2(pl, t.position_left_m, pr, t.position_right_m);
       *ns = nrmse2(*sl, s.speed_positions_left_mps, *sr, s.speed_positions_right_mps);
     };
-    judge(h.estimate.voltage, &s.speed_held_out_left_mps, &s.speed_held_out_right_mps, &s.nrmse_position_held_out,
+    judge(h.estimate.voltage, o.input_delay_s, &s.speed_held_out_left_mps, &s.speed_held_out_right_mps, &s.nrmse_position_held_out,
           &s.nrmse_speed_held_out);
     std::vector<double> al, ar;
-    judge(rep.fit.estimate.voltage, &al, &ar, &s.nrmse_position_all, &s.nrmse_speed_all);
+    judge(rep.fit.estimate.voltage, o.input_delay_s, &al, &ar, &s.nrmse_position_all, &s.nrmse_speed_all);
     if (o.reference) {
       VoltageDynamics ref = *o.reference;
       ref.wheel_radius_m = log.wheel_radius_m();
-      judge(ref, &s.speed_reference_left_mps, &s.speed_reference_right_mps, &s.nrmse_position_reference,
+      judge(ref, 0.0, &s.speed_reference_left_mps, &s.speed_reference_right_mps, &s.nrmse_position_reference,
             &s.nrmse_speed_reference);
     }
     rep.tests.push_back(std::move(s));

@@ -13,6 +13,7 @@ namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
 constexpr std::size_t kColumns = 9;
+constexpr double kTimeTolerance = 1e-9;  // [s] timestamps this close count as equal when delaying the voltages
 constexpr const char* kColumnNames[kColumns] = {"t", "VL", "VR", "pL", "pR", "vL", "vR", "theta", "omega"};
 
 Status bad(const std::string& source, const std::string& what) { return Status::BadInput(source + ": " + what); }
@@ -113,7 +114,20 @@ Status read_sysid_log(const std::string& path, SysIdLog* out) {
   return parse_sysid_log(text.str(), path, out);
 }
 
-WheelLog sysid_wheel_log(const SysIdLog& log, const std::vector<int>& which) {
+std::vector<double> delayed_volts(const SysIdTest& t, bool right, double delay_s) {
+  const std::vector<double>& v = right ? t.volts_right_V : t.volts_left_V;
+  if (!(delay_s > 0.0)) return v;
+  std::vector<double> out(t.size(), 0.0);
+  std::size_t j = 0;  // the last sample at or before t_k - delay
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const double at = t.t_s[k] - delay_s + kTimeTolerance;  // a delay of whole samples picks the sample exactly
+    while (j + 1 < t.size() && t.t_s[j + 1] <= at) ++j;
+    out[k] = t.t_s[j] <= at ? v[j] : 0.0;
+  }
+  return out;
+}
+
+WheelLog sysid_wheel_log(const SysIdLog& log, const std::vector<int>& which, double input_delay_s) {
   WheelLog w;
   const double r = log.wheel_radius_m();
   w.angle_resolution_rad = log.position_resolution_m / r;
@@ -121,12 +135,13 @@ WheelLog sysid_wheel_log(const SysIdLog& log, const std::vector<int>& which) {
     const SysIdTest& t = log.tests[i];
     if (!w.t_s.empty()) w.run_starts.push_back(w.size());
     const double shift = w.t_s.empty() ? 0.0 : w.t_s.back() + 1.0 - t.t_s.front();  // keep time increasing
+    const std::vector<double> vl = delayed_volts(t, false, input_delay_s), vr = delayed_volts(t, true, input_delay_s);
     for (std::size_t k = 0; k < t.size(); ++k) {
       w.t_s.push_back(t.t_s[k] + shift);
       w.phi_left_rad.push_back(t.position_left_m[k] / r);
       w.phi_right_rad.push_back(t.position_right_m[k] / r);
-      w.tau_left_Nm.push_back(t.volts_left_V[k]);
-      w.tau_right_Nm.push_back(t.volts_right_V[k]);
+      w.tau_left_Nm.push_back(vl[k]);
+      w.tau_right_Nm.push_back(vr[k]);
     }
   }
   return w;

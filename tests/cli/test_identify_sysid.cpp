@@ -37,6 +37,12 @@ TEST(IdentifySysIdCli, BadFilesAndFlagsExitTwoWithOneLine) {
   r = testing::run_huygens(dir, "identify " + bad + " --model unicycle -o " + dir.file("out"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("a SysId log identifies the voltage model"), std::string::npos) << r.err;
+  r = testing::run_huygens(dir, "identify " + bad + " --input-delay -0.01 -o " + dir.file("out"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--input-delay -0.01 s must be in [0, 1)"), std::string::npos) << r.err;
+  r = testing::run_huygens(dir, "identify log.csv --robot " + wheels + " --input-delay 0.05 -o " + dir.file("out"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--input-delay is for SysId .json logs only"), std::string::npos) << r.err;
   r = testing::run_huygens(dir, "identify log.csv -o " + dir.file("out"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--robot ROBOT.yaml is required for a CSV log"), std::string::npos) << r.err;

@@ -91,6 +91,14 @@ TEST(SysIdFit, RecoversTheVoltageModelFromASyntheticSysIdLog) {
   EXPECT_NEAR(r.logged_speed_lag_s, 0.0, 0.0051);  // the synthetic logged speed is the true one: no lag
 }
 
+TEST(SysIdLog, DelayedVoltsAreTheLoggedOnesShiftedWithZeroBefore) {
+  SysIdTest t;
+  for (int k = 0; k < 6; ++k) t.t_s.push_back(0.005 * k), t.volts_left_V.push_back(k + 1.0), t.volts_right_V.push_back(-k);
+  EXPECT_EQ(delayed_volts(t, false, 0.0), t.volts_left_V);
+  EXPECT_EQ(delayed_volts(t, false, 0.01), (std::vector<double>{0, 0, 1, 2, 3, 4}));
+  EXPECT_EQ(delayed_volts(t, true, 0.012), (std::vector<double>{0, 0, 0, 0, -1, -2}));  // held: the last one at or before
+}
+
 TEST(SysIdFit, TrackWidthOfASyntheticSpin) {
   SysIdLog log;
   log.angular = true;

@@ -50,6 +50,7 @@ struct IdentifyCommandOptions {
   std::string log_csv;
   std::string robot;               ///< geometry (its dynamics, if any, are not used); optional for a SysId .json log
   std::string reference;           ///< SysId .json log only: a robot file (model: voltage) simulated beside ours
+  double input_delay_s = 0.0;      ///< SysId .json log only: dead time of the voltages for our model [s]
   std::string out_dir;
   std::string model = "wheels";
   double counts_per_rev = 0.0;     ///< needed for ticks_* columns; sets the encoder resolution q when > 0

@@ -23,7 +23,10 @@ struct SysIdFitOptions {
   double segment_length_s = 1.0;
   bool cross_validate = true;                ///< the leave-one-test-out fits (else `tests` is empty)
   std::vector<int> held_out_tests{0, 1, 2, 3};  ///< which tests (SysIdLog::tests indices) to hold out in turn
-  std::optional<VoltageDynamics> reference;  ///< simulated on every test beside ours
+  std::optional<VoltageDynamics> reference;  ///< simulated on every test beside ours (with no input delay)
+  /// Dead time between the logged voltage and the motor [s], >= 0: our model (fit and simulations) sees the
+  /// voltage logged input_delay_s earlier. 0: none, as SysId assumes (docs/real_logs.md, "Dead time").
+  double input_delay_s = 0.0;
   int max_iterations = 100;
   double time_budget_s = 30.0;
 };

@@ -54,7 +54,12 @@ Status parse_sysid_log(const std::string& text, const std::string& source, SysId
 
 /// The tests `which` (indices into tests) as one wheel log for identify() with DynamicsModel::kVoltage: wheel
 /// angles phi = position / r [rad], inputs = volts, a run start at each test, resolution from position_resolution_m.
-WheelLog sysid_wheel_log(const SysIdLog& log, const std::vector<int>& which);
+/// `input_delay_s` > 0 delays the voltages: the input at t is the logged voltage at t - delay (0 V before the test's
+/// first sample), a dead time between the logged command and the motor (docs/real_logs.md).
+WheelLog sysid_wheel_log(const SysIdLog& log, const std::vector<int>& which, double input_delay_s = 0.0);
+
+/// The logged voltages of `test` delayed by `delay_s` (as in sysid_wheel_log); `right` picks the side.
+std::vector<double> delayed_volts(const SysIdTest& test, bool right, double delay_s);
 
 /// Track width from the spin-in-place tests (angular files). Per test, the wheel-distance difference
 /// d = (pR - pR0) - (pL - pL0) against the REP-103 heading change psi = heading - heading0 is a line through the origin,
