@@ -113,8 +113,26 @@ IdentifyReport fit_tests(const SysIdLog& log, const std::vector<int>& which, con
 
 }  // namespace
 
+bool SysIdFitOptions::IsValid(std::string* error) const {
+  auto bad = [error](const std::string& what) {
+    if (error) *error = what;
+    return false;
+  };
+  if (!(coulomb_width_mps > 0.0 && std::isfinite(coulomb_width_mps)))
+    return bad("sgn() smoothing width " + std::to_string(coulomb_width_mps) + " m/s must be positive");
+  if (substeps < 1) return bad("substeps " + std::to_string(substeps) + " must be >= 1");
+  if (!(input_delay_s >= 0.0 && input_delay_s < 1.0))
+    return bad("input delay " + std::to_string(input_delay_s) + " s must be in [0, 1)");
+  for (int i : held_out_tests)
+    if (i < 0 || i > 3) return bad("held-out test " + std::to_string(i) + " must be 0 to 3");
+  std::string why;
+  if (reference && !VoltageDynamics{*reference}.IsValid(&why)) return bad("reference: " + why);
+  return true;
+}
+
 SysIdFitReport identify_sysid(const SysIdLog& log, const SysIdFitOptions& o) {
   SysIdFitReport rep;
+  if (std::string why; !o.IsValid(&why)) return rep.status = Status::BadInput("identify_sysid: " + why), rep;
   const IdentifyOptions io = options_for(log, o);
   rep.fit = fit_tests(log, {0, 1, 2, 3}, io, o);
   rep.status = rep.fit.status;
@@ -123,7 +141,6 @@ SysIdFitReport identify_sysid(const SysIdLog& log, const SysIdFitOptions& o) {
   rep.logged_speed_lag_s = logged_speed_lag(log);
   if (!o.cross_validate) return rep;
   for (int i : o.held_out_tests) {
-    if (i < 0 || i > 3) continue;
     const SysIdTest& t = log.tests[i];
     std::vector<int> others;
     for (int j = 0; j < 4; ++j)

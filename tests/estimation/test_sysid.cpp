@@ -99,6 +99,24 @@ TEST(SysIdLog, DelayedVoltsAreTheLoggedOnesShiftedWithZeroBefore) {
   EXPECT_EQ(delayed_volts(t, true, 0.012), (std::vector<double>{0, 0, 0, 0, -1, -2}));  // held: the last one at or before
 }
 
+TEST(SysIdFit, RejectsBadOptionsNamingTheItem) {
+  const SysIdLog log = synthetic_linear_log(synthetic_truth(), 2e-5, 3);
+  auto message = [&](SysIdFitOptions o) {
+    const SysIdFitReport r = identify_sysid(log, o);
+    EXPECT_EQ(r.status.code, StatusCode::kBadInput);
+    return r.status.message;
+  };
+  SysIdFitOptions o;
+  o.coulomb_width_mps = 0.0;
+  EXPECT_NE(message(o).find("smoothing width 0"), std::string::npos);
+  o = {}, o.input_delay_s = -0.1;
+  EXPECT_NE(message(o).find("input delay -0.1"), std::string::npos);
+  o = {}, o.held_out_tests = {4};
+  EXPECT_NE(message(o).find("held-out test 4 must be 0 to 3"), std::string::npos);
+  o = {}, o.reference = synthetic_truth(), o.reference->left.kA_Vs2pm = -1.0;
+  EXPECT_NE(message(o).find("reference: left kA"), std::string::npos);
+}
+
 TEST(SysIdFit, TrackWidthOfASyntheticSpin) {
   SysIdLog log;
   log.angular = true;

@@ -6,6 +6,7 @@
 // sample (measured position, logged speed) through its logged voltages and compared with the measured positions
 // and speeds; a reference parameter set (SysId's published one) is simulated the same way (docs/real_logs.md).
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "huygens/estimation/identify.hpp"
@@ -29,6 +30,9 @@ struct SysIdFitOptions {
   double input_delay_s = 0.0;
   int max_iterations = 100;
   double time_budget_s = 30.0;
+
+  /// Width > 0, substeps >= 1, delay in [0, 1) s, held-out indices in 0..3, the reference valid; else names it.
+  bool IsValid(std::string* error) const;
 };
 
 /// One test simulated with the model fitted without it (held out), our all-test fit and the reference.
