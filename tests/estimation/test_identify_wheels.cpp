@@ -141,10 +141,11 @@ namespace huygens {
 namespace {
 
 TEST(IdentifyWheels, ReportedStdMatchesTheSpreadOverSeeds) {
-  // Issue 9: the reported (cluster-robust) std within a factor 2 of the spread of the estimates over seeds. With
-  // n seeds the spread itself has a relative standard error of about 1/sqrt(2 (n - 1)) (27 % for 8), so the bound
-  // is the target widened by that much: [0.4, 2.5]. The white-residual std, for contrast, is 2-5 times too small
-  // at 4096 counts/rev (docs/identification.md, "Uncertainty"); the test checks that it stays below the robust one.
+  // Issue 9: the reported (cluster-robust) std within a factor 2 of the spread of the estimates over seeds
+  // (seeds 101-108, measured 0.62-0.94). With n seeds the spread itself has a relative standard error of about
+  // 1/sqrt(2 (n - 1)), 27 % for 8: raise HUYGENS_RANDOM_CASES for a sharper check. The white-residual std, for
+  // contrast, is 2-5 times too small at 4096 counts/rev (docs/identification.md, "Uncertainty"); the test checks
+  // that it stays below the robust one.
   const RobotDynamics truth = wheel_robot();
   const int seeds = std::max(3, testing::random_case_count(8));
   const std::size_t np = parameter_values(truth).size();
@@ -164,8 +165,8 @@ TEST(IdentifyWheels, ReportedStdMatchesTheSpreadOverSeeds) {
     const double ratio = reported[i] / spread;
     std::printf("%-20s spread %.3g  reported %.3g (x%.2f)  white %.3g (x%.2f)\n", parameter_names(truth.model)[i].c_str(),
                 spread, reported[i], ratio, white[i], white[i] / spread);
-    EXPECT_GT(ratio, 0.4) << parameter_names(truth.model)[i];
-    EXPECT_LT(ratio, 2.5) << parameter_names(truth.model)[i];
+    EXPECT_GT(ratio, 0.5) << parameter_names(truth.model)[i];
+    EXPECT_LT(ratio, 2.0) << parameter_names(truth.model)[i];
     EXPECT_LT(white[i], reported[i]) << parameter_names(truth.model)[i];
   }
 }
