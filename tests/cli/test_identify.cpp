@@ -4,6 +4,7 @@
 // with one line naming the row and the column and write nothing; a fit stopped early exits 4 with its report.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -119,6 +120,26 @@ TEST_F(IdentifyCli, TheWrittenRobotFileDrivesSimulateLog) {
   EXPECT_EQ(t.rows(), 201u);
 }
 
+TEST_F(IdentifyCli, FullRoundTripGivesConsistentParameters) {
+  // simulate-log (truth) -> identify -> robot.yaml -> simulate-log with the estimate (another seed) -> identify:
+  // each parameter of the second fit is within 3 combined standard deviations of the first (both reported stds
+  // are cluster-robust; docs/identification.md), and every parameter stays identifiable.
+  const std::string first = identified(wheels_log(), data("sync_wheels.robot.yaml"), "wheels");
+  const RunResult sim = run("simulate-log " + first + "/robot.yaml --duration 20 --seed 8 -o " + file("again20.csv"));
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  const std::string second = file("id_again");
+  const RunResult id = run("identify " + file("again20.csv") + " --robot " + first + "/robot.yaml --no-plot -o " + second);
+  ASSERT_EQ(id.exit_code, 0) << id.err;
+  const nlohmann::json a = report("wheels");
+  const nlohmann::json b = nlohmann::json::parse(dir_->read("id_again/report.json"));
+  for (const char* key : {"H_left", "viscous_left", "coulomb_left", "H_right", "viscous_right", "coulomb_right"}) {
+    const double va = a["parameters"][key]["estimate"], vb = b["parameters"][key]["estimate"];
+    const double sa = a["parameters"][key]["std"], sb = b["parameters"][key]["std"];
+    EXPECT_LE(std::abs(va - vb), 3.0 * std::hypot(sa, sb)) << key << ": " << va << " +- " << sa << " then " << vb << " +- " << sb;
+    EXPECT_TRUE(b["parameters"][key]["identifiable"].get<bool>()) << key;
+  }
+}
+
 TEST_F(IdentifyCli, UnicycleFlagsTheRedundantViscousTerm) {
   const std::string robot = data("table1_unicycle.robot.yaml");
   const std::string out = identified(log_of(robot, "unicycle.csv"), robot, "unicycle");
@@ -154,6 +175,11 @@ TEST_F(IdentifyCli, BadFlagsAndRobotsExitTwo) {
                               " --model bicycle -o " + file("bad_model"));
   EXPECT_EQ(model.exit_code, 2);
   EXPECT_NE(model.err.find("--model 'bicycle'"), std::string::npos) << model.err;
+  const RunResult segment = run("identify " + wheels_log() + " --robot " + data("sync_wheels.robot.yaml") +
+                                " --segment-length 0 -o " + file("bad_segment"));
+  EXPECT_EQ(segment.exit_code, 2);
+  EXPECT_NE(segment.err.find("--segment-length 0 s must be positive"), std::string::npos) << segment.err;
+  EXPECT_FALSE(fs::exists(file("bad_segment")));
   const std::string geometry_only = dir_->write("geometry.yaml", "robot: {wheel_radius: 0.05, track_width: 0.4}\n");
   const RunResult no_dynamics = run("simulate-log " + geometry_only + " -o " + file("none.csv"));
   EXPECT_EQ(no_dynamics.exit_code, 2);

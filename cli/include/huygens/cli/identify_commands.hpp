@@ -48,13 +48,16 @@ Command add_excite_command(CLI::App& app);
 /// [--motor-constant K] [--max-iterations N] [--time-budget S] [--no-plot]`.
 struct IdentifyCommandOptions {
   std::string log_csv;
-  std::string robot;               ///< geometry (its dynamics, if any, are not used)
+  std::string robot;               ///< geometry (its dynamics, if any, are not used); optional for a SysId .json log
+  std::string reference;           ///< SysId .json log only: a robot file (model: voltage) simulated beside ours
+  double input_delay_s = 0.0;      ///< SysId .json log only: dead time of the voltages for our model [s]
   std::string out_dir;
   std::string model = "wheels";
   double counts_per_rev = 0.0;     ///< needed for ticks_* columns; sets the encoder resolution q when > 0
   double motor_constant_Nm_per_A = 0.0;  ///< needed for current_* columns
   int max_iterations = 100;
   double time_budget_s = 30.0;
+  double segment_length_s = 1.0;   ///< multiple-shooting segment length (2 s at 1024 counts/rev: identification.md)
   bool plot = true;                ///< write identify.png and identify.svg
   bool progress = false;           ///< a line on `err` before and after the fit (set when stderr is a terminal)
 };
