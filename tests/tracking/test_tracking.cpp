@@ -4,6 +4,9 @@
 #include <cmath>
 #include <memory>
 #include <random>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "huygens/planner/path_builder.hpp"
 #include "huygens/tracking/controllers.hpp"
@@ -29,11 +32,37 @@ struct Stats {
   double worst_final_lateral = 0.0, worst_final_position = 0.0;
 };
 
-// Start offsets are drawn in |x|, |y| <= 5 cm, |theta| <= 0.15 rad.
+// What is wrong with one run ("" when nothing): every check of the campaign, so that one failing case does not
+// hide the others (HUYGENS_RANDOM_CASES=1000 lists every failure of a long campaign).
+std::string campaign_failure(const SimulationResult& r, const Limits& limits, double final_lateral_bound,
+                             double final_position_bound) {
+  std::ostringstream os;
+  if (!r.status.ok()) return r.status.message;
+  if (r.metrics.clipped_commands != 0) os << r.metrics.clipped_commands << " clipped commands; ";
+  for (const TrackingSample& s : r.samples) {
+    if (!std::isfinite(s.command.v_mps) || !std::isfinite(s.command.omega_radps)) {
+      os << "non-finite command at t = " << s.t_s << " s; ";
+      break;
+    }
+  }
+  const Trajectory truth = r.truth();
+  if (!testing::TrajectoryWithinLimits(truth, limits)) os << "the true motion exceeds a limit; ";
+  CheckOptions consistency;
+  consistency.check_arc_length = consistency.check_curvature = false;
+  if (!testing::KinematicallyConsistent(truth, limits, consistency)) os << "the true motion is not kinematically consistent; ";
+  if (!(std::abs(r.metrics.final_errors.e_y_m) < final_lateral_bound)) os << "final lateral error " << r.metrics.final_errors.e_y_m << " m; ";
+  if (!(r.metrics.final_position_error_m < final_position_bound))
+    os << "final distance to the end pose " << r.metrics.final_position_error_m << " m (heading error "
+       << r.metrics.final_errors.e_theta_rad << " rad); ";
+  return os.str();
+}
+
+// Start offsets are drawn in |x|, |y| <= 5 cm, |theta| <= 0.15 rad. Every case runs; the failures are listed.
 void run_random_campaign(const std::string& controller, double final_lateral_bound, double final_position_bound) {
   std::mt19937_64 rng(424242);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   Stats st;
+  std::vector<std::string> failures;
   const int cases = testing::random_case_count(200);
   for (int c = 0; c < cases; ++c) {
     const PathSpec spec = testing::random_path_spec(rng, 4);
@@ -44,21 +73,17 @@ void run_random_campaign(const std::string& controller, double final_lateral_bou
     opt.encoder.seed = c;
     auto ctl = make_controller(controller, {});
     const SimulationResult r = simulate_tracking(ref, kRobot, limits, *ctl, opt);
-    ASSERT_TRUE(r.status.ok()) << controller << " case " << c << ": " << r.status.message;
-    ASSERT_EQ(r.metrics.clipped_commands, 0) << controller << " case " << c;
-    const Trajectory truth = r.truth();
-    ASSERT_TRUE(testing::TrajectoryWithinLimits(truth, limits)) << controller << " case " << c;
-    CheckOptions consistency;
-    consistency.check_arc_length = consistency.check_curvature = false;
-    ASSERT_TRUE(testing::KinematicallyConsistent(truth, limits, consistency)) << controller << " case " << c;
-    for (const TrackingSample& s : r.samples) ASSERT_TRUE(std::isfinite(s.command.v_mps) && std::isfinite(s.command.omega_radps));
+    const std::string failure = campaign_failure(r, limits, final_lateral_bound, final_position_bound);
+    if (!failure.empty()) failures.push_back("case " + std::to_string(c) + ": " + failure);
+    if (!r.status.ok()) continue;
     st.worst_final_lateral = std::max(st.worst_final_lateral, std::abs(r.metrics.final_errors.e_y_m));
     st.worst_final_position = std::max(st.worst_final_position, r.metrics.final_position_error_m);
-    EXPECT_LT(std::abs(r.metrics.final_errors.e_y_m), final_lateral_bound) << controller << " case " << c;
-    EXPECT_LT(r.metrics.final_position_error_m, final_position_bound) << controller << " case " << c;
   }
-  std::printf("%s: worst final lateral error %.4g m, worst final position error %.4g m over %d runs\n", controller.c_str(),
-              st.worst_final_lateral, st.worst_final_position, cases);
+  std::printf("%s: worst final lateral error %.4g m, worst final position error %.4g m over %d runs (diverged runs excluded); "
+              "%zu failing runs\n",
+              controller.c_str(), st.worst_final_lateral, st.worst_final_position, cases, failures.size());
+  for (const std::string& f : failures) std::printf("  %s %s\n", controller.c_str(), f.c_str());
+  EXPECT_TRUE(failures.empty()) << controller << ": " << failures.size() << " of " << cases << " runs fail (listed above)";
 }
 
 TEST(TrackingCampaign, LinearTrackerOnRandomPlannedPaths) { run_random_campaign("linear", 0.02, 0.02); }

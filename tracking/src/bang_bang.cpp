@@ -6,6 +6,11 @@
 
 namespace huygens {
 
+namespace {
+// Smallest share of a_max / alpha_max the sampled laws plan with when the target's own acceleration uses the rest.
+constexpr double kMinAccelerationLeft = 0.25;
+}  // namespace
+
 bool BangBangGains::IsValid(std::string* error) const {
   std::ostringstream os;
   if (!(cx_fraction > 0.0 && cx_fraction <= 1.0)) os << "bang_bang cx_fraction " << cx_fraction << " must be in (0, 1]";
@@ -151,8 +156,16 @@ Twist BangBangTracker::step(const TrackingContext& ctx) {
   // Heading error to the landing heading, in the estimate's unwrapped frame.
   const double dtheta = wrap_angle(theta_p - estimate.theta_rad);
   const double tau = gains_.settle_samples * T;
-  const double omega = omega_p + domega_p + sampled_bang_bang(dtheta, prev.omega_radps - omega_p, l.alpha_max_radps2, T, tau);
-  const double v = v_ref + dv_ref + sampled_bang_bang(e_long, prev.v_mps - v_ref, l.a_max_mps2, T, tau);
+  // The sampled laws plan their braking on the rates relative to the target's, whose own change over the
+  // sample (fed forward above) uses part of the acceleration bound: plan with what is left, or the sum is
+  // clipped to the bound and the robot brakes too late (case 592 of the 1000-case campaign: the target's
+  // alpha_t = alpha_max / 2 through a lane change; 415 of 848 commands clipped by the alpha bound, an
+  // oscillation that grew until it diverged). The reference is planned under a fraction of the limits, so
+  // the margin is normally at least half; the floor only keeps the law defined for a reference at the limits.
+  const double alpha_left = std::max(l.alpha_max_radps2 - std::abs(domega_p) / T, kMinAccelerationLeft * l.alpha_max_radps2);
+  const double a_left = std::max(l.a_max_mps2 - std::abs(dv_ref) / T, kMinAccelerationLeft * l.a_max_mps2);
+  const double omega = omega_p + domega_p + sampled_bang_bang(dtheta, prev.omega_radps - omega_p, alpha_left, T, tau);
+  const double v = v_ref + dv_ref + sampled_bang_bang(e_long, prev.v_mps - v_ref, a_left, T, tau);
   return shape_command({v, omega}, prev, l, T);
 }
 

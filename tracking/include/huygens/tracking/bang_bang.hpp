@@ -48,7 +48,11 @@
 //  * Feedforward over the sample. The command is reached at the end of the sample, so the target's change
 //    over the sample (its v and omega at t + T minus at t) is fed forward; the sampled law works on the
 //    rates relative to the target's. Without it the robot reacts one sample late at each corner of the
-//    target's omega profile (a +,-,+ of the acceleration there).
+//    target's omega profile (a +,-,+ of the acceleration there). The sampled laws then plan their braking
+//    with the acceleration the target's change leaves (a_max - |dv_t|/T, alpha_max - |domega_t|/T): planned
+//    with the whole bound, the sum was clipped by it wherever the target accelerates (clothoids, lane
+//    changes), the robot braked late, and on case 592 of the 1000-case campaign the overshoots grew until
+//    the run diverged.
 //  * The bounds (10) divide by the target speed. With v = max(|v_t|, v_floor) the curve is defined whenever
 //    the target moves; while the target is at rest or turns in place (|v_t| < v_rest) the landing curve is
 //    undefined. A differential drive can still reach the target's point: it parks (turns toward the point,
