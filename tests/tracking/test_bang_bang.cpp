@@ -141,6 +141,36 @@ TEST(BangBangTracker, LandsOnAStraightLineWithoutChatteringWithQuantisedEncoders
   }
 }
 
+// Case 207 of the 1000-case campaign: the path is one turn in place of -0.18 rad, the robot starts 2.9 cm to
+// the side of the target's point, and omega_max = 0.31 rad/s. Turning toward the point (and then back to the
+// target's heading) costs two turns of about pi/2, 5 s each: the run ended 5 s after the target stopped with
+// the robot still turning, 2.9 cm off. The shallow approach (drive onto the target's heading line at a small
+// angle, then along it) parks it within a millimetre in those 5 s, stays within park_reach of the point, and
+// with time to finish also takes the target's heading.
+TEST(BangBangTracker, ParksSidewaysWithAShallowApproachWhenTurningIsSlow) {
+  PathSpec spec;
+  spec.segments = {{SegmentType::kTurn, 0.0, 0.0, -0.1807}};
+  spec.transitions = TransitionMode::kStop;
+  const Limits limits{1.358, 1.689, 0.3076, 0.3317};
+  const PlannedReference ref = plan(spec, limits.scaled(0.5));
+  for (double settle_s : {5.0, 15.0}) {
+    BangBangTracker ctl;
+    SimulationOptions opt;
+    opt.start_offset = {-0.01266, 0.02962, -0.0248};
+    opt.settle_time_s = settle_s;
+    const SimulationResult r = simulate_tracking(ref, kRobot, limits, ctl, opt);
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    EXPECT_EQ(r.metrics.clipped_commands, 0);
+    EXPECT_LT(r.metrics.final_position_error_m, 1e-3) << settle_s;
+    const Pose2 end = ref.at(ref.duration()).pose;
+    for (const TrackingSample& s : r.samples)
+      ASSERT_LT(std::hypot(s.truth.x_m - end.x_m, s.truth.y_m - end.y_m), BangBangGains{}.park_reach_m + 0.05) << s.t_s;
+    if (settle_s > 10.0) {
+      EXPECT_LT(std::abs(r.metrics.final_errors.e_theta_rad), 1e-2);
+    }
+  }
+}
+
 TEST(BandedPose, FollowsTheMotionWithinTheBandAndTheMeasurementOutsideIt) {
   // A robot turning at 0.5 rad/s and driving at 0.1 m/s, measured with a heading error that jumps within
   // +-0.3 mrad (inside the 0.4 mrad band) and a position error within 50 um (inside 100 um): the estimate

@@ -9,7 +9,65 @@ namespace huygens {
 namespace {
 // Smallest share of a_max / alpha_max the sampled laws plan with when the target's own acceleration uses the rest.
 constexpr double kMinAccelerationLeft = 0.25;
+// Parking off the target's heading line: bounds of the approach angle psi, and the difference of two turns
+// below which they count as equal.
+constexpr double kMinParkApproachRad = 0.05;
+constexpr double kMaxParkApproachRad = 0.5 * M_PI - 0.1;
+constexpr double kParkTieRad = 0.05;
+
+// Rest-to-rest time of a bang-bang move of length x under acceleration A and rate V.
+double move_time(double x, double A, double V) {
+  x = std::abs(x);
+  return x < V * V / A ? 2.0 * std::sqrt(x / A) : x / V + V / A;
+}
 }  // namespace
+
+Facing facing(double dx, double dy, double heading_rad) {
+  Facing f{wrap_angle(std::atan2(dy, dx) - heading_rad), 1.0};
+  if (std::abs(f.bearing_rad) > 0.5 * M_PI) {
+    f.bearing_rad = wrap_angle(f.bearing_rad + M_PI);
+    f.direction = -1.0;
+  }
+  return f;
+}
+
+void BangBangTracker::choose_park(const TrackingErrors& e, double heading_rad, double target_heading_rad, const Limits& l) {
+  // Turning toward the target's point costs two turns of up to pi/2 (to face it, then to take the target's
+  // heading); at omega_max = 0.31 rad/s (case 207 of the 1000-case campaign) they take 11 s, and the robot had
+  // not started to drive when the run ended 5 s after the target stopped, 2.9 cm off. The shallow manoeuvre
+  // drives, forward or backing, straight to the point Q where an approach at angle psi meets the target's
+  // heading line, D = |e_y| / tan(psi) from the robot's foot (ahead or behind, the side that needs the least
+  // turn), turns onto the line and drives along it to the point. Rest to rest it costs about two turns of psi
+  // and two drives of D: 4 sqrt(psi / alpha_max) + 4 sqrt(|e_y| / (psi a_max)), least at
+  // psi = sqrt(|e_y| alpha_max / a_max); steeper where D would exceed park_reach. Both manoeuvres' times are
+  // estimated with rest-to-rest bang-bang moves under the limits; the faster is kept until the robot is on the line.
+  const double lateral = std::abs(e.e_y_m);
+  const double psi = std::clamp(std::max(std::sqrt(lateral * l.alpha_max_radps2 / l.a_max_mps2), std::atan(lateral / gains_.park_reach_m)),
+                                kMinParkApproachRad, kMaxParkApproachRad);
+  const double d = lateral / std::tan(psi);
+  const double c = std::cos(target_heading_rad), sn = std::sin(target_heading_rad);
+  auto turn_to = [&](double qx) {  // robot -> (qx, e_y) in the target's frame: the least turn to face it
+    return std::abs(facing(c * qx - sn * e.e_y_m, sn * qx + c * e.e_y_m, heading_rad).bearing_rad);
+  };
+  // Q = foot + side D; in the target's frame the foot is at -e_x, so robot -> Q is (side D, e_y).
+  const double turn_ahead = turn_to(d), turn_behind = turn_to(-d);
+  // Ties (the robot along the line): the side of the target's point, which leaves the shorter drive back.
+  const double side = std::abs(turn_ahead - turn_behind) > kParkTieRad ? (turn_ahead < turn_behind ? 1.0 : -1.0)
+                                                                        : (e.e_x_m >= 0.0 ? 1.0 : -1.0);
+  auto turn = [&](double a) { return move_time(a, l.alpha_max_radps2, l.omega_max_radps); };
+  auto drive = [&](double x) { return move_time(x, l.a_max_mps2, l.v_max_mps); };
+  const double shallow = turn(std::min(turn_ahead, turn_behind)) + drive(std::hypot(d, lateral)) + turn(psi) + drive(side * d - e.e_x_m);
+  const Facing to_point = facing(c * e.e_x_m - sn * e.e_y_m, sn * e.e_x_m + c * e.e_y_m, heading_rad);
+  const double direct = turn(to_point.bearing_rad) + drive(std::hypot(e.e_x_m, e.e_y_m)) +
+                        turn(wrap_angle(target_heading_rad - heading_rad - to_point.bearing_rad));
+  if (direct <= shallow) {
+    park_mode_ = ParkMode::kDirect;
+  } else {
+    park_mode_ = ParkMode::kShallow;
+    park_psi_rad_ = psi;
+    park_heading_rad_ = heading_rad + facing(c * side * d - sn * e.e_y_m, sn * side * d + c * e.e_y_m, heading_rad).bearing_rad;
+  }
+}
 
 bool BangBangGains::IsValid(std::string* error) const {
   std::ostringstream os;
@@ -23,6 +81,7 @@ bool BangBangGains::IsValid(std::string* error) const {
     os << "bang_bang park_enter " << park_enter_m << " m must be >= park_leave " << park_leave_m << " m > 0";
   else if (!(park_drive_bearing_rad > 0.0 && park_drive_bearing_rad < M_PI / 2))
     os << "bang_bang park_drive_bearing " << park_drive_bearing_rad << " rad must be in (0, pi/2)";
+  else if (!(park_reach_m > 0.0) || !std::isfinite(park_reach_m)) os << "bang_bang park_reach " << park_reach_m << " m must be positive";
   else return true;
   if (error) *error = os.str();
   return false;
@@ -123,18 +182,35 @@ Twist BangBangTracker::step(const TrackingContext& ctx) {
     // never grows). e_x, along the target's heading, would push a robot that faces across it sideways, out of
     // the parking band and back in: a limit cycle at full omega (seen at the end of 5 of the 200 campaign paths).
     e_long = dx * std::cos(estimate.theta_rad) + dy * std::sin(estimate.theta_rad);
+    if (!parking_) park_mode_ = ParkMode::kNone;
     if (parking_) {
-      double bearing = wrap_angle(std::atan2(dy, dx) - estimate.theta_rad), direction = 1.0;
-      if (std::abs(bearing) > 0.5 * M_PI) {
-        bearing = wrap_angle(bearing + M_PI);
-        direction = -1.0;
-      }
-      theta_p = estimate.theta_rad + bearing;
+      // Toward the target's point, or, while the robot is off the target's heading line by more than
+      // park_enter (hysteresis down to park_leave), straight onto that line at the approach angle psi
+      // (ParkMode::kShallow, heading fixed on entry), when that is the faster manoeuvre (choose_park).
+      const double lateral = std::abs(e.e_y_m);
+      const bool off_line = lateral > (park_mode_ != ParkMode::kNone ? gains_.park_leave_m : gains_.park_enter_m);
+      if (!off_line) park_mode_ = ParkMode::kNone;
+      else if (park_mode_ == ParkMode::kNone) choose_park(e, estimate.theta_rad, target.pose.theta_rad, l);
       omega_p = domega_p = 0.0;
-      e_long = std::abs(bearing) < gains_.park_drive_bearing_rad ? direction * dist * std::cos(bearing) : 0.0;
+      if (park_mode_ == ParkMode::kShallow) {
+        // Hold the approach heading; once within half the approach angle of it, drive the distance along the
+        // robot's heading to the target's line, e_y / sin(theta - theta_t) (wherever it meets the line is as good).
+        const double to_heading = wrap_angle(park_heading_rad_ - estimate.theta_rad);
+        const double across = std::sin(estimate.theta_rad - target.pose.theta_rad);
+        theta_p = estimate.theta_rad + to_heading;
+        e_long = std::abs(to_heading) < 0.5 * park_psi_rad_ && std::abs(across) > 0.5 * std::sin(park_psi_rad_) ? e.e_y_m / across : 0.0;
+      } else {
+        // Robot -> the target's point: (e_x, e_y) in the target's frame, rotated into the world frame.
+        const double c = std::cos(target.pose.theta_rad), sn = std::sin(target.pose.theta_rad);
+        const double ax = c * e.e_x_m - sn * e.e_y_m, ay = sn * e.e_x_m + c * e.e_y_m;
+        const Facing f = facing(ax, ay, estimate.theta_rad);
+        theta_p = estimate.theta_rad + f.bearing_rad;
+        e_long = std::abs(f.bearing_rad) < gains_.park_drive_bearing_rad ? f.direction * std::hypot(ax, ay) * std::cos(f.bearing_rad) : 0.0;
+      }
     }
   } else {
     parking_ = false;
+    park_mode_ = ParkMode::kNone;
     // The bounds (10) at the faster of the target and the robot (which may be catching up).
     const double v = std::max({std::abs(target.v_mps), std::abs(prev.v_mps), gains_.v_floor_mps});
     const double bound = landing_curve_bound(v, l);

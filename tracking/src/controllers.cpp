@@ -55,7 +55,8 @@ const GainFields<BangBangGains>& bang_bang_gain_fields() {
                                                    {"landing_layer", &BangBangGains::landing_layer_m, true, 0.0005, 0.05},
                                                    {"park_enter", &BangBangGains::park_enter_m},
                                                    {"park_leave", &BangBangGains::park_leave_m},
-                                                   {"park_drive_bearing", &BangBangGains::park_drive_bearing_rad}};
+                                                   {"park_drive_bearing", &BangBangGains::park_drive_bearing_rad},
+                                                   {"park_reach", &BangBangGains::park_reach_m}};
   return fields;
 }
 

@@ -60,7 +60,12 @@
 //    target's heading (theta_p = phi_t, omega_p = omega_t) with the same sampled laws. While the target rests
 //    the linear law drives along the robot's own heading toward the foot of the target's point on it (the
 //    distance never grows); e_x, along the target's heading, pushed a robot that faced across it out of the
-//    parking band and back in, a limit cycle seen on 5 of the 200 campaign paths.
+//    parking band and back in, a limit cycle seen on 5 of the 200 campaign paths. Parking a robot that is
+//    off the target's heading line by more than park_enter chooses, by rest-to-rest time estimates under the
+//    limits, between turning toward the point (two turns of up to pi/2) and a shallow approach: drive straight
+//    onto the line at angle psi = sqrt(|e_y| alpha_max / a_max) (the least time for two turns of psi and two
+//    drives of |e_y| / psi; steeper where the drive would exceed park_reach), then park along it. Where
+//    turning is slow and driving fast (case 207: omega_max 0.31 rad/s) the direct way took 11 s of turning.
 #include <string>
 
 #include "huygens/tracking/controller.hpp"
@@ -77,6 +82,7 @@ struct BangBangGains {
   double park_enter_m = 0.004;    ///< target at rest: park on its point when farther than this ...
   double park_leave_m = 0.002;    ///< ... until nearer than this (hysteresis)
   double park_drive_bearing_rad = 0.1;  ///< while parking, drive only when the point is within this bearing
+  double park_reach_m = 0.3;  ///< parking off the target's heading line: the approach meets it at most this far from the robot's foot
 
   bool IsValid(std::string* error) const;
 };
@@ -119,12 +125,21 @@ class BandedPose {
   Twist twist_;
 };
 
+/// Which way a robot at heading `heading_rad` faces the vector (dx, dy) with the least turn: bearing in
+/// [-pi/2, pi/2] and direction +1 (drive forward) or -1 (back up).
+struct Facing {
+  double bearing_rad = 0.0;
+  double direction = 1.0;
+};
+Facing facing(double dx, double dy, double heading_rad);
+
 class BangBangTracker final : public KinematicController {
  public:
   explicit BangBangTracker(const BangBangGains& gains = {}) : gains_(gains) {}
   std::string name() const override { return "bang_bang"; }
   void reset() override {
     parking_ = false;
+    park_mode_ = ParkMode::kNone;
     pose_.reset();
   }
   Twist step(const TrackingContext& ctx) override;
@@ -132,6 +147,11 @@ class BangBangTracker final : public KinematicController {
  private:
   BangBangGains gains_;
   bool parking_ = false;
+  /// Parking off the target's heading line: toward the point itself, or the shallow approach to Q.
+  enum class ParkMode { kNone, kDirect, kShallow };
+  ParkMode park_mode_ = ParkMode::kNone;
+  double park_heading_rad_ = 0.0, park_psi_rad_ = 0.0;  ///< kShallow: the approach heading, and its angle to the line
+  void choose_park(const TrackingErrors& e, double heading_rad, double target_heading_rad, const Limits& limits);
   BandedPose pose_;
 };
 
