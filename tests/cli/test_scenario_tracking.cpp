@@ -95,6 +95,9 @@ TEST(ScenarioTrackingBadInput, UnknownGainKey) {
   expect_bad("tracking:\n  gains:\n    linear: {k_z: 1}\n", {"bad.yaml:6:", "k_z"});
 }
 TEST(ScenarioTrackingBadInput, NegativeGain) { expect_bad("tracking:\n  gains:\n    linear: {k_x: -1}\n", {"bad.yaml:6:", "k_x", "-1"}); }
+TEST(ScenarioTrackingBadInput, ZeroParkReach) {
+  expect_bad("tracking:\n  gains:\n    bang_bang: {park_reach: 0}\n", {"bad.yaml:6:", "park_reach", "0"});
+}
 TEST(ScenarioTrackingBadInput, InconsistentLookahead) {
   expect_bad("tracking:\n  gains:\n    pure_pursuit: {lookahead_min: 1, lookahead_max: 0.5}\n", {"bad.yaml:6:", "lookahead_max"});
 }
