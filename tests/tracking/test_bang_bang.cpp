@@ -270,7 +270,8 @@ ChatterCampaign chatter_campaign(int counts_per_rev) {
 // the reference or a switch of the law — the target stopping (the landing curve hands over to the heading
 // law, whose first step is a full alpha_max T kick and then brakes: -,+,- after the target's own ramp),
 // a stop-mode corner, or the landing curve's C_x leaving its band — never a sustained alternation. The bound:
-// at most one run in twenty has one, and no run more than three (8 in 6 runs, worst 3, measured).
+// at most one run in twenty has one, and no run more than three (6 in 6 runs, worst 1, measured; 8 in 6, worst 3,
+// before the sampled laws planned with the acceleration the target leaves).
 void expect_no_chattering(const ChatterCampaign& c) {
   EXPECT_EQ(c.never_landed, 0);
   EXPECT_LE(c.alternations, c.runs / 20);
