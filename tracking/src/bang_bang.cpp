@@ -87,8 +87,8 @@ bool BangBangGains::IsValid(std::string* error) const {
   return false;
 }
 
-double sampled_bang_bang(double e, double r, double A, double T, double tau, double max_step) {
-  if (e < 0.0) return -sampled_bang_bang(-e, -r, A, T, tau, max_step);
+double sampled_bang_bang(double e, double r, double A, double T, double tau) {
+  if (e < 0.0) return -sampled_bang_bang(-e, -r, A, T, tau);
   // e >= 0: the largest r' with r'^2/(2A) + r' T <= e - T r / 2 =: E (braking distance after the sample).
   // E < 0: the braking distance is already exceeded; aim back by the mirror law (continuous at E = 0, so
   // round-off around a landed state does not kick the command), which the clamp turns into full braking.
@@ -97,8 +97,7 @@ double sampled_bang_bang(double e, double r, double A, double T, double tau, dou
   // law is deadbeat there, and deadbeat corrections alternate the sign of the acceleration every sample.
   const double mirror = std::min(A * (std::sqrt(T * T + 2.0 * std::abs(E) / A) - T), tau > 0.0 ? std::abs(E) / tau : INFINITY);
   const double wanted = E >= 0.0 ? mirror : -mirror;
-  const double step = max_step > 0.0 ? max_step : A * T;
-  return std::clamp(wanted, r - step, r + step);
+  return std::clamp(wanted, r - A * T, r + A * T);
 }
 
 double landing_curve_bound(double v, const Limits& l) {
@@ -241,13 +240,8 @@ Twist BangBangTracker::step(const TrackingContext& ctx) {
   // the margin is normally at least half; the floor only keeps the law defined for a reference at the limits.
   const double alpha_left = std::max(l.alpha_max_radps2 - std::abs(domega_p) / T, kMinAccelerationLeft * l.alpha_max_radps2);
   const double a_left = std::max(l.a_max_mps2 - std::abs(dv_ref) / T, kMinAccelerationLeft * l.a_max_mps2);
-  // Plan with what is left, but step as far as the bound allows: a change of the target's against the wanted
-  // direction frees that much more (alpha_max T + |domega_t| relative; shape_command cuts the sum to the bound).
-  // With the step also capped at what is left, the robot could not turn against a target whose omega ramps at
-  // alpha_max / 2 at all (case 913: it kept its omega while the landing heading moved 0.8 rad away).
-  const double omega = omega_p + domega_p + sampled_bang_bang(dtheta, prev.omega_radps - omega_p, alpha_left, T, tau,
-                                                              l.alpha_max_radps2 * T + std::abs(domega_p));
-  const double v = v_ref + dv_ref + sampled_bang_bang(e_long, prev.v_mps - v_ref, a_left, T, tau, l.a_max_mps2 * T + std::abs(dv_ref));
+  const double omega = omega_p + domega_p + sampled_bang_bang(dtheta, prev.omega_radps - omega_p, alpha_left, T, tau);
+  const double v = v_ref + dv_ref + sampled_bang_bang(e_long, prev.v_mps - v_ref, a_left, T, tau);
   return shape_command({v, omega}, prev, l, T);
 }
 

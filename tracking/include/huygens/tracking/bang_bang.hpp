@@ -52,9 +52,7 @@
 //    with the acceleration the target's change leaves (a_max - |dv_t|/T, alpha_max - |domega_t|/T): planned
 //    with the whole bound, the sum was clipped by it wherever the target accelerates (clothoids, lane
 //    changes), the robot braked late, and on case 592 of the 1000-case campaign the overshoots grew until
-//    the run diverged. The step of one sample is still the whole bound (what the target's change leaves in
-//    the wanted direction): capped at the planning margin too, the robot could not turn against a target
-//    whose omega ramped at alpha_max / 2 (case 913: lateral error up to 0.47 m through a lane change).
+//    the run diverged.
 //  * The bounds (10) divide by the target speed. With v = max(|v_t|, v_floor) the curve is defined whenever
 //    the target moves; while the target is at rest or turns in place (|v_t| < v_rest) the landing curve is
 //    undefined. A differential drive can still reach the target's point: it parks (turns toward the point,
@@ -92,9 +90,7 @@ struct BangBangGains {
 /// The rate command r' (at the end of the next sample) that drives a double integrator's error e to zero in
 /// minimum time without overshoot: de/dt = -r, |dr/dt| <= A, r ramps linearly from r to r' over T.
 /// `tau` > 0 caps the rate by |e - T r/2| / tau near zero (a first-order approach instead of deadbeat).
-/// `max_step` > 0: the largest change of r over the sample (default A T; larger where A is the deceleration
-/// planned with and the drives allow more in this sample).
-double sampled_bang_bang(double e, double r, double A, double T, double tau = 0.0, double max_step = 0.0);
+double sampled_bang_bang(double e, double r, double A, double T, double tau = 0.0);
 
 /// Largest C_x the stability bounds (10) allow at speed v: min(beta (omega_max/v)^2, alpha_max / (6 v^2)).
 double landing_curve_bound(double v, const Limits& limits);
