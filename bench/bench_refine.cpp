@@ -2,10 +2,12 @@
 // that produced them: docs/performance.md, section "Trajectory optimisation (Ipopt)".
 //  * BM_Refine/MAP/N/HESSIAN: refine_min_time on a shipped scenario (0 map_office, 1 map_circles, 2 map_narrow: warm
 //    start = the route's composite-path trajectory, clearance from its map; 3 default: the explicit path, no map),
-//    N intervals, HESSIAN 1 exact / 0 L-BFGS. The route search and the warm start are outside the timed loop.
+//    N intervals, HESSIAN 1 exact / 0 L-BFGS, M clearance sub-intervals per interval (1: the end nodes with margin
+//    S_k / 2, the scheme before; 4: the default). The route search and the warm start are outside the timed loop.
 //    Counters: iterations (Ipopt, all rounds), rounds, warm_start_s, refined_s, gained_share = 1 - refined/warm,
 //    ok (1 when the refinement was accepted and gained time), clearance_rows, ipopt_wall_ms (Ipopt's solves alone; the
-//    rest is the set-up, the rebuild, the certified clearance check and the re-sampling at 10 ms).
+//    rest is the set-up, the rebuild, the certified clearance check and the re-sampling at 10 ms), excess_mm (the
+//    refined curve's certified least clearance minus the required distance: the clearance the constraint wastes).
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -57,13 +59,14 @@ void BM_Refine(benchmark::State& state) {
   RefineOptions o;
   o.intervals = static_cast<int>(state.range(1));
   o.exact_hessian = state.range(2) == 1;
+  o.clearance_subpoints = static_cast<int>(state.range(3));
   o.time_budget_s = 60.0;
   RefineResult r;
   for (auto _ : state) {
     r = refine_min_time(c.warm_start, c.limits, o, c.clearance);
     benchmark::ClobberMemory();  // (DoNotOptimize on a double member garbled it with this GCC and benchmark)
   }
-  state.SetLabel(c.name + (o.exact_hessian ? " exact" : " lbfgs") + (r.status.ok() ? "" : " FAILED: " + r.status.message));
+  state.SetLabel(c.name + (o.exact_hessian ? " exact" : " lbfgs") + " m" + std::to_string(o.clearance_subpoints) + (r.status.ok() ? "" : " FAILED: " + r.status.message));
   state.counters["iterations"] = r.iterations;
   state.counters["rounds"] = r.rounds;
   state.counters["warm_start_s"] = r.warm_start_duration_s;
@@ -72,15 +75,19 @@ void BM_Refine(benchmark::State& state) {
   state.counters["ok"] = r.gained ? 1.0 : 0.0;
   state.counters["clearance_rows"] = r.clearance_constraints;
   state.counters["ipopt_wall_ms"] = 1e3 * r.solve_seconds;  // of the last iteration: Ipopt alone
+  if (r.clearance && c.clearance) {
+    const double required = required_distance(c.clearance->map, c.clearance->footprint_radius_m);
+    state.counters["excess_mm"] = 1e3 * (r.clearance->min_distance_m - required);
+  }
 }
 BENCHMARK(BM_Refine)
-    ->ArgsProduct({{0, 1, 2, 3}, {50, 100, 200}, {1}})
+    ->ArgsProduct({{0, 1, 2, 3}, {50, 100, 200}, {1}, {1, 4}})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 // L-BFGS: measured against the exact Hessian on the same problems (slow: one iteration each).
 BENCHMARK(BM_Refine)
-    ->ArgsProduct({{0, 1, 2, 3}, {50}, {0}})
+    ->ArgsProduct({{0, 1, 2, 3}, {50}, {0}, {4}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)
     ->MeasureProcessCPUTime()

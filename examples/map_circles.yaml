@@ -1,4 +1,7 @@
-# A cluttered field of 22 circular obstacles (route search, docs/route_planning.md), corner to corner.
+# A cluttered field of 25 circular obstacles (route search, docs/route_planning.md), corner to corner. Three of them
+# sit on the start-goal diagonal, so the route weaves; start and goal headings (0, 90 deg) are not along it.
+# (The earlier 22-circle field with both headings at 45 deg had a nearly free diagonal: no trajectory could be more
+# than 1.98 % faster than its composite one; docs/trajectory_optimisation.md.)
 # Run: huygens plan examples/map_circles.yaml -o out/map_circles. Keys: docs/scenario.md.
 robot:
   wheel_radius: 0.05     # R [m]
@@ -9,8 +12,8 @@ limits:
   a_max: 0.2                        # [m/s^2]
   omega_max: 0.7853981633974483     # pi/4 [rad/s]
   alpha_max: 0.7853981633974483     # pi/4 [rad/s^2]
-start: {x: 0.7, y: 0.7, theta_deg: 45}
-goal: {x: 9.3, y: 9.3, theta_deg: 45}
+start: {x: 0.7, y: 0.7, theta_deg: 0}
+goal: {x: 9.3, y: 9.3, theta_deg: 90}
 map:
   bounds: [0, 0, 10, 10]
   clearance: 0.05
@@ -37,4 +40,7 @@ map:
     - {x: 7.88, y: 1.29, r: 0.58}
     - {x: 2.42, y: 1.63, r: 0.3}
     - {x: 6.51, y: 8.97, r: 0.31}
+    - {x: 3.0, y: 3.05, r: 0.45}
+    - {x: 5.2, y: 5.25, r: 0.5}
+    - {x: 7.75, y: 7.6, r: 0.3}
 planner: {name: rrt_star, iterations: 3000, time_budget: 5, seed: 1}

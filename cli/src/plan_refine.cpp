@@ -42,6 +42,8 @@ Json refine_json(const PlanRefinement& r) {
             {"variables", res.variables},
             {"constraints", res.constraints},
             {"clearance_constraints", res.clearance_constraints},
+            {"clearance_subpoints", res.clearance_subpoints},
+            {"fallback_reason", res.fallback_reason},
             {"time_scale", number(res.time_scale)},
             {"end_position_error_m", number(res.end_position_error_m)},
             {"end_heading_error_rad", number(res.end_heading_error_rad)}};

@@ -18,10 +18,11 @@ enum Q { kQv = 0, kQa, kQtheta, kQomega, kQalpha, kQT, kQCount };
 /// A nearest point closer than this to a polygon vertex (relative to the map's scale) is that vertex [m].
 constexpr double kVertexEps = 1e-12;
 
-/// S = int_0^h v e^{i theta} by the quadrature (c, w on [0, 1], h = T / N), its gradient dS and Hessian ddS in q
-/// (when asked). With tau = beta T (beta = c / N) and weight gamma T (gamma = w / N), each term is P e^{i phi},
-/// P = gamma T (v + a beta T), phi = theta + omega beta T + alpha beta^2 T^2 / 2.
-void pose_integral(const double q[kQCount], int n, const std::vector<double>& c, const std::vector<double>& w,
+/// S = int_0^{T / n} v e^{i theta} by the quadrature (c, w on [0, 1]; n = N for the whole interval h = T / N,
+/// n = N m / j for its first j / m), its gradient dS and Hessian ddS in q (when asked). With tau = beta T
+/// (beta = c / n) and weight gamma T (gamma = w / n), each term is P e^{i phi}, P = gamma T (v + a beta T),
+/// phi = theta + omega beta T + alpha beta^2 T^2 / 2.
+void pose_integral(const double q[kQCount], double n, const std::vector<double>& c, const std::vector<double>& w,
                    int order, cplx* s, cplx ds[kQCount], cplx dds[kQCount][kQCount]) {
   *s = 0.0;
   if (order >= 1) std::fill(ds, ds + kQCount, cplx(0.0));
@@ -173,12 +174,10 @@ void MinTimeNlp::constraints(const double* x, double* g) const {
     d[3] = x[var_index(k + 1, kV)] - x[var_index(k, kV)] - q[kQa] * h;
     d[4] = x[var_index(k + 1, kOmega)] - x[var_index(k, kOmega)] - q[kQalpha] * h;
   }
+  int vars[kRowVars];
+  double grad[kRowVars];
   for (std::size_t r = 0; r < data_.rows.size(); ++r) {
-    const ClearanceRow& row = data_.rows[r];
-    const int node = row.interval + row.end;
-    const PointDistance pd = point_distance(data_.map, row.obstacle, x[var_index(node, kX)], x[var_index(node, kY)]);
-    const double half_arc = T * (x[var_index(row.interval, kV)] + x[var_index(row.interval + 1, kV)]) / (4.0 * N);
-    g[kDefects * N + r] = pd.d - half_arc;
+    g[kDefects * N + r] = row_terms(data_.rows[r], x, vars, grad, nullptr);
   }
 }
 
@@ -209,14 +208,11 @@ std::vector<solvers::SparseIndex> MinTimeNlp::jacobian_structure() const {
     s.push_back({r + 4, var_index(k, kAlpha)});
     s.push_back({r + 4, kVarT});
   }
+  int vars[kRowVars];
+  double grad[kRowVars];
   for (std::size_t r = 0; r < data_.rows.size(); ++r) {
-    const ClearanceRow& row = data_.rows[r];
-    const int g = kDefects * N + static_cast<int>(r), node = row.interval + row.end;
-    s.push_back({g, var_index(node, kX)});
-    s.push_back({g, var_index(node, kY)});
-    s.push_back({g, var_index(row.interval, kV)});
-    s.push_back({g, var_index(row.interval + 1, kV)});
-    s.push_back({g, kVarT});
+    row_terms(data_.rows[r], data_.x0.data(), vars, grad, nullptr);
+    for (int i = 0; i < kRowVars; ++i) s.push_back({kDefects * N + static_cast<int>(r), vars[i]});
   }
   return s;
 }
@@ -249,14 +245,11 @@ void MinTimeNlp::jacobian_values(const double* x, double* v) const {
     v[n++] = -h;
     v[n++] = -q[kQalpha] / N;
   }
+  int vars[kRowVars];
+  double grad[kRowVars];
   for (const ClearanceRow& row : data_.rows) {
-    const int node = row.interval + row.end;
-    const PointDistance pd = point_distance(data_.map, row.obstacle, x[var_index(node, kX)], x[var_index(node, kY)]);
-    v[n++] = pd.gx;
-    v[n++] = pd.gy;
-    v[n++] = -T / (4.0 * N);
-    v[n++] = -T / (4.0 * N);
-    v[n++] = -(x[var_index(row.interval, kV)] + x[var_index(row.interval + 1, kV)]) / (4.0 * N);
+    row_terms(row, x, vars, grad, nullptr);
+    for (int i = 0; i < kRowVars; ++i) v[n++] = grad[i];
   }
 }
 
@@ -270,13 +263,13 @@ std::vector<solvers::SparseIndex> MinTimeNlp::hessian_structure() const {
       for (int c = 0; c <= r; ++c) s.push_back(lower(idx[r], idx[c]));
     }
   }
+  int vars[kRowVars];
+  double grad[kRowVars];
   for (const ClearanceRow& row : data_.rows) {
-    const int node = row.interval + row.end;
-    s.push_back(lower(var_index(node, kX), var_index(node, kX)));
-    s.push_back(lower(var_index(node, kY), var_index(node, kX)));
-    s.push_back(lower(var_index(node, kY), var_index(node, kY)));
-    s.push_back(lower(var_index(row.interval, kV), kVarT));
-    s.push_back(lower(var_index(row.interval + 1, kV), kVarT));
+    row_terms(row, data_.x0.data(), vars, grad, nullptr);
+    for (int r = 0; r < kRowVars; ++r) {
+      for (int c = 0; c <= r; ++c) s.push_back(lower(vars[r], vars[c]));
+    }
   }
   return s;
 }
@@ -305,17 +298,60 @@ void MinTimeNlp::hessian_values(const double* x, double /*sigma_f*/, const doubl
       for (int c = 0; c <= r; ++c) v[n++] = block[r][c];
     }
   }
+  int vars[kRowVars];
+  double grad[kRowVars], hess[kRowVars][kRowVars];
   for (std::size_t r = 0; r < data_.rows.size(); ++r) {
-    const ClearanceRow& row = data_.rows[r];
     const double l = lambda[kDefects * N + r];
-    const int node = row.interval + row.end;
-    const PointDistance pd = point_distance(data_.map, row.obstacle, x[var_index(node, kX)], x[var_index(node, kY)]);
-    v[n++] = l * pd.hxx;
-    v[n++] = l * pd.hxy;
-    v[n++] = l * pd.hyy;
-    v[n++] = -l / (4.0 * N);
-    v[n++] = -l / (4.0 * N);
+    row_terms(data_.rows[r], x, vars, grad, hess);
+    for (int i = 0; i < kRowVars; ++i) {
+      for (int c = 0; c <= i; ++c) v[n++] = l * hess[i][c];
+    }
   }
+}
+
+double MinTimeNlp::row_terms(const ClearanceRow& row, const double* x, int vars[kRowVars], double grad[kRowVars],
+                             double hess[kRowVars][kRowVars]) const {
+  // g = d(P) - S_kj / 2 with P the sub-point j = sub + end (time fraction j / m of interval k, by the same quadrature
+  // as the defects) and S_kj = (h / m) ((1 - c) v_k + c v_{k+1}), c = (sub + 1/2) / m, the arc length of
+  // sub-interval `sub` (v is linear in time). Every point of that sub-interval is within S_kj / 2 of arc length of
+  // one of its two ends and d is 1-Lipschitz, so rows for both ends keep the whole sub-interval at d >= required.
+  const int N = data_.intervals, m = data_.subpoints, k = row.interval, j = row.sub + row.end;
+  const int base = j == m ? k + 1 : k;
+  int idx[kQCount];
+  q_vars(k, idx);
+  vars[0] = var_index(base, kX);
+  vars[1] = var_index(base, kY);
+  for (int i = 0; i < kQCount; ++i) vars[2 + i] = idx[i];
+  vars[8] = var_index(k + 1, kV);
+  double q[kQCount];
+  q_values(x, k, q);
+  cplx s = 0.0, ds[kQCount] = {}, dds[kQCount][kQCount] = {};
+  if (j > 0 && j < m) pose_integral(q, static_cast<double>(N) * m / j, c_, w_, hess ? 2 : 1, &s, ds, dds);
+  const PointDistance pd = point_distance(data_.map, row.obstacle, x[vars[0]] + s.real(), x[vars[1]] + s.imag());
+  const double c = (row.sub + 0.5) / m, u = 1.0 / (2.0 * N * m);
+  const double T = x[kVarT], vk = q[kQv], vk1 = x[vars[8]];
+  double px[kRowVars] = {1.0, 0.0}, py[kRowVars] = {0.0, 1.0};  // dP / d(vars)
+  for (int i = 0; i < kQCount; ++i) {
+    px[2 + i] = ds[i].real();
+    py[2 + i] = ds[i].imag();
+  }
+  for (int i = 0; i < kRowVars; ++i) grad[i] = pd.gx * px[i] + pd.gy * py[i];
+  grad[2 + kQv] -= u * T * (1.0 - c);
+  grad[2 + kQT] -= u * ((1.0 - c) * vk + c * vk1);
+  grad[8] -= u * T * c;
+  if (hess) {
+    for (int r = 0; r < kRowVars; ++r) {
+      for (int cc = 0; cc <= r; ++cc) {
+        hess[r][cc] = pd.hxx * px[r] * px[cc] + pd.hxy * (px[r] * py[cc] + py[r] * px[cc]) + pd.hyy * py[r] * py[cc];
+      }
+    }
+    for (int r = 0; r < kQCount; ++r) {
+      for (int cc = 0; cc <= r; ++cc) hess[2 + r][2 + cc] += pd.gx * dds[r][cc].real() + pd.gy * dds[r][cc].imag();
+    }
+    hess[2 + kQT][2 + kQv] -= u * (1.0 - c);
+    hess[8][2 + kQT] -= u * c;
+  }
+  return pd.d - u * T * ((1.0 - c) * vk + c * vk1);
 }
 
 }  // namespace huygens::refine_detail

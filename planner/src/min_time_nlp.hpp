@@ -26,11 +26,15 @@ struct PointDistance {
 };
 PointDistance point_distance(const ObstacleMap& map, int index, double x, double y);
 
-/// One clearance constraint: obstacle `obstacle` at the node `interval + end` (end 0 or 1), with the margin of
-/// interval `interval`.
+/// One clearance constraint: obstacle `obstacle` at the end `end` (0 or 1) of sub-interval `sub` (0..m-1) of
+/// interval `interval`, i.e. at the sub-point j = sub + end, time fraction j / m of the interval (j = 0 and j = m
+/// are the nodes), with the margin of that sub-interval (half its arc length).
 struct ClearanceRow {
-  int interval = 0, end = 0, obstacle = 0;
+  int interval = 0, sub = 0, end = 0, obstacle = 0;
 };
+/// Variables a clearance row depends on, in this order: the x and y of its base node (node `interval`, or node
+/// `interval + 1` for j = m), v_k, a_k, theta_k, omega_k, alpha_k, T, v_{k+1}.
+inline constexpr int kRowVars = 9;
 
 struct MinTimeNlpData {
   Limits limits;
@@ -38,6 +42,7 @@ struct MinTimeNlpData {
   Pose2 start, goal;
   double t_max_s = 0.0;                 ///< upper bound of T
   int panels = 1;                       ///< Gauss-Legendre panels per interval
+  int subpoints = 1;                    ///< m: clearance sub-intervals per interval
   ObstacleMap map;                      ///< what the clearance rows refer to (a copy: the problem owns it)
   double required_m = 0.0;              ///< required distance + kClearanceSlack
   std::vector<ClearanceRow> rows;
@@ -63,6 +68,11 @@ class MinTimeNlp : public solvers::NlpProblem {
   void hessian_values(const double* x, double sigma_f, const double* lambda, double* values) const override;
 
  private:
+  /// Value, gradient (kRowVars) and, when `hess` is not null, the lower triangle of the Hessian (kRowVars^2, row
+  /// major) of clearance row `row` at x; `vars` gets the variable indices.
+  double row_terms(const ClearanceRow& row, const double* x, int vars[kRowVars], double grad[kRowVars],
+                   double hess[kRowVars][kRowVars]) const;
+
   MinTimeNlpData data_;
   std::vector<double> c_, w_;  ///< quadrature nodes and weights on [0, 1] (all panels)
 };

@@ -23,6 +23,8 @@ constexpr double kCurvatureSpeedEps = 1e-9;
 constexpr double kRestEps = 1e-9;
 /// Rows closer than this in time are merged [s].
 constexpr double kRowMergeS = 1e-9;
+/// Share of the time budget the tight clearance scheme (m > 1) may use before the end-node scheme takes over.
+constexpr double kTightBudgetShare = 0.5;
 /// Resolution of the certified clearance check, relative to the duration.
 constexpr double kClearanceResolutionRel = 1e-9;
 
@@ -74,9 +76,10 @@ std::vector<double> initial_point(const Trajectory& warm, const Limits& L, int N
   return x;
 }
 
-/// Adds the (interval, end, obstacle) rows for every obstacle nearer than required + reach to a node of `x`.
-void add_rows(const ObstacleMap& map, double required, double reach, int N, const std::vector<double>& x,
-              std::set<std::tuple<int, int, int>>* rows) {
+/// Adds the (interval, sub-interval, end, obstacle) rows, m sub-intervals per interval, for every obstacle nearer
+/// than required + reach to a node of `x`.
+void add_rows(const ObstacleMap& map, double required, double reach, int N, int m, const std::vector<double>& x,
+              std::set<std::tuple<int, int, int, int>>* rows) {
   const int count = map.obstacle_count() + kWallCount;
   for (int k = 0; k < N; ++k) {
     for (int i = 0; i < count; ++i) {
@@ -85,9 +88,9 @@ void add_rows(const ObstacleMap& map, double required, double reach, int N, cons
         const PointDistance d = point_distance(map, i, x[var_index(k + e, kX)], x[var_index(k + e, kY)]);
         near = near || d.d < required + reach;
       }
-      if (near) {
-        rows->insert({k, 0, i});
-        rows->insert({k, 1, i});
+      for (int j = 0; near && j < m; ++j) {
+        rows->insert({k, j, 0, i});
+        rows->insert({k, j, 1, i});
       }
     }
   }
@@ -156,7 +159,7 @@ Status validate_warm_start(const Trajectory& w) {
 
 /// The first round's NLP data (warm start, bounds, quadrature, clearance rows near the warm start).
 MinTimeNlpData make_data(const Trajectory& warm_start, const Limits& limits, const RefineOptions& options,
-                         const std::optional<RefineClearance>& clearance, std::set<std::tuple<int, int, int>>* rows) {
+                         const std::optional<RefineClearance>& clearance, std::set<std::tuple<int, int, int, int>>* rows) {
   const int N = options.intervals;
   const double T_ws = warm_start.duration();
   const TrajectorySample& first = warm_start.samples.front();
@@ -168,13 +171,14 @@ MinTimeNlpData make_data(const Trajectory& warm_start, const Limits& limits, con
   data.goal = {last.x_m, last.y_m, last.theta_rad};
   data.t_max_s = kTimeUpperFactor * T_ws;
   data.panels = choose_panels(data.t_max_s / N, limits, kPoseQuadratureTol);
+  data.subpoints = options.clearance_subpoints;
   data.x0 = initial_point(warm_start, limits, N, T_ws);
   if (clearance) {
     data.map = clearance->map;
     const double required = required_distance(clearance->map, clearance->footprint_radius_m);
     data.required_m = required + kClearanceSlack;
-    add_rows(clearance->map, required, options.obstacle_reach_m, N, data.x0, rows);
-    for (const auto& [k, e, i] : *rows) data.rows.push_back({k, e, i});
+    add_rows(clearance->map, required, options.obstacle_reach_m, N, data.subpoints, data.x0, rows);
+    for (const auto& [k, j, e, i] : *rows) data.rows.push_back({k, j, e, i});
   }
   return data;
 }
@@ -210,6 +214,8 @@ bool RefineOptions::IsValid(std::string* error) const {
     os << "obstacle reach " << obstacle_reach_m << " m must be positive";
   } else if (!(sample_dt_s > 0.0) || !std::isfinite(sample_dt_s)) {
     os << "sample dt " << sample_dt_s << " s must be positive";
+  } else if (clearance_subpoints < 1) {
+    os << "clearance sub-intervals " << clearance_subpoints << " must be >= 1";
   } else if (print_level < 0 || print_level > 12) {
     os << "print level " << print_level << " must be in 0..12";
   } else {
@@ -270,17 +276,17 @@ Trajectory RefinedMotion::sample(double dt_s) const {
   return tr;
 }
 
-RefineResult refine_min_time(const Trajectory& warm_start, const Limits& limits, const RefineOptions& options,
-                             const std::optional<RefineClearance>& clearance) {
+namespace {
+
+/// One refinement with options.clearance_subpoints sub-intervals (inputs already validated).
+RefineResult refine_once(const Trajectory& warm_start, const Limits& limits, const RefineOptions& options,
+                         const std::optional<RefineClearance>& clearance) {
   RefineResult out;
-  if (Status s = validate_inputs(warm_start, limits, options, clearance); !s.ok()) {
-    out.status = s;
-    return out;
-  }
+  out.clearance_subpoints = options.clearance_subpoints;
   const int N = options.intervals;
   const double T_ws = warm_start.duration();
   out.warm_start_duration_s = T_ws;
-  std::set<std::tuple<int, int, int>> rows;
+  std::set<std::tuple<int, int, int, int>> rows;
   MinTimeNlpData data = make_data(warm_start, limits, options, clearance, &rows);
   const double required = clearance ? required_distance(clearance->map, clearance->footprint_radius_m) : 0.0;
 
@@ -294,7 +300,7 @@ RefineResult refine_min_time(const Trajectory& warm_start, const Limits& limits,
 
   for (int round = 1; round <= options.max_rounds; ++round) {
     data.rows.clear();
-    for (const auto& [k, e, i] : rows) data.rows.push_back({k, e, i});
+    for (const auto& [k, j, e, i] : rows) data.rows.push_back({k, j, e, i});
     const MinTimeNlp problem(data);
     out.variables = problem.variable_count();
     out.constraints = problem.constraint_count();
@@ -321,7 +327,7 @@ RefineResult refine_min_time(const Trajectory& warm_start, const Limits& limits,
           m.duration(), limits.v_max_mps, required, m.h_s, kClearanceResolutionRel * std::max(1.0, m.duration()));
       if (!out.clearance->ok) {
         const std::size_t before = rows.size();
-        add_rows(clearance->map, required, options.obstacle_reach_m, N, r.x, &rows);
+        add_rows(clearance->map, required, options.obstacle_reach_m, N, data.subpoints, r.x, &rows);
         if (rows.size() > before && round < options.max_rounds && cpu_left > 0.0) {
           data.x0 = r.x;  // solve again from this solution with the obstacles it came near
           continue;
@@ -354,6 +360,36 @@ RefineResult refine_min_time(const Trajectory& warm_start, const Limits& limits,
   return out;
 }
 
+}  // namespace
+
+RefineResult refine_min_time(const Trajectory& warm_start, const Limits& limits, const RefineOptions& options,
+                             const std::optional<RefineClearance>& clearance) {
+  if (Status s = validate_inputs(warm_start, limits, options, clearance); !s.ok()) {
+    RefineResult out;
+    out.status = s;
+    return out;
+  }
+  if (!clearance || options.clearance_subpoints == 1) return refine_once(warm_start, limits, options, clearance);
+  // The tight margin S_k / (2 m) first, with half the budget; where it does not converge to something at least as
+  // fast as the warm start (measured: the interval-to-obstacle assignment of the warm start goes stale as the
+  // nodes move along the route, a later round then starts from a point inside an obstacle), the end-node scheme
+  // (m = 1) from the warm start with what is left. Both are sound; the result says which one it is.
+  RefineOptions tight = options;
+  tight.time_budget_s = kTightBudgetShare * options.time_budget_s;
+  RefineResult first = refine_once(warm_start, limits, tight, clearance);
+  if (first.status.ok()) return first;
+  RefineOptions plain = options;
+  plain.clearance_subpoints = 1;
+  plain.time_budget_s = options.time_budget_s - first.solve_seconds;
+  if (!(plain.time_budget_s > 0.0)) return first;
+  RefineResult second = refine_once(warm_start, limits, plain, clearance);
+  second.iterations += first.iterations;
+  second.rounds += first.rounds;
+  second.solve_seconds += first.solve_seconds;
+  second.fallback_reason = first.status.message;
+  return second;
+}
+
 }  // namespace huygens
 
 namespace huygens {
@@ -364,7 +400,7 @@ std::unique_ptr<solvers::NlpProblem> min_time_problem(const Trajectory& warm_sta
                                                       Status* status) {
   *status = validate_inputs(warm_start, limits, options, clearance);
   if (!status->ok()) return nullptr;
-  std::set<std::tuple<int, int, int>> rows;
+  std::set<std::tuple<int, int, int, int>> rows;
   return std::make_unique<MinTimeNlp>(make_data(warm_start, limits, options, clearance, &rows));
 }
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -183,6 +184,33 @@ TEST(RefineMinTime, CorridorStaysClearAndIsFaster) {
   const RefineResult free = refine_min_time(warm, kLimits, o);
   ASSERT_TRUE(free.status.ok()) << free.status.message;
   EXPECT_LT(free.duration_s, r.duration_s - 1e-3);
+}
+
+// m sub-intervals per interval (margin <= S_k / (2 m)) against the end nodes alone (m = 1, margin S_k / 2): both
+// certified clear and clear sample by sample; the tight rows waste less clearance where the corridor is tightest,
+// and so are at least as fast.
+TEST(RefineMinTime, SubIntervalsWasteLessClearance) {
+  const RefineClearance c = corridor_map();
+  const Trajectory warm = warm_start(corridor_path(), kLimits);
+  const double required = required_distance(c.map, c.footprint_radius_m);
+  RefineOptions o;
+  o.intervals = 30;
+  double excess[2] = {0.0, 0.0}, duration[2] = {0.0, 0.0};
+  for (int i = 0; i < 2; ++i) {
+    o.clearance_subpoints = i == 0 ? 1 : 4;
+    const RefineResult r = refine_min_time(warm, kLimits, o, c);
+    expect_valid_refinement(r, kLimits);
+    ASSERT_TRUE(r.clearance.has_value() && r.clearance->ok);
+    EXPECT_EQ(r.clearance_subpoints, o.clearance_subpoints);
+    EXPECT_TRUE(r.fallback_reason.empty()) << r.fallback_reason;
+    double least = std::numeric_limits<double>::infinity();
+    for (const TrajectorySample& s : r.trajectory.samples) least = std::min(least, nearest_distance(c.map, {s.x_m, s.y_m}).distance_m);
+    ASSERT_GE(least, required);
+    excess[i] = least - required;
+    duration[i] = r.duration_s;
+  }
+  EXPECT_LT(excess[1], 0.5 * excess[0]) << excess[0] << " m against " << excess[1] << " m";
+  EXPECT_LE(duration[1], duration[0]);
 }
 
 TEST(RefineMinTime, LimitedMemoryBfgsReachesTheSameOptimum) {

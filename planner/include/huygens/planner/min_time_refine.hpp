@@ -13,10 +13,14 @@
 //              (exact), (x, y)_{k+1} = (x, y)_k + int_0^h v e^{i theta} (unicycle_interval.hpp: composite
 //              Gauss-Legendre, panels chosen so that the proven error bound is <= kPoseQuadratureTol);
 //   clearance  for each interval k and each obstacle (or wall) within `obstacle_reach_m` of the reference
-//              trajectory there, at both end nodes p of the interval:  d(p) - S_k / 2 >= required + kClearanceSlack,
-//              S_k = h (v_k + v_{k+1}) / 2 the interval's arc length. Every point of the interval lies within
-//              S_k / 2 of arc length of one of its end nodes and d is 1-Lipschitz, so the whole continuous
-//              interval keeps d >= required (the constraint carries the inter-node motion, not only the nodes);
+//              trajectory there, the interval is cut into m = `clearance_subpoints` sub-intervals of equal duration
+//              h / m; at both ends p of each sub-interval j (positions from the same quadrature as the dynamics,
+//              with exact derivatives; the interval's end nodes for j = 0 and j = m):
+//                d(p) - S_kj / 2 >= required + kClearanceSlack,  S_kj = (h / m) ((1 - c) v_k + c v_{k+1}),
+//              c = (j + 1/2) / m, the sub-interval's arc length (v is linear in time). Every point of the
+//              sub-interval lies within S_kj / 2 of arc length of one of its ends and d is 1-Lipschitz, so the whole
+//              continuous interval keeps d >= required; the margin wasted is at most S_k / (2 m) (m = 1: the end
+//              nodes with S_k / 2, the scheme before issue 8's follow-up);
 //   objective  minimise T.
 // First derivatives are exact and sparse (hand-derived, checked against finite differences in tests), and so is the
 // Hessian of the Lagrangian (RefineOptions::exact_hessian; otherwise Ipopt's L-BFGS).
@@ -65,6 +69,10 @@ struct RefineOptions {
   /// An obstacle is constrained on an interval when it is nearer than required + this to the reference trajectory
   /// (the warm start, then each solution) at one of the interval's nodes [m], > 0.
   double obstacle_reach_m = 1.0;
+  /// m: clearance sub-intervals per interval (>= 1); the clearance margin wasted is at most S_k / (2 m). With a map
+  /// and m > 1, a solve that does not give an accepted result within half the time budget is followed by one with
+  /// m = 1 (margin S_k / 2) from the warm start (RefineResult::clearance_subpoints, fallback_reason).
+  int clearance_subpoints = 4;
   /// Solves at most this many times, adding the obstacles a solution came near (>= 1).
   int max_rounds = 3;
   double sample_dt_s = 0.01;       ///< row spacing of the sampled trajectory [s], > 0 (rows also at every node)
@@ -106,8 +114,10 @@ struct RefineResult {
   double time_scale = 1.0;       ///< the c of the rebuild (>= 1)
   double end_position_error_m = 0.0, end_heading_error_rad = 0.0;
   int iterations = 0;            ///< Ipopt iterations over all rounds
-  int rounds = 0;
-  double solve_seconds = 0.0;    ///< wall-clock time in Ipopt
+  int rounds = 0;                ///< over all solves
+  int clearance_subpoints = 1;   ///< the m of the solve that gave this result
+  std::string fallback_reason;   ///< why the m > 1 solve was not kept (then m = 1 gave this result); empty if it was
+  double solve_seconds = 0.0;    ///< wall-clock time in Ipopt (all solves)
   std::string solver_status;     ///< Ipopt's last return status
   int variables = 0, constraints = 0, clearance_constraints = 0;  ///< of the last round's NLP
   std::optional<ClearanceCheck> clearance;  ///< the certified check of the rebuilt motion (with a map)
