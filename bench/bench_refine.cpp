@@ -7,7 +7,8 @@
 //    Counters: iterations (Ipopt, all rounds), rounds, warm_start_s, refined_s, gained_share = 1 - refined/warm,
 //    ok (1 when the refinement was accepted and gained time), clearance_rows, ipopt_wall_ms (Ipopt's solves alone; the
 //    rest is the set-up, the rebuild, the certified clearance check and the re-sampling at 10 ms), excess_mm (the
-//    refined curve's certified least clearance minus the required distance: the clearance the constraint wastes).
+//    refined curve's least sampled clearance minus the required distance: the clearance the constraint wastes),
+//    m_used (the m of the solve that gave the result: 1 after the fallback from M = 4).
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -74,6 +75,7 @@ void BM_Refine(benchmark::State& state) {
   state.counters["gained_share"] = r.gained ? 1.0 - r.duration_s / r.warm_start_duration_s : 0.0;
   state.counters["ok"] = r.gained ? 1.0 : 0.0;
   state.counters["clearance_rows"] = r.clearance_constraints;
+  state.counters["m_used"] = r.clearance_subpoints;  // 1 after a fallback from M = 4
   state.counters["ipopt_wall_ms"] = 1e3 * r.solve_seconds;  // of the last iteration: Ipopt alone
   if (r.clearance && c.clearance) {
     const double required = required_distance(c.clearance->map, c.clearance->footprint_radius_m);

@@ -370,18 +370,17 @@ RefineResult refine_min_time(const Trajectory& warm_start, const Limits& limits,
     return out;
   }
   if (!clearance || options.clearance_subpoints == 1) return refine_once(warm_start, limits, options, clearance);
-  // The tight margin S_k / (2 m) first, with half the budget; where it does not converge to something at least as
-  // fast as the warm start (measured: the interval-to-obstacle assignment of the warm start goes stale as the
+  // The tight margin S_k / (2 m) first, with half the budget; where it does not converge to something faster than
+  // or as fast as the warm start (measured: the interval-to-obstacle assignment of the warm start goes stale as the
   // nodes move along the route, a later round then starts from a point inside an obstacle), the end-node scheme
-  // (m = 1) from the warm start with what is left. Both are sound; the result says which one it is.
+  // (m = 1) from the warm start with the other half. Both are sound; the result says which one it is.
   RefineOptions tight = options;
   tight.time_budget_s = kTightBudgetShare * options.time_budget_s;
   RefineResult first = refine_once(warm_start, limits, tight, clearance);
   if (first.status.ok()) return first;
   RefineOptions plain = options;
   plain.clearance_subpoints = 1;
-  plain.time_budget_s = options.time_budget_s - first.solve_seconds;
-  if (!(plain.time_budget_s > 0.0)) return first;
+  plain.time_budget_s = (1.0 - kTightBudgetShare) * options.time_budget_s;  // a fixed share: CPU time, not wall
   RefineResult second = refine_once(warm_start, limits, plain, clearance);
   second.iterations += first.iterations;
   second.rounds += first.rounds;

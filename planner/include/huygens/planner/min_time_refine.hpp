@@ -71,7 +71,8 @@ struct RefineOptions {
   double obstacle_reach_m = 1.0;
   /// m: clearance sub-intervals per interval (>= 1); the clearance margin wasted is at most S_k / (2 m). With a map
   /// and m > 1, a solve that does not give an accepted result within half the time budget is followed by one with
-  /// m = 1 (margin S_k / 2) from the warm start (RefineResult::clearance_subpoints, fallback_reason).
+  /// m = 1 (margin S_k / 2) from the warm start, with the other half (RefineResult::clearance_subpoints,
+  /// fallback_reason).
   int clearance_subpoints = 4;
   /// Solves at most this many times, adding the obstacles a solution came near (>= 1).
   int max_rounds = 3;
