@@ -4,6 +4,7 @@
 //   build-f/bench/bench_identify --benchmark_min_time=1      (timings)
 //   build-f/bench/bench_identify --campaign 20               (campaign table)
 //   build-f/bench/bench_identify --explore 20                (the 1024 counts/rev variants of issue 9 (b))
+//   build-f/bench/bench_identify --segment-rule 20           (the automatic segment length on those logs)
 //   build-f/bench/bench_identify --sysid-lag                 (SysId's kA against the lag of the logged speed)
 #include <benchmark/benchmark.h>
 
@@ -23,15 +24,17 @@
 namespace huygens {
 namespace {
 
-void BM_Identify(benchmark::State& state, RobotDynamics truth) {
+void BM_Identify(benchmark::State& state, RobotDynamics truth, double counts_per_rev) {
   WheelLog log;
-  simulate_log(truth, testing::log_options(1), &log);  // 60 s, of which 48 s are fitted
+  simulate_log(truth, testing::log_options(1, counts_per_rev), &log);  // 60 s, of which 48 s are fitted
   const IdentifyOptions o = testing::identify_options(truth);
   for (auto _ : state) benchmark::DoNotOptimize(identify(log, o).solver.iterations);
   state.counters["log_min"] = log.t_s.back() / 60.0;
 }
-BENCHMARK_CAPTURE(BM_Identify, wheels_60s, testing::wheel_robot())->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Identify, unicycle_60s, testing::unicycle_robot())->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Identify, wheels_60s, testing::wheel_robot(), 4096.0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Identify, unicycle_60s, testing::unicycle_robot(), 4096.0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Identify, wheels_60s_1024_counts, testing::wheel_robot(), 1024.0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Identify, unicycle_60s_1024_counts, testing::unicycle_robot(), 1024.0)->Unit(benchmark::kMillisecond);
 
 /// Issue 10: the voltage model from a SysId log, the four-test fit alone (cross_validate off) and with the four
 /// leave-one-test-out fits and simulations (what `huygens identify FILE.json` runs). `synthetic`: the 2 x 12 s
@@ -141,11 +144,13 @@ void explore(int seeds) {
     double counts, segment_s, continuity;
     double excitation_scale;
   };
-  const Variant variants[] = {{"4096, defaults", 4096, 1.0, 1.0, 1.0},       {"1024, defaults", 1024, 1.0, 1.0, 1.0},
+  const Variant variants[] = {{"4096, defaults (automatic length)", 4096, 0.0, 1.0, 1.0},
+                              {"1024, defaults (automatic length)", 1024, 0.0, 1.0, 1.0},
+                              {"4096, 1 s segments", 4096, 1.0, 1.0, 1.0},   {"1024, 1 s segments", 1024, 1.0, 1.0, 1.0},
                               {"4096, 2 s segments", 4096, 2.0, 1.0, 1.0},
                               {"1024, 2 s segments", 1024, 2.0, 1.0, 1.0},   {"1024, 4 s segments", 1024, 4.0, 1.0, 1.0},
-                              {"1024, 0.5 s segments", 1024, 0.5, 1.0, 1.0}, {"1024, continuity x10", 1024, 1.0, 10.0, 1.0},
-                              {"1024, excitation x2", 1024, 1.0, 1.0, 2.0}};
+                              {"1024, 0.5 s segments", 1024, 0.5, 1.0, 1.0}, {"1024, 1 s, continuity x10", 1024, 1.0, 10.0, 1.0},
+                              {"1024, 1 s, excitation x2", 1024, 1.0, 1.0, 2.0}};
   const RobotDynamics truth = testing::wheel_robot();
   std::printf("| variant | H_left spread %% | H_right spread %% | mean reported std H %% | converged |\n|---|---|---|---|---|\n");
   for (const Variant& v : variants) {
@@ -168,6 +173,24 @@ void explore(int seeds) {
     std::printf("| %s | %.3f | %.3f | %.3f | %d/%d |\n", v.name, 100 * hl.spread() / 0.5, 100 * hr.spread() / 0.52,
                 50 * (hl.std_sum / hl.n / 0.5 + hr.std_sum / hr.n / 0.52), converged, seeds);
   }
+}
+
+/// The automatic segment length (identify.hpp) on the campaign's logs: `--segment-rule N` prints, per model and
+/// encoder resolution, its range over N seeds (docs/identification.md, "Segment length").
+void segment_rule(int seeds) {
+  std::printf("| model | counts/rev | automatic segment length s: min | mean | max |\n|---|---|---|---|---|\n");
+  for (const RobotDynamics& truth : {testing::wheel_robot(), testing::unicycle_robot()})
+    for (double counts : {4096.0, 1024.0}) {
+      double lo = 1e9, hi = 0.0, sum = 0.0;
+      for (int s = 1; s <= seeds; ++s) {
+        WheelLog log;
+        simulate_log(truth, testing::log_options(static_cast<std::uint64_t>(s), counts), &log);
+        const std::size_t n_fit = static_cast<std::size_t>(std::floor(0.8 * static_cast<double>(log.size())));
+        const double len = automatic_segment_length_s(log, n_fit, log.angle_resolution_rad / std::sqrt(12.0));
+        lo = std::min(lo, len), hi = std::max(hi, len), sum += len;
+      }
+      std::printf("| %s | %g | %.2f | %.2f | %.2f |\n", to_string(truth.model), counts, lo, sum / seeds, hi);
+    }
 }
 
 /// SysId's regression (../shared/data/real/README.md, steps 1-5, one side, the dynamic tests' end not trimmed):
@@ -247,6 +270,10 @@ int main(int argc, char** argv) {
   }
   if (argc >= 2 && std::strcmp(argv[1], "--sysid-lag") == 0) {
     huygens::sysid_lag();
+    return 0;
+  }
+  if (argc >= 3 && std::strcmp(argv[1], "--segment-rule") == 0) {
+    huygens::segment_rule(std::atoi(argv[2]));
     return 0;
   }
   if (argc >= 3 && std::strcmp(argv[1], "--explore") == 0) {

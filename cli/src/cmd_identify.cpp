@@ -41,8 +41,8 @@ Status resolve(const IdentifyCommandOptions& c, IdentifyRun* run) {
   if (!(c.time_budget_s > 0.0 && std::isfinite(c.time_budget_s))) {
     return bad_flag("--time-budget", c.time_budget_s, "s must be positive");
   }
-  if (!(c.segment_length_s > 0.0 && std::isfinite(c.segment_length_s))) {
-    return bad_flag("--segment-length", c.segment_length_s, "s must be positive");
+  if (!(c.segment_length_s >= 0.0 && std::isfinite(c.segment_length_s))) {
+    return bad_flag("--segment-length", c.segment_length_s, "s must be >= 0 (0: automatic)");
   }
   o.max_iterations = c.max_iterations;
   o.time_budget_s = c.time_budget_s;
@@ -131,7 +131,10 @@ Command add_identify_command(CLI::App& app) {
   sub->add_option("--time-budget", o->time_budget_s, "output-error solver time limit [s]")->capture_default_str();
   sub->add_option("--input-delay", o->input_delay_s, "SysId log only: dead time between the logged voltage and "
                                                      "the motor [s], >= 0")->capture_default_str();
-  sub->add_option("--segment-length", o->segment_length_s, "multiple-shooting segment length [s]")->capture_default_str();
+  o->segment_length_s = 0.0;  // automatic (huygens::automatic_segment_length_s; a SysId log keeps its own default)
+  sub->add_option("--segment-length", o->segment_length_s, "multiple-shooting segment length [s]; 0: automatic, "
+                                                           "from the log's encoder resolution and motion")
+      ->capture_default_str();
   sub->add_flag_callback("--no-plot", [o] { o->plot = false; }, "do not write identify.png and identify.svg");
   o->progress = ::isatty(STDERR_FILENO) != 0;
   return {sub, [o] { return run_identify(*o, std::cout, std::cerr); }};

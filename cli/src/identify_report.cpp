@@ -52,6 +52,7 @@ Json solver_json(const SolverSummary& s) {
   j["initial_cost"] = number(s.initial_cost);
   j["final_cost"] = number(s.final_cost);
   j["segments"] = s.num_segments;
+  j["segment_length_s"] = number(s.segment_length_s);  // the one used (automatic when the option is 0)
   j["covariance_rank_deficient"] = s.covariance_rank_deficient;
   return j;
 }

@@ -35,12 +35,12 @@ Status resolve(const IdentifyCommandOptions& c, SysIdRun* run) {
   if (c.max_iterations < 1) return Status::BadInput("identify: --max-iterations " + std::to_string(c.max_iterations) + " must be >= 1");
   if (!(c.time_budget_s > 0.0 && std::isfinite(c.time_budget_s)))
     return Status::BadInput("identify: --time-budget " + format_csv_number(c.time_budget_s) + " s must be positive");
-  if (!(c.segment_length_s > 0.0 && std::isfinite(c.segment_length_s)))
-    return Status::BadInput("identify: --segment-length " + format_csv_number(c.segment_length_s) + " s must be positive");
+  if (!(c.segment_length_s >= 0.0 && std::isfinite(c.segment_length_s)))
+    return Status::BadInput("identify: --segment-length " + format_csv_number(c.segment_length_s) + " s must be >= 0");
   if (!(c.input_delay_s >= 0.0 && c.input_delay_s < 1.0))
     return Status::BadInput("identify: --input-delay " + format_csv_number(c.input_delay_s) + " s must be in [0, 1)");
   run->options.input_delay_s = c.input_delay_s;
-  run->options.segment_length_s = c.segment_length_s;
+  if (c.segment_length_s > 0.0) run->options.segment_length_s = c.segment_length_s;  // 0: the SysId fit's default
   run->options.max_iterations = c.max_iterations;
   run->options.time_budget_s = c.time_budget_s;
   if (!c.robot.empty()) {

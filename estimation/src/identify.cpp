@@ -61,7 +61,8 @@ bool IdentifyOptions::IsValid(std::string* error) const {
   };
   if (!geometry.IsValid(error)) return false;
   if (!(coulomb_width_radps > 0.0)) return bad("Coulomb smoothing width [rad/s]", coulomb_width_radps, "must be positive");
-  if (!(segment_length_s > 0.0)) return bad("segment length [s]", segment_length_s, "must be positive");
+  if (!(segment_length_s >= 0.0 && std::isfinite(segment_length_s)))
+    return bad("segment length [s]", segment_length_s, "must be >= 0 (0: automatic)");
   if (!(continuity_weight > 0.0)) return bad("continuity weight", continuity_weight, "must be positive");
   if (!(held_out_fraction >= 0.0 && held_out_fraction < 0.9)) return bad("held-out fraction", held_out_fraction, "must be in [0, 0.9)");
   if (filter_half_window < 2) return bad("filter half window", filter_half_window, "must be >= 2 samples");
@@ -148,9 +149,12 @@ IdentifyReport identify(const WheelLog& log, const IdentifyOptions& o) {
 
   std::vector<double> p = p0, stds(p0.size(), std::numeric_limits<double>::infinity()), white = stds;
   if (o.output_error) {
-    const detail::OutputErrorResult oe = detail::output_error_fit(log, n_fit, o, p0, sigma);
+    IdentifyOptions shooting = o;
+    if (!(o.segment_length_s > 0.0)) shooting.segment_length_s = automatic_segment_length_s(log, n_fit, sigma);
+    const detail::OutputErrorResult oe = detail::output_error_fit(log, n_fit, shooting, p0, sigma);
     p = oe.p;
     rep.solver = oe.summary;
+    rep.solver.segment_length_s = shooting.segment_length_s;
     rep.residual_sigma_rad = std::sqrt(oe.residual_variance) * sigma;
     if (oe.covariance_ok)
       for (std::size_t i = 0; i < p.size(); ++i) {

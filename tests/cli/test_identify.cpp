@@ -176,9 +176,9 @@ TEST_F(IdentifyCli, BadFlagsAndRobotsExitTwo) {
   EXPECT_EQ(model.exit_code, 2);
   EXPECT_NE(model.err.find("--model 'bicycle'"), std::string::npos) << model.err;
   const RunResult segment = run("identify " + wheels_log() + " --robot " + data("sync_wheels.robot.yaml") +
-                                " --segment-length 0 -o " + file("bad_segment"));
+                                " --segment-length -1 -o " + file("bad_segment"));
   EXPECT_EQ(segment.exit_code, 2);
-  EXPECT_NE(segment.err.find("--segment-length 0 s must be positive"), std::string::npos) << segment.err;
+  EXPECT_NE(segment.err.find("--segment-length -1 s must be >= 0 (0: automatic)"), std::string::npos) << segment.err;
   EXPECT_FALSE(fs::exists(file("bad_segment")));
   const std::string geometry_only = dir_->write("geometry.yaml", "robot: {wheel_radius: 0.05, track_width: 0.4}\n");
   const RunResult no_dynamics = run("simulate-log " + geometry_only + " -o " + file("none.csv"));

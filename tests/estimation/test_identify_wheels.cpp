@@ -44,7 +44,9 @@ TEST(IdentifyWheels, RecoversTheSynchronizationRobotOnTwoSeeds) {
     const IdentifyReport r = identify(log, identify_options(truth));
     expect_recovered(r, truth);
     EXPECT_TRUE(r.solver.converged);
-    EXPECT_GT(r.solver.num_segments, 40);
+    EXPECT_NEAR(r.solver.num_segments, 48.0 / r.solver.segment_length_s, 2.0);  // the automatic length
+    EXPECT_GT(r.solver.segment_length_s, 0.8);
+    EXPECT_LT(r.solver.segment_length_s, 1.5);
   }
 }
 

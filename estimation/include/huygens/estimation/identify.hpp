@@ -37,7 +37,7 @@ struct IdentifyOptions {
   DiffDriveGeometry geometry{0.04, 0.29};  ///< unicycle: r = wheel radius, b = track / 2
   double coulomb_width_radps = 1e-3;       ///< tanh smoothing width of sgn(w) (bias: docs/identification.md)
   int substeps = 2;                        ///< RK4 steps per logged interval (stiff near w = 0 for a small width)
-  double segment_length_s = 1.0;           ///< multiple-shooting segment length
+  double segment_length_s = 0.0;           ///< multiple-shooting segment length; 0: automatic_segment_length_s
   double continuity_weight = 1.0;          ///< soft continuity weight (see above)
   double held_out_fraction = 0.2;          ///< last part of the log kept for validation
   int filter_half_window = 8;              ///< equation-error derivative filter, samples each side
@@ -67,6 +67,7 @@ struct SolverSummary {
   bool converged = false;
   double initial_cost = 0.0, final_cost = 0.0;
   int num_segments = 0;
+  double segment_length_s = 0.0;  ///< the segment length used (the automatic one when the option is 0)
   bool covariance_rank_deficient = false;
 };
 
@@ -90,6 +91,21 @@ struct IdentifyReport {
 
 /// Identifies `options.model` from `log`. kBadInput for invalid options or a log too short for the parameters.
 IdentifyReport identify(const WheelLog& log, const IdentifyOptions& options);
+
+/// The automatic multiple-shooting segment length (IdentifyOptions::segment_length_s = 0; docs/identification.md,
+/// "Segment length"). Each segment's initial angle and speed are free, so a segment carries information on the
+/// dynamics (H, friction) only through the curvature of its angles, the motion the model integrates beyond the
+/// straight line its free state already fits; at constant acceleration a over a segment of length T that is the
+/// chord deviation phi(t + T/2) - (phi(t) + phi(t + T)) / 2 = -a T^2 / 8. The rule: T is the shortest segment whose
+/// RMS chord deviation over the fitted rows, for each wheel, is kSegmentCurvatureSigmas times the angle noise
+/// sigma (q / sqrt(12)), the noise's own share removed; i.e. T ~ sqrt(8 K sigma / a_rms), so T grows as sqrt(q):
+/// 4x coarser counts, 2x longer segments. Clamped to [kMinSegmentLength_s, min(kMaxSegmentLength_s, fitted
+/// duration / kMinSegments)]. Measured from the angles alone: no derivative filter, no model, no parameter guess.
+double automatic_segment_length_s(const WheelLog& log, std::size_t n_fit, double sigma_rad);
+inline constexpr double kSegmentCurvatureSigmas = 150.0;  ///< K of the rule above (choice: docs/identification.md)
+inline constexpr double kMinSegmentLength_s = 0.25;
+inline constexpr double kMaxSegmentLength_s = 8.0;
+inline constexpr double kMinSegments = 8.0;  ///< the covariance's clusters (S / (S - 1) correction) need several
 
 /// Number of parameters of a model (6 wheels, 9 unicycle) and their names in report order.
 std::vector<std::string> parameter_names(DynamicsModel model);
