@@ -55,6 +55,7 @@ Status resolve(const IdentifyCommandOptions& c, IdentifyRun* run) {
     const SysIdFitOptions sysid;
     o.coulomb_width_radps = sysid.coulomb_width_mps / o.geometry.wheel_radius_m;
     o.substeps = sysid.substeps;
+    if (!(o.segment_length_s > 0.0)) o.segment_length_s = sysid.segment_length_s;  // automatic: torque models only
   }
   WheelLogReadOptions read;
   read.counts_per_rev = c.counts_per_rev;

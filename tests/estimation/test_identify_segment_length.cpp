@@ -106,7 +106,9 @@ TEST(SegmentLength, CoarseEncoderDegradesTheWheelsFitAtMostTwofold) {
 }
 
 TEST(SegmentLength, CoarseEncoderDegradesTheUnicycleFitAtMostTwofold) {
-  expect_coarse_within_factor_two(testing::unicycle_robot(), testing::random_case_count(6));
+  // 20 seeds (the campaign's): on seeds 1-6 alone the 4096-count m11 error happens to be small (0.023 % against a
+  // 0.044 % spread over 20) and the ratio reads x3.1; six seeds are too few for this model's ratio.
+  expect_coarse_within_factor_two(testing::unicycle_robot(), testing::random_case_count(20));
 }
 
 }  // namespace

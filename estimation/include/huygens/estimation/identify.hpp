@@ -102,7 +102,7 @@ IdentifyReport identify(const WheelLog& log, const IdentifyOptions& options);
 /// 4x coarser counts, 2x longer segments. Clamped to [kMinSegmentLength_s, min(kMaxSegmentLength_s, fitted
 /// duration / kMinSegments)]. Measured from the angles alone: no derivative filter, no model, no parameter guess.
 double automatic_segment_length_s(const WheelLog& log, std::size_t n_fit, double sigma_rad);
-inline constexpr double kSegmentCurvatureSigmas = 150.0;  ///< K of the rule above (choice: docs/identification.md)
+inline constexpr double kSegmentCurvatureSigmas = 175.0;  ///< K of the rule above (choice: docs/identification.md)
 inline constexpr double kMinSegmentLength_s = 0.25;
 inline constexpr double kMaxSegmentLength_s = 8.0;
 inline constexpr double kMinSegments = 8.0;  ///< the covariance's clusters (S / (S - 1) correction) need several
