@@ -8,10 +8,10 @@ namespace huygens {
 namespace {
 
 /// RMS over rows [begin, end - 2m) of the chord deviation phi[k + m] - (phi[k] + phi[k + 2m]) / 2 of one wheel's
-/// angles, as a sum of squares and a count (added over the log's runs).
-void chord_deviation(const std::vector<double>& phi, std::size_t begin, std::size_t end, std::size_t m, double* ss,
-                     double* n) {
-  for (std::size_t k = begin; k + 2 * m < end; ++k) {
+/// angles, as a sum of squares and a count (added over the log's runs); every `stride`-th row.
+void chord_deviation(const std::vector<double>& phi, std::size_t begin, std::size_t end, std::size_t m,
+                     std::size_t stride, double* ss, double* n) {
+  for (std::size_t k = begin; k + 2 * m < end; k += stride) {
     const double d = phi[k + m] - 0.5 * (phi[k] + phi[k + 2 * m]);
     *ss += d * d, *n += 1.0;
   }
@@ -35,6 +35,9 @@ double automatic_segment_length_s(const WheelLog& log, std::size_t n_fit, double
   // var = sigma^2 (1 + 1/2); it is removed from the measured mean square (the excess is the motion's).
   const double noise_ms = 1.5 * sigma_rad * sigma_rad;
   const double target = kSegmentCurvatureSigmas * sigma_rad;
+  // Rows sampled for the RMS: all of them up to kRmsRows, then every stride-th (long, fast logs stay cheap).
+  constexpr std::size_t kRmsRows = 20000;
+  const std::size_t stride = std::max<std::size_t>(1, n_fit / kRmsRows);
   for (std::size_t m = 1;; ++m) {
     const double length_s = 2.0 * static_cast<double>(m) * dt;
     if (length_s >= longest) return longest;
@@ -42,7 +45,7 @@ double automatic_segment_length_s(const WheelLog& log, std::size_t n_fit, double
     bool both = true;
     for (const std::vector<double>* phi : {&log.phi_left_rad, &log.phi_right_rad}) {
       double ss = 0.0, n = 0.0;
-      for (auto [begin, end] : log.runs()) chord_deviation(*phi, begin, std::min(end, n_fit), m, &ss, &n);
+      for (auto [begin, end] : log.runs()) chord_deviation(*phi, begin, std::min(end, n_fit), m, stride, &ss, &n);
       both = both && n > 0.0 && std::sqrt(std::max(0.0, ss / n - noise_ms)) >= target;
     }
     if (both) return length_s;
