@@ -132,7 +132,6 @@ Command add_identify_command(CLI::App& app) {
   sub->add_option("--time-budget", o->time_budget_s, "output-error solver time limit [s]")->capture_default_str();
   sub->add_option("--input-delay", o->input_delay_s, "SysId log only: dead time between the logged voltage and "
                                                      "the motor [s], >= 0")->capture_default_str();
-  o->segment_length_s = 0.0;  // automatic (huygens::automatic_segment_length_s; a SysId log keeps its own default)
   sub->add_option("--segment-length", o->segment_length_s, "multiple-shooting segment length [s]; 0: automatic, "
                                                            "from the log's encoder resolution and motion")
       ->capture_default_str();

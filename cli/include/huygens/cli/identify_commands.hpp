@@ -57,7 +57,7 @@ struct IdentifyCommandOptions {
   double motor_constant_Nm_per_A = 0.0;  ///< needed for current_* columns
   int max_iterations = 100;
   double time_budget_s = 30.0;
-  double segment_length_s = 1.0;   ///< multiple-shooting segment length (2 s at 1024 counts/rev: identification.md)
+  double segment_length_s = 0.0;   ///< multiple-shooting segment length [s]; 0: automatic (identification.md, "Segment length"; a SysId log keeps 1 s)
   bool plot = true;                ///< write identify.png and identify.svg
   bool progress = false;           ///< a line on `err` before and after the fit (set when stderr is a terminal)
 };
