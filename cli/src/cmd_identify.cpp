@@ -28,7 +28,7 @@ Status bad_flag(const std::string& flag, double x, const std::string& what) {
 Status resolve(const IdentifyCommandOptions& c, IdentifyRun* run) {
   run->command = c;
   IdentifyOptions& o = run->options;
-  if (!parse_dynamics_model(c.model, &o.model)) {
+  if (!parse_dynamics_model(c.model.empty() ? "wheels" : c.model, &o.model)) {
     return Status::BadInput("identify: --model '" + c.model + "' must be 'wheels', 'unicycle' or 'voltage'");
   }
   if (!(c.counts_per_rev >= 0.0 && std::isfinite(c.counts_per_rev))) {
@@ -124,7 +124,7 @@ Command add_identify_command(CLI::App& app) {
   sub->add_option("--reference", o->reference, "SysId log only: robot file with model: voltage (e.g. SysId's gains) "
                                                "simulated on the same tests");
   sub->add_option("-o,--out", o->out_dir, "output directory, created when the files are written")->required();
-  sub->add_option("--model", o->model, "wheels, unicycle or voltage (inputs in V); a SysId log is always voltage")
+  sub->add_option("--model", o->model, "wheels (default for a CSV log), unicycle or voltage (inputs in V); a SysId log is always voltage")
       ->capture_default_str();
   sub->add_option("--counts-per-rev", o->counts_per_rev, "encoder counts per revolution (needed for ticks_* columns)");
   sub->add_option("--motor-constant", o->motor_constant_Nm_per_A, "k_t [N m/A] (needed for current_* columns)");

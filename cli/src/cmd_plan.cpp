@@ -80,8 +80,14 @@ Status write_outputs(const PlanCommandOptions& o, const PlanRun& run, const Plan
 
 void print_summary(const PlanCommandOptions& o, const PlanRun& run, bool refined, std::ostream& out) {
   std::ostringstream os;
-  os << "plan: " << o.scenario << ": " << run.profile.length_m << " m in " << run.profile.duration_s << " s, "
-     << run.trajectory.samples.size() << " rows, " << run.built.transitions.size() << " transitions; peak/limit:";
+  os << "plan: " << o.scenario << ": ";
+  if (run.refined && !run.trajectory.samples.empty()) {  // the rows and peaks below are the refined trajectory's
+    os << "refined " << run.trajectory.samples.back().s_m << " m in " << run.trajectory.duration() << " s (warm start "
+       << run.profile.length_m << " m in " << run.profile.duration_s << " s), ";
+  } else {
+    os << run.profile.length_m << " m in " << run.profile.duration_s << " s, ";
+  }
+  os << run.trajectory.samples.size() << " rows, " << run.built.transitions.size() << " transitions; peak/limit:";
   for (const char* q : {"v", "a", "omega", "alpha"}) {
     if (const QuantityWorst* w = run.report.find(q)) os << " " << q << " " << w->worst_abs / w->limit;
   }

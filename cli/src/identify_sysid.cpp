@@ -30,7 +30,7 @@ struct SysIdRun {
 
 Status resolve(const IdentifyCommandOptions& c, SysIdRun* run) {
   run->command = c;
-  if (c.model != "wheels" && c.model != "voltage")  // "wheels" is the flag's default: a JSON log is always voltage
+  if (!c.model.empty() && c.model != "voltage")  // a JSON log is always the voltage model
     return Status::BadInput("identify: --model '" + c.model + "': a SysId log identifies the voltage model");
   if (c.max_iterations < 1) return Status::BadInput("identify: --max-iterations " + std::to_string(c.max_iterations) + " must be >= 1");
   if (!(c.time_budget_s > 0.0 && std::isfinite(c.time_budget_s)))

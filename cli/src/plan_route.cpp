@@ -66,8 +66,14 @@ std::string route_summary_line(const PlanRoute& route) {
   std::ostringstream os;
   os << "plan: route: " << route.options.name << ", " << r.stats.iterations << " iterations in "
      << 1e3 * r.stats.search_s << " ms (time budget " << (r.stats.time_budget_hit ? "hit" : "not hit")
-     << "), first solution at iteration " << r.stats.first_solution_iteration << " ("
-     << 1e3 * r.stats.first_solution_s << " ms); OMPL route " << r.stats.raw_length_m << " m, simplified "
+     << "), ";
+  if (r.stats.first_solution_iteration >= 0) {
+    os << "first solution at iteration " << r.stats.first_solution_iteration << " (" << 1e3 * r.stats.first_solution_s
+       << " ms)";
+  } else {
+    os << "no exact solution";
+  }
+  os << "; OMPL route " << r.stats.raw_length_m << " m, simplified "
      << r.stats.route_length_m << " m, " << r.corners.size() << " corners (" << fillets << " fillets, "
      << r.corners.size() - fillets << " turns in place); clearance >= " << r.clearance.certified_lower_m
      << " m (needs " << r.required_distance_m << " m)";
@@ -89,7 +95,7 @@ Json route_summary_json(const PlanRoute& route) {
                        {"fillets", route.options.fillets}}},
           {"iterations_run", st.iterations},
           {"time_budget_hit", st.time_budget_hit},
-          {"first_solution_iteration", st.first_solution_iteration},
+          {"first_solution_iteration", st.first_solution_iteration >= 0 ? Json(st.first_solution_iteration) : Json()},
           {"tree_vertices", st.tree_vertices},
           {"approximate", r.approximate},
           {"goal_distance_m", number(r.goal_distance_m)},

@@ -108,9 +108,14 @@ plot::Panel notes_panel(const PlanRun& run, const plot::Cell& cell) {
       time.push_back((i == 0 ? "time by constraint: " : "    ") + item);
     }
   }
+  const std::string rows = std::to_string(run.trajectory.samples.size()) + " rows";
   p.text_lines = {
-      fmt("%.6g", run.profile.duration_s) + " s, " + fmt("%.6g", run.profile.length_m) + " m, " +
-          std::to_string(run.trajectory.samples.size()) + " rows (every " + fmt("%g", run.used.dt_s) + " s and at switches)",
+      run.refined && !run.trajectory.samples.empty()
+          ? "refined: " + fmt("%.6g", run.trajectory.duration()) + " s, " +
+                fmt("%.6g", run.trajectory.samples.back().s_m) + " m, " + rows + "; warm start " +
+                fmt("%.6g", run.profile.duration_s) + " s, " + fmt("%.6g", run.profile.length_m) + " m"
+          : fmt("%.6g", run.profile.duration_s) + " s, " + fmt("%.6g", run.profile.length_m) + " m, " + rows +
+                " (every " + fmt("%g", run.used.dt_s) + " s and at switches)",
       "limits: v " + fmt("%.4g", l.v_max_mps) + " m/s, a " + fmt("%.4g", l.a_max_mps2) + " m/s², ω " +
           fmt("%.4g", l.omega_max_radps) + " rad/s, α " + fmt("%.4g", l.alpha_max_radps2) + " rad/s²",
       peaks,

@@ -108,17 +108,21 @@ ObstacleMap read_map(const YAML::Node& root) {
     fail(key_node(node, "obstacles"), "map.obstacles must be a list of circles {x, y, r} and polygons [[x, y], ...], got " +
                                           schema::kind_of(obstacles));
   }
+  std::vector<int> polygon_source;  // the map holds circles first: keep each obstacle's place in the file for messages
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const YAML::Node item = obstacles[i];
     const std::string name = "map.obstacles[" + std::to_string(i) + "]";
     if (item.IsMap()) {
       map.circles.push_back(read_circle(item, name + " (circle)"));
+      map.source_index.push_back(static_cast<int>(i));
     } else if (item.IsSequence()) {
       map.polygons.push_back(read_polygon(item, name + " (polygon)"));
+      polygon_source.push_back(static_cast<int>(i));
     } else {
       fail(item, name + " must be a circle {x, y, r} or a polygon [[x, y], ...], got " + schema::kind_of(item));
     }
   }
+  map.source_index.insert(map.source_index.end(), polygon_source.begin(), polygon_source.end());
   return map;
 }
 

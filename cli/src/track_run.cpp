@@ -28,8 +28,9 @@ Status check_flags(const std::string& command, const TrackingFlags& flags, const
   if (const auto& t = flags.sample_time_s; t && !(std::isfinite(*t) && *t > 0.0)) {
     return Status::BadInput(command + ": --sample-time " + str(*t) + " s must be positive");
   }
-  if (const auto& n = flags.counts_per_rev; n && !(*n >= 1.0 && *n < 1e9 && *n == std::floor(*n))) {
-    return Status::BadInput(command + ": --counts-per-rev " + str(*n) + " must be a whole number >= 1");
+  if (const auto& n = flags.counts_per_rev; n && !(*n >= 0.0 && *n < 1e9 && *n == std::floor(*n))) {
+    return Status::BadInput(command + ": --counts-per-rev " + str(*n) +
+                            " must be a whole number >= 1 (0: exact angles, synchronization controller only)");
   }
   return controller.empty() ? Status::Ok()
                             : check_controller_name(controller, command + ": --controller", command == "track");

@@ -42,9 +42,6 @@ bool segments_intersect(const Point2& a, const Point2& b, const Point2& c, const
          (d4 == 0 && on_segment(a, b, d));
 }
 
-std::string obstacle_name(int index, const char* kind) {
-  return "map.obstacles[" + std::to_string(index) + "] (" + kind + ")";
-}
 
 MapDistance polygon_distance(const PolygonObstacle& polygon, int index, const Point2& p) {
   double best = std::numeric_limits<double>::infinity();
@@ -77,6 +74,13 @@ MapDistance polygon_distance(const PolygonObstacle& polygon, int index, const Po
 
 }  // namespace
 
+std::string ObstacleMap::obstacle_name(int index) const {
+  const std::size_t i = static_cast<std::size_t>(index);
+  const int k = i < source_index.size() ? source_index[i] : index;
+  return "map.obstacles[" + std::to_string(k) + "] (" + (index < static_cast<int>(circles.size()) ? "circle" : "polygon") +
+         ")";
+}
+
 bool point_in_polygon(const PolygonObstacle& polygon, const Point2& p) {
   const std::size_t n = polygon.vertices.size();
   bool inside = false;
@@ -108,14 +112,14 @@ Status validate_obstacle_map(const ObstacleMap& map) {
   int index = 0;
   for (const CircleObstacle& c : map.circles) {
     if (!std::isfinite(c.x_m) || !std::isfinite(c.y_m))
-      return Status::BadInput(obstacle_name(index, "circle") + ": centre (" + fmt(c.x_m) + ", " + fmt(c.y_m) +
+      return Status::BadInput(map.obstacle_name(index) + ": centre (" + fmt(c.x_m) + ", " + fmt(c.y_m) +
                               ") must be finite");
     if (!std::isfinite(c.radius_m) || c.radius_m <= 0)
-      return Status::BadInput(obstacle_name(index, "circle") + ": radius " + fmt(c.radius_m) + " m must be positive");
+      return Status::BadInput(map.obstacle_name(index) + ": radius " + fmt(c.radius_m) + " m must be positive");
     ++index;
   }
   for (const PolygonObstacle& poly : map.polygons) {
-    const std::string name = obstacle_name(index, "polygon");
+    const std::string name = map.obstacle_name(index);
     const std::size_t n = poly.vertices.size();
     if (n < 3) return Status::BadInput(name + ": " + std::to_string(n) + " vertices, at least 3 needed");
     for (std::size_t i = 0; i < n; ++i)

@@ -46,15 +46,15 @@ std::string fmt(double v) {
 
 std::string point_text(const Point2& p) { return "(" + fmt(p.x_m) + ", " + fmt(p.y_m) + ")"; }
 
-/// "circle 2 at (1, 1) r 0.5" / "polygon 0" / "the walls of map.bounds": what a distance was measured to.
+/// "map.obstacles[2] (circle) at (1, 1) r 0.5" / "map.obstacles[0] (polygon)" / "the walls of map.bounds": what a distance was measured to.
 std::string obstacle_text(const ObstacleMap& map, int index) {
   if (index == kWallsIndex) return "the walls of map.bounds";
   const int circles = static_cast<int>(map.circles.size());
   if (index < circles) {
     const CircleObstacle& c = map.circles[static_cast<std::size_t>(index)];
-    return "circle " + std::to_string(index) + " at " + point_text({c.x_m, c.y_m}) + " r " + fmt(c.radius_m);
+    return map.obstacle_name(index) + " at " + point_text({c.x_m, c.y_m}) + " r " + fmt(c.radius_m);
   }
-  return "polygon " + std::to_string(index - circles);
+  return map.obstacle_name(index);
 }
 
 /// Start or goal: inside the bounds and at least `required` from everything; else why not.

@@ -34,9 +34,11 @@ TEST(IdentifySysIdCli, BadFilesAndFlagsExitTwoWithOneLine) {
   r = testing::run_huygens(dir, "identify " + bad + " --reference " + wheels + " -o " + dir.file("out"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--reference needs robot.dynamics with model: voltage"), std::string::npos) << r.err;
-  r = testing::run_huygens(dir, "identify " + bad + " --model unicycle -o " + dir.file("out"));
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("a SysId log identifies the voltage model"), std::string::npos) << r.err;
+  for (const char* model : {"unicycle", "wheels"}) {  // wheels is the CSV default, not silently dropped here
+    r = testing::run_huygens(dir, "identify " + bad + " --model " + model + " -o " + dir.file("out"));
+    EXPECT_EQ(r.exit_code, 2) << model;
+    EXPECT_NE(r.err.find("a SysId log identifies the voltage model"), std::string::npos) << r.err;
+  }
   r = testing::run_huygens(dir, "identify " + bad + " --input-delay -0.01 -o " + dir.file("out"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--input-delay -0.01 s must be in [0, 1)"), std::string::npos) << r.err;

@@ -122,6 +122,8 @@ TEST_F(PlanRouteTest, NoRouteExitsThreeAndWritesOnlyTheApproximateTrajectory) {
   const nlohmann::json s = summary("walled");
   EXPECT_EQ(s["status"], "approximate");
   EXPECT_EQ(s["route"]["approximate"], true);
+  EXPECT_TRUE(s["route"]["first_solution_iteration"].is_null());
+  EXPECT_NE(r.out.find("no exact solution"), std::string::npos) << r.out;
   const double gap = s["route"]["goal_distance_m"].get<double>();
   EXPECT_GT(gap, 2.0 - 0.1 - 0.2);  // from x <= 3 - 0.1 - 0.2 to x = 5
   EXPECT_NE(r.err.find("the closest route ends"), std::string::npos);

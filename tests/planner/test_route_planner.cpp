@@ -130,7 +130,7 @@ TEST(RoutePlanner, EndpointsOutsideOrInCollisionSayWhy) {
   c.goal = {2.5, 3.1, 0};  // 0.1 m from the circle, 0.2 needed
   r = plan(c, fast_options(1));
   EXPECT_EQ(r.status.code, StatusCode::kNoSolution);
-  EXPECT_NE(r.status.message.find("goal (2.5, 3.1) is in collision: 0.1 m from circle 0"), std::string::npos)
+  EXPECT_NE(r.status.message.find("goal (2.5, 3.1) is in collision: 0.1 m from map.obstacles[0] (circle)"), std::string::npos)
       << r.status.message;
   c.goal = {4, 4, 0};
   c.start = {0.1, 1, 0};  // 0.1 m from the wall

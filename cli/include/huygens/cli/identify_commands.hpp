@@ -52,7 +52,7 @@ struct IdentifyCommandOptions {
   std::string reference;           ///< SysId .json log only: a robot file (model: voltage) simulated beside ours
   double input_delay_s = 0.0;      ///< SysId .json log only: dead time of the voltages for our model [s]
   std::string out_dir;
-  std::string model = "wheels";
+  std::string model;  ///< --model; empty: wheels for a CSV log, voltage for a SysId log
   double counts_per_rev = 0.0;     ///< needed for ticks_* columns; sets the encoder resolution q when > 0
   double motor_constant_Nm_per_A = 0.0;  ///< needed for current_* columns
   int max_iterations = 100;

@@ -36,9 +36,14 @@ struct ObstacleMap {
   std::vector<CircleObstacle> circles;
   std::vector<PolygonObstacle> polygons;
   double clearance_m = 0.0;  ///< `map.clearance`: margin kept beyond the robot's footprint radius (>= 0)
+  /// Per obstacle (circles first, then polygons): its position in the scenario's `map.obstacles` list, for messages
+  /// ("map.obstacles[7] (circle)"); empty: the obstacle index itself.
+  std::vector<int> source_index;
 
   /// Obstacles are indexed circles first, then polygons.
   int obstacle_count() const { return static_cast<int>(circles.size() + polygons.size()); }
+  /// "map.obstacles[K] (circle)" or "(polygon)", K = source_index[index] when given.
+  std::string obstacle_name(int index) const;
 };
 
 /// Checks bounds (finite, x_min < x_max, y_min < y_max), circles (finite centre, radius > 0), polygons (>= 3 finite
