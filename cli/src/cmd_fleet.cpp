@@ -2,6 +2,7 @@
 // simulation (tracking/fleet.hpp) -> robot_<id>.csv, coordination.csv, summary.json, fleet.png, fleet.svg
 // (docs/cli.md, docs/fleet.md). A run that diverged is written too and exits 4.
 #include <CLI/CLI.hpp>
+#include "huygens/model/csv.hpp"
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -26,10 +27,10 @@ int fail(std::ostream& err, const Status& s) {
 
 int run_fleet(const FleetCommandOptions& o, std::ostream& out, std::ostream& err) {
   if (o.delay_s && !(*o.delay_s >= 0.0 && std::isfinite(*o.delay_s))) {
-    return fail(err, Status::BadInput("fleet: --delay " + std::to_string(*o.delay_s) + " s must be >= 0"));
+    return fail(err, Status::BadInput("fleet: --delay " + format_csv_number(*o.delay_s) + " s must be >= 0"));
   }
   if (o.duration_s && !(*o.duration_s > 0.0 && std::isfinite(*o.duration_s))) {
-    return fail(err, Status::BadInput("fleet: --duration " + std::to_string(*o.duration_s) + " s must be positive"));
+    return fail(err, Status::BadInput("fleet: --duration " + format_csv_number(*o.duration_s) + " s must be positive"));
   }
   ScenarioResult loaded = load_scenario_file(o.scenario);
   if (!loaded.status.ok()) return fail(err, loaded.status);

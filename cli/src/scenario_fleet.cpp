@@ -2,6 +2,7 @@
 // starts, the communication graph (connectivity checked here), gains, the leader's speed, the formation schedule,
 // noise, friction, communication delay and loss, and the divergence bounds.
 #include "scenario_fleet.hpp"
+#include "huygens/model/csv.hpp"
 
 #include <cmath>
 #include <string>
@@ -195,7 +196,7 @@ void read_formation(const YAML::Node& fleet, int n, FormationSchedule* f) {
     require(t.value >= 0.0, t, ic, "must be >= 0");
     if (!f->steps.empty()) {
       require(t.value >= f->steps.back().t_s + f->switch_duration_s, t, ic,
-              "must be at least switch_duration after the step before it (" + std::to_string(f->steps.back().t_s) + " s)");
+              "must be at least switch_duration after the step before it (" + format_csv_number(f->steps.back().t_s) + " s)");
     }
     step.t_s = t.value;
     const YAML::Node offsets = schema::require_key(item, "offsets", ic);
@@ -272,7 +273,7 @@ FleetOptions read_fleet(const YAML::Node& root, const Scenario& scenario) {
   o.duration_s = read_positive(fleet, "duration", kFleet, "s", o.duration_s);
   o.sample_time_s = read_positive(fleet, "sample_time", kFleet, "s", o.sample_time_s);
   const Number from = read_number(fleet, "metrics_from", kFleet, "s", 0.5 * o.duration_s);
-  require(from.value >= 0.0 && from.value <= o.duration_s, from, kFleet, "must be within [0, duration]");
+  require(from.value >= 0.0 && from.value <= o.duration_s, from, kFleet, "must be within [0, duration = " + format_csv_number(o.duration_s) + " s]");
   o.metrics_from_s = from.value;
 
   const YAML::Node robots = schema::require_key(fleet, "robots", kFleet);

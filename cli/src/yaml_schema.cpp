@@ -124,7 +124,7 @@ Number read_angle(const YAML::Node& map, const std::string& key, const std::stri
 void require(bool ok, const Number& number, const std::string& context, const std::string& what) {
   if (ok) return;
   const std::string text = number.node.IsDefined() ? number.node.Scalar() : std::to_string(number.value);
-  const std::string unit = std::isfinite(number.value) ? " " + number.unit : "";
+  const std::string unit = std::isfinite(number.value) && !number.unit.empty() ? " " + number.unit : "";
   fail(number.node, context + ": " + number.key + " " + text + unit + " " + what);
 }
 

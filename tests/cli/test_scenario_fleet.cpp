@@ -148,7 +148,7 @@ TEST(ScenarioFleet, BadGraphs) {
 TEST(ScenarioFleet, BadTopLevelValues) {
   expect_bad(fleet_yaml("  duration: -1\n"), {"duration", "-1"});
   expect_bad(fleet_yaml("  sample_time: 0\n"), {"sample_time", "0"});
-  expect_bad(fleet_yaml("  metrics_from: 100\n"), {"metrics_from", "100", "[0, duration]"});
+  expect_bad(fleet_yaml("  metrics_from: 100\n"), {"metrics_from", "100", "[0, duration = 60 s]"});
   expect_bad(fleet_yaml("  torque_limit: 0\n"), {"torque_limit"});
   expect_bad(fleet_yaml("  robot: []\n"), {"robot", "did you mean 'robots'"});
   expect_bad(kLimits + "fleet:\n  robots: []\n  graph: line\n", {"fleet.robots", "non-empty list"});

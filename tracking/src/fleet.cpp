@@ -1,4 +1,5 @@
 #include "huygens/tracking/fleet.hpp"
+#include "huygens/model/csv.hpp"
 
 #include <algorithm>
 #include <array>
@@ -115,7 +116,7 @@ Status FleetOptions::Validate() const {
     return Status::BadInput("noise: position std must be >= 0");
   if (!(channel.delay_s >= 0.0) || !std::isfinite(channel.delay_s)) return Status::BadInput("delay must be >= 0");
   if (!(channel.packet_loss >= 0.0 && channel.packet_loss < 1.0))
-    return Status::BadInput("packet loss " + std::to_string(channel.packet_loss) + " must be in [0, 1)");
+    return Status::BadInput("packet loss " + format_csv_number(channel.packet_loss) + " must be in [0, 1)");
   if (!positive(duration_s) || !positive(sample_time_s) || !positive(max_step_s))
     return Status::BadInput("duration, sample time and plant step must be positive");
   if (!positive(divergence_position_m) || !positive(divergence_coordination))
@@ -207,11 +208,11 @@ FleetResult simulate_fleet(const FleetOptions& o) {
       const double dist = std::hypot(dx, dy);
       if (!std::isfinite(dist) || !std::isfinite(coord[i].s) || !std::isfinite(cmd[i].tau_left_Nm)) {
         bad = true;
-        why = "robot " + std::to_string(i + 1) + ": a state is not finite at t = " + std::to_string(t) + " s";
+        why = "robot " + std::to_string(i + 1) + ": a state is not finite at t = " + format_csv_number(t) + " s";
       } else if (dist > o.divergence_position_m && !bad) {
         bad = true;
         why = "robot " + std::to_string(i + 1) + " is " + std::to_string(dist) + " m from its target at t = " +
-              std::to_string(t) + " s (bound " + std::to_string(o.divergence_position_m) + " m)";
+              format_csv_number(t) + " s (bound " + format_csv_number(o.divergence_position_m) + " m)";
       }
       FleetRobotMetrics& rm = result.robots[i];
       rm.final_position_error_m = dist;
@@ -250,8 +251,8 @@ FleetResult simulate_fleet(const FleetOptions& o) {
       if (!bad && !(std::abs(err) <= o.divergence_coordination)) {
         bad = true;
         why = "edge " + std::to_string(a + 1) + "-" + std::to_string(b + 1) + ": coordination error " +
-              std::to_string(err) + " at t = " + std::to_string(t) + " s (bound " +
-              std::to_string(o.divergence_coordination) + ")";
+              format_csv_number(err) + " at t = " + format_csv_number(t) + " s (bound " +
+              format_csv_number(o.divergence_coordination) + ")";
       }
     }
     if (bad) {

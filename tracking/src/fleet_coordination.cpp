@@ -1,4 +1,5 @@
 #include "huygens/tracking/fleet_coordination.hpp"
+#include "huygens/model/csv.hpp"
 
 #include <cmath>
 
@@ -8,7 +9,7 @@ bool CoordinationGains::IsValid(std::string* error) const {
   const std::pair<const char*, double> gains[] = {{"k_xi", k_xi_per_s}, {"k_cc", k_cc_per_s2}, {"gamma", gamma}};
   for (const auto& [name, value] : gains) {
     if (!(value > 0.0) || !std::isfinite(value)) {
-      if (error) *error = std::string("coordination gain ") + name + " " + std::to_string(value) + " must be positive";
+      if (error) *error = std::string("coordination gain ") + name + " " + format_csv_number(value) + " must be positive";
       return false;
     }
   }
@@ -70,7 +71,7 @@ bool FormationSchedule::IsValid(int robots, std::string* error) const {
     }
     if (!std::isfinite(steps[k].t_s)) return bad(at + ": time is not finite");
     if (k > 0 && !(steps[k].t_s >= steps[k - 1].t_s + switch_duration_s)) {
-      return bad(at + " at t = " + std::to_string(steps[k].t_s) + " s starts before the switch before it ends");
+      return bad(at + " at t = " + format_csv_number(steps[k].t_s) + " s starts before the switch before it ends");
     }
     for (double d : steps[k].offsets) {
       if (!std::isfinite(d)) return bad(at + ": an offset is not finite");

@@ -1,4 +1,5 @@
 #include "huygens/tracking/fleet_path.hpp"
+#include "huygens/model/csv.hpp"
 
 #include <cmath>
 
@@ -97,7 +98,7 @@ bool FleetPath::IsValid(std::string* error) const {
       if (composite.empty() || !(composite.length() > 0.0)) return bad("has no length");
       return true;
     case FleetPathType::kCircle:
-      if (!(radius_m > 0.0)) return bad("radius " + std::to_string(radius_m) + " m must be positive");
+      if (!(radius_m > 0.0)) return bad("radius " + format_csv_number(radius_m) + " m must be positive");
       if (rate == 0.0) return bad("rate must be nonzero");
       return true;
     default: return true;  // x' = 1 (or the unit direction): regular for every amplitude and wavenumber
