@@ -257,7 +257,7 @@ FleetResult simulate_fleet(const FleetOptions& o) {
     }
     if (bad) {
       result.diverged = true;
-      result.status = Status::NotConverged("fleet diverged: " + why);
+      result.status = Status::NotConverged("diverged: " + why);
       if (result.edges.size() != graph.edges().size()) {
         result.edges.clear();
         for (std::size_t e = 0; e < graph.edges().size(); ++e) {
