@@ -210,8 +210,18 @@ int run_identify_sysid(const IdentifyCommandOptions& options, std::ostream& out,
   if (s.ok() && options.plot) s = plot::stage_figure(dir, sysid_figure(run), "identify");
   if (s.ok()) s = dir.commit();
   if (!s.ok()) return fail(s);
+  const SolverSummary& solver = run.report.fit.solver;
   out << "identify: " << options.log_csv << " (SysId " << (run.log.angular ? "angular" : "linear") << "), voltage: "
-      << run.report.fit.solver.termination << "; wrote " << options.out_dir << "\n";
+      << solver.termination << " after " << solver.iterations << " iterations, " << solver.time_s << " s";
+  if (!run.report.tests.empty()) {
+    out << "; held-out position NRMSE";
+    for (const SysIdTestSimulation& t : run.report.tests) out << " " << t.test << " " << t.nrmse_position_held_out;
+  }
+  if (const std::string flagged = not_identifiable_keys(run.report.fit); !flagged.empty()) {
+    out << "; not identifiable: " << flagged;
+  }
+  out << "\nidentify: wrote " << options.out_dir << "/{" << (run.report.status.ok() ? "robot.yaml, " : "")
+      << "report.json" << (options.plot ? ", identify.png, identify.svg}" : "}") << "\n";
   if (!run.report.status.ok()) return fail(Status{run.report.status.code, run.report.status.message + " (report.json written, no robot.yaml)"});
   return 0;
 }
