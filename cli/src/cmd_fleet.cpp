@@ -45,6 +45,7 @@ int run_fleet(const FleetCommandOptions& o, std::ostream& out, std::ostream& err
   if (r.status.code == StatusCode::kBadInput) return fail(err, Status::BadInput("fleet: " + r.status.message));
 
   OutputDir dir(o.out_dir);
+  for (const char* name : {"fleet.png", "fleet.svg"}) dir.supersede(name);  // an earlier run's figure, unless redrawn
   Status status = Status::Ok();
   for (std::size_t i = 0; i < options.robots.size() && status.ok(); ++i) {
     status = dir.stage("robot_" + std::to_string(i + 1) + ".csv", fleet_robot_csv(r, static_cast<int>(i)));

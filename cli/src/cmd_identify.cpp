@@ -66,6 +66,7 @@ Status resolve(const IdentifyCommandOptions& c, IdentifyRun* run) {
 
 Status write_outputs(const IdentifyRun& run) {
   OutputDir dir(run.command.out_dir);
+  for (const char* name : {"robot.yaml", "identify.png", "identify.svg"}) dir.supersede(name);  // unless rewritten
   Status status = Status::Ok();
   if (run.report.status.ok()) status = dir.stage("robot.yaml", identified_robot_yaml(run));
   if (status.ok()) status = dir.stage("report.json", identify_report_json(run));

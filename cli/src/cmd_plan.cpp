@@ -69,6 +69,8 @@ Status resolve_inputs(const PlanCommandOptions& o, Scenario* scenario, PlanInput
 /// Stages every file, then commits them together (OutputDir removes what it staged on failure).
 Status write_outputs(const PlanCommandOptions& o, const PlanRun& run, const PlanRefinement* refinement) {
   OutputDir dir(o.out_dir);
+  for (const char* name : {"trajectory.csv", "approximate_trajectory.csv", "warm_start.csv", "plan.png", "plan.svg"})
+    dir.supersede(name);  // an earlier run's files that this one does not write (kept only when staged below)
   Status status = dir.stage(trajectory_file_name(run), write_csv_string(trajectory_to_csv(run.trajectory)));
   if (status.ok() && refinement) {
     status = dir.stage("warm_start.csv", write_csv_string(trajectory_to_csv(refinement->warm_start)));

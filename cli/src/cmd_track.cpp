@@ -50,6 +50,9 @@ int run_track(const TrackCommandOptions& options, std::ostream& out, std::ostrea
     return report_failure(err, Status::BadInput("track: " + run.result.status.message));
   }
   OutputDir dir(options.out_dir);
+  for (const char* name : {"tracking.png", "tracking.svg", "synchronization.png", "synchronization.svg",
+                           "paper_figures.png", "paper_figures.svg"})
+    dir.supersede(name);  // an earlier run's figures, unless redrawn
   Status status = stage_run_files(dir, "", setup, run);
   if (status.ok() && options.plot) status = plot::stage_figure(dir, track_figure(setup, run), "tracking");
   if (status.ok() && options.plot && run.wheels) {

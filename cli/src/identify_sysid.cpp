@@ -194,6 +194,7 @@ int run_identify_sysid(const IdentifyCommandOptions& options, std::ostream& out,
   run.report = identify_sysid(run.log, run.options);
   if (run.report.status.code == StatusCode::kBadInput) return fail(run.report.status);
   OutputDir dir(options.out_dir);
+  for (const char* name : {"robot.yaml", "identify.png", "identify.svg"}) dir.supersede(name);  // unless rewritten
   std::string track_note;
   const RobotSpec robot = identified_robot(run, &track_note);
   Status s = Status::Ok();

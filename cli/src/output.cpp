@@ -132,6 +132,12 @@ Status OutputDir::commit() {
     if (Status status = rename_onto(tmp, final_path); !status.ok()) return status;
   }
   committed_ = true;
+  for (const std::string& name : superseded_) {
+    const std::string old = path(name);
+    bool staged = false;
+    for (const auto& entry : staged_) staged = staged || entry.second == old;
+    if (!staged) std::remove(old.c_str());  // absent is fine
+  }
   return Status::Ok();
 }
 

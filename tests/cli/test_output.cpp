@@ -67,6 +67,31 @@ TEST(OutputDir, CommitsEveryStagedFileTogether) {
   EXPECT_EQ(entries(dir.file("run")), 2u);
 }
 
+// A file an earlier run wrote and this one does not (warm_start.csv after a plan without --refine) is removed on
+// commit, one it stages again is kept, a file of another name is untouched, and a run that fails removes nothing.
+TEST(OutputDir, SupersededFilesOfAnEarlierRunGoOnCommitOnly) {
+  const testing::TempDir dir("test_output");
+  {
+    OutputDir first(dir.file("run"));
+    for (const char* name : {"trajectory.csv", "warm_start.csv", "notes.txt"}) ASSERT_TRUE(first.stage(name, "old\n").ok());
+    ASSERT_TRUE(first.commit().ok());
+  }
+  {
+    OutputDir failed(dir.file("run"));
+    failed.supersede("warm_start.csv");
+    ASSERT_TRUE(failed.stage("trajectory.csv", "new\n").ok());
+  }  // no commit
+  EXPECT_TRUE(fs::exists(dir.file("run/warm_start.csv")));
+  OutputDir second(dir.file("run"));
+  second.supersede("warm_start.csv");
+  second.supersede("trajectory.csv");
+  ASSERT_TRUE(second.stage("trajectory.csv", "new\n").ok());
+  ASSERT_TRUE(second.commit().ok());
+  EXPECT_FALSE(fs::exists(dir.file("run/warm_start.csv")));
+  EXPECT_EQ(dir.read("run/trajectory.csv"), "new\n");
+  EXPECT_EQ(dir.read("run/notes.txt"), "old\n");
+}
+
 TEST(OutputDir, WithoutCommitLeavesNothingBehind) {
   const testing::TempDir dir("test_output");
   {

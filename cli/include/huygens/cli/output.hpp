@@ -39,7 +39,10 @@ class OutputDir {
   /// PLplot that write to a file name themselves). `write` returns its own status; a file it leaves is
   /// removed on failure.
   Status stage_with(const std::string& name, const std::function<Status(const std::string& temp_path)>& write);
-  /// Renames every staged file onto its name, in staging order.
+  /// Marks `name` as a file this command writes on other runs but not on this one (e.g. warm_start.csv without
+  /// --refine): commit() removes a file of that name left by an earlier run, so the directory holds only this run's.
+  void supersede(const std::string& name) { superseded_.push_back(name); }
+  /// Renames every staged file onto its name, in staging order, then removes the superseded files.
   Status commit();
 
  private:
@@ -51,6 +54,7 @@ class OutputDir {
   bool committed_ = false;
   std::vector<std::string> created_;  ///< directories open() and open_subdirectory() created, deepest first
   std::vector<std::pair<std::string, std::string>> staged_;  ///< (temporary, final) paths
+  std::vector<std::string> superseded_;                       ///< names removed on commit()
 };
 
 }  // namespace huygens
