@@ -2,7 +2,6 @@
 // simulation (tracking/fleet.hpp) -> robot_<id>.csv, coordination.csv, summary.json, fleet.png, fleet.svg
 // (docs/cli.md, docs/fleet.md). A run that diverged is written too and exits 4.
 #include <CLI/CLI.hpp>
-#include "huygens/model/csv.hpp"
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -11,6 +10,7 @@
 #include "fleet_run.hpp"
 #include "huygens/cli/commands.hpp"
 #include "huygens/cli/output.hpp"
+#include "huygens/model/csv.hpp"
 #include "plot_blocks.hpp"
 
 namespace huygens {

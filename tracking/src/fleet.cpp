@@ -1,11 +1,12 @@
 #include "huygens/tracking/fleet.hpp"
-#include "huygens/model/csv.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <random>
 
+#include "huygens/model/csv.hpp"
+#include "huygens/model/diff_drive.hpp"
 #include "huygens/model/plant.hpp"
 #include "huygens/tracking/fleet_graph.hpp"
 
@@ -66,8 +67,9 @@ FleetSample make_sample(double t, const Body& b, const PathGeometry& g, double p
   smp.e_x_m = errors[0];
   smp.e_y_m = errors[1];
   smp.e_theta_rad = errors[2];
-  smp.v_mps = 0.5 * plant.wheel_radius_m * (b.wl + b.wr);
-  smp.omega_radps = (plant.wheel_radius_m / (2.0 * plant.half_track_m)) * (b.wr - b.wl);
+  const Twist body = to_twist({plant.wheel_radius_m, 2.0 * plant.half_track_m}, {b.wl, b.wr});  // eq. (4)
+  smp.v_mps = body.v_mps;
+  smp.omega_radps = body.omega_radps;
   smp.w_left_radps = b.wl;
   smp.w_right_radps = b.wr;
   smp.tau_left_Nm = cmd.tau_left_Nm;

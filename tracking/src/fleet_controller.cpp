@@ -1,8 +1,9 @@
 #include "huygens/tracking/fleet_controller.hpp"
-#include "huygens/model/csv.hpp"
 
 #include <algorithm>
 #include <cmath>
+
+#include "huygens/model/csv.hpp"
 
 namespace huygens {
 namespace {

@@ -1,7 +1,8 @@
 #include "huygens/tracking/fleet_coordination.hpp"
-#include "huygens/model/csv.hpp"
 
 #include <cmath>
+
+#include "huygens/model/csv.hpp"
 
 namespace huygens {
 

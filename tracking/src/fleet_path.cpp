@@ -1,7 +1,8 @@
 #include "huygens/tracking/fleet_path.hpp"
-#include "huygens/model/csv.hpp"
 
 #include <cmath>
+
+#include "huygens/model/csv.hpp"
 
 namespace huygens {
 namespace {
