@@ -8,11 +8,13 @@
 //    turns (corners turned in place).
 //  * BM_RouteConnect/{0,1,2}: RRT-Connect instead (stops at its first solution).
 //  * BM_RouteRandomMaps: 20 seeded random maps (tests/support/random_maps.hpp), 1,500 RRT* iterations each.
+//  * BM_ShortestPathBound/{0,1,2}: shortest_path_bound (path_length_bound.hpp), the lower bound plan_route reports.
 #include <benchmark/benchmark.h>
 
 #include <string>
 
 #include "huygens/cli/scenario.hpp"
+#include "huygens/planner/path_length_bound.hpp"
 #include "huygens/planner/route_planner.hpp"
 #include "huygens/planner/speed_profile.hpp"
 #include "support/random_maps.hpp"
@@ -101,10 +103,25 @@ void BM_RouteRandomMaps(benchmark::State& state) {
   state.counters["routes_of_20"] = found;
 }
 
+void BM_ShortestPathBound(benchmark::State& state) {
+  const MapCase c = load(static_cast<int>(state.range(0)));
+  const double required = required_distance(c.request.map, c.request.footprint_radius_m);
+  PathLengthBound b;
+  for (auto _ : state) {
+    b = shortest_path_bound(c.request.map, required, {c.request.start.x_m, c.request.start.y_m},
+                            {c.request.goal.x_m, c.request.goal.y_m});
+    benchmark::ClobberMemory();  // (DoNotOptimize on a double member garbled it with this GCC and benchmark)
+  }
+  state.SetLabel(c.name);
+  state.counters["bound_m"] = b.length_m;
+  state.counters["graph_nodes"] = b.graph_nodes;
+}
+
 BENCHMARK(BM_RouteFirstSolution)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RouteBudget)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RouteConnect)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RouteRandomMaps)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ShortestPathBound)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace huygens::bench

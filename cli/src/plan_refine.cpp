@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "huygens/planner/path_length_bound.hpp"
 #include "summary_json.hpp"
 
 namespace huygens {
@@ -35,6 +36,7 @@ Json refine_json(const PlanRefinement& r) {
             {"refined_duration_s", res.motion.a_mps2.empty() ? Json(nullptr) : number(res.duration_s)},
             {"time_gained_s", number(r.refined ? res.warm_start_duration_s - res.duration_s : 0.0)},
             {"time_gained_share", number(r.refined ? gained_share(r) : 0.0)},
+            {"duration_lower_bound_s", number(r.duration_lower_bound_s)},
             {"iterations", res.iterations},
             {"rounds", res.rounds},
             {"solve_time_s", number(res.solve_seconds)},
@@ -86,7 +88,11 @@ PlanRefinement refine_plan(const RefineFlags& flags, PlanRun* run) {
   out.options.time_budget_s = flags.time_budget_s;
   out.options.sample_dt_s = run->used.dt_s;
   std::optional<RefineClearance> clearance;  // a route's map: warm start = the route's trajectory, clear of its map
-  if (run->route) clearance = RefineClearance{run->route->request.map, run->route->request.footprint_radius_m};
+  if (run->route) {
+    clearance = RefineClearance{run->route->request.map, run->route->request.footprint_radius_m};
+    const double bound = run->route->result.length_lower_bound_m;
+    if (std::isfinite(bound)) out.duration_lower_bound_s = min_rest_to_rest_duration(bound, run->used.limits);
+  }
   out.result = refine_min_time(run->trajectory, run->used.limits, out.options, clearance);
   if (!out.result.status.ok()) {
     out.reason = out.result.status.message;
@@ -127,6 +133,9 @@ std::string refine_summary_line(const PlanRefinement& r) {
     os << "plan: refined: " << r.result.duration_s << " s against " << r.result.warm_start_duration_s
        << " s for the warm start (" << 100.0 * gained_share(r) << " % shorter), " << r.options.intervals
        << " intervals, " << r.result.iterations << " Ipopt iterations in " << r.result.solve_seconds << " s";
+    if (std::isfinite(r.duration_lower_bound_s)) {
+      os << "; no trajectory on this map is faster than " << r.duration_lower_bound_s << " s";
+    }
   } else if (r.no_gain) {
     os << "plan: refinement gained nothing (" << r.result.duration_s << " s against " << r.result.warm_start_duration_s
        << " s): the warm start is written";

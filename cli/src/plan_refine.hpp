@@ -5,6 +5,7 @@
 // map), reaches the goal and is faster; when it converges to the warm start's duration (nothing to gain, e.g. a
 // straight line) the warm start is written and the command succeeds; otherwise the warm start is written, the
 // reason given in one line and in summary.json, and the command exits 4.
+#include <limits>
 #include <string>
 
 #include "huygens/cli/commands.hpp"
@@ -20,6 +21,9 @@ struct PlanRefinement {
   RefineOptions options;       ///< the options used
   RefineResult result;
   Trajectory warm_start;       ///< the composite-path trajectory (written as warm_start.csv)
+  /// No trajectory between the route's start and goal is faster than this (route's length bound at v_max, a_max:
+  /// path_length_bound.hpp); NaN without a route, or when the bound is not available.
+  double duration_lower_bound_s = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// --refine-intervals >= 2, --refine-hessian exact|lbfgs, --refine-time-budget > 0, --v-start = --v-end = 0 (the

@@ -74,7 +74,9 @@ std::string route_summary_line(const PlanRoute& route) {
     os << "no exact solution";
   }
   os << "; OMPL route " << r.stats.raw_length_m << " m, simplified "
-     << r.stats.route_length_m << " m, " << r.corners.size() << " corners (" << fillets << " fillets, "
+     << r.stats.route_length_m << " m";
+  if (std::isfinite(r.length_lower_bound_m)) os << " (no route is shorter than " << r.length_lower_bound_m << " m)";
+  os << ", " << r.corners.size() << " corners (" << fillets << " fillets, "
      << r.corners.size() - fillets << " turns in place); clearance >= " << r.clearance.certified_lower_m
      << " m (needs " << r.required_distance_m << " m)";
   if (r.approximate) os << "; APPROXIMATE: ends " << r.goal_distance_m << " m from the goal";
@@ -113,6 +115,7 @@ Json route_summary_json(const PlanRoute& route) {
                                {"evaluations", r.clearance.evaluations}}},
           {"ompl_route_length_m", number(st.raw_length_m)},
           {"route_length_m", number(st.route_length_m)},
+          {"route_length_lower_bound_m", number(r.length_lower_bound_m)},
           {"fillets", fillets},
           {"turns_in_place_at_corners", r.corners.size() - fillets},
           {"ompl_route", points_json(r.raw_route)},

@@ -120,6 +120,26 @@ MinTimeNlp::MinTimeNlp(MinTimeNlpData data) : data_(std::move(data)) {
       w_.push_back(gauss::kWeights[j] / data_.panels);
     }
   }
+  const int m = data_.subpoints;
+  for (const ClearanceRow& row : data_.rows) {
+    const int j = row.sub + row.end;
+    if (j > 0 && j < m) sub_points_.push_back(row.interval * (m + 1) + j);
+  }
+  std::sort(sub_points_.begin(), sub_points_.end());
+  sub_points_.erase(std::unique(sub_points_.begin(), sub_points_.end()), sub_points_.end());
+}
+
+std::vector<SubPointIntegral> MinTimeNlp::sub_point_integrals(const double* x, int order) const {
+  const int N = data_.intervals, m = data_.subpoints;
+  std::vector<SubPointIntegral> out(sub_points_.empty() ? 0 : static_cast<std::size_t>(N * (m + 1)));
+  for (const int key : sub_points_) {
+    const int k = key / (m + 1), j = key % (m + 1);
+    double q[kQCount];
+    q_values(x, k, q);
+    SubPointIntegral& p = out[static_cast<std::size_t>(key)];
+    pose_integral(q, static_cast<double>(N) * m / j, c_, w_, order, &p.s, p.ds, p.dds);
+  }
+  return out;
 }
 
 void MinTimeNlp::bounds(std::vector<double>* xl, std::vector<double>* xu, std::vector<double>* gl,
@@ -176,8 +196,9 @@ void MinTimeNlp::constraints(const double* x, double* g) const {
   }
   int vars[kRowVars];
   double grad[kRowVars];
+  const std::vector<SubPointIntegral> integrals = sub_point_integrals(x, 0);
   for (std::size_t r = 0; r < data_.rows.size(); ++r) {
-    g[kDefects * N + r] = row_terms(data_.rows[r], x, vars, grad, nullptr);
+    g[kDefects * N + r] = row_terms(data_.rows[r], x, integrals, vars, grad, nullptr);
   }
 }
 
@@ -209,9 +230,8 @@ std::vector<solvers::SparseIndex> MinTimeNlp::jacobian_structure() const {
     s.push_back({r + 4, kVarT});
   }
   int vars[kRowVars];
-  double grad[kRowVars];
   for (std::size_t r = 0; r < data_.rows.size(); ++r) {
-    row_terms(data_.rows[r], data_.x0.data(), vars, grad, nullptr);
+    row_vars(data_.rows[r], vars);
     for (int i = 0; i < kRowVars; ++i) s.push_back({kDefects * N + static_cast<int>(r), vars[i]});
   }
   return s;
@@ -247,8 +267,9 @@ void MinTimeNlp::jacobian_values(const double* x, double* v) const {
   }
   int vars[kRowVars];
   double grad[kRowVars];
+  const std::vector<SubPointIntegral> integrals = sub_point_integrals(x, 1);
   for (const ClearanceRow& row : data_.rows) {
-    row_terms(row, x, vars, grad, nullptr);
+    row_terms(row, x, integrals, vars, grad, nullptr);
     for (int i = 0; i < kRowVars; ++i) v[n++] = grad[i];
   }
 }
@@ -264,9 +285,8 @@ std::vector<solvers::SparseIndex> MinTimeNlp::hessian_structure() const {
     }
   }
   int vars[kRowVars];
-  double grad[kRowVars];
   for (const ClearanceRow& row : data_.rows) {
-    row_terms(row, data_.x0.data(), vars, grad, nullptr);
+    row_vars(row, vars);
     for (int r = 0; r < kRowVars; ++r) {
       for (int c = 0; c <= r; ++c) s.push_back(lower(vars[r], vars[c]));
     }
@@ -300,33 +320,42 @@ void MinTimeNlp::hessian_values(const double* x, double /*sigma_f*/, const doubl
   }
   int vars[kRowVars];
   double grad[kRowVars], hess[kRowVars][kRowVars];
+  const std::vector<SubPointIntegral> integrals = sub_point_integrals(x, 2);
   for (std::size_t r = 0; r < data_.rows.size(); ++r) {
     const double l = lambda[kDefects * N + r];
-    row_terms(data_.rows[r], x, vars, grad, hess);
+    row_terms(data_.rows[r], x, integrals, vars, grad, hess);
     for (int i = 0; i < kRowVars; ++i) {
       for (int c = 0; c <= i; ++c) v[n++] = l * hess[i][c];
     }
   }
 }
 
-double MinTimeNlp::row_terms(const ClearanceRow& row, const double* x, int vars[kRowVars], double grad[kRowVars],
-                             double hess[kRowVars][kRowVars]) const {
-  // g = d(P) - S_kj / 2 with P the sub-point j = sub + end (time fraction j / m of interval k, by the same quadrature
-  // as the defects) and S_kj = (h / m) ((1 - c) v_k + c v_{k+1}), c = (sub + 1/2) / m, the arc length of
-  // sub-interval `sub` (v is linear in time). Every point of that sub-interval is within S_kj / 2 of arc length of
-  // one of its two ends and d is 1-Lipschitz, so rows for both ends keep the whole sub-interval at d >= required.
-  const int N = data_.intervals, m = data_.subpoints, k = row.interval, j = row.sub + row.end;
-  const int base = j == m ? k + 1 : k;
+void MinTimeNlp::row_vars(const ClearanceRow& row, int vars[kRowVars]) const {
+  const int k = row.interval, j = row.sub + row.end;
+  const int base = j == data_.subpoints ? k + 1 : k;
   int idx[kQCount];
   q_vars(k, idx);
   vars[0] = var_index(base, kX);
   vars[1] = var_index(base, kY);
   for (int i = 0; i < kQCount; ++i) vars[2 + i] = idx[i];
   vars[8] = var_index(k + 1, kV);
+}
+
+double MinTimeNlp::row_terms(const ClearanceRow& row, const double* x, const std::vector<SubPointIntegral>& integrals,
+                             int vars[kRowVars], double grad[kRowVars], double hess[kRowVars][kRowVars]) const {
+  // g = d(P) - S_kj / 2 with P the sub-point j = sub + end (time fraction j / m of interval k, by the same quadrature
+  // as the defects) and S_kj = (h / m) ((1 - c) v_k + c v_{k+1}), c = (sub + 1/2) / m, the arc length of
+  // sub-interval `sub` (v is linear in time). Every point of that sub-interval is within S_kj / 2 of arc length of
+  // one of its two ends and d is 1-Lipschitz, so rows for both ends keep the whole sub-interval at d >= required.
+  const int N = data_.intervals, m = data_.subpoints, k = row.interval, j = row.sub + row.end;
+  row_vars(row, vars);
   double q[kQCount];
   q_values(x, k, q);
-  cplx s = 0.0, ds[kQCount] = {}, dds[kQCount][kQCount] = {};
-  if (j > 0 && j < m) pose_integral(q, static_cast<double>(N) * m / j, c_, w_, hess ? 2 : 1, &s, ds, dds);
+  static const SubPointIntegral kNode{};  // j = 0 and j = m: the node itself
+  const SubPointIntegral& sp = j > 0 && j < m ? integrals[static_cast<std::size_t>(k * (m + 1) + j)] : kNode;
+  const cplx s = sp.s;
+  const auto& ds = sp.ds;
+  const auto& dds = sp.dds;
   const PointDistance pd = point_distance(data_.map, row.obstacle, x[vars[0]] + s.real(), x[vars[1]] + s.imag());
   const double c = (row.sub + 0.5) / m, u = 1.0 / (2.0 * N * m);
   const double T = x[kVarT], vk = q[kQv], vk1 = x[vars[8]];

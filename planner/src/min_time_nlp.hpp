@@ -1,6 +1,7 @@
 #pragma once
 // The NLP of the minimum-time transcription (min_time_refine.hpp states it): variables, bounds, constraints and their
 // exact first and second derivatives. Private to planner/.
+#include <complex>
 #include <vector>
 
 #include "huygens/model/limits.hpp"
@@ -49,6 +50,14 @@ struct MinTimeNlpData {
   std::vector<double> x0;               ///< start point
 };
 
+/// The pose integral over the first j / m of interval k (0 < j < m) and its first and second derivatives in the
+/// interval's q (min_time_nlp.cpp): shared by every clearance row at that sub-point.
+struct SubPointIntegral {
+  std::complex<double> s;
+  std::complex<double> ds[6];
+  std::complex<double> dds[6][6];
+};
+
 class MinTimeNlp : public solvers::NlpProblem {
  public:
   explicit MinTimeNlp(MinTimeNlpData data);
@@ -68,13 +77,18 @@ class MinTimeNlp : public solvers::NlpProblem {
   void hessian_values(const double* x, double sigma_f, const double* lambda, double* values) const override;
 
  private:
+  /// The variable indices of clearance row `row`.
+  void row_vars(const ClearanceRow& row, int vars[kRowVars]) const;
+  /// The pose integrals of every sub-point a row uses, at x, to derivative order `order` (index k (m + 1) + j).
+  std::vector<SubPointIntegral> sub_point_integrals(const double* x, int order) const;
   /// Value, gradient (kRowVars) and, when `hess` is not null, the lower triangle of the Hessian (kRowVars^2, row
-  /// major) of clearance row `row` at x; `vars` gets the variable indices.
-  double row_terms(const ClearanceRow& row, const double* x, int vars[kRowVars], double grad[kRowVars],
-                   double hess[kRowVars][kRowVars]) const;
+  /// major) of clearance row `row` at x, from the sub-point integrals at x; `vars` gets the variable indices.
+  double row_terms(const ClearanceRow& row, const double* x, const std::vector<SubPointIntegral>& integrals,
+                   int vars[kRowVars], double grad[kRowVars], double hess[kRowVars][kRowVars]) const;
 
   MinTimeNlpData data_;
   std::vector<double> c_, w_;  ///< quadrature nodes and weights on [0, 1] (all panels)
+  std::vector<int> sub_points_;  ///< k (m + 1) + j of every inner sub-point (0 < j < m) a row uses, once each
 };
 
 }  // namespace huygens::refine_detail

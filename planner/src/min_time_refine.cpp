@@ -218,6 +218,8 @@ bool RefineOptions::IsValid(std::string* error) const {
     os << "clearance sub-intervals " << clearance_subpoints << " must be >= 1";
   } else if (print_level < 0 || print_level > 12) {
     os << "print level " << print_level << " must be in 0..12";
+  } else if (!(mu_init > 0.0) || !std::isfinite(mu_init)) {
+    os << "mu_init " << mu_init << " must be positive";
   } else {
     return true;
   }
@@ -296,6 +298,7 @@ RefineResult refine_once(const Trajectory& warm_start, const Limits& limits, con
   nlp.constraint_tolerance = options.constraint_tolerance;
   nlp.hessian = options.exact_hessian ? solvers::HessianMode::kExact : solvers::HessianMode::kLimitedMemory;
   nlp.print_level = options.print_level;
+  nlp.mu_init = options.mu_init;
   double cpu_left = options.time_budget_s;
 
   for (int round = 1; round <= options.max_rounds; ++round) {

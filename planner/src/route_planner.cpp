@@ -24,6 +24,7 @@
 #include <sstream>
 
 #include "huygens/model/tolerances.hpp"
+#include "huygens/planner/path_length_bound.hpp"
 #include "route_geometry.hpp"
 
 namespace huygens {
@@ -307,6 +308,8 @@ RouteResult plan_route(const RouteRequest& request, const Limits& limits, const 
   const Point2 end = result.route.back();
   result.goal_distance_m = std::hypot(goal.x_m - end.x_m, goal.y_m - end.y_m);
   result.approximate = !found.exact;
+  const PathLengthBound bound = shortest_path_bound(map, required, start, goal);
+  if (bound.reachable) result.length_lower_bound_m = bound.length_m;
 
   route::ConvertedRoute converted =
       route::polyline_to_path(map, result.route, request.start.theta_rad,

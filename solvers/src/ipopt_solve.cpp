@@ -4,6 +4,7 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -28,7 +29,20 @@ class Adapter : public Ipopt::TNLP {
   Adapter(const NlpProblem& problem, bool exact_hessian, NlpResult* result)
       : problem_(problem), exact_hessian_(exact_hessian), result_(result) {
     jac_ = problem.jacobian_structure();
-    if (exact_hessian) hess_ = problem.hessian_structure();
+    if (exact_hessian) {
+      // Problems may list a Hessian entry many times (one per term: min_time_nlp has one 9 x 9 block per clearance
+      // row, and an interval's rows share their variables). Ipopt would pass every repeat on to the linear solver;
+      // the adapter sums them into one entry per distinct (row, column) instead.
+      hess_terms_ = problem.hessian_structure();
+      hess_ = hess_terms_;
+      std::sort(hess_.begin(), hess_.end());
+      hess_.erase(std::unique(hess_.begin(), hess_.end()), hess_.end());
+      hess_slot_.reserve(hess_terms_.size());
+      for (const SparseIndex& e : hess_terms_) {
+        hess_slot_.push_back(static_cast<std::size_t>(std::lower_bound(hess_.begin(), hess_.end(), e) - hess_.begin()));
+      }
+      hess_values_.resize(hess_terms_.size());
+    }
   }
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
@@ -103,7 +117,9 @@ class Adapter : public Ipopt::TNLP {
         j_col[k] = hess_[k].second;
       }
     } else {
-      problem_.hessian_values(x, obj_factor, lambda, values);
+      problem_.hessian_values(x, obj_factor, lambda, hess_values_.data());
+      std::fill(values, values + hess_.size(), 0.0);
+      for (std::size_t k = 0; k < hess_terms_.size(); ++k) values[hess_slot_[k]] += hess_values_[k];
     }
     return true;
   }
@@ -120,7 +136,11 @@ class Adapter : public Ipopt::TNLP {
   const NlpProblem& problem_;
   bool exact_hessian_;
   NlpResult* result_;
-  std::vector<SparseIndex> jac_, hess_;
+  std::vector<SparseIndex> jac_;
+  std::vector<SparseIndex> hess_terms_;  ///< the problem's Hessian structure, repeats included
+  std::vector<SparseIndex> hess_;        ///< its distinct entries, sorted: what Ipopt sees
+  std::vector<std::size_t> hess_slot_;   ///< entry of hess_ that each term of hess_terms_ adds to
+  std::vector<double> hess_values_;      ///< the problem's values, per term
 };
 
 /// Ipopt's ApplicationReturnStatus, in words, and as the toolkit's Status (model/status.hpp).
@@ -190,6 +210,8 @@ bool NlpOptions::IsValid(std::string* error) const {
     os << "tolerance " << tolerance << " and constraint_tolerance " << constraint_tolerance << " must be positive";
   } else if (print_level < 0 || print_level > 12) {
     os << "print_level " << print_level << " must be in 0..12";
+  } else if (!(mu_init > 0.0) || !std::isfinite(mu_init)) {
+    os << "mu_init " << mu_init << " must be positive and finite";
   } else {
     return true;
   }
@@ -219,6 +241,7 @@ NlpResult solve_nlp(const NlpProblem& problem, const NlpOptions& options) {
   o.SetStringValue("linear_solver", "mumps");
   o.SetStringValue("hessian_approximation", options.hessian == HessianMode::kExact ? "exact" : "limited-memory");
   if (options.exact_bounds) o.SetNumericValue("bound_relax_factor", 0.0);
+  o.SetNumericValue("mu_init", options.mu_init);
   // Initialize() would read an "ipopt.opt" file from the working directory: the options above are the only ones.
   if (app->Initialize("") != Ipopt::Solve_Succeeded) {
     r.status = Status::NotConverged("Ipopt: initialisation failed");

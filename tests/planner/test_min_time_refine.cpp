@@ -263,6 +263,11 @@ TEST(RefineMinTime, BadInputsNameTheItem) {
   o.intervals = 1;
   EXPECT_EQ(refine_min_time(warm, kLimits, o).status.code, StatusCode::kBadInput);
   o.intervals = 10;
+  o.mu_init = -1e-2;
+  const RefineResult bad_mu = refine_min_time(warm, kLimits, o);
+  EXPECT_EQ(bad_mu.status.code, StatusCode::kBadInput);
+  EXPECT_NE(bad_mu.status.message.find("mu_init -0.01"), std::string::npos) << bad_mu.status.message;
+  o.mu_init = RefineOptions{}.mu_init;
   Trajectory moving = warm;
   moving.samples.back().v_mps = 0.1;
   const RefineResult r = refine_min_time(moving, kLimits, o);

@@ -155,9 +155,38 @@ TEST(Ipopt, InfeasibleProblemIsNotOk) {
   EXPECT_FALSE(r.status.message.empty());
 }
 
+/// Hs071 with every Hessian entry listed twice, its value split 1/4 + 3/4 between the two: solve_nlp sums repeats.
+class Hs071RepeatedHessian : public Hs071 {
+ public:
+  std::vector<SparseIndex> hessian_structure() const override {
+    std::vector<SparseIndex> s = Hs071::hessian_structure(), twice = s;
+    twice.insert(twice.end(), s.rbegin(), s.rend());
+    return twice;
+  }
+  void hessian_values(const double* x, double sf, const double* l, double* v) const override {
+    const std::size_t n = Hs071::hessian_structure().size();
+    std::vector<double> once(n);
+    Hs071::hessian_values(x, sf, l, once.data());
+    for (std::size_t i = 0; i < n; ++i) {
+      v[i] = 0.25 * once[i];
+      v[2 * n - 1 - i] = 0.75 * once[i];
+    }
+  }
+};
+
+TEST(Ipopt, RepeatedHessianEntriesAreSummed) {
+  const NlpResult once = solve_nlp(Hs071{}), twice = solve_nlp(Hs071RepeatedHessian{});
+  ASSERT_TRUE(twice.status.ok()) << twice.status.message;
+  EXPECT_EQ(twice.iterations, once.iterations);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(twice.x[i], once.x[i], 1e-12) << i;
+}
+
 TEST(Ipopt, BadOptionsAndMissingHessianAreBadInput) {
   NlpOptions o;
   o.tolerance = -1;
+  EXPECT_EQ(solve_nlp(Hs071{}, o).status.code, StatusCode::kBadInput);
+  o = NlpOptions{};
+  o.mu_init = 0.0;
   EXPECT_EQ(solve_nlp(Hs071{}, o).status.code, StatusCode::kBadInput);
   EXPECT_EQ(solve_nlp(Infeasible{}).status.code, StatusCode::kBadInput);  // exact Hessian asked, none given
 }

@@ -67,8 +67,11 @@ struct RefineOptions {
   double tolerance = 1e-8;         ///< Ipopt tol, > 0
   double constraint_tolerance = 1e-10;  ///< Ipopt constr_viol_tol [m, rad, m/s], > 0
   /// An obstacle is constrained on an interval when it is nearer than required + this to the reference trajectory
-  /// (the warm start, then each solution) at one of the interval's nodes [m], > 0.
-  double obstacle_reach_m = 1.0;
+  /// (the warm start, then each solution) at one of the interval's nodes [m], > 0. A solution that comes near an
+  /// obstacle it had no rows for is solved again with them (max_rounds). Measured on the 60 seeded random maps
+  /// (N = 60): 0.5 m gives the same 54 of 54 accepted refinements and the same mean gain as 1 m, in 24 % less time,
+  /// with half the rows (docs/trajectory_optimisation.md).
+  double obstacle_reach_m = 0.5;
   /// m: clearance sub-intervals per interval (>= 1); the clearance margin wasted is at most S_k / (2 m). With a map
   /// and m > 1, a solve that does not give an accepted result within half the time budget is followed by one with
   /// m = 1 (margin S_k / 2) from the warm start, with the other half (RefineResult::clearance_subpoints,
@@ -78,6 +81,10 @@ struct RefineOptions {
   int max_rounds = 3;
   double sample_dt_s = 0.01;       ///< row spacing of the sampled trajectory [s], > 0 (rows also at every node)
   int print_level = 0;             ///< Ipopt print_level
+  /// Ipopt's first barrier parameter, > 0. The warm start is near an optimum, so the barrier starts at 1e-2
+  /// instead of Ipopt's 0.1: measured on the 60 seeded random maps, the same results in half the time, and 16-31
+  /// instead of 21-83 iterations at N = 100 on the shipped maps (docs/trajectory_optimisation.md).
+  double mu_init = 1e-2;
 
   bool IsValid(std::string* error) const;
 };

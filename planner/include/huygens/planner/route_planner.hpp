@@ -19,6 +19,7 @@
 // seeds work in one process); the planner stops after `iterations`; `time_budget_s` is a safety cap only, and the
 // result says whether it was hit (then the output may depend on the machine's speed).
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -91,6 +92,9 @@ struct RouteResult {
   CompositePath path;              ///< start pose to goal pose (to the route's end when approximate)
   ClearanceCheck clearance;        ///< check_curve_clearance of `path` against required_distance()
   double required_distance_m = 0.0;
+  /// No collision-free path from start to goal is shorter than this (path_length_bound.hpp: the map's circles
+  /// only); NaN when the inflated circles hold the start or the goal, or separate them.
+  double length_lower_bound_m = std::numeric_limits<double>::quiet_NaN();
   RouteStats stats;
 };
 

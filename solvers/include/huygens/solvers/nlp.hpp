@@ -41,7 +41,8 @@ class NlpProblem {
 
   /// True when hessian_structure()/hessian_values() give the exact Hessian of the Lagrangian.
   virtual bool has_hessian() const { return false; }
-  /// Lower triangle (row >= col) of the Hessian of the Lagrangian; entries may repeat (they are summed).
+  /// Lower triangle (row >= col) of the Hessian of the Lagrangian; entries may repeat (they are summed, by
+  /// solve_nlp before Ipopt sees them: the linear solver gets each distinct entry once).
   virtual std::vector<SparseIndex> hessian_structure() const { return {}; }
   /// sigma_f * grad^2 f + sum_i lambda[i] grad^2 g_i, in the order of hessian_structure().
   virtual void hessian_values(const double* /*x*/, double /*sigma_f*/, const double* /*lambda*/,
@@ -62,6 +63,9 @@ struct NlpOptions {
   int print_level = 0;             ///< Ipopt print_level, 0 (quiet) .. 12
   /// Keep the iterates inside the bounds as given (Ipopt bound_relax_factor 0): hard bounds stay hard.
   bool exact_bounds = true;
+  /// Ipopt mu_init, the first barrier parameter, > 0 (Ipopt's default 0.1). A start near an optimum (a warm start)
+  /// converges in fewer iterations from a smaller one.
+  double mu_init = 0.1;
 
   bool IsValid(std::string* error) const;
 };

@@ -1,0 +1,35 @@
+#pragma once
+// Lower bounds that say how far a route or a trajectory can still be improved on a map.
+//
+// shortest_path_bound(): the length of the shortest path of the robot's centre between two points that avoids the
+// map's circles inflated by the required distance (footprint + clearance). Polygons and walls are left out, and
+// leaving obstacles out can only make the shortest path shorter, so the result is a lower bound on the length of
+// every collision-free path (the exact shortest length when the map has only circles and the walls are not in
+// the way). It is found exactly, by Dijkstra on the tangent graph: a shortest path among discs consists of straight
+// segments tangent to the discs and arcs of their boundaries (it never touches a point where two discs meet: free
+// space has an angle below pi there), so its nodes are the start, the goal and the tangent points of the free
+// segments between them and the discs, and its edges those segments and the free arcs between consecutive
+// tangent points of a circle. Segments and arcs are tested exactly (a segment against each disc's centre distance,
+// an arc against the angular interval of its circle inside each other disc), with a 1e-9 m tolerance that counts
+// a touching segment or arc as free: it can only make the result shorter, so the bound stays a bound.
+//
+// min_rest_to_rest_duration(): the least duration of a motion from rest to rest that covers `length_m` with
+// |v| <= v_max and |dv/dt| <= a_max (the bang-coast-bang profile). With the bound above it bounds the duration of
+// every trajectory between the two points on the map from below, whatever its path.
+#include "huygens/model/limits.hpp"
+#include "huygens/planner/obstacle_map.hpp"
+
+namespace huygens {
+
+struct PathLengthBound {
+  bool reachable = false;   ///< false when the start or the goal lies within the required distance of a circle, or
+                            ///< the inflated circles separate them
+  double length_m = 0.0;    ///< the bound (when reachable)
+  int graph_nodes = 0;      ///< tangent-graph size, for the record
+};
+
+PathLengthBound shortest_path_bound(const ObstacleMap& map, double required_m, const Point2& from, const Point2& to);
+
+double min_rest_to_rest_duration(double length_m, const Limits& limits);
+
+}  // namespace huygens
