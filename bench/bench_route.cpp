@@ -9,8 +9,11 @@
 //  * BM_RouteConnect/{0,1,2}: RRT-Connect instead (stops at its first solution).
 //  * BM_RouteRandomMaps: 20 seeded random maps (tests/support/random_maps.hpp), 1,500 RRT* iterations each.
 //  * BM_ShortestPathBound/{0,1,2}: shortest_path_bound (path_length_bound.hpp), the lower bound plan_route reports.
+//  * BM_ShortestPathBoundCircles/N: the same on a seeded field of N circles (radius 0.3-1.3 m) in 100 m x 100 m,
+//    corner to corner: its cost against the number of circles (kMaxBoundCircles caps it).
 #include <benchmark/benchmark.h>
 
+#include <random>
 #include <string>
 
 #include "huygens/cli/scenario.hpp"
@@ -117,11 +120,27 @@ void BM_ShortestPathBound(benchmark::State& state) {
   state.counters["graph_nodes"] = b.graph_nodes;
 }
 
+void BM_ShortestPathBoundCircles(benchmark::State& state) {
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  ObstacleMap map;
+  map.x_max_m = map.y_max_m = 100.0;
+  for (int i = 0; i < state.range(0); ++i) map.circles.push_back({100.0 * u(rng), 5.0 + 90.0 * u(rng), 0.3 + u(rng)});
+  PathLengthBound b;
+  for (auto _ : state) {
+    b = shortest_path_bound(map, 0.3, {0.1, 0.1}, {99.9, 99.9});
+    benchmark::ClobberMemory();
+  }
+  state.counters["bound_m"] = b.length_m;
+  state.counters["graph_nodes"] = b.graph_nodes;
+}
+
 BENCHMARK(BM_RouteFirstSolution)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RouteBudget)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RouteConnect)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RouteRandomMaps)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ShortestPathBound)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ShortestPathBoundCircles)->Arg(25)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace huygens::bench

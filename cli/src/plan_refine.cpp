@@ -134,7 +134,7 @@ std::string refine_summary_line(const PlanRefinement& r) {
        << " s for the warm start (" << 100.0 * gained_share(r) << " % shorter), " << r.options.intervals
        << " intervals, " << r.result.iterations << " Ipopt iterations in " << r.result.solve_seconds << " s";
     if (std::isfinite(r.duration_lower_bound_s)) {
-      os << "; no trajectory on this map is faster than " << r.duration_lower_bound_s << " s";
+      os << "; no rest-to-rest trajectory from start to goal is faster than " << r.duration_lower_bound_s << " s";
     }
   } else if (r.no_gain) {
     os << "plan: refinement gained nothing (" << r.result.duration_s << " s against " << r.result.warm_start_duration_s

@@ -75,7 +75,9 @@ std::string route_summary_line(const PlanRoute& route) {
   }
   os << "; OMPL route " << r.stats.raw_length_m << " m, simplified "
      << r.stats.route_length_m << " m";
-  if (std::isfinite(r.length_lower_bound_m)) os << " (no route is shorter than " << r.length_lower_bound_m << " m)";
+  if (std::isfinite(r.length_lower_bound_m) && !r.approximate) {
+    os << " (no route to the goal is shorter than " << r.length_lower_bound_m << " m)";
+  }
   os << ", " << r.corners.size() << " corners (" << fillets << " fillets, "
      << r.corners.size() - fillets << " turns in place); clearance >= " << r.clearance.certified_lower_m
      << " m (needs " << r.required_distance_m << " m)";

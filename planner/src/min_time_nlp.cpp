@@ -127,16 +127,20 @@ MinTimeNlp::MinTimeNlp(MinTimeNlpData data) : data_(std::move(data)) {
   }
   std::sort(sub_points_.begin(), sub_points_.end());
   sub_points_.erase(std::unique(sub_points_.begin(), sub_points_.end()), sub_points_.end());
+  sub_point_slot_.assign(static_cast<std::size_t>(data_.intervals * (m + 1)), -1);
+  for (std::size_t i = 0; i < sub_points_.size(); ++i) {
+    sub_point_slot_[static_cast<std::size_t>(sub_points_[i])] = static_cast<int>(i);
+  }
 }
 
 std::vector<SubPointIntegral> MinTimeNlp::sub_point_integrals(const double* x, int order) const {
   const int N = data_.intervals, m = data_.subpoints;
-  std::vector<SubPointIntegral> out(sub_points_.empty() ? 0 : static_cast<std::size_t>(N * (m + 1)));
-  for (const int key : sub_points_) {
-    const int k = key / (m + 1), j = key % (m + 1);
+  std::vector<SubPointIntegral> out(sub_points_.size());
+  for (std::size_t i = 0; i < sub_points_.size(); ++i) {
+    const int k = sub_points_[i] / (m + 1), j = sub_points_[i] % (m + 1);
     double q[kQCount];
     q_values(x, k, q);
-    SubPointIntegral& p = out[static_cast<std::size_t>(key)];
+    SubPointIntegral& p = out[i];
     pose_integral(q, static_cast<double>(N) * m / j, c_, w_, order, &p.s, p.ds, p.dds);
   }
   return out;
@@ -352,7 +356,9 @@ double MinTimeNlp::row_terms(const ClearanceRow& row, const double* x, const std
   double q[kQCount];
   q_values(x, k, q);
   static const SubPointIntegral kNode{};  // j = 0 and j = m: the node itself
-  const SubPointIntegral& sp = j > 0 && j < m ? integrals[static_cast<std::size_t>(k * (m + 1) + j)] : kNode;
+  const SubPointIntegral& sp =
+      j > 0 && j < m ? integrals[static_cast<std::size_t>(sub_point_slot_[static_cast<std::size_t>(k * (m + 1) + j)])]
+                     : kNode;
   const cplx s = sp.s;
   const auto& ds = sp.ds;
   const auto& dds = sp.dds;

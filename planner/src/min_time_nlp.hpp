@@ -79,7 +79,7 @@ class MinTimeNlp : public solvers::NlpProblem {
  private:
   /// The variable indices of clearance row `row`.
   void row_vars(const ClearanceRow& row, int vars[kRowVars]) const;
-  /// The pose integrals of every sub-point a row uses, at x, to derivative order `order` (index k (m + 1) + j).
+  /// The pose integrals of every sub-point a row uses, at x, to derivative order `order` (in sub_points_ order).
   std::vector<SubPointIntegral> sub_point_integrals(const double* x, int order) const;
   /// Value, gradient (kRowVars) and, when `hess` is not null, the lower triangle of the Hessian (kRowVars^2, row
   /// major) of clearance row `row` at x, from the sub-point integrals at x; `vars` gets the variable indices.
@@ -89,6 +89,7 @@ class MinTimeNlp : public solvers::NlpProblem {
   MinTimeNlpData data_;
   std::vector<double> c_, w_;  ///< quadrature nodes and weights on [0, 1] (all panels)
   std::vector<int> sub_points_;  ///< k (m + 1) + j of every inner sub-point (0 < j < m) a row uses, once each
+  std::vector<int> sub_point_slot_;  ///< per k (m + 1) + j: its position in sub_points_ (-1: not used)
 };
 
 }  // namespace huygens::refine_detail

@@ -11,7 +11,8 @@
 namespace huygens {
 namespace {
 
-/// A segment passes this close to a disc's boundary and still counts as free [m] (errs toward a lower bound).
+/// A segment or a point this close to a disc's boundary [m], and an arc this close to a disc (in the cosine and
+/// angle of its test), still counts as free: it errs toward a shorter result, so the bound stays a bound.
 constexpr double kTouchTol = 1e-9;
 
 struct Disc {
@@ -75,11 +76,15 @@ void point_tangents(const std::vector<Disc>& discs, int p, std::size_t i, Graph*
   const Disc& d = discs[i];
   const Point2 q = g->nodes[static_cast<std::size_t>(p)];
   const double dist = std::hypot(q.x_m - d.x, q.y_m - d.y);
-  if (dist <= d.r) return;
-  const double base = std::atan2(q.y_m - d.y, q.x_m - d.x), off = std::acos(d.r / dist);
+  if (dist < d.r - kTouchTol) return;
+  // A point on the circle (within the tolerance) is its own tangent point: both tangents meet there, so the arcs
+  // from it along the circle are in the graph.
+  const double base = std::atan2(q.y_m - d.y, q.x_m - d.x), off = std::acos(std::min(1.0, d.r / dist));
   for (const double a : {base - off, base + off}) {
     const Point2 t = on_disc(d, a);
-    if (segment_free(discs, q, t)) g->link(p, g->add(t, static_cast<int>(i), a), std::hypot(t.x_m - q.x_m, t.y_m - q.y_m));
+    if (segment_free(discs, q, t)) {
+      g->link(p, g->add(t, static_cast<int>(i), a), std::hypot(t.x_m - q.x_m, t.y_m - q.y_m));
+    }
   }
 }
 
@@ -90,12 +95,13 @@ void disc_tangents(const std::vector<Disc>& discs, std::size_t i, std::size_t j,
   const double d = std::hypot(b.x - a.x, b.y - a.y), base = std::atan2(b.y - a.y, b.x - a.x);
   for (const bool inner : {false, true}) {
     const double k = (inner ? a.r + b.r : a.r - b.r) / d;
-    if (!(std::abs(k) <= 1.0)) continue;
+    if (!(std::abs(k) <= 1.0 + kTouchTol)) continue;  // touching discs keep their contact point
     for (const double s : {-1.0, 1.0}) {
-      const double na = base + s * std::acos(k), nb = inner ? na + M_PI : na;
+      const double na = base + s * std::acos(std::clamp(k, -1.0, 1.0)), nb = inner ? na + M_PI : na;
       const Point2 p = on_disc(a, na), q = on_disc(b, nb);
       if (segment_free(discs, p, q)) {
-        g->link(g->add(p, static_cast<int>(i), na), g->add(q, static_cast<int>(j), nb), std::hypot(q.x_m - p.x_m, q.y_m - p.y_m));
+        g->link(g->add(p, static_cast<int>(i), na), g->add(q, static_cast<int>(j), nb),
+                std::hypot(q.x_m - p.x_m, q.y_m - p.y_m));
       }
     }
   }
@@ -105,10 +111,17 @@ void disc_tangents(const std::vector<Disc>& discs, std::size_t i, std::size_t j,
 
 PathLengthBound shortest_path_bound(const ObstacleMap& map, double required_m, const Point2& from, const Point2& to) {
   PathLengthBound out;
+  if (static_cast<int>(map.circles.size()) > kMaxBoundCircles) {
+    out.skipped = true;
+    return out;
+  }
   std::vector<Disc> discs;
   for (const CircleObstacle& c : map.circles) discs.push_back({c.x_m, c.y_m, c.radius_m + required_m});
   for (const Disc& d : discs) {
-    if (std::hypot(from.x_m - d.x, from.y_m - d.y) < d.r || std::hypot(to.x_m - d.x, to.y_m - d.y) < d.r) return out;
+    if (std::hypot(from.x_m - d.x, from.y_m - d.y) < d.r - kTouchTol ||
+        std::hypot(to.x_m - d.x, to.y_m - d.y) < d.r - kTouchTol) {
+      return out;
+    }
   }
   Graph g;
   const int s = g.add(from, -1, 0.0), t = g.add(to, -1, 0.0);
@@ -122,7 +135,9 @@ PathLengthBound shortest_path_bound(const ObstacleMap& map, double required_m, c
   for (std::size_t i = 0; i < discs.size(); ++i) {
     std::vector<std::pair<double, int>> around;
     for (std::size_t n = 0; n < g.nodes.size(); ++n) {
-      if (g.disc[n] == static_cast<int>(i)) around.push_back({std::remainder(g.angle[n], 2.0 * M_PI), static_cast<int>(n)});
+      if (g.disc[n] == static_cast<int>(i)) {
+        around.push_back({std::remainder(g.angle[n], 2.0 * M_PI), static_cast<int>(n)});
+      }
     }
     std::sort(around.begin(), around.end());
     for (std::size_t k = 0; k < around.size() && around.size() > 1; ++k) {

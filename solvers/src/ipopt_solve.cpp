@@ -34,6 +34,9 @@ class Adapter : public Ipopt::TNLP {
       // row, and an interval's rows share their variables). Ipopt would pass every repeat on to the linear solver;
       // the adapter sums them into one entry per distinct (row, column) instead.
       hess_terms_ = problem.hessian_structure();
+      for (SparseIndex& e : hess_terms_) {
+        if (e.first < e.second) std::swap(e.first, e.second);  // (c, r) above the diagonal is (r, c) below it
+      }
       hess_ = hess_terms_;
       std::sort(hess_.begin(), hess_.end());
       hess_.erase(std::unique(hess_.begin(), hess_.end()), hess_.end());

@@ -2,7 +2,10 @@
 // every route the OMPL search returns on the seeded random maps (tests/support/random_maps.hpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include "huygens/planner/path_length_bound.hpp"
 #include "huygens/planner/route_planner.hpp"
@@ -59,6 +62,130 @@ TEST(ShortestPathBound, StartInsideARequiredDistanceIsUnreachable) {
   m.circles.push_back({0.0, 0.0, 0.5});
   EXPECT_FALSE(shortest_path_bound(m, 0.3, {0.7, 0.0}, {3.0, 0.0}).reachable);
   EXPECT_TRUE(shortest_path_bound(m, 0.1, {0.7, 0.0}, {3.0, 0.0}).reachable);
+}
+
+TEST(ShortestPathBound, AStartOnTheBoundaryLeavesAlongTheCircle) {
+  // Start and goal on the inflated circle itself, at opposite ends of a diameter: the shortest path is the half
+  // circle, pi R (no tangent to leave along but the circle's own).
+  ObstacleMap m = open_field();
+  m.circles.push_back({1.0, 0.0, 0.5});
+  const PathLengthBound b = shortest_path_bound(m, 0.5, {0.0, 0.0}, {2.0, 0.0});
+  ASSERT_TRUE(b.reachable);
+  EXPECT_NEAR(b.length_m, M_PI, 1e-9);
+  // And with a second circle far away, which must not route the path around itself.
+  m.circles.push_back({1.0, -6.0, 0.5});
+  EXPECT_NEAR(shortest_path_bound(m, 0.5, {0.0, 0.0}, {2.0, 0.0}).length_m, M_PI, 1e-9);
+}
+
+TEST(ShortestPathBound, TouchingDiscsLeaveNoGapAndADiscInsideAnotherChangesNothing) {
+  // Touching at the origin, across the straight line: the contact point keeps the required distance (>=) from both,
+  // so the straight line through it is a path. Overlapping by 1 mm closes it: around the pair.
+  ObstacleMap m = open_field();
+  m.circles = {{0.0, 1.0, 1.0}, {0.0, -1.0, 1.0}};
+  const PathLengthBound touching = shortest_path_bound(m, 0.0, {-3.0, 0.0}, {3.0, 0.0});
+  ASSERT_TRUE(touching.reachable);
+  EXPECT_NEAR(touching.length_m, 6.0, 1e-9);
+  m.circles = {{0.0, 1.0, 1.001}, {0.0, -1.0, 1.001}};
+  EXPECT_GT(shortest_path_bound(m, 0.0, {-3.0, 0.0}, {3.0, 0.0}).length_m, 6.0 + 0.5);
+  ObstacleMap nested = open_field();
+  nested.circles = {{0.0, 0.0, 1.0}, {0.2, 0.1, 0.3}};
+  ObstacleMap single = open_field();
+  single.circles = {{0.0, 0.0, 1.0}};
+  EXPECT_NEAR(shortest_path_bound(nested, 0.0, {-3.0, 0.2}, {3.0, -0.1}).length_m,
+              shortest_path_bound(single, 0.0, {-3.0, 0.2}, {3.0, -0.1}).length_m, 1e-12);
+}
+
+/// Reference: the shortest path among the discs' circumscribed K-gons (each disc inside its polygon), by Dijkstra on
+/// the visibility graph of the polygons' vertices, every segment tested exactly against every disc. The polygons
+/// hold the discs, so this is at least the discs' shortest path, and at most 1 / cos(pi / K) times it.
+double polygon_reference(const std::vector<CircleObstacle>& discs, const Point2& a, const Point2& b, int K) {
+  std::vector<Point2> p = {a, b};
+  auto inside = [&discs](const Point2& q) {
+    return std::any_of(discs.begin(), discs.end(),
+                       [&q](const CircleObstacle& d) { return std::hypot(q.x_m - d.x_m, q.y_m - d.y_m) < d.radius_m; });
+  };
+  for (const CircleObstacle& d : discs) {
+    const double R = d.radius_m / std::cos(M_PI / K) * (1.0 + 1e-9);
+    for (int k = 0; k < K; ++k) {
+      const Point2 q{d.x_m + R * std::cos(2.0 * M_PI * (k + 0.5) / K), d.y_m + R * std::sin(2.0 * M_PI * (k + 0.5) / K)};
+      if (!inside(q)) p.push_back(q);
+    }
+  }
+  auto visible = [&discs](const Point2& u, const Point2& v) {
+    const double ex = v.x_m - u.x_m, ey = v.y_m - u.y_m, e2 = ex * ex + ey * ey;
+    for (const CircleObstacle& d : discs) {
+      const double t = e2 > 0.0 ? std::clamp(((d.x_m - u.x_m) * ex + (d.y_m - u.y_m) * ey) / e2, 0.0, 1.0) : 0.0;
+      if (std::hypot(u.x_m + t * ex - d.x_m, u.y_m + t * ey - d.y_m) < d.radius_m) return false;
+    }
+    return true;
+  };
+  const std::size_t n = p.size();
+  std::vector<double> dist(n, INFINITY);
+  std::vector<char> done(n, 0);
+  dist[0] = 0.0;
+  for (std::size_t it = 0; it < n; ++it) {
+    std::size_t u = n;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!done[i] && dist[i] < INFINITY && (u == n || dist[i] < dist[u])) u = i;
+    }
+    if (u == n || u == 1) break;
+    done[u] = 1;
+    for (std::size_t v = 0; v < n; ++v) {
+      const double w = std::hypot(p[v].x_m - p[u].x_m, p[v].y_m - p[u].y_m);
+      if (!done[v] && dist[u] + w < dist[v] && visible(p[u], p[v])) dist[v] = dist[u] + w;
+    }
+  }
+  return dist[1];
+}
+
+TEST(ShortestPathBound, MatchesAPolygonReferenceOnRandomDiscFields) {
+  // Random fields of 1-12 discs (some nested in others, some overlapping), random start and goal outside them:
+  // never above the reference (a bound), and within its polygon error below it (the exact shortest length).
+  constexpr int kGon = 48;
+  const double kPolygonError = 1.0 / std::cos(M_PI / kGon) - 1.0;  // 0.21 %
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int compared = 0;
+  for (int trial = 0; trial < testing::random_case_count(200); ++trial) {
+    ObstacleMap m = open_field();
+    const int n = 1 + static_cast<int>(rng() % 12);
+    for (int i = 0; i < n; ++i) {
+      CircleObstacle d{-3.0 + 6.0 * u(rng), -3.0 + 6.0 * u(rng), 0.2 + 1.5 * u(rng)};
+      if (trial % 3 == 0 && i > 0 && u(rng) < 0.3) d = {m.circles[0].x_m + 0.3 * u(rng), m.circles[0].y_m + 0.3 * u(rng), 0.05 + 0.2 * u(rng)};
+      m.circles.push_back(d);
+    }
+    auto pick = [&]() {
+      for (;;) {
+        const Point2 q{-6.0 + 12.0 * u(rng), -6.0 + 12.0 * u(rng)};
+        if (std::none_of(m.circles.begin(), m.circles.end(), [&q](const CircleObstacle& d) {
+              return std::hypot(q.x_m - d.x_m, q.y_m - d.y_m) < d.radius_m;
+            })) {
+          return q;
+        }
+      }
+    };
+    const Point2 a = pick(), b = pick();
+    const PathLengthBound bound = shortest_path_bound(m, 0.0, a, b);
+    const double reference = polygon_reference(m.circles, a, b, kGon);
+    if (std::isfinite(reference)) {
+      ASSERT_TRUE(bound.reachable) << "trial " << trial;
+    }
+    if (!bound.reachable || !std::isfinite(reference)) continue;
+    ++compared;
+    EXPECT_LE(bound.length_m, reference + 1e-9) << "trial " << trial;
+    EXPECT_GE(bound.length_m, reference / (1.0 + kPolygonError) - 1e-9) << "trial " << trial;
+  }
+  EXPECT_GT(compared, 150);
+}
+
+TEST(ShortestPathBound, ManyCirclesAreSkipped) {
+  ObstacleMap m = open_field();
+  for (int i = 0; i <= kMaxBoundCircles; ++i) m.circles.push_back({-9.0 + 0.15 * i, 5.0, 0.05});
+  const PathLengthBound b = shortest_path_bound(m, 0.0, {-9.0, -9.0}, {9.0, -9.0});
+  EXPECT_TRUE(b.skipped);
+  EXPECT_FALSE(b.reachable);
+  m.circles.pop_back();
+  EXPECT_FALSE(shortest_path_bound(m, 0.0, {-9.0, -9.0}, {9.0, -9.0}).skipped);
 }
 
 TEST(ShortestPathBound, NoSearchedRouteIsShorter) {

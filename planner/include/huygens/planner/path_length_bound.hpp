@@ -10,8 +10,12 @@
 // space has an angle below pi there), so its nodes are the start, the goal and the tangent points of the free
 // segments between them and the discs, and its edges those segments and the free arcs between consecutive
 // tangent points of a circle. Segments and arcs are tested exactly (a segment against each disc's centre distance,
-// an arc against the angular interval of its circle inside each other disc), with a 1e-9 m tolerance that counts
-// a touching segment or arc as free: it can only make the result shorter, so the bound stays a bound.
+// an arc against the angular interval of its circle inside each other disc), with a tolerance of 1e-9 (m for
+// distances, the arc test's cosine and angle) that counts touching as free: it can only make the result shorter, so
+// the bound stays a bound. A start or goal on a circle's boundary is its own tangent point.
+// Cost: O(n^3) in the number n of circles (4 n^2 candidate bitangents, each tested against n discs): 0.7 ms on
+// map_circles (25), 2.8 / 15 / 58 ms CPU on random fields of 25 / 50 / 100 circles (bench_route,
+// BM_ShortestPathBound*); above kMaxBoundCircles it is not computed.
 //
 // min_rest_to_rest_duration(): the least duration of a motion from rest to rest that covers `length_m` with
 // |v| <= v_max and |dv/dt| <= a_max (the bang-coast-bang profile). With the bound above it bounds the duration of
@@ -21,7 +25,12 @@
 
 namespace huygens {
 
+/// More circles than this: shortest_path_bound() returns `skipped` instead of spending seconds (it runs after every
+/// route search, outside the search's time budget).
+inline constexpr int kMaxBoundCircles = 100;
+
 struct PathLengthBound {
+  bool skipped = false;     ///< the map has more than kMaxBoundCircles circles: nothing computed
   bool reachable = false;   ///< false when the start or the goal lies within the required distance of a circle, or
                             ///< the inflated circles separate them
   double length_m = 0.0;    ///< the bound (when reachable)

@@ -93,7 +93,8 @@ struct RouteResult {
   ClearanceCheck clearance;        ///< check_curve_clearance of `path` against required_distance()
   double required_distance_m = 0.0;
   /// No collision-free path from start to goal is shorter than this (path_length_bound.hpp: the map's circles
-  /// only); NaN when the inflated circles hold the start or the goal, or separate them.
+  /// only); NaN when the inflated circles hold the start or the goal, or separate them, or when the map has more
+  /// than kMaxBoundCircles circles.
   double length_lower_bound_m = std::numeric_limits<double>::quiet_NaN();
   RouteStats stats;
 };
