@@ -97,6 +97,7 @@ int run_identify(const IdentifyCommandOptions& options, std::ostream& out, std::
   if (path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0) return run_identify_sysid(options, out, err);
   if (!options.reference.empty()) return fail(Status::BadInput("identify: --reference is for SysId .json logs only"));
   if (options.input_delay_s != 0.0) return fail(Status::BadInput("identify: --input-delay is for SysId .json logs only"));
+  if (options.skip_onset_s != 0.0) return fail(Status::BadInput("identify: --skip-onset is for SysId .json logs only"));
   if (options.robot.empty()) return fail(Status::BadInput("identify: --robot ROBOT.yaml is required for a CSV log"));
   if (const Status s = resolve(options, &run); !s.ok()) return fail(s);
   if (options.progress) {
@@ -133,6 +134,9 @@ Command add_identify_command(CLI::App& app) {
   sub->add_option("--time-budget", o->time_budget_s, "output-error solver time limit [s]")->capture_default_str();
   sub->add_option("--input-delay", o->input_delay_s, "SysId log only: dead time between the logged voltage and "
                                                      "the motor [s], >= 0")->capture_default_str();
+  sub->add_option("--skip-onset", o->skip_onset_s, "SysId log only: the fit leaves out the first S seconds after "
+                                                   "each step test's step, in [0, 1) (docs/real_logs.md)")
+      ->capture_default_str();
   sub->add_option("--segment-length", o->segment_length_s, "multiple-shooting segment length [s]; 0: automatic, "
                                                            "from the log's encoder resolution and motion")
       ->capture_default_str();

@@ -40,6 +40,9 @@ Status resolve(const IdentifyCommandOptions& c, SysIdRun* run) {
   if (!(c.input_delay_s >= 0.0 && c.input_delay_s < 1.0))
     return Status::BadInput("identify: --input-delay " + format_csv_number(c.input_delay_s) + " s must be in [0, 1)");
   run->options.input_delay_s = c.input_delay_s;
+  if (!(c.skip_onset_s >= 0.0 && c.skip_onset_s < 1.0))
+    return Status::BadInput("identify: --skip-onset " + format_csv_number(c.skip_onset_s) + " s must be in [0, 1)");
+  run->options.skip_onset_s = c.skip_onset_s;
   if (c.segment_length_s > 0.0) run->options.segment_length_s = c.segment_length_s;  // 0: the SysId fit's default
   run->options.max_iterations = c.max_iterations;
   run->options.time_budget_s = c.time_budget_s;
@@ -128,7 +131,7 @@ std::string report_json(const SysIdRun& run) {
   j["solver"] = {{"iterations", s.iterations}, {"time_s", number(s.time_s)}, {"termination", s.termination},
                  {"converged", s.converged}, {"segments", s.num_segments}};
   j["used"] = {{"coulomb_width_mps", run.options.coulomb_width_mps}, {"substeps", run.options.substeps},
-               {"input_delay_s", run.options.input_delay_s},
+               {"input_delay_s", run.options.input_delay_s}, {"skip_onset_s", run.options.skip_onset_s},
                {"segment_length_s", run.options.segment_length_s}};
   return summary::dump(j);
 }

@@ -14,6 +14,7 @@ namespace {
 constexpr int kFilterHalfWindow = 8;      // samples: speeds of the positions (identify.hpp, step 1)
 constexpr double kMaxLagS = 0.2;          // lag search range of the logged speed [s]
 constexpr double kStableStiffness = 2.0;  // h * stiffness kept below RK4's real-axis limit 2.785
+constexpr double kMinStepKeptS = 0.5;     // of each step test left to fit after skip_onset_s [s]
 
 IdentifyOptions options_for(const SysIdLog& log, const SysIdFitOptions& o) {
   IdentifyOptions i;
@@ -91,7 +92,7 @@ double logged_speed_lag(const SysIdLog& log) {
 /// report's `initial` values are the equation-error ones, before the floor.
 IdentifyReport fit_tests(const SysIdLog& log, const std::vector<int>& which, const IdentifyOptions& io,
                          const SysIdFitOptions& o) {
-  const WheelLog w = sysid_wheel_log(log, which, o.input_delay_s);
+  const WheelLog w = sysid_wheel_log(log, which, o.input_delay_s, o.skip_onset_s);
   IdentifyOptions ee = io;
   ee.output_error = false;
   const IdentifyReport guess = identify(w, ee);
@@ -123,6 +124,8 @@ bool SysIdFitOptions::IsValid(std::string* error) const {
   if (substeps < 1) return bad("substeps " + std::to_string(substeps) + " must be >= 1");
   if (!(input_delay_s >= 0.0 && input_delay_s < 1.0))
     return bad("input delay " + std::to_string(input_delay_s) + " s must be in [0, 1)");
+  if (!(skip_onset_s >= 0.0 && skip_onset_s < 1.0))
+    return bad("skipped step onset " + std::to_string(skip_onset_s) + " s must be in [0, 1)");
   for (int i : held_out_tests)
     if (i < 0 || i > 3) return bad("held-out test " + std::to_string(i) + " must be 0 to 3");
   std::string why;
@@ -134,6 +137,14 @@ SysIdFitReport identify_sysid(const SysIdLog& log, const SysIdFitOptions& o) {
   SysIdFitReport rep;
   if (std::string why; !o.IsValid(&why)) return rep.status = Status::BadInput("identify_sysid: " + why), rep;
   const IdentifyOptions io = options_for(log, o);
+  for (int i = 2; i < 4 && o.skip_onset_s > 0.0; ++i) {
+    const SysIdTest& t = log.tests[i];
+    const std::size_t onset = step_onset(t);
+    if (onset >= t.size() || t.t_s.back() - t.t_s[onset] < o.skip_onset_s + kMinStepKeptS)
+      return rep.status = Status::BadInput("identify_sysid: test '" + t.name + "' keeps less than " +
+                                           std::to_string(kMinStepKeptS) + " s after skipping " +
+                                           std::to_string(o.skip_onset_s) + " s from its step"), rep;
+  }
   rep.fit = fit_tests(log, {0, 1, 2, 3}, io, o);
   rep.status = rep.fit.status;
   if (log.angular) rep.track_width = track_width_from_spin(log);

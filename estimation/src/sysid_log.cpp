@@ -127,16 +127,31 @@ std::vector<double> delayed_volts(const SysIdTest& t, bool right, double delay_s
   return out;
 }
 
-WheelLog sysid_wheel_log(const SysIdLog& log, const std::vector<int>& which, double input_delay_s) {
+std::size_t step_onset(const SysIdTest& t) {
+  std::size_t k = 0;
+  while (k < t.size() && t.volts_left_V[k] == 0.0 && t.volts_right_V[k] == 0.0) ++k;
+  return k;
+}
+
+WheelLog sysid_wheel_log(const SysIdLog& log, const std::vector<int>& which, double input_delay_s,
+                         double skip_onset_s) {
   WheelLog w;
   const double r = log.wheel_radius_m();
   w.angle_resolution_rad = log.position_resolution_m / r;
   for (int i : which) {
     const SysIdTest& t = log.tests[i];
+    std::size_t first = 0;
+    if (skip_onset_s > 0.0 && i >= 2) {  // tests[2], tests[3]: the fast (step) tests
+      const std::size_t onset = step_onset(t);
+      first = onset;
+      if (onset < t.size())
+        while (first < t.size() && t.t_s[first] < t.t_s[onset] + skip_onset_s - kTimeTolerance) ++first;
+    }
+    if (first >= t.size()) continue;
     if (!w.t_s.empty()) w.run_starts.push_back(w.size());
     const double shift = w.t_s.empty() ? 0.0 : w.t_s.back() + 1.0 - t.t_s.front();  // keep time increasing
     const std::vector<double> vl = delayed_volts(t, false, input_delay_s), vr = delayed_volts(t, true, input_delay_s);
-    for (std::size_t k = 0; k < t.size(); ++k) {
+    for (std::size_t k = first; k < t.size(); ++k) {
       w.t_s.push_back(t.t_s[k] + shift);
       w.phi_left_rad.push_back(t.position_left_m[k] / r);
       w.phi_right_rad.push_back(t.position_right_m[k] / r);

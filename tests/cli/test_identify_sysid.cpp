@@ -31,23 +31,19 @@ TEST(IdentifySysIdCli, BadFilesAndFlagsExitTwoWithOneLine) {
   EXPECT_NE(r.err.find(bad + ": test 'slow-forward' is missing"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir.file("out")));
   const std::string wheels = std::string(HUYGENS_SOURCE_DIR) + "/data/sync_wheels.robot.yaml";
-  r = testing::run_huygens(dir, "identify " + bad + " --reference " + wheels + " -o " + dir.file("out"));
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--reference needs robot.dynamics with model: voltage"), std::string::npos) << r.err;
-  for (const char* model : {"unicycle", "wheels"}) {  // wheels is the CSV default, not silently dropped here
-    r = testing::run_huygens(dir, "identify " + bad + " --model " + model + " -o " + dir.file("out"));
-    EXPECT_EQ(r.exit_code, 2) << model;
-    EXPECT_NE(r.err.find("a SysId log identifies the voltage model"), std::string::npos) << r.err;
-  }
-  r = testing::run_huygens(dir, "identify " + bad + " --input-delay -0.01 -o " + dir.file("out"));
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--input-delay -0.01 s must be in [0, 1)"), std::string::npos) << r.err;
-  r = testing::run_huygens(dir, "identify log.csv --robot " + wheels + " --input-delay 0.05 -o " + dir.file("out"));
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--input-delay is for SysId .json logs only"), std::string::npos) << r.err;
-  r = testing::run_huygens(dir, "identify log.csv -o " + dir.file("out"));
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--robot ROBOT.yaml is required for a CSV log"), std::string::npos) << r.err;
+  const auto rejects = [&](const std::string& args, const std::string& message) {
+    const RunResult bad_run = testing::run_huygens(dir, "identify " + args + " -o " + dir.file("out"));
+    EXPECT_EQ(bad_run.exit_code, 2) << args;
+    EXPECT_NE(bad_run.err.find(message), std::string::npos) << args << ": " << bad_run.err;
+  };
+  rejects(bad + " --reference " + wheels, "--reference needs robot.dynamics with model: voltage");
+  for (const char* model : {"unicycle", "wheels"})  // wheels is the CSV default, not silently dropped here
+    rejects(bad + " --model " + model, "a SysId log identifies the voltage model");
+  rejects(bad + " --input-delay -0.01", "--input-delay -0.01 s must be in [0, 1)");
+  rejects("log.csv --robot " + wheels + " --input-delay 0.05", "--input-delay is for SysId .json logs only");
+  rejects(bad + " --skip-onset 1", "--skip-onset 1 s must be in [0, 1)");
+  rejects("log.csv --robot " + wheels + " --skip-onset 0.1", "--skip-onset is for SysId .json logs only");
+  rejects("log.csv", "--robot ROBOT.yaml is required for a CSV log");
   EXPECT_FALSE(fs::exists(dir.file("out")));
 }
 

@@ -4,6 +4,7 @@
 // with SysId on kV and the track width, and beats SysId's gains on held-out step tests.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -99,6 +100,49 @@ TEST(SysIdLog, DelayedVoltsAreTheLoggedOnesShiftedWithZeroBefore) {
   EXPECT_EQ(delayed_volts(t, true, 0.012), (std::vector<double>{0, 0, 0, 0, -1, -2}));  // held: the last one at or before
 }
 
+TEST(SysIdLog, SkipOnsetDropsTheFirstSecondsAfterTheStepOfTheFastTestsOnly) {
+  const SysIdLog log = synthetic_linear_log(synthetic_truth(), 2e-5, 3);
+  const WheelLog all = sysid_wheel_log(log, {0, 1, 2, 3}), cut = sysid_wheel_log(log, {0, 1, 2, 3}, 0.0, 0.1);
+  const auto runs_all = all.runs(), runs_cut = cut.runs();
+  ASSERT_EQ(runs_all.size(), 4u);
+  ASSERT_EQ(runs_cut.size(), 4u);
+  for (int i = 0; i < 4; ++i) {
+    const SysIdTest& t = log.tests[i];
+    const std::size_t n_all = runs_all[i].second - runs_all[i].first, n_cut = runs_cut[i].second - runs_cut[i].first;
+    if (i < 2) {
+      EXPECT_EQ(n_cut, n_all) << t.name;  // the ramps are kept whole
+      continue;
+    }
+    const std::size_t onset = step_onset(t);
+    EXPECT_EQ(onset, 1u) << t.name;  // the synthetic steps start at the second sample
+    const std::size_t first = t.size() - n_cut;  // the first sample kept
+    EXPECT_GE(t.t_s[first], t.t_s[onset] + 0.1) << t.name;
+    EXPECT_LT(t.t_s[first - 1], t.t_s[onset] + 0.1) << t.name;
+    EXPECT_DOUBLE_EQ(cut.phi_left_rad[runs_cut[i].first], t.position_left_m[first] / log.wheel_radius_m()) << t.name;
+    EXPECT_DOUBLE_EQ(cut.tau_right_Nm[runs_cut[i].first], t.volts_right_V[first]) << t.name;
+  }
+  SysIdTest at_rest = log.tests[2];
+  std::fill(at_rest.volts_left_V.begin(), at_rest.volts_left_V.end(), 0.0);
+  std::fill(at_rest.volts_right_V.begin(), at_rest.volts_right_V.end(), 0.0);
+  EXPECT_EQ(step_onset(at_rest), at_rest.size());
+}
+
+TEST(SysIdFit, SkippingTheStepOnsetsStillRecoversTheSyntheticGains) {
+  // The tests then start in motion at a free state; the rest of each step (time constant kA/kV = 0.10-0.12 s,
+  // 100 ms left out) still pins kA.
+  const VoltageDynamics truth = synthetic_truth();
+  const SysIdLog log = synthetic_linear_log(truth, 2e-5, 3);
+  SysIdFitOptions o;
+  o.skip_onset_s = 0.1;
+  o.cross_validate = false;
+  const SysIdFitReport r = identify_sysid(log, o);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  const double want[6] = {truth.left.kA_Vs2pm, truth.left.kV_Vspm, truth.left.kS_V,
+                          truth.right.kA_Vs2pm, truth.right.kV_Vspm, truth.right.kS_V};
+  for (int i = 0; i < 6; ++i)  // within 1 % here
+    EXPECT_NEAR(r.fit.parameters[i].value, want[i], 0.02 * want[i]) << r.fit.parameters[i].name;
+}
+
 TEST(SysIdFit, RejectsBadOptionsNamingTheItem) {
   const SysIdLog log = synthetic_linear_log(synthetic_truth(), 2e-5, 3);
   auto message = [&](SysIdFitOptions o) {
@@ -111,6 +155,22 @@ TEST(SysIdFit, RejectsBadOptionsNamingTheItem) {
   EXPECT_NE(message(o).find("smoothing width 0"), std::string::npos);
   o = {}, o.input_delay_s = -0.1;
   EXPECT_NE(message(o).find("input delay -0.1"), std::string::npos);
+  o = {}, o.skip_onset_s = -0.1;
+  EXPECT_NE(message(o).find("skipped step onset -0.1"), std::string::npos);
+  o = {}, o.skip_onset_s = 1.0;
+  EXPECT_NE(message(o).find("must be in [0, 1)"), std::string::npos);
+  SysIdLog short_steps = log;  // steps of 1 s: skipping 0.6 s would leave 0.4 s
+  for (int i = 2; i < 4; ++i) {
+    SysIdTest& t = short_steps.tests[i];
+    const std::size_t n = 201;
+    for (auto* v : {&t.t_s, &t.volts_left_V, &t.volts_right_V, &t.position_left_m, &t.position_right_m,
+                    &t.speed_left_mps, &t.speed_right_mps, &t.heading_rad})
+      v->resize(n);
+  }
+  o = {}, o.skip_onset_s = 0.6;
+  const SysIdFitReport r = identify_sysid(short_steps, o);
+  EXPECT_EQ(r.status.code, StatusCode::kBadInput);
+  EXPECT_NE(r.status.message.find("test 'fast-forward' keeps less than 0.5"), std::string::npos) << r.status.message;
   o = {}, o.held_out_tests = {4};
   EXPECT_NE(message(o).find("held-out test 4 must be 0 to 3"), std::string::npos);
   o = {}, o.reference = synthetic_truth(), o.reference->left.kA_Vs2pm = -1.0;
@@ -168,6 +228,30 @@ TEST(SysIdReal, Frc5409LinearAgreesWithSysIdOnKvAndBeatsItsGainsOnHeldOutSteps) 
   for (const SysIdTestSimulation& s : r.tests)  // each step test simulated with the fit that did not see it
     EXPECT_LT(s.nrmse_position_held_out, s.nrmse_position_reference) << s.test;
   EXPECT_GT(r.logged_speed_lag_s, 0.02);  // TalonFX velocity: tens of ms behind the positions
+}
+
+TEST(SysIdReal, Frc8744SkippingTheStepOnsetsBeatsSysIdsGainsOnHeldOutSteps) {
+  // With the whole steps our held-out step positions are worse than SysId's gains here (0.057/0.058 vs
+  // 0.033/0.036, docs/real_logs.md); leaving the first 100 ms after each step out of the fit (the voltage spikes and
+  // the wheels' jump) makes them better, still simulated from rest through the whole test, and kA comes within
+  // 10 % of SysId's.
+  const std::string path = real("frc8744-2023-tank/sysid_data20231028-160422.json");
+  REAL_LOG_OR_SKIP(path);
+  SysIdLog log;
+  ASSERT_TRUE(read_sysid_log(path, &log).ok());
+  SysIdFitOptions o;
+  o.reference = synthetic_truth();
+  o.reference->left = o.reference->right = {0.10884, 1.0835, 0.13958};  // the team's constants (README of the folder)
+  o.held_out_tests = {2, 3};
+  o.skip_onset_s = 0.1;
+  const SysIdFitReport r = identify_sysid(log, o);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  for (int side = 0; side < 2; ++side) EXPECT_NEAR(r.fit.parameters[3 * side].value, 0.13958, 0.1 * 0.13958);
+  ASSERT_EQ(r.tests.size(), 2u);
+  for (const SysIdTestSimulation& s : r.tests) {
+    EXPECT_TRUE(s.held_out_converged) << s.test;
+    EXPECT_LT(s.nrmse_position_held_out, s.nrmse_position_reference) << s.test;
+  }
 }
 
 TEST(SysIdReal, Frc5409AngularTrackWidthMatchesSysId) {

@@ -51,6 +51,7 @@ struct IdentifyCommandOptions {
   std::string robot;               ///< geometry (its dynamics, if any, are not used); optional for a SysId .json log
   std::string reference;           ///< SysId .json log only: a robot file (model: voltage) simulated beside ours
   double input_delay_s = 0.0;      ///< SysId .json log only: dead time of the voltages for our model [s]
+  double skip_onset_s = 0.0;       ///< SysId .json log only: the fit leaves out this long after each step [s]
   std::string out_dir;
   std::string model;  ///< --model; empty: wheels for a CSV log, voltage for a SysId log
   double counts_per_rev = 0.0;     ///< needed for ticks_* columns; sets the encoder resolution q when > 0

@@ -28,10 +28,16 @@ struct SysIdFitOptions {
   /// Dead time between the logged voltage and the motor [s], >= 0: our model (fit and simulations) sees the
   /// voltage logged input_delay_s earlier. 0: none, as SysId assumes (docs/real_logs.md, "Dead time").
   double input_delay_s = 0.0;
+  /// The fits leave out the first skip_onset_s [s] after the step of each fast test, in [0, 1): those tests then
+  /// start in motion, at a free state (sysid_wheel_log). The held-out simulations still run from rest through the
+  /// whole test. 0: none. It isolates the step onset, where the 2022 logs' commanded voltage leads the motion
+  /// (docs/real_logs.md, "Where we differ, and why").
+  double skip_onset_s = 0.0;
   int max_iterations = 100;
   double time_budget_s = 30.0;
 
-  /// Width > 0, substeps >= 1, delay in [0, 1) s, held-out indices in 0..3, the reference valid; else names it.
+  /// Width > 0, substeps >= 1, delay and skip in [0, 1) s, held-out indices in 0..3, the reference valid; else names
+  /// it.
   bool IsValid(std::string* error) const;
 };
 

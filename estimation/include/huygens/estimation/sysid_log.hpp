@@ -56,7 +56,15 @@ Status parse_sysid_log(const std::string& text, const std::string& source, SysId
 /// angles phi = position / r [rad], inputs = volts, a run start at each test, resolution from position_resolution_m.
 /// `input_delay_s` > 0 delays the voltages: the input at t is the logged voltage at t - delay (0 V before the test's
 /// first sample), a dead time between the logged command and the motor (docs/real_logs.md).
-WheelLog sysid_wheel_log(const SysIdLog& log, const std::vector<int>& which, double input_delay_s = 0.0);
+/// `skip_onset_s` > 0 drops the first skip_onset_s seconds after the step of each fast test (from its first sample
+/// with a non-zero logged voltage): that test then starts in motion, and the fit's first shooting segment there
+/// begins at a free state (docs/real_logs.md, "Where we differ, and why"). A fast test that ends before (or never
+/// steps) is left out; identify_sysid() rejects that case first.
+WheelLog sysid_wheel_log(const SysIdLog& log, const std::vector<int>& which, double input_delay_s = 0.0,
+                         double skip_onset_s = 0.0);
+
+/// The first sample of `test` with a non-zero logged voltage on either side (test.size() if none).
+std::size_t step_onset(const SysIdTest& test);
 
 /// The logged voltages of `test` delayed by `delay_s` (as in sysid_wheel_log); `right` picks the side.
 std::vector<double> delayed_volts(const SysIdTest& test, bool right, double delay_s);
