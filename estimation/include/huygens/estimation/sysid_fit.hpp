@@ -30,14 +30,14 @@ struct SysIdFitOptions {
   double input_delay_s = 0.0;
   /// The fits leave out the first skip_onset_s [s] after the step of each fast test, in [0, 1): those tests then
   /// start in motion, at a free state (sysid_wheel_log). The held-out simulations still run from rest through the
-  /// whole test. 0: none. It isolates the step onset, where the 2022 logs' commanded voltage leads the motion
-  /// (docs/real_logs.md, "Where we differ, and why").
+  /// whole test. 0: none. An experiment on the step onsets (the 2022 logs' command lead, the 2023 logs' voltage
+  /// spikes): it helps the 2023 logs and breaks the 5409 fits (docs/real_logs.md, "Where we differ, and why").
   double skip_onset_s = 0.0;
   int max_iterations = 100;
   double time_budget_s = 30.0;
 
-  /// Width > 0, substeps >= 1, delay and skip in [0, 1) s, held-out indices in 0..3, the reference valid; else names
-  /// it.
+  /// Width > 0, substeps >= 1, delay and skip in [0, 1) s, held-out indices in 0..3, a valid reference; else
+  /// names the first bad one.
   bool IsValid(std::string* error) const;
 };
 
