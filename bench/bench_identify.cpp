@@ -6,18 +6,22 @@
 //   build-f/bench/bench_identify --explore 20                (the 1024 counts/rev variants of issue 9 (b))
 //   build-f/bench/bench_identify --segment-rule 20           (the automatic segment length on those logs)
 //   build-f/bench/bench_identify --sysid-lag                 (SysId's kA against the lag of the logged speed)
+//   build-f/bench/bench_identify --sysid-pipeline FILE.json [--window A:B] [--delay D] [--duration S]   (SysId's gains, variants)
+//   build-f/bench/bench_identify --sysid-synthetic           (SysId's kA and ours on two-part synthetic plants)
 #include <benchmark/benchmark.h>
 
-#include <Eigen/Dense>
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
+#include <utility>
 
 #include <filesystem>
 
 #include "huygens/estimation/sysid_fit.hpp"
+#include "huygens/estimation/sysid_pipeline.hpp"
 #include "support/identify_cases.hpp"
 #include "support/sysid_cases.hpp"
 
@@ -193,68 +197,123 @@ void segment_rule(int seeds) {
     }
 }
 
-/// SysId's regression (../shared/data/real/README.md, steps 1-5, one side, the dynamic tests' end not trimmed):
-/// a = alpha v + beta V + gamma sgn(v) by OLS with a the central difference of the logged speed; kA = 1 / beta.
-std::array<double, 3> sysid_style_ols(const SysIdLog& log) {
-  auto noise_floor = [](const std::vector<double>& v) {  // RMS of v minus its 9-sample moving average
-    double se = 0.0;
-    int n = 0;
-    for (std::size_t k = 4; k + 4 < v.size(); ++k, ++n) {
-      double m = 0.0;
-      for (std::size_t j = k - 4; j <= k + 4; ++j) m += v[j] / 9.0;
-      se += (v[k] - m) * (v[k] - m);
-    }
-    return std::sqrt(se / std::max(1, n));
-  };
-  const double floor = std::min(noise_floor(log.tests[0].speed_left_mps), noise_floor(log.tests[1].speed_left_mps));
-  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d aty = Eigen::Vector3d::Zero();
-  for (int i = 0; i < 4; ++i) {
-    const SysIdTest& t = log.tests[i];
-    std::vector<std::size_t> keep;
-    for (std::size_t k = 0; k < t.size(); ++k)
-      if (t.volts_left_V[k] != 0.0 && std::abs(t.speed_left_mps[k]) >= floor) keep.push_back(k);
-    if (keep.size() < 3) continue;
-    const double dt = (t.t_s[keep.back()] - t.t_s[keep.front()]) / static_cast<double>(keep.size() - 1);
-    std::vector<double> a(keep.size(), 0.0);
-    for (std::size_t j = 1; j + 1 < keep.size(); ++j)
-      a[j] = (t.speed_left_mps[keep[j + 1]] - t.speed_left_mps[keep[j - 1]]) / (2.0 * dt);
-    std::size_t first = 0;
-    if (i >= 2)
-      for (std::size_t j = 0; j < a.size(); ++j)
-        if (std::abs(a[j]) > std::abs(a[first])) first = j;
-    for (std::size_t j = first; j < keep.size(); ++j) {
-      const double v = t.speed_left_mps[keep[j]];
-      const Eigen::Vector3d x(v, std::copysign(std::abs(t.volts_left_V[keep[j]]), v), v > 0 ? 1.0 : -1.0);
-      ata += x * x.transpose(), aty += x * a[j];
-    }
-  }
-  const Eigen::Vector3d c = ata.ldlt().solve(aty);
-  return {-c(2) / c(1), -c(0) / c(1), 1.0 / c(1)};  // kS, kV, kA
-}
-
 /// Issue 10: SysId's kA with the logged speed lagged like a TalonFX's (a trailing moving average over
-/// `window_s`, delay window / 2), on the synthetic log of tests/support/sysid_cases.hpp (truth kA = 0.30):
+/// `window_s`, delay window / 2), on the synthetic log of tests/support/sysid_cases.hpp with both sides given the
+/// left truth (SysId fits one set of gains to both sides), through SysId's pipeline (sysid_pipeline.hpp):
 /// `--sysid-lag` (docs/real_logs.md). Our fit uses the positions only, which the lag does not touch.
 void sysid_lag() {
-  const VoltageDynamics truth = testing::synthetic_truth();
-  std::printf("| logged speed | SysId-style kS | kV | kA | truth kS, kV, kA (left) |\n|---|---|---|---|---|\n");
+  VoltageDynamics truth = testing::synthetic_truth();
+  truth.right = truth.left;
+  std::printf("| logged speed | SysId's pipeline: kS | kV | kA | truth kS, kV, kA |\n|---|---|---|---|---|\n");
   for (double window : {0.0, 0.01, 0.05, 0.1}) {
     SysIdLog log = testing::synthetic_linear_log(truth, 2e-5, 3);
-    for (SysIdTest& t : log.tests) {
-      const std::vector<double> v = t.speed_left_mps;
-      for (std::size_t k = 0; k < t.size(); ++k) {
-        double sum = 0.0;
-        int n = 0;
-        for (std::size_t j = k + 1; j-- > 0 && t.t_s[k] - t.t_s[j] <= window;) sum += v[j], ++n;
-        t.speed_left_mps[k] = sum / n;
+    for (SysIdTest& t : log.tests)
+      for (std::vector<double>* speed : {&t.speed_left_mps, &t.speed_right_mps}) {
+        const std::vector<double> v = *speed;
+        for (std::size_t k = 0; k < t.size(); ++k) {
+          double sum = 0.0;
+          int n = 0;
+          for (std::size_t j = k + 1; j-- > 0 && t.t_s[k] - t.t_s[j] <= window;) sum += v[j], ++n;
+          (*speed)[k] = sum / n;
+        }
       }
-    }
-    const std::array<double, 3> k = sysid_style_ols(log);
+    const SysIdPipelineResult k = sysid_pipeline(log);
     std::printf("| %s | %.4f | %.4f | %.4f | %.2f, %.2f, %.2f |\n",
                 window > 0 ? (std::to_string(static_cast<int>(1000 * window)) + " ms moving average").c_str() : "exact",
-                k[0], k[1], k[2], truth.left.kS_V, truth.left.kV_Vspm, truth.left.kA_Vs2pm);
+                k.kS_V, k.kV_Vspm, k.kA_Vs2pm, truth.left.kS_V, truth.left.kV_Vspm, truth.left.kA_Vs2pm);
   }
+}
+
+/// `--sysid-pipeline FILE [--window A:B] [--delay D] [--duration S]`: SysId's gains from a SysId JSON log through
+/// sysid_pipeline.hpp, with its window variants (docs/real_logs.md item 6); one line.
+int sysid_pipeline_command(int argc, char** argv) {
+  auto usage = [](const std::string& why) {
+    std::fprintf(stderr, "bench_identify --sysid-pipeline: %s (usage: --sysid-pipeline FILE.json [--window A:B] [--delay D] [--duration S])\n",
+                 why.c_str());
+    return 2;
+  };
+  auto number = [](const std::string& text, double* out) {
+    char* end = nullptr;
+    *out = std::strtod(text.c_str(), &end);
+    return !text.empty() && end == text.c_str() + text.size() && std::isfinite(*out);
+  };
+  if (argc < 3) return usage("a SysId JSON file is needed");
+  const std::string path = argv[2];
+  SysIdPipelineOptions o;
+  for (int i = 3; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg != "--window" && arg != "--delay" && arg != "--duration") return usage("unknown argument '" + arg + "'");
+    if (i + 1 >= argc) return usage(arg + " needs a value");
+    const std::string value = argv[++i];
+    if (arg == "--delay") {
+      if (!number(value, &o.delay_s)) return usage("--delay '" + value + "' is not a number");
+    } else if (arg == "--duration") {
+      double d = 0.0;
+      if (!number(value, &d)) return usage("--duration '" + value + "' is not a number");
+      o.step_duration_s = d;
+    } else {
+      const std::size_t colon = value.find(':');
+      double lo = 0.0, hi = 0.0;
+      if (colon == std::string::npos || !number(value.substr(0, colon), &lo) || !number(value.substr(colon + 1), &hi))
+        return usage("--window '" + value + "' is not A:B (seconds after the step)");
+      o.window_s = std::make_pair(lo, hi);
+    }
+  }
+  if (std::string why; !o.IsValid(&why)) return usage(why);
+  SysIdLog log;
+  if (const Status s = read_sysid_log(path, &log); !s.ok()) return std::fprintf(stderr, "%s\n", s.message.c_str()), 2;
+  const SysIdPipelineResult r = sysid_pipeline(log, o);
+  if (!r.status.ok()) return std::fprintf(stderr, "%s: %s\n", path.c_str(), r.status.message.c_str()), 2;
+  std::string steps;
+  for (const SysIdPipelineStep& s : r.steps)
+    steps += (steps.empty() ? "" : ", ") + s.test.substr(5) + (s.right ? " right" : " left") + " from " +
+             std::to_string(static_cast<int>(std::lround(1000 * s.start_after_step_s))) + " ms";
+  std::printf("%s: SysId's pipeline kS %.4f V, kV %.4f V s/m, kA %.4f V s^2/m, R^2 %.3f; speed threshold %.4f m/s, "
+              "step duration %.2f s; %zu quasistatic + %zu dynamic samples; windows %s\n",
+              path.c_str(), r.kS_V, r.kV_Vspm, r.kA_Vs2pm, r.r_squared, r.speed_threshold_mps, r.step_duration_s,
+              r.quasistatic_samples, r.dynamic_samples, steps.c_str());
+  return 0;
+}
+
+/// `--sysid-synthetic`: SysId's pipeline and our fit (identify_sysid, the defaults of `huygens identify`) on the
+/// synthetic TalonFX-like logs of tests/support/sysid_cases.hpp: a first-order and a two-part plant, each with and
+/// without a 60 ms command lead (docs/real_logs.md item 6).
+void sysid_synthetic() {
+  struct Case {
+    const char* name;
+    testing::TwoPartPlant plant;
+  };
+  testing::TwoPartPlant first, two;
+  two.tau_fast_s = 0.05, two.tau_slow_s = 0.4, two.fast_share = 0.8;
+  testing::TwoPartPlant first_lead = first, two_lead = two;
+  first_lead.lead_s = two_lead.lead_s = 0.06;
+  const Case cases[] = {{"first order, kA 0.30", first},
+                        {"the same, motion 60 ms after the command", first_lead},
+                        {"two parts: 80 % with 0.05 s, 20 % with 0.4 s", two},
+                        {"two parts, motion 60 ms after the command", two_lead}};
+  std::printf("| plant | SysId's pipeline: kA | ours: kA | ours: held-out fast-forward position NRMSE |\n|---|---|---|---|\n");
+  for (const Case& c : cases) {
+    const SysIdLog log = testing::synthetic_talonfx_log(c.plant);
+    const SysIdPipelineResult s = sysid_pipeline(log);
+    auto ours = [&log](double delay) {
+      SysIdFitOptions o;
+      o.input_delay_s = delay;
+      const SysIdFitReport r = identify_sysid(log, o);
+      return std::make_pair(r.fit.parameters[0].value, r.tests[2].nrmse_position_held_out);  // left kA, fast-forward
+    };
+    const auto [ka, nrmse] = ours(0.0);
+    if (c.plant.lead_s > 0.0) {
+      const auto [ka_d, nrmse_d] = ours(c.plant.lead_s);
+      std::printf("| %s | %.3f | %.3f (%.3f with `--input-delay %g`) | %.3f (%.3f) |\n", c.name, s.kA_Vs2pm, ka, ka_d,
+                  c.plant.lead_s, nrmse, nrmse_d);
+    } else {
+      std::printf("| %s | %.3f | %.3f | %.3f |\n", c.name, s.kA_Vs2pm, ka, nrmse);
+    }
+  }
+  SysIdPipelineOptions later;
+  later.delay_s = 0.005;
+  std::printf("\nFirst order, SysId's window started one sample (5 ms) after its cut: kA %.4f\n",
+              sysid_pipeline(testing::synthetic_talonfx_log(first), later).kA_Vs2pm);
 }
 
 }  // namespace
@@ -266,6 +325,11 @@ int main(int argc, char** argv) {
     for (const huygens::RobotDynamics& d : {huygens::testing::wheel_robot(), huygens::testing::unicycle_robot()})
       for (double counts : {4096.0, 1024.0})
         for (bool oe : {true, false}) huygens::campaign(d, counts, oe, seeds);
+    return 0;
+  }
+  if (argc >= 2 && std::strcmp(argv[1], "--sysid-pipeline") == 0) return huygens::sysid_pipeline_command(argc, argv);
+  if (argc >= 2 && std::strcmp(argv[1], "--sysid-synthetic") == 0) {
+    huygens::sysid_synthetic();
     return 0;
   }
   if (argc >= 2 && std::strcmp(argv[1], "--sysid-lag") == 0) {
