@@ -8,6 +8,7 @@
 
 #include "huygens/cli/output.hpp"
 #include "huygens/estimation/sysid_fit.hpp"
+#include "huygens/estimation/sysid_pipeline.hpp"
 #include "identify_run.hpp"
 #include "plot_blocks.hpp"
 #include "scenario_robot.hpp"
@@ -26,6 +27,7 @@ struct SysIdRun {
   std::optional<RobotSpec> reference;  ///< --reference (model: voltage)
   SysIdFitOptions options;
   SysIdFitReport report;
+  std::optional<SysIdPipelineResult> sysid;  ///< SysId's own regression on the log (linear logs)
 };
 
 Status resolve(const IdentifyCommandOptions& c, SysIdRun* run) {
@@ -117,6 +119,12 @@ std::string report_json(const SysIdRun& run) {
                         {"per_test_m", {number(t.per_test_m[0]), number(t.per_test_m[1]), number(t.per_test_m[2]), number(t.per_test_m[3])}},
                         {"sysid_formula_m", number(t.sysid_formula_m)}};
   }
+  if (run.sysid) {
+    const SysIdPipelineResult& p = *run.sysid;
+    j["sysid_pipeline"] = p.status.ok() ? Json{{"kS_V", number(p.kS_V)}, {"kV_Vspm", number(p.kV_Vspm)},
+                                               {"kA_Vs2pm", number(p.kA_Vs2pm)}, {"r_squared", number(p.r_squared)}}
+                                        : Json{{"error", p.status.message}};
+  }
   j["logged_speed_lag_s"] = number(r.logged_speed_lag_s);
   Json tests = Json::array();
   for (const SysIdTestSimulation& s : r.tests) tests.push_back(test_json(s, run.reference.has_value()));
@@ -196,6 +204,7 @@ int run_identify_sysid(const IdentifyCommandOptions& options, std::ostream& out,
   if (options.progress) err << "identify: fitting the voltage model to " << options.log_csv << " (5 fits)...\n";
   run.report = identify_sysid(run.log, run.options);
   if (run.report.status.code == StatusCode::kBadInput) return fail(run.report.status);
+  if (!run.log.angular) run.sysid = sysid_pipeline(run.log);
   OutputDir dir(options.out_dir);
   for (const char* name : {"robot.yaml", "identify.png", "identify.svg"}) dir.supersede(name);  // unless rewritten
   std::string track_note;
@@ -224,6 +233,9 @@ int run_identify_sysid(const IdentifyCommandOptions& options, std::ostream& out,
   if (const std::string flagged = not_identifiable_keys(run.report.fit); !flagged.empty()) {
     out << "; not identifiable: " << flagged;
   }
+  if (run.sysid && run.sysid->status.ok())
+    out << "\nidentify: SysId's pipeline on this log (both sides): kS " << run.sysid->kS_V << " V, kV "
+        << run.sysid->kV_Vspm << " V s/m, kA " << run.sysid->kA_Vs2pm << " V s^2/m";
   out << "\nidentify: wrote " << options.out_dir << "/{" << (run.report.status.ok() ? "robot.yaml, " : "")
       << "report.json" << (options.plot ? ", identify.png, identify.svg}" : "}") << "\n";
   if (!run.report.status.ok()) return fail(Status{run.report.status.code, run.report.status.message + " (report.json written, no robot.yaml)"});

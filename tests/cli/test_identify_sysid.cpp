@@ -83,6 +83,11 @@ TEST(IdentifySysIdCli, RealLinearLogWritesAVoltageRobotTheSimulatorDrives) {
   EXPECT_EQ(j["held_out_tests"].size(), 4u);
   EXPECT_TRUE(j["held_out_tests"][2].contains("nrmse_position_reference"));
   EXPECT_DOUBLE_EQ(j["reference"]["parameters"]["kV_left"].get<double>(), 2.2496);
+  // SysId's own regression re-run on the file (sysid_pipeline.hpp): on this log it does not give back the published
+  // kA 0.346, but 0.2733 (docs/real_logs.md item 6); kS 0.1207, kV 2.2540.
+  EXPECT_NEAR(j["sysid_pipeline"]["kA_Vs2pm"].get<double>(), 0.2733, 1e-4);
+  EXPECT_NEAR(j["sysid_pipeline"]["kV_Vspm"].get<double>(), 2.2540, 1e-4);
+  EXPECT_NE(r.out.find("identify: SysId's pipeline on this log (both sides): kS 0.12"), std::string::npos) << r.out;
   const RobotFileResult robot = load_robot_file(out + "/robot.yaml");
   ASSERT_TRUE(robot.status.ok()) << robot.status.message;
   ASSERT_EQ(robot.robot.dynamics->model, DynamicsModel::kVoltage);
