@@ -8,6 +8,7 @@
 
 #include "huygens/cli/output.hpp"
 #include "huygens/estimation/sysid_fit.hpp"
+#include "huygens/estimation/sysid_pipeline.hpp"
 #include "identify_run.hpp"
 #include "plot_blocks.hpp"
 #include "scenario_robot.hpp"
@@ -26,6 +27,7 @@ struct SysIdRun {
   std::optional<RobotSpec> reference;  ///< --reference (model: voltage)
   SysIdFitOptions options;
   SysIdFitReport report;
+  std::optional<SysIdPipelineResult> sysid;  ///< SysId's own regression on the log (linear logs)
 };
 
 Status resolve(const IdentifyCommandOptions& c, SysIdRun* run) {
@@ -40,6 +42,9 @@ Status resolve(const IdentifyCommandOptions& c, SysIdRun* run) {
   if (!(c.input_delay_s >= 0.0 && c.input_delay_s < 1.0))
     return Status::BadInput("identify: --input-delay " + format_csv_number(c.input_delay_s) + " s must be in [0, 1)");
   run->options.input_delay_s = c.input_delay_s;
+  if (!(c.skip_onset_s >= 0.0 && c.skip_onset_s < 1.0))
+    return Status::BadInput("identify: --skip-onset " + format_csv_number(c.skip_onset_s) + " s must be in [0, 1)");
+  run->options.skip_onset_s = c.skip_onset_s;
   if (c.segment_length_s > 0.0) run->options.segment_length_s = c.segment_length_s;  // 0: the SysId fit's default
   run->options.max_iterations = c.max_iterations;
   run->options.time_budget_s = c.time_budget_s;
@@ -114,6 +119,12 @@ std::string report_json(const SysIdRun& run) {
                         {"per_test_m", {number(t.per_test_m[0]), number(t.per_test_m[1]), number(t.per_test_m[2]), number(t.per_test_m[3])}},
                         {"sysid_formula_m", number(t.sysid_formula_m)}};
   }
+  if (run.sysid) {
+    const SysIdPipelineResult& p = *run.sysid;
+    j["sysid_pipeline"] = p.status.ok() ? Json{{"kS_V", number(p.kS_V)}, {"kV_Vspm", number(p.kV_Vspm)},
+                                               {"kA_Vs2pm", number(p.kA_Vs2pm)}, {"r_squared", number(p.r_squared)}}
+                                        : Json{{"error", p.status.message}};
+  }
   j["logged_speed_lag_s"] = number(r.logged_speed_lag_s);
   Json tests = Json::array();
   for (const SysIdTestSimulation& s : r.tests) tests.push_back(test_json(s, run.reference.has_value()));
@@ -128,7 +139,7 @@ std::string report_json(const SysIdRun& run) {
   j["solver"] = {{"iterations", s.iterations}, {"time_s", number(s.time_s)}, {"termination", s.termination},
                  {"converged", s.converged}, {"segments", s.num_segments}};
   j["used"] = {{"coulomb_width_mps", run.options.coulomb_width_mps}, {"substeps", run.options.substeps},
-               {"input_delay_s", run.options.input_delay_s},
+               {"input_delay_s", run.options.input_delay_s}, {"skip_onset_s", run.options.skip_onset_s},
                {"segment_length_s", run.options.segment_length_s}};
   return summary::dump(j);
 }
@@ -193,6 +204,7 @@ int run_identify_sysid(const IdentifyCommandOptions& options, std::ostream& out,
   if (options.progress) err << "identify: fitting the voltage model to " << options.log_csv << " (5 fits)...\n";
   run.report = identify_sysid(run.log, run.options);
   if (run.report.status.code == StatusCode::kBadInput) return fail(run.report.status);
+  if (!run.log.angular) run.sysid = sysid_pipeline(run.log);
   OutputDir dir(options.out_dir);
   for (const char* name : {"robot.yaml", "identify.png", "identify.svg"}) dir.supersede(name);  // unless rewritten
   std::string track_note;
@@ -221,6 +233,9 @@ int run_identify_sysid(const IdentifyCommandOptions& options, std::ostream& out,
   if (const std::string flagged = not_identifiable_keys(run.report.fit); !flagged.empty()) {
     out << "; not identifiable: " << flagged;
   }
+  if (run.sysid && run.sysid->status.ok())
+    out << "\nidentify: SysId's pipeline on this log (both sides): kS " << run.sysid->kS_V << " V, kV "
+        << run.sysid->kV_Vspm << " V s/m, kA " << run.sysid->kA_Vs2pm << " V s^2/m";
   out << "\nidentify: wrote " << options.out_dir << "/{" << (run.report.status.ok() ? "robot.yaml, " : "")
       << "report.json" << (options.plot ? ", identify.png, identify.svg}" : "}") << "\n";
   if (!run.report.status.ok()) return fail(Status{run.report.status.code, run.report.status.message + " (report.json written, no robot.yaml)"});
