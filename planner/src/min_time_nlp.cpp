@@ -120,10 +120,10 @@ MinTimeNlp::MinTimeNlp(MinTimeNlpData data) : data_(std::move(data)) {
       w_.push_back(gauss::kWeights[j] / data_.panels);
     }
   }
-  const int m = data_.subpoints;
+  const int m = data_.subpoints;  // the key space: k (m + 1) + j for every m_k <= m
   for (const ClearanceRow& row : data_.rows) {
     const int j = row.sub + row.end;
-    if (j > 0 && j < m) sub_points_.push_back(row.interval * (m + 1) + j);
+    if (j > 0 && j < subpoints_of(data_, row.interval)) sub_points_.push_back(row.interval * (m + 1) + j);
   }
   std::sort(sub_points_.begin(), sub_points_.end());
   sub_points_.erase(std::unique(sub_points_.begin(), sub_points_.end()), sub_points_.end());
@@ -141,7 +141,7 @@ std::vector<SubPointIntegral> MinTimeNlp::sub_point_integrals(const double* x, i
     double q[kQCount];
     q_values(x, k, q);
     SubPointIntegral& p = out[i];
-    pose_integral(q, static_cast<double>(N) * m / j, c_, w_, order, &p.s, p.ds, p.dds);
+    pose_integral(q, static_cast<double>(N) * subpoints_of(data_, k) / j, c_, w_, order, &p.s, p.ds, p.dds);
   }
   return out;
 }
@@ -336,7 +336,7 @@ void MinTimeNlp::hessian_values(const double* x, double /*sigma_f*/, const doubl
 
 void MinTimeNlp::row_vars(const ClearanceRow& row, int vars[kRowVars]) const {
   const int k = row.interval, j = row.sub + row.end;
-  const int base = j == data_.subpoints ? k + 1 : k;
+  const int base = j == subpoints_of(data_, k) ? k + 1 : k;
   int idx[kQCount];
   q_vars(k, idx);
   vars[0] = var_index(base, kX);
@@ -351,13 +351,14 @@ double MinTimeNlp::row_terms(const ClearanceRow& row, const double* x, const std
   // as the defects) and S_kj = (h / m) ((1 - c) v_k + c v_{k+1}), c = (sub + 1/2) / m, the arc length of
   // sub-interval `sub` (v is linear in time). Every point of that sub-interval is within S_kj / 2 of arc length of
   // one of its two ends and d is 1-Lipschitz, so rows for both ends keep the whole sub-interval at d >= required.
-  const int N = data_.intervals, m = data_.subpoints, k = row.interval, j = row.sub + row.end;
+  const int N = data_.intervals, k = row.interval, j = row.sub + row.end, m = subpoints_of(data_, k);
+  const int key_m = data_.subpoints;  // the cache's key space
   row_vars(row, vars);
   double q[kQCount];
   q_values(x, k, q);
   static const SubPointIntegral kNode{};  // j = 0 and j = m: the node itself
   const SubPointIntegral& sp =
-      j > 0 && j < m ? integrals[static_cast<std::size_t>(sub_point_slot_[static_cast<std::size_t>(k * (m + 1) + j)])]
+      j > 0 && j < m ? integrals[static_cast<std::size_t>(sub_point_slot_[static_cast<std::size_t>(k * (key_m + 1) + j)])]
                      : kNode;
   const cplx s = sp.s;
   const auto& ds = sp.ds;

@@ -43,7 +43,9 @@ struct MinTimeNlpData {
   Pose2 start, goal;
   double t_max_s = 0.0;                 ///< upper bound of T
   int panels = 1;                       ///< Gauss-Legendre panels per interval
-  int subpoints = 1;                    ///< m: clearance sub-intervals per interval
+  int subpoints = 1;                    ///< m: clearance sub-intervals per interval (the most, with the next)
+  /// m_k of each interval, 1 <= m_k <= subpoints; empty: `subpoints` on every interval.
+  std::vector<int> interval_subpoints;
   ObstacleMap map;                      ///< what the clearance rows refer to (a copy: the problem owns it)
   double required_m = 0.0;              ///< required distance + kClearanceSlack
   std::vector<ClearanceRow> rows;
@@ -57,6 +59,11 @@ struct SubPointIntegral {
   std::complex<double> ds[6];
   std::complex<double> dds[6][6];
 };
+
+/// m_k: the clearance sub-intervals of interval k.
+inline int subpoints_of(const MinTimeNlpData& data, int k) {
+  return data.interval_subpoints.empty() ? data.subpoints : data.interval_subpoints[static_cast<std::size_t>(k)];
+}
 
 class MinTimeNlp : public solvers::NlpProblem {
  public:

@@ -13,7 +13,8 @@
 //              (exact), (x, y)_{k+1} = (x, y)_k + int_0^h v e^{i theta} (unicycle_interval.hpp: composite
 //              Gauss-Legendre, panels chosen so that the proven error bound is <= kPoseQuadratureTol);
 //   clearance  for each interval k and each obstacle (or wall) within `obstacle_reach_m` of the reference
-//              trajectory there, the interval is cut into m = `clearance_subpoints` sub-intervals of equal duration
+//              trajectory there, the interval is cut into m_k sub-intervals of equal duration (m_k =
+//              `clearance_subpoints` where the warm start comes within 2 v_max h of an obstacle, else 1)
 //              h / m; at both ends p of each sub-interval j (positions from the same quadrature as the dynamics,
 //              with exact derivatives; the interval's end nodes for j = 0 and j = m):
 //                d(p) - S_kj / 2 >= required + kClearanceSlack,  S_kj = (h / m) ((1 - c) v_k + c v_{k+1}),
@@ -72,7 +73,8 @@ struct RefineOptions {
   /// (N = 60): 0.5 m gives the same 54 of 54 accepted refinements and the same mean gain as 1 m, in 24 % less time,
   /// with half the rows (docs/trajectory_optimisation.md).
   double obstacle_reach_m = 0.5;
-  /// m: clearance sub-intervals per interval (>= 1); the clearance margin wasted is at most S_k / (2 m). With a map
+  /// m: clearance sub-intervals per interval (>= 1) on the intervals where the warm start comes within 2 v_max h of
+  /// an obstacle, one elsewhere; the clearance margin wasted is at most S_k / (2 m) there. With a map
   /// and m > 1, a solve that does not give an accepted result within half the time budget is followed by one with
   /// m = 1 (margin S_k / 2) from the warm start, with the other half (RefineResult::clearance_subpoints,
   /// fallback_reason).
