@@ -27,8 +27,9 @@ constexpr double kRowMergeS = 1e-9;
 constexpr double kTightBudgetShare = 0.5;
 /// An interval gets the m clearance sub-intervals when a node of the warm start comes within this many interval
 /// lengths (v_max h) of an obstacle, else one. Measured at N = 100, m = 4 on the shipped maps: 2 gives the gains of
-/// m = 4 everywhere in 30 % less time; 1 loses up to 0.24 points (the refined path cuts closer than the warm start
-/// came) and leaves RefineMinTime.SubIntervalsWasteLessClearance's corridor at the m = 1 margin.
+/// m = 4 within 0.03 points in 30 % less time; 1 loses up to 0.24 points (the refined path cuts closer than the warm
+/// start came) and leaves RefineMinTime.SubIntervalsWasteLessClearance's corridor at the m = 1 margin; 4 makes
+/// map_circles at N = 200 fail again (docs/trajectory_optimisation.md).
 constexpr double kTightBandIntervals = 2.0;
 /// Resolution of the certified clearance check, relative to the duration.
 constexpr double kClearanceResolutionRel = 1e-9;
@@ -81,8 +82,8 @@ std::vector<double> initial_point(const Trajectory& warm, const Limits& L, int N
   return x;
 }
 
-/// Adds the (interval, sub-interval, end, obstacle) rows, m sub-intervals per interval, for every obstacle nearer
-/// than required + reach to a node of `x`.
+/// Adds the (interval, sub-interval, end, obstacle) rows, m_k sub-intervals on interval k (subpoints_of), for every
+/// obstacle nearer than required + reach to a node of `x`.
 void add_rows(const ObstacleMap& map, double required, double reach, const MinTimeNlpData& data,
               const std::vector<double>& x, std::set<std::tuple<int, int, int, int>>* rows) {
   const int N = data.intervals;
