@@ -4,6 +4,11 @@ function(huygens_target_options target)
   if(HUYGENS_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+    # Eigen stops trusting glibc's 16-byte malloc alignment under __SANITIZE_ADDRESS__ and switches to its own
+    # offset allocation, while Debian's static libceres.a (built without ASan) frees with plain free(): Eigen
+    # objects that cross into Ceres (its covariance SVD) were then freed at the wrong address. Restore the assumption
+    # both sides share; ASan's malloc is 16-byte aligned on x86-64 too.
+    target_compile_definitions(${target} PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
   endif()
 endfunction()
 
