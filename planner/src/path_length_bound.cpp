@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "route_geometry.hpp"
+
 namespace huygens {
 namespace {
 
@@ -39,12 +41,9 @@ struct Graph {
 };
 
 bool segment_free(const std::vector<Disc>& discs, const Point2& a, const Point2& b) {
-  const double ex = b.x_m - a.x_m, ey = b.y_m - a.y_m, e2 = ex * ex + ey * ey;
-  for (const Disc& d : discs) {
-    const double t = e2 > 0.0 ? std::clamp(((d.x - a.x_m) * ex + (d.y - a.y_m) * ey) / e2, 0.0, 1.0) : 0.0;
-    if (std::hypot(a.x_m + t * ex - d.x, a.y_m + t * ey - d.y) < d.r - kTouchTol) return false;
-  }
-  return true;
+  return std::none_of(discs.begin(), discs.end(), [&](const Disc& d) {
+    return route::point_segment_distance({d.x, d.y}, a, b) < d.r - kTouchTol;
+  });
 }
 
 Point2 on_disc(const Disc& d, double a) { return {d.x + d.r * std::cos(a), d.y + d.r * std::sin(a)}; }

@@ -13,6 +13,8 @@ constexpr int kFilletTries = 8;                  ///< fillet curvatures tried pe
 constexpr double kClearanceSeedStepM = 0.02;     ///< check_curve_clearance's first sampling step along s [m]
 constexpr double kClearanceResolutionM = 1e-6;   ///< ... and the shortest interval it bisects to [m]
 
+}  // namespace
+
 double point_segment_distance(const Point2& p, const Point2& a, const Point2& b) {
   const double ex = b.x_m - a.x_m, ey = b.y_m - a.y_m;
   const double len2 = ex * ex + ey * ey;
@@ -20,6 +22,8 @@ double point_segment_distance(const Point2& p, const Point2& a, const Point2& b)
   t = std::clamp(t, 0.0, 1.0);
   return std::hypot(p.x_m - (a.x_m + t * ex), p.y_m - (a.y_m + t * ey));
 }
+
+namespace {
 
 double cross(const Point2& o, const Point2& a, const Point2& b) {
   return (a.x_m - o.x_m) * (b.y_m - o.y_m) - (a.y_m - o.y_m) * (b.x_m - o.x_m);

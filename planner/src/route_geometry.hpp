@@ -12,6 +12,9 @@
 
 namespace huygens::route {
 
+/// Euclidean distance from p to the closed segment ab (to a when a = b).
+double point_segment_distance(const Point2& p, const Point2& a, const Point2& b);
+
 /// Smallest signed distance from the segment ab to every obstacle and wall, exact: a circle's is the distance from
 /// its centre to the segment minus its radius; a polygon's is the smallest distance between the segment and an edge,
 /// or <= 0 when the segment crosses an edge or lies inside; the walls' is the smaller at the two ends (the distance
