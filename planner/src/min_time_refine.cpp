@@ -187,13 +187,15 @@ MinTimeNlpData make_data(const Trajectory& warm_start, const Limits& limits, con
     // m sub-intervals where the warm start comes within kTightBandIntervals v_max h of an obstacle (4x the largest
     // end-node margin, S_k / 2 <= v_max h / 2); one elsewhere, where that margin costs nothing.
     const double band = required + kTightBandIntervals * limits.v_max_mps * T_ws / N;
+    std::vector<bool> tight(static_cast<std::size_t>(N + 1));  // per node of the warm start
+    for (int n = 0; n <= N; ++n) {
+      const Point2 p{data.x0[var_index(n, kX)], data.x0[var_index(n, kY)]};
+      tight[static_cast<std::size_t>(n)] = nearest_distance(clearance->map, p).distance_m < band;
+    }
     data.interval_subpoints.assign(static_cast<std::size_t>(N), 1);
     for (int k = 0; k < N; ++k) {
-      for (int e = 0; e < 2; ++e) {
-        const double x = data.x0[var_index(k + e, kX)], y = data.x0[var_index(k + e, kY)];
-        if (nearest_distance(clearance->map, {x, y}).distance_m < band) {
-          data.interval_subpoints[static_cast<std::size_t>(k)] = data.subpoints;
-        }
+      if (tight[static_cast<std::size_t>(k)] || tight[static_cast<std::size_t>(k + 1)]) {
+        data.interval_subpoints[static_cast<std::size_t>(k)] = data.subpoints;
       }
     }
     add_rows(clearance->map, required, options.obstacle_reach_m, data, data.x0, rows);
