@@ -103,6 +103,8 @@ SysIdPipelineResult sysid_pipeline(const SysIdLog& log, const SysIdPipelineOptio
         continue;
       }
       const std::vector<double> a = acceleration(s.t, s.v);  // step 3 on the whole step test
+      // This side's own step, not step_onset() (either side): SysId treats each side as its own series, and the
+      // measured voltages of the 2023 logs may leave 0 at different samples on the two sides.
       const auto onset = std::find_if(s.V.begin(), s.V.end(), [](double V) { return std::abs(V) > 0.0; });
       if (onset == s.V.end()) return fail(where + ": no step (the voltage is 0 throughout)");
       const double t_step = s.t[static_cast<std::size_t>(onset - s.V.begin())];
