@@ -73,8 +73,8 @@ std::string route_summary_line(const PlanRoute& route) {
   } else {
     os << "no exact solution";
   }
-  os << "; OMPL route " << r.stats.raw_length_m << " m, simplified "
-     << r.stats.route_length_m << " m";
+  os << "; OMPL route " << r.stats.raw_length_m << " m, simplified " << r.stats.simplified_length_m << " m";
+  if (r.stats.tangent_route) os << ", shortest among the circles " << r.stats.route_length_m << " m (the route)";
   if (std::isfinite(r.length_lower_bound_m) && !r.approximate) {
     os << " (no route to the goal is shorter than " << r.length_lower_bound_m << " m)";
   }
@@ -96,7 +96,8 @@ Json route_summary_json(const PlanRoute& route) {
                        {"seed", route.options.seed},
                        {"goal_bias", number(route.options.goal_bias)},
                        {"planning_margin_m", number(route.options.planning_margin_m)},
-                       {"fillets", route.options.fillets}}},
+                       {"fillets", route.options.fillets},
+                       {"tangent_route", route.options.tangent_route}}},
           {"iterations_run", st.iterations},
           {"time_budget_hit", st.time_budget_hit},
           {"first_solution_iteration", st.first_solution_iteration >= 0 ? Json(st.first_solution_iteration) : Json()},
@@ -116,6 +117,8 @@ Json route_summary_json(const PlanRoute& route) {
                                {"min_at_s_m", number(r.clearance.min_at)},
                                {"evaluations", r.clearance.evaluations}}},
           {"ompl_route_length_m", number(st.raw_length_m)},
+          {"simplified_length_m", number(st.simplified_length_m)},
+          {"tangent_route", st.tangent_route},
           {"route_length_m", number(st.route_length_m)},
           {"route_length_lower_bound_m", number(r.length_lower_bound_m)},
           {"fillets", fillets},

@@ -130,7 +130,7 @@ RoutePlannerOptions read_planner(const YAML::Node& root) {
   RoutePlannerOptions o;
   const YAML::Node node = root["planner"];
   if (!node) return o;
-  check_keys(node, {"name", "iterations", "time_budget", "seed"}, "planner", key_node(root, "planner"));
+  check_keys(node, {"name", "iterations", "time_budget", "seed", "tangent_route"}, "planner", key_node(root, "planner"));
   if (const YAML::Node name = node["name"]) {
     const std::string text = name.IsScalar() ? name.Scalar() : "";
     schema::Keys known(std::begin(kRoutePlannerNames), std::end(kRoutePlannerNames));
@@ -151,6 +151,14 @@ RoutePlannerOptions read_planner(const YAML::Node& root) {
   o.iterations = static_cast<int>(whole("iterations", 1, kMaxIterations, o.iterations));
   o.seed = static_cast<std::uint32_t>(whole("seed", 0, kMaxSeed, o.seed));
   o.time_budget_s = schema::read_positive(node, "time_budget", "planner", "s", o.time_budget_s);
+  if (const YAML::Node flag = node["tangent_route"]) {
+    const std::string text = flag.IsScalar() ? flag.Scalar() : "";
+    if (text != "true" && text != "false") {
+      fail(flag, "planner: tangent_route " + (text.empty() ? schema::kind_of(flag) : "'" + text + "'") +
+                     " must be true or false");
+    }
+    o.tangent_route = text == "true";
+  }
   return o;
 }
 

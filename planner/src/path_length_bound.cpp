@@ -25,7 +25,12 @@ struct Graph {
   std::vector<Point2> nodes;
   std::vector<int> disc;       ///< the disc a node lies on, -1 for the start and the goal
   std::vector<double> angle;   ///< its angle on that disc
-  std::vector<std::vector<std::pair<int, double>>> edges;
+  struct Edge {
+    int to;
+    double length;
+    double turn;  ///< an arc's signed angle from this node to `to` (counter-clockwise > 0); 0 for a segment
+  };
+  std::vector<std::vector<Edge>> edges;
 
   int add(const Point2& p, int d, double a) {
     nodes.push_back(p);
@@ -34,9 +39,9 @@ struct Graph {
     edges.emplace_back();
     return static_cast<int>(nodes.size()) - 1;
   }
-  void link(int a, int b, double w) {
-    edges[static_cast<std::size_t>(a)].push_back({b, w});
-    edges[static_cast<std::size_t>(b)].push_back({a, w});
+  void link(int a, int b, double w, double turn = 0.0) {
+    edges[static_cast<std::size_t>(a)].push_back({b, w, turn});
+    edges[static_cast<std::size_t>(b)].push_back({a, w, -turn});
   }
 };
 
@@ -108,18 +113,20 @@ void disc_tangents(const std::vector<Disc>& discs, std::size_t i, std::size_t j,
 
 }  // namespace
 
-PathLengthBound shortest_path_bound(const ObstacleMap& map, double required_m, const Point2& from, const Point2& to) {
-  PathLengthBound out;
+CirclePath shortest_path_among_circles(const ObstacleMap& map, double required_m, const Point2& from,
+                                       const Point2& to) {
+  CirclePath result;
+  PathLengthBound& out = result.bound;
   if (static_cast<int>(map.circles.size()) > kMaxBoundCircles) {
     out.skipped = true;
-    return out;
+    return result;
   }
   std::vector<Disc> discs;
   for (const CircleObstacle& c : map.circles) discs.push_back({c.x_m, c.y_m, c.radius_m + required_m});
   for (const Disc& d : discs) {
     if (std::hypot(from.x_m - d.x, from.y_m - d.y) < d.r - kTouchTol ||
         std::hypot(to.x_m - d.x, to.y_m - d.y) < d.r - kTouchTol) {
-      return out;
+      return result;
     }
   }
   Graph g;
@@ -143,10 +150,12 @@ PathLengthBound shortest_path_bound(const ObstacleMap& map, double required_m, c
       const auto& [a0, n0] = around[k];
       const auto& [a1, n1] = around[(k + 1) % around.size()];
       const double da = k + 1 < around.size() ? a1 - a0 : a1 - a0 + 2.0 * M_PI;
-      if (arc_free(discs, i, a0, da)) g.link(n0, n1, da * discs[i].r);
+      if (arc_free(discs, i, a0, da)) g.link(n0, n1, da * discs[i].r, da);
     }
   }
   std::vector<double> dist(g.nodes.size(), std::numeric_limits<double>::infinity());
+  std::vector<int> previous(g.nodes.size(), -1);
+  std::vector<double> previous_turn(g.nodes.size(), 0.0);  // of the edge that reached the node
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
   dist[static_cast<std::size_t>(s)] = 0.0;
@@ -155,17 +164,33 @@ PathLengthBound shortest_path_bound(const ObstacleMap& map, double required_m, c
     const auto [d, u] = queue.top();
     queue.pop();
     if (d > dist[static_cast<std::size_t>(u)]) continue;
-    for (const auto& [v, w] : g.edges[static_cast<std::size_t>(u)]) {
-      if (d + w < dist[static_cast<std::size_t>(v)]) {
-        dist[static_cast<std::size_t>(v)] = d + w;
-        queue.push({d + w, v});
+    for (const Graph::Edge& e : g.edges[static_cast<std::size_t>(u)]) {
+      const auto v = static_cast<std::size_t>(e.to);
+      if (d + e.length < dist[v]) {
+        dist[v] = d + e.length;
+        previous[v] = u;
+        previous_turn[v] = e.turn;
+        queue.push({dist[v], e.to});
       }
     }
   }
   out.graph_nodes = static_cast<int>(g.nodes.size());
   out.reachable = std::isfinite(dist[static_cast<std::size_t>(t)]);
   out.length_m = dist[static_cast<std::size_t>(t)];
-  return out;
+  if (!out.reachable) return result;
+  for (int n = t; n >= 0; n = previous[static_cast<std::size_t>(n)]) {
+    const auto k = static_cast<std::size_t>(n);
+    result.nodes.push_back({g.nodes[k], g.disc[k], g.angle[k], previous_turn[k]});  // the turn into the node
+  }
+  std::reverse(result.nodes.begin(), result.nodes.end());
+  // Each node's turn is that of the edge into it: shift it to the node the edge leaves (the last node has none).
+  for (std::size_t k = 0; k + 1 < result.nodes.size(); ++k) result.nodes[k].turn_rad = result.nodes[k + 1].turn_rad;
+  result.nodes.back().turn_rad = 0.0;
+  return result;
+}
+
+PathLengthBound shortest_path_bound(const ObstacleMap& map, double required_m, const Point2& from, const Point2& to) {
+  return shortest_path_among_circles(map, required_m, from, to).bound;
 }
 
 double min_rest_to_rest_duration(double length_m, const Limits& limits) {

@@ -75,6 +75,31 @@ double segment_clearance(const ObstacleMap& map, const Point2& a, const Point2& 
   return best;
 }
 
+std::vector<Point2> circumscribed_polyline(const ObstacleMap& map, const CirclePath& path, double inflate_m,
+                                           double max_piece_rad) {
+  const std::vector<CirclePathNode>& nodes = path.nodes;
+  if (nodes.empty()) return {};
+  std::vector<Point2> out{nodes.front().point};
+  for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
+    if (nodes[k].turn_rad == 0.0) continue;  // straight on to the next node
+    const CirclePathNode& from = nodes[k];    // where the path reaches the circle
+    double turn = from.turn_rad;              // consecutive arcs of one circle are one arc
+    while (k + 2 < nodes.size() && nodes[k + 1].turn_rad != 0.0 && nodes[k + 1].circle == from.circle) {
+      turn += nodes[++k].turn_rad;
+    }
+    if (std::abs(turn) < kMinArcTurnRad) continue;
+    const CircleObstacle& c = map.circles[static_cast<std::size_t>(from.circle)];
+    const int pieces = static_cast<int>(std::ceil(std::abs(turn) / max_piece_rad));
+    const double step = turn / pieces, reach = (c.radius_m + inflate_m) / std::cos(0.5 * step);
+    for (int p = 0; p < pieces; ++p) {
+      const double a = from.angle_rad + (p + 0.5) * step;
+      out.push_back({c.x_m + reach * std::cos(a), c.y_m + reach * std::sin(a)});
+    }
+  }
+  out.push_back(nodes.back().point);
+  return out;
+}
+
 std::vector<Point2> shortcut(const ObstacleMap& map, const std::vector<Point2>& polyline, double threshold_m) {
   if (polyline.size() <= 2) return polyline;
   std::vector<Point2> out{polyline.front()};

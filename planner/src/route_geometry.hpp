@@ -8,6 +8,7 @@
 #include "huygens/model/limits.hpp"
 #include "huygens/planner/composite_path.hpp"
 #include "huygens/planner/obstacle_map.hpp"
+#include "huygens/planner/path_length_bound.hpp"
 #include "huygens/planner/route_planner.hpp"
 
 namespace huygens::route {
@@ -20,6 +21,17 @@ double point_segment_distance(const Point2& p, const Point2& a, const Point2& b)
 /// or <= 0 when the segment crosses an edge or lies inside; the walls' is the smaller at the two ends (the distance
 /// to the walls is concave inside the bounds). Negative or zero values only say "in contact", not how deep.
 double segment_clearance(const ObstacleMap& map, const Point2& a, const Point2& b);
+
+/// `path` (shortest_path_among_circles with the circles inflated by inflate_m) as a polyline from its start to its
+/// goal that never enters the inflated circles: each arc, from where the path reaches a circle to where it leaves,
+/// becomes the circumscribed polygon of ceil(|turn| / max_piece_rad) equal pieces, whose edges touch the circle at
+/// the pieces' ends, so the first and the last edge continue the path's straight segments. An arc of less than
+/// kMinArcTurnRad is left out (its two segments meet within inflate_m * kMinArcTurnRad^2 / 8 of the circle). Every
+/// vertex is a corner of at most max_piece_rad; the polyline is longer than the path by at most
+/// inflated radius * (2 tan(max_piece_rad / 2) - max_piece_rad) per piece. Empty when `path` has no nodes.
+inline constexpr double kMinArcTurnRad = 1e-3;
+std::vector<Point2> circumscribed_polyline(const ObstacleMap& map, const CirclePath& path, double inflate_m,
+                                           double max_piece_rad);
 
 /// The greedy shortcut: from each kept vertex, the farthest later vertex whose segment keeps `threshold_m`
 /// (segment_clearance). Deterministic; keeps the first and the last vertex.

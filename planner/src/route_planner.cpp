@@ -37,6 +37,8 @@ using Clock = std::chrono::steady_clock;
 constexpr double kGoalToleranceM = 1e-9;        ///< OMPL's goal threshold: the goal sample itself reaches it
 constexpr double kClearanceSeedStepM = 0.01;    ///< re-check of the whole path: first sampling step along s [m]
 constexpr double kClearanceResolutionM = 1e-7;  ///< ... and the shortest interval it bisects to [m]
+constexpr double kTangentSlackM = 1e-6;         ///< step 2b inflates the circles this much beyond the threshold [m]
+constexpr double kTangentPieceRad = M_PI / 4.0; ///< ... and turns at most this much at a corner, first
 
 std::string fmt(double v) {
   std::ostringstream out;
@@ -230,6 +232,24 @@ std::vector<Point2> distinct(const std::vector<Point2>& p) {
   return out;
 }
 
+/// Step 2b: the shortest path among the circles inflated a hair beyond `threshold`, as a circumscribed polyline
+/// (route_geometry.hpp), when every one of its segments keeps `threshold` from the whole map (polygons and walls
+/// too); with finer pieces when the corners of coarser ones come too close to something. Empty when none does.
+std::vector<Point2> tangent_route(const ObstacleMap& map, const Point2& start, const Point2& goal, double threshold) {
+  const double inflate = threshold + kTangentSlackM;
+  const CirclePath path = shortest_path_among_circles(map, inflate, start, goal);
+  if (!path.bound.reachable) return {};
+  for (double piece = kTangentPieceRad; piece >= kTangentPieceRad / 8.0; piece *= 0.5) {
+    std::vector<Point2> polyline = distinct(route::circumscribed_polyline(map, path, inflate, piece));
+    bool ok = true;
+    for (std::size_t k = 1; k < polyline.size() && ok; ++k) {
+      ok = route::segment_clearance(map, polyline[k - 1], polyline[k]) >= threshold;
+    }
+    if (ok) return polyline;
+  }
+  return {};
+}
+
 bool finite(const Pose2& p) { return std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.theta_rad); }
 
 }  // namespace
@@ -304,6 +324,14 @@ RouteResult plan_route(const RouteRequest& request, const Limits& limits, const 
   result.raw_route = found.route;
   result.route = distinct(route::shortcut(map, distinct(found.route), threshold));
   result.stats.raw_length_m = polyline_length(result.raw_route);
+  result.stats.simplified_length_m = polyline_length(result.route);
+  if (found.exact && options.tangent_route && result.route.size() > 2) {
+    std::vector<Point2> tangent = tangent_route(map, start, goal, threshold);
+    if (!tangent.empty() && polyline_length(tangent) < result.stats.simplified_length_m - tol::kLengthEps) {
+      result.route = std::move(tangent);
+      result.stats.tangent_route = true;
+    }
+  }
   result.stats.route_length_m = polyline_length(result.route);
   const Point2 end = result.route.back();
   result.goal_distance_m = std::hypot(goal.x_m - end.x_m, goal.y_m - end.y_m);

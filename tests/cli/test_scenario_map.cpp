@@ -35,7 +35,7 @@ TEST(ScenarioMap, ParsesGoalMapPlannerAndFootprint) {
       "    - {x: 2, y: 1.5, r: 0.4}\n"
       "    - [[3, 0], [3.5, 0], [3.5, 2], [3, 2]]\n"
       "    - {x: 5, y: 2.5, r: 0.2}\n"
-      "planner: {name: rrt_connect, iterations: 500, time_budget: 0.5, seed: 7}\n";
+      "planner: {name: rrt_connect, iterations: 500, time_budget: 0.5, seed: 7, tangent_route: false}\n";
   const ScenarioResult r = parse_scenario(yaml, "good.yaml");
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   const Scenario& s = r.scenario;
@@ -61,6 +61,7 @@ TEST(ScenarioMap, ParsesGoalMapPlannerAndFootprint) {
   EXPECT_EQ(s.route->planner.iterations, 500);
   EXPECT_EQ(s.route->planner.time_budget_s, 0.5);
   EXPECT_EQ(s.route->planner.seed, 7u);
+  EXPECT_FALSE(s.route->planner.tangent_route);
   EXPECT_EQ(s.robot.footprint_radius(), 0.25);
   EXPECT_EQ(s.path.start.x_m, 0.5);
 }
@@ -76,6 +77,7 @@ TEST(ScenarioMap, AppliesDefaults) {
   EXPECT_EQ(r.scenario.route->planner.name, defaults.name);
   EXPECT_EQ(r.scenario.route->planner.iterations, defaults.iterations);
   EXPECT_EQ(r.scenario.route->planner.seed, defaults.seed);
+  EXPECT_TRUE(r.scenario.route->planner.tangent_route);
   EXPECT_EQ(r.scenario.robot.footprint_radius(), 0.5 * r.scenario.robot.track_width_m);
 }
 
@@ -155,6 +157,8 @@ TEST(ScenarioMapBadInput, Planner) {
   expect_bad(b + "planner: {iterations: 10.5}\n", {"bad.yaml:5:23:", "iterations 10.5 must be a whole number"});
   expect_bad(b + "planner: {seed: -1}\n", {"bad.yaml:5:17:", "planner: seed -1 must be a whole number in [0, 4294967295]"});
   expect_bad(b + "planner: {time_budget: 0}\n", {"bad.yaml:5:24:", "planner: time_budget 0 s must be positive"});
+  expect_bad(b + "planner: {tangent_route: yes}\n", {"bad.yaml:5:26:", "planner: tangent_route 'yes' must be true or false"});
+  expect_bad(b + "planner: {tangent_route: [1]}\n", {"bad.yaml:5:26:", "planner: tangent_route a list must be true or false"});
   expect_bad(b + "planner: {iteration: 10}\n", {"bad.yaml:5:11:", "unknown key 'iteration' in planner; did you mean 'iterations'?"});
 }
 

@@ -77,3 +77,4 @@ TEST(RefineMinTimeMaps, SameInputsGiveTheSameTrajectory) {
 
 }  // namespace
 }  // namespace huygens
+

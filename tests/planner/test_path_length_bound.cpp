@@ -138,35 +138,49 @@ double polygon_reference(const std::vector<CircleObstacle>& discs, const Point2&
   return dist[1];
 }
 
+struct DiscField {
+  ObstacleMap map;
+  Point2 a, b;  ///< outside every disc
+};
+
+/// Trial `trial` of a seeded sequence: 1-12 discs (on every third trial some nested in the first), start and goal
+/// outside them.
+DiscField random_disc_field(std::mt19937_64& rng, int trial) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  DiscField f{open_field(), {}, {}};
+  ObstacleMap& m = f.map;
+  const int n = 1 + static_cast<int>(rng() % 12);
+  for (int i = 0; i < n; ++i) {
+    CircleObstacle d{-3.0 + 6.0 * u(rng), -3.0 + 6.0 * u(rng), 0.2 + 1.5 * u(rng)};
+    if (trial % 3 == 0 && i > 0 && u(rng) < 0.3) d = {m.circles[0].x_m + 0.3 * u(rng), m.circles[0].y_m + 0.3 * u(rng), 0.05 + 0.2 * u(rng)};
+    m.circles.push_back(d);
+  }
+  auto pick = [&]() {
+    for (;;) {
+      const Point2 q{-6.0 + 12.0 * u(rng), -6.0 + 12.0 * u(rng)};
+      if (std::none_of(m.circles.begin(), m.circles.end(), [&q](const CircleObstacle& d) {
+            return std::hypot(q.x_m - d.x_m, q.y_m - d.y_m) < d.radius_m;
+          })) {
+        return q;
+      }
+    }
+  };
+  f.a = pick();
+  f.b = pick();
+  return f;
+}
+
 TEST(ShortestPathBound, MatchesAPolygonReferenceOnRandomDiscFields) {
   // Random fields of 1-12 discs (some nested in others, some overlapping), random start and goal outside them:
   // never above the reference (a bound), and within its polygon error below it (the exact shortest length).
   constexpr int kGon = 48;
   const double kPolygonError = 1.0 / std::cos(M_PI / kGon) - 1.0;  // 0.21 %
   std::mt19937_64 rng(42);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
   int compared = 0;
   for (int trial = 0; trial < testing::random_case_count(200); ++trial) {
-    ObstacleMap m = open_field();
-    const int n = 1 + static_cast<int>(rng() % 12);
-    for (int i = 0; i < n; ++i) {
-      CircleObstacle d{-3.0 + 6.0 * u(rng), -3.0 + 6.0 * u(rng), 0.2 + 1.5 * u(rng)};
-      if (trial % 3 == 0 && i > 0 && u(rng) < 0.3) d = {m.circles[0].x_m + 0.3 * u(rng), m.circles[0].y_m + 0.3 * u(rng), 0.05 + 0.2 * u(rng)};
-      m.circles.push_back(d);
-    }
-    auto pick = [&]() {
-      for (;;) {
-        const Point2 q{-6.0 + 12.0 * u(rng), -6.0 + 12.0 * u(rng)};
-        if (std::none_of(m.circles.begin(), m.circles.end(), [&q](const CircleObstacle& d) {
-              return std::hypot(q.x_m - d.x_m, q.y_m - d.y_m) < d.radius_m;
-            })) {
-          return q;
-        }
-      }
-    };
-    const Point2 a = pick(), b = pick();
-    const PathLengthBound bound = shortest_path_bound(m, 0.0, a, b);
-    const double reference = polygon_reference(m.circles, a, b, kGon);
+    const DiscField f = random_disc_field(rng, trial);
+    const PathLengthBound bound = shortest_path_bound(f.map, 0.0, f.a, f.b);
+    const double reference = polygon_reference(f.map.circles, f.a, f.b, kGon);
     if (std::isfinite(reference)) {
       ASSERT_TRUE(bound.reachable) << "trial " << trial;
     }
@@ -176,6 +190,55 @@ TEST(ShortestPathBound, MatchesAPolygonReferenceOnRandomDiscFields) {
     EXPECT_GE(bound.length_m, reference / (1.0 + kPolygonError) - 1e-9) << "trial " << trial;
   }
   EXPECT_GT(compared, 150);
+}
+
+TEST(ShortestPathAmongCircles, ItsNodesTraceAFreePathOfTheBoundsLength) {
+  // The nodes run from the start to the goal; segments and arcs add up to the bound; each arc stays on its inflated
+  // circle and ends at the next node; no segment enters an inflated circle.
+  constexpr double kRequired = 0.1, kTol = 1e-9;
+  std::mt19937_64 rng(7);
+  int with_arcs = 0;
+  for (int trial = 0; trial < testing::random_case_count(200); ++trial) {
+    const DiscField f = random_disc_field(rng, trial);
+    const CirclePath path = shortest_path_among_circles(f.map, kRequired, f.a, f.b);
+    EXPECT_EQ(path.bound.reachable, shortest_path_bound(f.map, kRequired, f.a, f.b).reachable);
+    if (!path.bound.reachable) {
+      EXPECT_TRUE(path.nodes.empty());
+      continue;
+    }
+    ASSERT_GE(path.nodes.size(), 2u);
+    EXPECT_EQ(path.nodes.front().point.x_m, f.a.x_m);
+    EXPECT_EQ(path.nodes.front().point.y_m, f.a.y_m);
+    EXPECT_EQ(path.nodes.back().point.x_m, f.b.x_m);
+    EXPECT_EQ(path.nodes.back().point.y_m, f.b.y_m);
+    EXPECT_EQ(path.nodes.back().turn_rad, 0.0);
+    double length = 0.0;
+    bool arcs = false;
+    for (std::size_t k = 0; k + 1 < path.nodes.size(); ++k) {
+      const CirclePathNode &p = path.nodes[k], &q = path.nodes[k + 1];
+      if (p.turn_rad != 0.0) {
+        arcs = true;
+        ASSERT_GE(p.circle, 0);
+        ASSERT_EQ(q.circle, p.circle) << "trial " << trial;
+        const CircleObstacle& c = f.map.circles[static_cast<std::size_t>(p.circle)];
+        const double R = c.radius_m + kRequired;
+        EXPECT_NEAR(std::remainder(p.angle_rad + p.turn_rad - q.angle_rad, 2.0 * M_PI), 0.0, kTol);
+        EXPECT_NEAR(std::hypot(q.point.x_m - c.x_m, q.point.y_m - c.y_m), R, kTol);
+        length += R * std::abs(p.turn_rad);
+        continue;
+      }
+      length += std::hypot(q.point.x_m - p.point.x_m, q.point.y_m - p.point.y_m);
+      for (const CircleObstacle& c : f.map.circles) {
+        const double ex = q.point.x_m - p.point.x_m, ey = q.point.y_m - p.point.y_m, e2 = ex * ex + ey * ey;
+        const double t = e2 > 0.0 ? std::clamp(((c.x_m - p.point.x_m) * ex + (c.y_m - p.point.y_m) * ey) / e2, 0.0, 1.0) : 0.0;
+        EXPECT_GE(std::hypot(p.point.x_m + t * ex - c.x_m, p.point.y_m + t * ey - c.y_m), c.radius_m + kRequired - kTol)
+            << "trial " << trial << " segment " << k;
+      }
+    }
+    EXPECT_NEAR(length, path.bound.length_m, 1e-9 * (1.0 + length)) << "trial " << trial;
+    with_arcs += arcs ? 1 : 0;
+  }
+  EXPECT_GT(with_arcs, 50);  // most fields put a disc in the way
 }
 
 TEST(ShortestPathBound, ManyCirclesAreSkipped) {

@@ -4,9 +4,12 @@
 // seed gives the same route, many seeds in one process.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "huygens/model/trajectory_check.hpp"
+#include "huygens/planner/path_length_bound.hpp"
 #include "huygens/planner/route_planner.hpp"
 #include "huygens/planner/speed_profile.hpp"
 #include "huygens/planner/trajectory_sampler.hpp"
@@ -174,7 +177,75 @@ TEST(RoutePlanner, RrtStarShortensTheRouteWithMoreIterations) {
   ASSERT_TRUE(few.status.ok()) << few.status.message;
   ASSERT_TRUE(many.status.ok()) << many.status.message;
   EXPECT_LE(many.stats.raw_length_m, few.stats.raw_length_m);
-  EXPECT_LE(many.stats.route_length_m, many.stats.raw_length_m + 1e-12);  // the shortcut never lengthens
+  EXPECT_LE(many.stats.simplified_length_m, many.stats.raw_length_m + 1e-12);  // the shortcut never lengthens
+  EXPECT_LE(many.stats.route_length_m, many.stats.simplified_length_m);       // nor does step 2b
+}
+
+/// Smallest distance from the polyline's segments to the map's circles, minus their radii, exact.
+double circle_clearance(const ObstacleMap& map, const std::vector<Point2>& polyline) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 1; k < polyline.size(); ++k) {
+    for (const CircleObstacle& c : map.circles) {
+      best = std::min(best, testing::distance_to_segment({c.x_m, c.y_m}, polyline[k - 1], polyline[k]) - c.radius_m);
+    }
+  }
+  return best;
+}
+
+TEST(RoutePlanner, TheTangentRouteIsShorterAndKeepsTheSearchsDistance) {
+  // Step 2b on the seeded maps (circles only): where it is taken, it is shorter than the simplified search route, no
+  // shorter than the bound, and its segments keep the search's threshold (required + planning margin, as far as the
+  // start and goal allow); off, the route is the simplified search route.
+  int taken = 0;
+  for (int seed = 1; seed <= testing::random_case_count(12); ++seed) {
+    SCOPED_TRACE("map seed " + std::to_string(seed));
+    const testing::RandomMapCase c = testing::random_map(static_cast<std::uint64_t>(seed));
+    RoutePlannerOptions o = fast_options(static_cast<std::uint32_t>(seed));
+    o.tangent_route = false;
+    const RouteResult off = plan(c, o);
+    o.tangent_route = true;
+    const RouteResult on = plan(c, o);
+    if (!off.status.ok()) continue;
+    ASSERT_TRUE(on.status.ok()) << on.status.message;
+    EXPECT_FALSE(off.stats.tangent_route);
+    EXPECT_EQ(off.stats.route_length_m, off.stats.simplified_length_m);
+    EXPECT_EQ(on.stats.simplified_length_m, off.stats.simplified_length_m);  // the same search
+    if (!on.stats.tangent_route) {
+      EXPECT_EQ(on.route.size(), off.route.size());
+      continue;
+    }
+    ++taken;
+    EXPECT_LT(on.stats.route_length_m, on.stats.simplified_length_m);
+    EXPECT_GE(on.stats.route_length_m, on.length_lower_bound_m);
+    const double required = c.footprint_radius_m + c.map.clearance_m;
+    const double slack = std::min(testing::independent_clearance(c.map, {c.start.x_m, c.start.y_m}),
+                                  testing::independent_clearance(c.map, {c.goal.x_m, c.goal.y_m})) - required;
+    const double threshold = required + std::clamp(slack, 0.0, o.planning_margin_m);
+    EXPECT_GE(circle_clearance(c.map, on.route), threshold - kDistanceTolM);
+    EXPECT_TRUE(on.clearance.ok);
+    EXPECT_EQ(on.route.front().x_m, c.start.x_m);
+    EXPECT_EQ(on.route.back().y_m, c.goal.y_m);
+  }
+  EXPECT_GT(taken, 0);
+}
+
+TEST(RoutePlanner, TheTangentRouteIsNotTakenThroughAPolygon) {
+  // A circle just above the start-goal line and a box under it: the shortest path among the circles passes below,
+  // through the box, so the route stays the search's, above the circle.
+  ObstacleMap map;
+  map.x_max_m = map.y_max_m = 10.0;
+  map.circles.push_back({5.0, 5.3, 1.0});
+  map.polygons.push_back({{{4.0, 0.5}, {6.0, 0.5}, {6.0, 4.2}, {4.0, 4.2}}});
+  map.source_index = {0, 1};
+  const RouteRequest request{map, {1.0, 5.0, 0.0}, {9.0, 5.0, 0.0}, 0.25};
+  const CirclePath below = shortest_path_among_circles(map, 0.25, {1.0, 5.0}, {9.0, 5.0});
+  ASSERT_TRUE(below.bound.reachable);
+  ASSERT_GE(below.nodes.size(), 3u);
+  EXPECT_LT(below.nodes[1].point.y_m, 5.0);  // the circles alone: below
+  const RouteResult r = plan_route(request, kLimits, fast_options(1));
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_FALSE(r.stats.tangent_route);
+  for (const Point2& p : r.route) EXPECT_GE(p.y_m, 5.0 - 1e-9);
 }
 
 TEST(RoutePlanner, TheTimeBudgetStopsTheSearchAndSaysSo) {

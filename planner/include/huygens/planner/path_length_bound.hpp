@@ -20,6 +20,8 @@
 // min_rest_to_rest_duration(): the least duration of a motion from rest to rest that covers `length_m` with
 // |v| <= v_max and |dv/dt| <= a_max (the bang-coast-bang profile). With the bound above it bounds the duration of
 // every trajectory between the two points on the map from below, whatever its path.
+#include <vector>
+
 #include "huygens/model/limits.hpp"
 #include "huygens/planner/obstacle_map.hpp"
 
@@ -38,6 +40,25 @@ struct PathLengthBound {
 };
 
 PathLengthBound shortest_path_bound(const ObstacleMap& map, double required_m, const Point2& from, const Point2& to);
+
+/// A node of that shortest path: the start or the goal (circle -1), or a tangent point on map.circles[circle] at
+/// `angle_rad` about its centre. From a node the path runs straight to the next one, or, when `turn_rad` != 0, along
+/// the inflated circle by that signed angle (counter-clockwise > 0) to the next node, on the same circle.
+struct CirclePathNode {
+  Point2 point;
+  int circle = -1;
+  double angle_rad = 0.0;
+  double turn_rad = 0.0;
+};
+
+/// The bound and the path that attains it (empty unless bound.reachable), start to goal.
+struct CirclePath {
+  PathLengthBound bound;
+  std::vector<CirclePathNode> nodes;
+};
+
+CirclePath shortest_path_among_circles(const ObstacleMap& map, double required_m, const Point2& from,
+                                       const Point2& to);
 
 double min_rest_to_rest_duration(double length_m, const Limits& limits);
 

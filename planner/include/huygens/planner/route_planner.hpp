@@ -45,6 +45,10 @@ struct RoutePlannerOptions {
   /// the required distance cannot be certified by a Lipschitz check, this margin makes it certifiable.
   double planning_margin_m = 0.005;
   bool fillets = true;             ///< false: every corner is a stop with a turn in place (`transitions: stop`)
+  /// Step 2b: where the exact shortest path among the map's circles (path_length_bound.hpp), as a polyline outside
+  /// them, keeps the search's distance from every obstacle and wall and is shorter than the simplified route, it is
+  /// the route (`planner.tangent_route`).
+  bool tangent_route = true;
 
   bool IsValid(std::string* error) const;
 };
@@ -77,7 +81,9 @@ struct RouteStats {
   double search_s = 0.0;              ///< wall time of the whole search [s] (idem)
   int tree_vertices = 0;              ///< states in the planner's data
   double raw_length_m = 0.0;          ///< length of OMPL's polyline
-  double route_length_m = 0.0;        ///< length of the simplified polyline
+  double simplified_length_m = 0.0;   ///< length of the simplified polyline
+  bool tangent_route = false;         ///< the route is the shortest path among the circles (step 2b), not the search's
+  double route_length_m = 0.0;        ///< length of the route
 };
 
 struct RouteResult {
