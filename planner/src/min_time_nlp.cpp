@@ -75,6 +75,20 @@ void q_values(const double* x, int k, double q[kQCount]) {
 
 solvers::SparseIndex lower(int a, int b) { return {std::max(a, b), std::min(a, b)}; }
 
+/// Every turn of the polygon's boundary has the same sense (collinear vertices allowed): the polygon is convex.
+bool convex(const PolygonObstacle& poly) {
+  const std::vector<Point2>& v = poly.vertices;
+  const std::size_t n = v.size();
+  bool left = false, right = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point2 &a = v[i], &b = v[(i + 1) % n], &c = v[(i + 2) % n];
+    const double cross = (b.x_m - a.x_m) * (c.y_m - b.y_m) - (b.y_m - a.y_m) * (c.x_m - b.x_m);
+    left = left || cross > 0.0;
+    right = right || cross < 0.0;
+  }
+  return !(left && right);
+}
+
 }  // namespace
 
 PointDistance point_distance(const ObstacleMap& map, int index, double x, double y) {
@@ -105,6 +119,7 @@ PointDistance point_distance(const ObstacleMap& map, int index, double x, double
       if (std::hypot(qx - v.x_m, qy - v.y_m) <= kVertexEps * (1.0 + std::hypot(v.x_m, v.y_m))) rho = out.d;
     }
   }
+  out.rho = rho;
   if (rho != 0.0) {
     out.hxx = (1.0 - out.gx * out.gx) / rho;
     out.hxy = -out.gx * out.gy / rho;
@@ -114,6 +129,10 @@ PointDistance point_distance(const ObstacleMap& map, int index, double x, double
 }
 
 MinTimeNlp::MinTimeNlp(MinTimeNlpData data) : data_(std::move(data)) {
+  convex_.assign(static_cast<std::size_t>(data_.map.obstacle_count() + kWallCount), 1);
+  for (std::size_t p = 0; p < data_.map.polygons.size(); ++p) {
+    convex_[data_.map.circles.size() + p] = convex(data_.map.polygons[p]) ? 1 : 0;
+  }
   for (int p = 0; p < data_.panels; ++p) {
     for (int j = 0; j < kGaussNodes; ++j) {
       c_.push_back((p + gauss::kNodes[j]) / data_.panels);
@@ -122,7 +141,7 @@ MinTimeNlp::MinTimeNlp(MinTimeNlpData data) : data_(std::move(data)) {
   }
   const int m = data_.subpoints;  // the key space: k (m + 1) + j for every m_k <= m
   for (const ClearanceRow& row : data_.rows) {
-    const int j = row.sub + row.end;
+    const int j = row.point;
     if (j > 0 && j < subpoints_of(data_, row.interval)) sub_points_.push_back(row.interval * (m + 1) + j);
   }
   std::sort(sub_points_.begin(), sub_points_.end());
@@ -335,7 +354,7 @@ void MinTimeNlp::hessian_values(const double* x, double /*sigma_f*/, const doubl
 }
 
 void MinTimeNlp::row_vars(const ClearanceRow& row, int vars[kRowVars]) const {
-  const int k = row.interval, j = row.sub + row.end;
+  const int k = row.interval, j = row.point;
   const int base = j == subpoints_of(data_, k) ? k + 1 : k;
   int idx[kQCount];
   q_vars(k, idx);
@@ -347,11 +366,21 @@ void MinTimeNlp::row_vars(const ClearanceRow& row, int vars[kRowVars]) const {
 
 double MinTimeNlp::row_terms(const ClearanceRow& row, const double* x, const std::vector<SubPointIntegral>& integrals,
                              int vars[kRowVars], double grad[kRowVars], double hess[kRowVars][kRowVars]) const {
-  // g = d(P) - S_kj / 2 with P the sub-point j = sub + end (time fraction j / m of interval k, by the same quadrature
-  // as the defects) and S_kj = (h / m) ((1 - c) v_k + c v_{k+1}), c = (sub + 1/2) / m, the arc length of
-  // sub-interval `sub` (v is linear in time). Every point of that sub-interval is within S_kj / 2 of arc length of
-  // one of its two ends and d is 1-Lipschitz, so rows for both ends keep the whole sub-interval at d >= required.
-  const int N = data_.intervals, k = row.interval, j = row.sub + row.end, m = subpoints_of(data_, k);
+  // g = d(P) - M_j with P the sub-point j (time fraction j / m of interval k, by the same quadrature as the
+  // defects), tau = h / m the sub-intervals' duration. Each half of a sub-interval next to P (the half that is
+  // nearer P in time, on either side; the interval's nodes cover only their own interval's side) must keep
+  // d >= required, and M_j says by how much d can drop there:
+  //  * convex obstacle (circle, convex polygon, wall): d is convex, so d(p) >= d(P) + grad d(P) . (p - P), and
+  //    p(P + t) - P = t v_j e^{i theta_j} + r with |r| <= A t^2 / 2, A = |d^2 p / dt^2| max = sqrt(a_max^2 +
+  //    (v_max omega_max)^2). Over |t| <= tau / 2: d >= d(P) - |z| - A tau^2 / 8, z = (tau / 2) v_j grad d . e^{i
+  //    theta_j}; M_j = sqrt(z^2 + eps^2) + A tau^2 / 8 >= |z| + A tau^2 / 8 (smooth). Passing an obstacle
+  //    tangentially costs only eps + A tau^2 / 8, not half the sub-interval's length;
+  //  * other polygons: d is 1-Lipschitz and every point of sub-interval i is within S_i / 2 of arc length of one of
+  //    its ends, S_i = tau ((1 - c_i) v_k + c_i v_{k+1}), c_i = (i + 1/2) / m (v is linear in time); P ends
+  //    sub-intervals j - 1 and j, and M_j = (tau / 2) ((1 - c_{j-1}) v_k + c_j v_{k+1}) (c_{-1} := c_0, c_m :=
+  //    c_{m-1}) is at least both halves (v >= 0), linear, and exceeds the larger by at most h v_max / (2 m^2).
+  // One row per sub-point and obstacle: m + 1 rows per interval.
+  const int N = data_.intervals, k = row.interval, j = row.point, m = subpoints_of(data_, k);
   const int key_m = data_.subpoints;  // the cache's key space
   row_vars(row, vars);
   double q[kQCount];
@@ -364,17 +393,14 @@ double MinTimeNlp::row_terms(const ClearanceRow& row, const double* x, const std
   const auto& ds = sp.ds;
   const auto& dds = sp.dds;
   const PointDistance pd = point_distance(data_.map, row.obstacle, x[vars[0]] + s.real(), x[vars[1]] + s.imag());
-  const double c = (row.sub + 0.5) / m, u = 1.0 / (2.0 * N * m);
   const double T = x[kVarT], vk = q[kQv], vk1 = x[vars[8]];
+  const int iv = 2 + kQv, ia = 2 + kQa, ith = 2 + kQtheta, iom = 2 + kQomega, ial = 2 + kQalpha, iT = 2 + kQT;
   double px[kRowVars] = {1.0, 0.0}, py[kRowVars] = {0.0, 1.0};  // dP / d(vars)
   for (int i = 0; i < kQCount; ++i) {
     px[2 + i] = ds[i].real();
     py[2 + i] = ds[i].imag();
   }
   for (int i = 0; i < kRowVars; ++i) grad[i] = pd.gx * px[i] + pd.gy * py[i];
-  grad[2 + kQv] -= u * T * (1.0 - c);
-  grad[2 + kQT] -= u * ((1.0 - c) * vk + c * vk1);
-  grad[8] -= u * T * c;
   if (hess) {
     for (int r = 0; r < kRowVars; ++r) {
       for (int cc = 0; cc <= r; ++cc) {
@@ -384,10 +410,83 @@ double MinTimeNlp::row_terms(const ClearanceRow& row, const double* x, const std
     for (int r = 0; r < kQCount; ++r) {
       for (int cc = 0; cc <= r; ++cc) hess[2 + r][2 + cc] += pd.gx * dds[r][cc].real() + pd.gy * dds[r][cc].imag();
     }
-    hess[2 + kQT][2 + kQv] -= u * (1.0 - c);
-    hess[8][2 + kQT] -= u * c;
   }
-  return pd.d - u * T * ((1.0 - c) * vk + c * vk1);
+  const double u = 1.0 / (2.0 * N * m);  // tau / 2 = u T
+  if (!convex_[static_cast<std::size_t>(row.obstacle)]) {
+    const double wk = 1.0 - (std::max(j - 1, 0) + 0.5) / m, wk1 = (std::min(j, m - 1) + 0.5) / m;
+    grad[iv] -= u * T * wk;
+    grad[iT] -= u * (wk * vk + wk1 * vk1);
+    grad[8] -= u * T * wk1;
+    if (hess) {
+      hess[iT][iv] -= u * wk;
+      hess[8][iT] -= u * wk1;
+    }
+    return pd.d - u * T * (wk * vk + wk1 * vk1);
+  }
+  // Convex: speed and heading at P, their derivatives (beta T = the time of P in the interval).
+  const double beta = static_cast<double>(j) / (static_cast<double>(N) * m);
+  const double a = q[kQa], om = q[kQomega], al = q[kQalpha];
+  const double vj = vk + a * beta * T;
+  const double th = q[kQtheta] + om * beta * T + 0.5 * al * beta * beta * T * T;
+  double dv[kRowVars] = {}, dth[kRowVars] = {}, dT[kRowVars] = {};
+  dv[iv] = 1.0, dv[ia] = beta * T, dv[iT] = beta * a;
+  dth[ith] = 1.0, dth[iom] = beta * T, dth[ial] = 0.5 * beta * beta * T * T, dth[iT] = om * beta + al * beta * beta * T;
+  dT[iT] = 1.0;
+  const double ex = std::cos(th), ey = std::sin(th);
+  const double c = pd.gx * ex + pd.gy * ey, sn = -pd.gx * ey + pd.gy * ex;  // grad d . e, grad d . e'
+  const double hex = pd.hxx * ex + pd.hxy * ey, hey = pd.hxy * ex + pd.hyy * ey;      // H e
+  const double hpx = -pd.hxx * ey + pd.hxy * ex, hpy = -pd.hxy * ey + pd.hyy * ex;    // H e'
+  double dc[kRowVars];
+  for (int i = 0; i < kRowVars; ++i) dc[i] = hex * px[i] + hey * py[i] + sn * dth[i];
+  const double z = u * T * vj * c;
+  double dz[kRowVars];
+  for (int i = 0; i < kRowVars; ++i) dz[i] = u * (dT[i] * vj * c + T * dv[i] * c + T * vj * dc[i]);
+  const double phi = std::hypot(z, kMarginSmoothingM), dphi = z / phi;
+  const double acc = std::hypot(data_.limits.a_max_mps2, data_.limits.v_max_mps * data_.limits.omega_max_radps);
+  const double tau = 2.0 * u * T, dtau = 2.0 * u;  // d tau / dT
+  for (int i = 0; i < kRowVars; ++i) grad[i] -= dphi * dz[i];
+  grad[iT] -= 0.25 * acc * tau * dtau;
+  if (hess) {
+    const double ddphi = kMarginSmoothingM * kMarginSmoothingM / (phi * phi * phi);
+    auto dd = [&](int r, int cc, const double (&f)[kQCount][kQCount]) {  // a q-block entry (0 outside it)
+      return r >= 2 && cc >= 2 && r < 2 + kQCount && cc < 2 + kQCount ? f[r - 2][cc - 2] : 0.0;
+    };
+    double dds_x[kQCount][kQCount] = {}, dds_y[kQCount][kQCount] = {};
+    for (int r = 0; r < kQCount; ++r) {
+      for (int cc = 0; cc <= r; ++cc) {
+        dds_x[r][cc] = dds_x[cc][r] = dds[r][cc].real();
+        dds_y[r][cc] = dds_y[cc][r] = dds[r][cc].imag();
+      }
+    }
+    for (int r = 0; r < kRowVars; ++r) {
+      for (int cc = 0; cc <= r; ++cc) {
+        // Second derivatives of v_j, theta_j (T is linear).
+        double ddv = 0.0, ddth = 0.0;
+        auto pair = [&](int p, int qq) { return (r == p && cc == qq) || (r == qq && cc == p); };
+        if (pair(ia, iT)) ddv = beta;
+        if (pair(iom, iT)) ddth = beta;
+        if (pair(ial, iT)) ddth = beta * beta * T;
+        if (r == iT && cc == iT) ddth = al * beta * beta;
+        // Third derivatives of d along (e, P_r, P_cc): -((He.Pr)(g.Pc) + (He.Pc)(g.Pr) + (Pr H Pc) c) / rho.
+        double third = 0.0;
+        if (pd.rho != 0.0) {
+          const double he_r = hex * px[r] + hey * py[r], he_c = hex * px[cc] + hey * py[cc];
+          const double g_r = pd.gx * px[r] + pd.gy * py[r], g_c = pd.gx * px[cc] + pd.gy * py[cc];
+          const double h_rc = pd.hxx * px[r] * px[cc] + pd.hxy * (px[r] * py[cc] + py[r] * px[cc]) +
+                              pd.hyy * py[r] * py[cc];
+          third = -(he_r * g_c + he_c * g_r + h_rc * c) / pd.rho;
+        }
+        const double ddc = third + hex * dd(r, cc, dds_x) + hey * dd(r, cc, dds_y) +
+                           (hpx * px[r] + hpy * py[r]) * dth[cc] + (hpx * px[cc] + hpy * py[cc]) * dth[r] -
+                           c * dth[r] * dth[cc] + sn * ddth;
+        const double ddz = u * (ddv * T * c + T * vj * ddc + dT[r] * (dv[cc] * c + vj * dc[cc]) +
+                                dT[cc] * (dv[r] * c + vj * dc[r]) + T * (dv[r] * dc[cc] + dv[cc] * dc[r]));
+        hess[r][cc] -= ddphi * dz[r] * dz[cc] + dphi * ddz;
+      }
+    }
+    hess[iT][iT] -= 0.25 * acc * dtau * dtau;
+  }
+  return pd.d - phi - 0.125 * acc * tau * tau;
 }
 
 }  // namespace huygens::refine_detail

@@ -24,17 +24,25 @@ inline constexpr int kWallCount = 4;
 /// Signed distance from p to obstacle `index` (walls after the obstacles), its gradient and its Hessian.
 struct PointDistance {
   double d = 0.0, gx = 0.0, gy = 0.0, hxx = 0.0, hxy = 0.0, hyy = 0.0;
+  /// The range to the nearest point (circle centre or polygon vertex) the distance is measured from, 0 where the
+  /// distance is linear (a polygon's edge, a wall): then the Hessian and the third derivatives are 0, else the
+  /// third derivatives are -(H_ik g_l + H_il g_k + H_kl g_i) / rho.
+  double rho = 0.0;
 };
+
+/// Smoothing of |z| in the convex clearance margin (min_time_nlp.cpp, row_terms): sqrt(z^2 + eps^2) wastes at most
+/// this [m].
+inline constexpr double kMarginSmoothingM = 5e-4;
 PointDistance point_distance(const ObstacleMap& map, int index, double x, double y);
 
-/// One clearance constraint: obstacle `obstacle` at the end `end` (0 or 1) of sub-interval `sub` (0..m-1) of
-/// interval `interval`, i.e. at the sub-point j = sub + end, time fraction j / m of the interval (j = 0 and j = m
-/// are the nodes), with the margin of that sub-interval (half its arc length).
+/// One clearance constraint: obstacle `obstacle` at sub-point `point` (0..m) of interval `interval`, time fraction
+/// point / m of the interval (0 and m are its nodes), with the margin that covers the sub-intervals on both sides of
+/// it (min_time_nlp.cpp, row_terms).
 struct ClearanceRow {
-  int interval = 0, sub = 0, end = 0, obstacle = 0;
+  int interval = 0, point = 0, obstacle = 0;
 };
 /// Variables a clearance row depends on, in this order: the x and y of its base node (node `interval`, or node
-/// `interval + 1` for j = m), v_k, a_k, theta_k, omega_k, alpha_k, T, v_{k+1}.
+/// `interval + 1` for point m), v_k, a_k, theta_k, omega_k, alpha_k, T, v_{k+1}.
 inline constexpr int kRowVars = 9;
 
 struct MinTimeNlpData {
@@ -97,6 +105,7 @@ class MinTimeNlp : public solvers::NlpProblem {
   std::vector<double> c_, w_;  ///< quadrature nodes and weights on [0, 1] (all panels)
   std::vector<int> sub_points_;  ///< k (m + 1) + j of every inner sub-point (0 < j < m) a row uses, once each
   std::vector<int> sub_point_slot_;  ///< per k (m + 1) + j: its position in sub_points_ (-1: not used)
+  std::vector<char> convex_;  ///< per obstacle and wall: the distance to it is convex (circle, convex polygon, wall)
 };
 
 }  // namespace huygens::refine_detail

@@ -29,7 +29,8 @@ constexpr double kTightBudgetShare = 0.5;
 /// lengths (v_max h) of an obstacle, else one. Measured at N = 100, m = 4 on the shipped maps: 2 gives the gains of
 /// m = 4 within 0.03 points in 30 % less time; 1 loses up to 0.24 points (the refined path cuts closer than the warm
 /// start came) and leaves RefineMinTime.SubIntervalsWasteLessClearance's corridor at the m = 1 margin; 4 makes
-/// map_circles at N = 200 fail again (docs/trajectory_optimisation.md).
+/// map_circles at N = 200 fail again (docs/trajectory_optimisation.md). (Measured with the length-based margin of
+/// every obstacle, before the convex margin of 2026-12-17; not re-tuned since.)
 constexpr double kTightBandIntervals = 2.0;
 /// Resolution of the certified clearance check, relative to the duration.
 constexpr double kClearanceResolutionRel = 1e-9;
@@ -82,10 +83,10 @@ std::vector<double> initial_point(const Trajectory& warm, const Limits& L, int N
   return x;
 }
 
-/// Adds the (interval, sub-interval, end, obstacle) rows, m_k sub-intervals on interval k (subpoints_of), for every
+/// Adds the (interval, sub-point, obstacle) rows, sub-points 0..m_k on interval k (subpoints_of), for every
 /// obstacle nearer than required + reach to a node of `x`.
 void add_rows(const ObstacleMap& map, double required, double reach, const MinTimeNlpData& data,
-              const std::vector<double>& x, std::set<std::tuple<int, int, int, int>>* rows) {
+              const std::vector<double>& x, std::set<std::tuple<int, int, int>>* rows) {
   const int N = data.intervals;
   const int count = map.obstacle_count() + kWallCount;
   for (int k = 0; k < N; ++k) {
@@ -95,10 +96,7 @@ void add_rows(const ObstacleMap& map, double required, double reach, const MinTi
         const PointDistance d = point_distance(map, i, x[var_index(k + e, kX)], x[var_index(k + e, kY)]);
         near = near || d.d < required + reach;
       }
-      for (int j = 0; near && j < subpoints_of(data, k); ++j) {
-        rows->insert({k, j, 0, i});
-        rows->insert({k, j, 1, i});
-      }
+      for (int j = 0; near && j <= subpoints_of(data, k); ++j) rows->insert({k, j, i});
     }
   }
 }
@@ -166,7 +164,7 @@ Status validate_warm_start(const Trajectory& w) {
 
 /// The first round's NLP data (warm start, bounds, quadrature, clearance rows near the warm start).
 MinTimeNlpData make_data(const Trajectory& warm_start, const Limits& limits, const RefineOptions& options,
-                         const std::optional<RefineClearance>& clearance, std::set<std::tuple<int, int, int, int>>* rows) {
+                         const std::optional<RefineClearance>& clearance, std::set<std::tuple<int, int, int>>* rows) {
   const int N = options.intervals;
   const double T_ws = warm_start.duration();
   const TrajectorySample& first = warm_start.samples.front();
@@ -185,7 +183,7 @@ MinTimeNlpData make_data(const Trajectory& warm_start, const Limits& limits, con
     const double required = required_distance(clearance->map, clearance->footprint_radius_m);
     data.required_m = required + kClearanceSlack;
     // m sub-intervals where the warm start comes within kTightBandIntervals v_max h of an obstacle (4x the largest
-    // end-node margin, S_k / 2 <= v_max h / 2); one elsewhere, where that margin costs nothing.
+    // m = 1 margin, about v_max h / 2); one elsewhere, where that margin costs nothing.
     const double band = required + kTightBandIntervals * limits.v_max_mps * T_ws / N;
     std::vector<bool> tight(static_cast<std::size_t>(N + 1));  // per node of the warm start
     for (int n = 0; n <= N; ++n) {
@@ -199,7 +197,7 @@ MinTimeNlpData make_data(const Trajectory& warm_start, const Limits& limits, con
       }
     }
     add_rows(clearance->map, required, options.obstacle_reach_m, data, data.x0, rows);
-    for (const auto& [k, j, e, i] : *rows) data.rows.push_back({k, j, e, i});
+    for (const auto& [k, j, i] : *rows) data.rows.push_back({k, j, i});
   }
   return data;
 }
@@ -334,7 +332,7 @@ RefineResult refine_once(const Trajectory& warm_start, const Limits& limits, con
   const int N = options.intervals;
   const double T_ws = warm_start.duration();
   out.warm_start_duration_s = T_ws;
-  std::set<std::tuple<int, int, int, int>> rows;
+  std::set<std::tuple<int, int, int>> rows;
   MinTimeNlpData data = make_data(warm_start, limits, options, clearance, &rows);
   const double required = clearance ? required_distance(clearance->map, clearance->footprint_radius_m) : 0.0;
 
@@ -349,7 +347,7 @@ RefineResult refine_once(const Trajectory& warm_start, const Limits& limits, con
 
   for (int round = 1; round <= options.max_rounds; ++round) {
     data.rows.clear();
-    for (const auto& [k, j, e, i] : rows) data.rows.push_back({k, j, e, i});
+    for (const auto& [k, j, i] : rows) data.rows.push_back({k, j, i});
     const MinTimeNlp problem(data);
     out.variables = problem.variable_count();
     out.constraints = problem.constraint_count();
@@ -402,7 +400,7 @@ RefineResult refine_min_time(const Trajectory& warm_start, const Limits& limits,
     return out;
   }
   if (!clearance || options.clearance_subpoints == 1) return refine_once(warm_start, limits, options, clearance);
-  // The tight margin S_k / (2 m) first, with half the budget; where it does not converge to something faster than
+  // m sub-intervals (smaller margins) first, with half the budget; where it does not converge to something faster than
   // or as fast as the warm start (measured: the interval-to-obstacle assignment of the warm start goes stale as the
   // nodes move along the route, a later round then starts from a point inside an obstacle), the end-node scheme
   // (m = 1) from the warm start with the other half. Both are sound; the result says which one it is.
@@ -431,7 +429,7 @@ std::unique_ptr<solvers::NlpProblem> min_time_problem(const Trajectory& warm_sta
                                                       Status* status) {
   *status = validate_inputs(warm_start, limits, options, clearance);
   if (!status->ok()) return nullptr;
-  std::set<std::tuple<int, int, int, int>> rows;
+  std::set<std::tuple<int, int, int>> rows;
   return std::make_unique<MinTimeNlp>(make_data(warm_start, limits, options, clearance, &rows));
 }
 

@@ -122,7 +122,12 @@ TEST(UnicycleInterval, OnePanelIsNotEnoughForLongFastIntervals) {
 }
 
 TEST(MinTimeNlp, DerivativesMatchFiniteDifferences) {
-  const RefineClearance c = corridor_map();
+  // The corridor (a circle, a box, the walls: convex margins) and, with an L-shaped obstacle added, the
+  // length-based margin of a non-convex one.
+  RefineClearance with_l = corridor_map();
+  with_l.map.polygons.push_back({{{0.0, 2.0}, {1.0, 2.0}, {1.0, 2.3}, {0.3, 2.3}, {0.3, 3.0}, {0.0, 3.0}}});
+  for (const RefineClearance& c : {corridor_map(), with_l}) {
+  SCOPED_TRACE(std::to_string(c.map.polygons.size()) + " polygons");
   const Trajectory warm = warm_start(corridor_path(), kLimits);
   RefineOptions o;
   o.intervals = 12;
@@ -141,6 +146,7 @@ TEST(MinTimeNlp, DerivativesMatchFiniteDifferences) {
     EXPECT_LT(d.gradient_error, 1e-8);
     EXPECT_LT(d.jacobian_error, 1e-6) << "row " << d.worst_jacobian_row << " col " << d.worst_jacobian_col;
     EXPECT_LT(d.hessian_error, 1e-5);
+  }
   }
 }
 
@@ -186,9 +192,11 @@ TEST(RefineMinTime, CorridorStaysClearAndIsFaster) {
   EXPECT_LT(free.duration_s, r.duration_s - 1e-3);
 }
 
-// m sub-intervals per interval (margin <= S_k / (2 m)) against the end nodes alone (m = 1, margin S_k / 2): both
-// certified clear and clear sample by sample; the tight rows waste less clearance where the corridor is tightest,
-// and so are at least as fast.
+// m = 4 sub-intervals per interval against the end nodes alone (m = 1): both certified clear and clear sample by
+// sample; the tight rows waste less clearance where the corridor is tightest, and so are at least as fast. The
+// margin of a convex obstacle grows with the speed towards it and with tau^2, not with the sub-interval's length
+// (min_time_nlp.cpp): m = 4 wastes less than a fifth of what m = 1 wastes here (measured 1.3 against 13.9 mm; the
+// length-based margin, which shrinks as 1 / m, would leave about a quarter).
 TEST(RefineMinTime, SubIntervalsWasteLessClearance) {
   const RefineClearance c = corridor_map();
   const Trajectory warm = warm_start(corridor_path(), kLimits);
@@ -209,7 +217,7 @@ TEST(RefineMinTime, SubIntervalsWasteLessClearance) {
     excess[i] = least - required;
     duration[i] = r.duration_s;
   }
-  EXPECT_LT(excess[1], 0.5 * excess[0]) << excess[0] << " m against " << excess[1] << " m";
+  EXPECT_LT(excess[1], 0.2 * excess[0]) << excess[0] << " m against " << excess[1] << " m";
   EXPECT_LE(duration[1], duration[0]);
 }
 

@@ -13,15 +13,18 @@
 //              (exact), (x, y)_{k+1} = (x, y)_k + int_0^h v e^{i theta} (unicycle_interval.hpp: composite
 //              Gauss-Legendre, panels chosen so that the proven error bound is <= kPoseQuadratureTol);
 //   clearance  for each interval k and each obstacle (or wall) within `obstacle_reach_m` of the reference
-//              trajectory there, the interval is cut into m_k sub-intervals of equal duration (m_k =
-//              `clearance_subpoints` where the warm start comes within 2 v_max h of an obstacle, else 1)
-//              h / m; at both ends p of each sub-interval j (positions from the same quadrature as the dynamics,
-//              with exact derivatives; the interval's end nodes for j = 0 and j = m):
-//                d(p) - S_kj / 2 >= required + kClearanceSlack,  S_kj = (h / m) ((1 - c) v_k + c v_{k+1}),
-//              c = (j + 1/2) / m, the sub-interval's arc length (v is linear in time). Every point of the
-//              sub-interval lies within S_kj / 2 of arc length of one of its ends and d is 1-Lipschitz, so the whole
-//              continuous interval keeps d >= required; the margin wasted is at most S_k / (2 m) (m = 1: the end
-//              nodes with S_k / 2, the scheme before issue 8's follow-up);
+//              trajectory there, the interval is cut into m_k sub-intervals of equal duration tau = h / m (m_k =
+//              `clearance_subpoints` where the warm start comes within 2 v_max h of an obstacle, else 1); at each of
+//              its m + 1 sub-points P_j (positions from the same quadrature as the dynamics, with exact
+//              derivatives; the interval's nodes for j = 0 and j = m):
+//                d(P_j) - M_j >= required + kClearanceSlack,
+//              M_j what d can lose over the half sub-intervals next to P_j, so the whole continuous interval keeps
+//              d >= required. Convex obstacles (circles, convex polygons, walls: d convex, above its tangent
+//              plane): M_j = sqrt(z^2 + eps^2) + A tau^2 / 8, z = (tau / 2) v_j grad d(P_j) . e^{i theta_j},
+//              A = sqrt(a_max^2 + (v_max omega_max)^2); about eps + A tau^2 / 8 when passing an obstacle
+//              tangentially. Other polygons (d 1-Lipschitz): M_j = (tau / 2) ((1 - c_{j-1}) v_k + c_j v_{k+1}),
+//              c_i = (i + 1/2) / m, at least half the arc length of either sub-interval next to P_j
+//              (min_time_nlp.cpp, row_terms, states both arguments);
 //   objective  minimise T.
 // First derivatives are exact and sparse (hand-derived, checked against finite differences in tests), and so is the
 // Hessian of the Lagrangian (RefineOptions::exact_hessian; otherwise Ipopt's L-BFGS).
@@ -74,10 +77,9 @@ struct RefineOptions {
   /// with half the rows (docs/trajectory_optimisation.md).
   double obstacle_reach_m = 0.5;
   /// m: clearance sub-intervals per interval (>= 1) on the intervals where the warm start comes within 2 v_max h of
-  /// an obstacle, one elsewhere; the clearance margin wasted is at most S_k / (2 m) there. With a map
-  /// and m > 1, a solve that does not give an accepted result within half the time budget is followed by one with
-  /// m = 1 (margin S_k / 2) from the warm start, with the other half (RefineResult::clearance_subpoints,
-  /// fallback_reason).
+  /// an obstacle, one elsewhere; the margins shrink with tau = h / m (above). With a map and m > 1, a solve that
+  /// does not give an accepted result within half the time budget is followed by one with m = 1 from the warm
+  /// start, with the other half (RefineResult::clearance_subpoints, fallback_reason).
   int clearance_subpoints = 4;
   /// Solves at most this many times, adding the obstacles a solution came near (>= 1).
   int max_rounds = 3;
