@@ -1,6 +1,7 @@
 // The route-search layers of `huygens plan`'s path panel: the walls of map.bounds, each obstacle filled outline,
 // the clearance the footprint needs around each (dashed: where the robot's centre may not go), the footprint disc
-// at the start and the goal, OMPL's route (thin grey) and the simplified route (dashed) under the composite path.
+// at the start and the goal, OMPL's route (thin grey) and the route (dashed: the simplified one, or the shortest path
+// among the circles, route_planner.hpp step 2b) under the composite path.
 #include <cmath>
 #include <vector>
 
@@ -94,7 +95,8 @@ void add_route_layers(const PlanRoute& route, plot::Panel* panel) {
     if (r > 0) layers.push_back(circle_series(p.x_m, p.y_m, r, plot::colour::kGreen, "footprint", plot::LineStyle::kDotted, 1.2));
   }
   layers.push_back(polyline(route.result.raw_route, plot::colour::kGrey, "OMPL route", plot::LineStyle::kSolid, 1.0));
-  layers.push_back(polyline(route.result.route, plot::colour::kSky, "simplified route", plot::LineStyle::kDashed, 1.5));
+  const char* label = route.result.stats.tangent_route ? "route (shortest among the circles)" : "simplified route";
+  layers.push_back(polyline(route.result.route, plot::colour::kSky, label, plot::LineStyle::kDashed, 1.5));
   panel->series.insert(panel->series.begin(), layers.begin(), layers.end());
 }
 
