@@ -83,7 +83,7 @@ void BM_Refine(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Refine)
-    ->ArgsProduct({{0, 1, 2, 3}, {50, 100, 200}, {1}, {1, 4}})
+    ->ArgsProduct({{0, 1, 2, 3}, {50, 100, 200}, {1}, {1, 2, 4}})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
