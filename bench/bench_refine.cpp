@@ -2,8 +2,8 @@
 // that produced them: docs/performance.md, section "Trajectory optimisation (Ipopt)".
 //  * BM_Refine/MAP/N/HESSIAN: refine_min_time on a shipped scenario (0 map_office, 1 map_circles, 2 map_narrow: warm
 //    start = the route's composite-path trajectory, clearance from its map; 3 default: the explicit path, no map),
-//    N intervals, HESSIAN 1 exact / 0 L-BFGS, M clearance sub-intervals per interval (1: the end nodes with margin
-//    S_k / 2, the scheme before; 4: the default). The route search and the warm start are outside the timed loop.
+//    N intervals, HESSIAN 1 exact / 0 L-BFGS, M clearance sub-intervals per interval near obstacles (1: the end
+//    nodes only; 2; 4: the default). The route search and the warm start are outside the timed loop.
 //    Counters: iterations (Ipopt, all rounds), rounds, warm_start_s, refined_s, gained_share = 1 - refined/warm,
 //    ok (1 when the refinement was accepted and gained time), clearance_rows, ipopt_wall_ms (Ipopt's solves alone; the
 //    rest is the set-up, the rebuild, the certified clearance check and the re-sampling at 10 ms), excess_mm (the
