@@ -74,7 +74,9 @@ std::string route_summary_line(const PlanRoute& route) {
     os << "no exact solution";
   }
   os << "; OMPL route " << r.stats.raw_length_m << " m, simplified " << r.stats.simplified_length_m << " m";
-  if (r.stats.tangent_route) os << ", shortest among the circles " << r.stats.route_length_m << " m (the route)";
+  if (r.stats.tangent_route) {
+    os << ", tangent route " << r.stats.route_length_m << " m (the shortest path among the circles, as a polyline: the route)";
+  }
   if (std::isfinite(r.length_lower_bound_m) && !r.approximate) {
     os << " (no route to the goal is shorter than " << r.length_lower_bound_m << " m)";
   }

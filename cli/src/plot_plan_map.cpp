@@ -95,7 +95,7 @@ void add_route_layers(const PlanRoute& route, plot::Panel* panel) {
     if (r > 0) layers.push_back(circle_series(p.x_m, p.y_m, r, plot::colour::kGreen, "footprint", plot::LineStyle::kDotted, 1.2));
   }
   layers.push_back(polyline(route.result.raw_route, plot::colour::kGrey, "OMPL route", plot::LineStyle::kSolid, 1.0));
-  const char* label = route.result.stats.tangent_route ? "route (shortest among the circles)" : "simplified route";
+  const char* label = route.result.stats.tangent_route ? "tangent route (shortest among the circles)" : "simplified route";
   layers.push_back(polyline(route.result.route, plot::colour::kSky, label, plot::LineStyle::kDashed, 1.5));
   panel->series.insert(panel->series.begin(), layers.begin(), layers.end());
 }

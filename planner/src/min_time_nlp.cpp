@@ -75,20 +75,6 @@ void q_values(const double* x, int k, double q[kQCount]) {
 
 solvers::SparseIndex lower(int a, int b) { return {std::max(a, b), std::min(a, b)}; }
 
-/// Every turn of the polygon's boundary has the same sense (collinear vertices allowed): the polygon is convex.
-bool convex(const PolygonObstacle& poly) {
-  const std::vector<Point2>& v = poly.vertices;
-  const std::size_t n = v.size();
-  bool left = false, right = false;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Point2 &a = v[i], &b = v[(i + 1) % n], &c = v[(i + 2) % n];
-    const double cross = (b.x_m - a.x_m) * (c.y_m - b.y_m) - (b.y_m - a.y_m) * (c.x_m - b.x_m);
-    left = left || cross > 0.0;
-    right = right || cross < 0.0;
-  }
-  return !(left && right);
-}
-
 }  // namespace
 
 PointDistance point_distance(const ObstacleMap& map, int index, double x, double y) {
@@ -131,7 +117,7 @@ PointDistance point_distance(const ObstacleMap& map, int index, double x, double
 MinTimeNlp::MinTimeNlp(MinTimeNlpData data) : data_(std::move(data)) {
   convex_.assign(static_cast<std::size_t>(data_.map.obstacle_count() + kWallCount), 1);
   for (std::size_t p = 0; p < data_.map.polygons.size(); ++p) {
-    convex_[data_.map.circles.size() + p] = convex(data_.map.polygons[p]) ? 1 : 0;
+    convex_[data_.map.circles.size() + p] = is_convex(data_.map.polygons[p]) ? 1 : 0;
   }
   for (int p = 0; p < data_.panels; ++p) {
     for (int j = 0; j < kGaussNodes; ++j) {

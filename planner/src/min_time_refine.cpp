@@ -182,8 +182,9 @@ MinTimeNlpData make_data(const Trajectory& warm_start, const Limits& limits, con
     data.map = clearance->map;
     const double required = required_distance(clearance->map, clearance->footprint_radius_m);
     data.required_m = required + kClearanceSlack;
-    // m sub-intervals where the warm start comes within kTightBandIntervals v_max h of an obstacle (4x the largest
-    // m = 1 margin, about v_max h / 2); one elsewhere, where that margin costs nothing.
+    // m sub-intervals where the warm start comes within kTightBandIntervals v_max h of an obstacle (4x the length
+    // part of the m = 1 margin, v_max h / 2; the convex margin adds A h^2 / 8 + eps); one elsewhere, where that
+    // margin costs nothing.
     const double band = required + kTightBandIntervals * limits.v_max_mps * T_ws / N;
     std::vector<bool> tight(static_cast<std::size_t>(N + 1));  // per node of the warm start
     for (int n = 0; n <= N; ++n) {

@@ -141,6 +141,19 @@ Status validate_obstacle_map(const ObstacleMap& map) {
   return Status::Ok();
 }
 
+bool is_convex(const PolygonObstacle& polygon) {
+  const std::vector<Point2>& v = polygon.vertices;
+  const std::size_t n = v.size();
+  bool left = false, right = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point2 &a = v[i], &b = v[(i + 1) % n], &c = v[(i + 2) % n];
+    const double cross = (b.x_m - a.x_m) * (c.y_m - b.y_m) - (b.y_m - a.y_m) * (c.x_m - b.x_m);
+    left = left || cross > 0.0;
+    right = right || cross < 0.0;
+  }
+  return !(left && right);
+}
+
 MapDistance obstacle_distance(const ObstacleMap& map, int index, const Point2& p) {
   const int n_circles = static_cast<int>(map.circles.size());
   if (index < n_circles) {

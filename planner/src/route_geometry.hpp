@@ -25,11 +25,12 @@ double segment_clearance(const ObstacleMap& map, const Point2& a, const Point2& 
 /// `path` (shortest_path_among_circles with the circles inflated by inflate_m) as a polyline from its start to its
 /// goal that never enters the inflated circles: each arc, from where the path reaches a circle to where it leaves,
 /// becomes the circumscribed polygon of ceil(|turn| / max_piece_rad) equal pieces, whose edges touch the circle at
-/// the pieces' ends, so the first and the last edge continue the path's straight segments. An arc of less than
-/// kMinArcTurnRad is left out (its two segments meet within inflate_m * kMinArcTurnRad^2 / 8 of the circle). Every
-/// vertex is a corner of at most max_piece_rad; the polyline is longer than the path by at most
-/// inflated radius * (2 tan(max_piece_rad / 2) - max_piece_rad) per piece. Empty when `path` has no nodes.
-inline constexpr double kMinArcTurnRad = 1e-3;
+/// the pieces' ends, so the first and the last edge continue the path's straight segments (an arc however small is
+/// one piece: its corner is where the two tangent lines meet). Only an arc below kMinArcTurnRad is left out: its two
+/// segments then cut into the inflated circle by at most kMinArcTurnRad times half the longer of them (< 1e-8 m on
+/// a 20 m map). Every vertex is a corner of at most max_piece_rad; the polyline is longer than the path by at most
+/// the inflated radius * (2 tan(step / 2) - step) per piece of `step`. Empty when `path` has no nodes.
+inline constexpr double kMinArcTurnRad = 1e-9;
 std::vector<Point2> circumscribed_polyline(const ObstacleMap& map, const CirclePath& path, double inflate_m,
                                            double max_piece_rad);
 

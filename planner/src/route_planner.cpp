@@ -38,6 +38,7 @@ constexpr double kGoalToleranceM = 1e-9;        ///< OMPL's goal threshold: the 
 constexpr double kClearanceSeedStepM = 0.01;    ///< re-check of the whole path: first sampling step along s [m]
 constexpr double kClearanceResolutionM = 1e-7;  ///< ... and the shortest interval it bisects to [m]
 constexpr double kTangentSlackM = 1e-6;         ///< step 2b inflates the circles this much beyond the threshold [m]
+constexpr double kTangentRoundingM = 1e-12;     ///< ... and accepts a segment this much below it (rounding) [m]
 constexpr double kTangentPieceRad = M_PI / 4.0; ///< ... and turns at most this much at a corner, first
 
 std::string fmt(double v) {
@@ -232,18 +233,25 @@ std::vector<Point2> distinct(const std::vector<Point2>& p) {
   return out;
 }
 
-/// Step 2b: the shortest path among the circles inflated a hair beyond `threshold`, as a circumscribed polyline
-/// (route_geometry.hpp), when every one of its segments keeps `threshold` from the whole map (polygons and walls
-/// too); with finer pieces when the corners of coarser ones come too close to something. Empty when none does.
+/// Step 2b: the shortest path among the circles inflated a hair beyond `threshold` (less where the start or the goal
+/// is nearer a circle than that: they must not lie inside an inflated circle, and they keep `threshold`), as a
+/// circumscribed polyline (route_geometry.hpp), when every one of its segments keeps `threshold` from the whole map
+/// (polygons and walls too; kTangentRoundingM for the rounding of a segment that touches an inflated circle
+/// exactly); with finer pieces when the corners of coarser ones come too close to something. Empty when none does.
 std::vector<Point2> tangent_route(const ObstacleMap& map, const Point2& start, const Point2& goal, double threshold) {
-  const double inflate = threshold + kTangentSlackM;
+  double inflate = threshold + kTangentSlackM;
+  for (const CircleObstacle& c : map.circles) {
+    for (const Point2& p : {start, goal}) {
+      inflate = std::min(inflate, std::max(threshold, std::hypot(p.x_m - c.x_m, p.y_m - c.y_m) - c.radius_m));
+    }
+  }
   const CirclePath path = shortest_path_among_circles(map, inflate, start, goal);
   if (!path.bound.reachable) return {};
   for (double piece = kTangentPieceRad; piece >= kTangentPieceRad / 8.0; piece *= 0.5) {
     std::vector<Point2> polyline = distinct(route::circumscribed_polyline(map, path, inflate, piece));
     bool ok = true;
     for (std::size_t k = 1; k < polyline.size() && ok; ++k) {
-      ok = route::segment_clearance(map, polyline[k - 1], polyline[k]) >= threshold;
+      ok = route::segment_clearance(map, polyline[k - 1], polyline[k]) >= threshold - kTangentRoundingM;
     }
     if (ok) return polyline;
   }
@@ -325,30 +333,36 @@ RouteResult plan_route(const RouteRequest& request, const Limits& limits, const 
   result.route = distinct(route::shortcut(map, distinct(found.route), threshold));
   result.stats.raw_length_m = polyline_length(result.raw_route);
   result.stats.simplified_length_m = polyline_length(result.route);
-  if (found.exact && options.tangent_route && result.route.size() > 2) {
-    std::vector<Point2> tangent = tangent_route(map, start, goal, threshold);
-    if (!tangent.empty() && polyline_length(tangent) < result.stats.simplified_length_m - tol::kLengthEps) {
-      result.route = std::move(tangent);
-      result.stats.tangent_route = true;
-    }
-  }
-  result.stats.route_length_m = polyline_length(result.route);
-  const Point2 end = result.route.back();
-  result.goal_distance_m = std::hypot(goal.x_m - end.x_m, goal.y_m - end.y_m);
   result.approximate = !found.exact;
   const PathLengthBound bound = shortest_path_bound(map, required, start, goal);
   if (bound.reachable) result.length_lower_bound_m = bound.length_m;
 
-  route::ConvertedRoute converted =
-      route::polyline_to_path(map, result.route, request.start.theta_rad,
-                              found.exact ? std::optional<double>(request.goal.theta_rad) : std::nullopt, limits,
-                              required, options.fillets);
-  result.path = std::move(converted.path);
-  result.corners = std::move(converted.corners);
-  const CompositePath& path = result.path;
-  result.clearance = check_curve_clearance(
-      map, [&path](double s) { const Pose2 p = path.eval(s).pose; return Point2{p.x_m, p.y_m}; }, 0.0, path.length(),
-      1.0, required, kClearanceSeedStepM, kClearanceResolutionM);
+  // Steps 3 and 4 on a polyline: the composite path, its corners and its certified clearance.
+  const auto convert = [&](const std::vector<Point2>& polyline) {
+    route::ConvertedRoute converted =
+        route::polyline_to_path(map, polyline, request.start.theta_rad,
+                                found.exact ? std::optional<double>(request.goal.theta_rad) : std::nullopt, limits,
+                                required, options.fillets);
+    result.route = polyline;
+    result.path = std::move(converted.path);
+    result.corners = std::move(converted.corners);
+    const CompositePath& path = result.path;
+    result.clearance = check_curve_clearance(
+        map, [&path](double s) { const Pose2 p = path.eval(s).pose; return Point2{p.x_m, p.y_m}; }, 0.0,
+        path.length(), 1.0, required, kClearanceSeedStepM, kClearanceResolutionM);
+  };
+  const std::vector<Point2> searched = result.route;
+  if (found.exact && options.tangent_route && searched.size() > 2) {
+    const std::vector<Point2> tangent = tangent_route(map, start, goal, threshold);
+    if (!tangent.empty() && polyline_length(tangent) < result.stats.simplified_length_m - tol::kLengthEps) {
+      convert(tangent);
+      result.stats.tangent_route = result.clearance.ok;  // else (not seen in the tests) the search's route below
+    }
+  }
+  if (!result.stats.tangent_route) convert(searched);
+  result.stats.route_length_m = polyline_length(result.route);
+  const Point2 end = result.route.back();
+  result.goal_distance_m = std::hypot(goal.x_m - end.x_m, goal.y_m - end.y_m);
   if (!result.clearance.ok) {
     result.status = Status::NotConverged("route: the converted path comes within " +
                                          fmt(result.clearance.certified_lower_m) + " m of " +

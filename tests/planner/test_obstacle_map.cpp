@@ -33,6 +33,21 @@ TEST(ObstacleMap, CircleAndWallDistances) {
   EXPECT_DOUBLE_EQ(walls_distance(map, {-1, 5}).distance_m, -1.0);
 }
 
+TEST(ObstacleMap, ConvexPolygonsAreTold) {
+  // Either orientation, collinear vertices allowed; one reflex vertex (an L, an arrow head) makes it non-convex.
+  const PolygonObstacle box{{{0, 0}, {2, 0}, {2, 1}, {0, 1}}};
+  const PolygonObstacle box_cw{{{0, 0}, {0, 1}, {2, 1}, {2, 0}}};
+  const PolygonObstacle collinear{{{0, 0}, {1, 0}, {2, 0}, {2, 1}, {0, 1}}};
+  const PolygonObstacle ell{{{0, 0}, {2, 0}, {2, 0.5}, {0.5, 0.5}, {0.5, 2}, {0, 2}}};
+  const PolygonObstacle arrow{{{0, 0}, {2, 1}, {0, 2}, {0.5, 1}}};
+  EXPECT_TRUE(is_convex(box));
+  EXPECT_TRUE(is_convex(box_cw));
+  EXPECT_TRUE(is_convex(collinear));
+  EXPECT_FALSE(is_convex(ell));
+  EXPECT_FALSE(is_convex(arrow));
+  EXPECT_FALSE(is_convex(square_room().polygons[0]));  // the room's L
+}
+
 TEST(ObstacleMap, PolygonDistanceInsideOutsideAndConcaveCorner) {
   const ObstacleMap map = square_room();
   // Outside, facing the bottom edge.

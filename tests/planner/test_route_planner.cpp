@@ -192,10 +192,51 @@ double circle_clearance(const ObstacleMap& map, const std::vector<Point2>& polyl
   return best;
 }
 
+/// Smallest independent clearance (every obstacle and wall) over the polyline, one point per kDenseStepM.
+double dense_polyline_clearance(const ObstacleMap& map, const std::vector<Point2>& polyline) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 1; k < polyline.size(); ++k) {
+    const Point2 &a = polyline[k - 1], &b = polyline[k];
+    const int n = std::max(1, static_cast<int>(std::ceil(std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) / kDenseStepM)));
+    for (int i = 0; i <= n; ++i) {
+      const double t = static_cast<double>(i) / n;
+      best = std::min(best, testing::independent_clearance(map, {a.x_m + t * (b.x_m - a.x_m), a.y_m + t * (b.y_m - a.y_m)}));
+    }
+  }
+  return best;
+}
+
+/// The threshold the search keeps: required + planning margin, as far as the start and the goal allow it.
+double search_threshold(const ObstacleMap& map, const Pose2& start, const Pose2& goal, double footprint,
+                        const RoutePlannerOptions& o) {
+  const double required = footprint + map.clearance_m;
+  const double slack = std::min(testing::independent_clearance(map, {start.x_m, start.y_m}),
+                                testing::independent_clearance(map, {goal.x_m, goal.y_m})) - required;
+  return required + std::clamp(slack, 0.0, o.planning_margin_m);
+}
+
+/// Step 2b's route, where taken: from the exact start to the exact goal, shorter than the search's, no shorter than
+/// the shortest path among the circles inflated to the threshold and at most the 45-degree circumscription's
+/// 5.5 % longer, keeping the threshold from the circles (exactly) and from everything (densely sampled).
+void expect_tangent_route(const RouteResult& r, const ObstacleMap& map, const Pose2& start, const Pose2& goal,
+                          double threshold) {
+  ASSERT_TRUE(r.stats.tangent_route);
+  EXPECT_LT(r.stats.route_length_m, r.stats.simplified_length_m);
+  const CirclePath shortest = shortest_path_among_circles(map, threshold, {start.x_m, start.y_m}, {goal.x_m, goal.y_m});
+  ASSERT_TRUE(shortest.bound.reachable);
+  EXPECT_GE(r.stats.route_length_m, shortest.bound.length_m - 1e-9);
+  EXPECT_LE(r.stats.route_length_m, shortest.bound.length_m * 2.0 * std::tan(M_PI / 8.0) / (M_PI / 4.0) + 1e-9);
+  EXPECT_GE(circle_clearance(map, r.route), threshold - kDistanceTolM);
+  EXPECT_GE(dense_polyline_clearance(map, r.route), threshold - kDistanceTolM);
+  EXPECT_TRUE(r.clearance.ok);
+  EXPECT_EQ(r.route.front().x_m, start.x_m);
+  EXPECT_EQ(r.route.front().y_m, start.y_m);
+  EXPECT_EQ(r.route.back().x_m, goal.x_m);
+  EXPECT_EQ(r.route.back().y_m, goal.y_m);
+}
+
 TEST(RoutePlanner, TheTangentRouteIsShorterAndKeepsTheSearchsDistance) {
-  // Step 2b on the seeded maps (circles only): where it is taken, it is shorter than the simplified search route, no
-  // shorter than the bound, and its segments keep the search's threshold (required + planning margin, as far as the
-  // start and goal allow); off, the route is the simplified search route.
+  // Step 2b on the seeded maps (circles and a few boxes); off, the route is the simplified search route.
   int taken = 0;
   for (int seed = 1; seed <= testing::random_case_count(12); ++seed) {
     SCOPED_TRACE("map seed " + std::to_string(seed));
@@ -215,18 +256,33 @@ TEST(RoutePlanner, TheTangentRouteIsShorterAndKeepsTheSearchsDistance) {
       continue;
     }
     ++taken;
-    EXPECT_LT(on.stats.route_length_m, on.stats.simplified_length_m);
-    EXPECT_GE(on.stats.route_length_m, on.length_lower_bound_m);
-    const double required = c.footprint_radius_m + c.map.clearance_m;
-    const double slack = std::min(testing::independent_clearance(c.map, {c.start.x_m, c.start.y_m}),
-                                  testing::independent_clearance(c.map, {c.goal.x_m, c.goal.y_m})) - required;
-    const double threshold = required + std::clamp(slack, 0.0, o.planning_margin_m);
-    EXPECT_GE(circle_clearance(c.map, on.route), threshold - kDistanceTolM);
-    EXPECT_TRUE(on.clearance.ok);
-    EXPECT_EQ(on.route.front().x_m, c.start.x_m);
-    EXPECT_EQ(on.route.back().y_m, c.goal.y_m);
+    expect_tangent_route(on, c.map, c.start, c.goal, search_threshold(c.map, c.start, c.goal, c.footprint_radius_m, o));
   }
   EXPECT_GT(taken, 0);
+}
+
+TEST(RoutePlanner, TheTangentRouteSurvivesAGrazingCircleAndAStartNearACircle) {
+  // A small circle that the tangent onto the big one grazes (the path bends by 4.5e-4 rad there: that arc is a
+  // corner of its own, not left out), and a circle 2 mm beyond the required distance from the start (less than
+  // the planning margin: the start lies on its circle inflated to the threshold).
+  ObstacleMap map;
+  map.x_max_m = 10.0;
+  map.y_max_m = 4.0;
+  map.clearance_m = 0.05;
+  map.circles = {{5.0, 2.0, 0.5}, {2.768246600, 1.899645829, 0.2}};
+  const Pose2 start{0.5, 2.0, 0.0}, goal{9.5, 2.0, 0.0};
+  RoutePlannerOptions o = fast_options(1);
+  o.iterations = 3000;
+  for (const bool near_start : {false, true}) {
+    SCOPED_TRACE(near_start ? "circle near the start" : "grazing circle");
+    ObstacleMap m = map;
+    if (near_start) m.circles.push_back({0.5, 2.0 + 0.2 + 0.302, 0.2});
+    const RouteResult r = plan_route({m, start, goal, 0.25}, kLimits, o);
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    const double threshold = search_threshold(m, start, goal, 0.25, o);
+    if (near_start) EXPECT_NEAR(threshold, 0.302, 1e-9);
+    expect_tangent_route(r, m, start, goal, threshold);
+  }
 }
 
 TEST(RoutePlanner, TheTangentRouteIsNotTakenThroughAPolygon) {

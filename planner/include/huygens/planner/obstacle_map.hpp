@@ -60,6 +60,10 @@ struct MapDistance {
   int index = kWallsIndex;  ///< obstacle index (circles first, then polygons) or kWallsIndex
 };
 
+/// Every turn of the boundary has the same sense (collinear vertices allowed): for a simple polygon (as
+/// validate_obstacle_map requires), convex, so the (signed) distance to it is a convex function of the point.
+bool is_convex(const PolygonObstacle& polygon);
+
 /// Signed distance from `p` to obstacle `index` (0 <= index < obstacle_count()).
 MapDistance obstacle_distance(const ObstacleMap& map, int index, const Point2& p);
 /// Signed distance from `p` to the walls: min(x - x_min, x_max - x, y - y_min, y_max - y).
