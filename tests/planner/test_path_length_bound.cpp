@@ -112,12 +112,9 @@ double polygon_reference(const std::vector<CircleObstacle>& discs, const Point2&
     }
   }
   auto visible = [&discs](const Point2& u, const Point2& v) {
-    const double ex = v.x_m - u.x_m, ey = v.y_m - u.y_m, e2 = ex * ex + ey * ey;
-    for (const CircleObstacle& d : discs) {
-      const double t = e2 > 0.0 ? std::clamp(((d.x_m - u.x_m) * ex + (d.y_m - u.y_m) * ey) / e2, 0.0, 1.0) : 0.0;
-      if (std::hypot(u.x_m + t * ex - d.x_m, u.y_m + t * ey - d.y_m) < d.radius_m) return false;
-    }
-    return true;
+    return std::none_of(discs.begin(), discs.end(), [&](const CircleObstacle& d) {
+      return testing::distance_to_segment({d.x_m, d.y_m}, u, v) < d.radius_m;
+    });
   };
   const std::size_t n = p.size();
   std::vector<double> dist(n, INFINITY);
@@ -229,9 +226,7 @@ TEST(ShortestPathAmongCircles, ItsNodesTraceAFreePathOfTheBoundsLength) {
       }
       length += std::hypot(q.point.x_m - p.point.x_m, q.point.y_m - p.point.y_m);
       for (const CircleObstacle& c : f.map.circles) {
-        const double ex = q.point.x_m - p.point.x_m, ey = q.point.y_m - p.point.y_m, e2 = ex * ex + ey * ey;
-        const double t = e2 > 0.0 ? std::clamp(((c.x_m - p.point.x_m) * ex + (c.y_m - p.point.y_m) * ey) / e2, 0.0, 1.0) : 0.0;
-        EXPECT_GE(std::hypot(p.point.x_m + t * ex - c.x_m, p.point.y_m + t * ey - c.y_m), c.radius_m + kRequired - kTol)
+        EXPECT_GE(testing::distance_to_segment({c.x_m, c.y_m}, p.point, q.point), c.radius_m + kRequired - kTol)
             << "trial " << trial << " segment " << k;
       }
     }
