@@ -114,7 +114,9 @@ PointDistance point_distance(const ObstacleMap& map, int index, double x, double
   return out;
 }
 
-MinTimeNlp::MinTimeNlp(MinTimeNlpData data) : data_(std::move(data)) {
+MinTimeNlp::MinTimeNlp(MinTimeNlpData data)
+    : data_(std::move(data)),
+      max_acceleration_(std::hypot(data_.limits.a_max_mps2, data_.limits.v_max_mps * data_.limits.omega_max_radps)) {
   convex_.assign(static_cast<std::size_t>(data_.map.obstacle_count() + kWallCount), 1);
   for (std::size_t p = 0; p < data_.map.polygons.size(); ++p) {
     convex_[data_.map.circles.size() + p] = is_convex(data_.map.polygons[p]) ? 1 : 0;
@@ -132,9 +134,12 @@ MinTimeNlp::MinTimeNlp(MinTimeNlpData data) : data_(std::move(data)) {
   }
   std::sort(sub_points_.begin(), sub_points_.end());
   sub_points_.erase(std::unique(sub_points_.begin(), sub_points_.end()), sub_points_.end());
-  sub_point_slot_.assign(static_cast<std::size_t>(data_.intervals * (m + 1)), -1);
-  for (std::size_t i = 0; i < sub_points_.size(); ++i) {
-    sub_point_slot_[static_cast<std::size_t>(sub_points_[i])] = static_cast<int>(i);
+  for (const ClearanceRow& row : data_.rows) {
+    const int j = row.point, key = row.interval * (m + 1) + j;
+    row_integral_.push_back(j > 0 && j < subpoints_of(data_, row.interval)
+                                ? static_cast<int>(std::lower_bound(sub_points_.begin(), sub_points_.end(), key) -
+                                                   sub_points_.begin())
+                                : -1);
   }
 }
 
@@ -207,7 +212,7 @@ void MinTimeNlp::constraints(const double* x, double* g) const {
   double grad[kRowVars];
   const std::vector<SubPointIntegral> integrals = sub_point_integrals(x, 0);
   for (std::size_t r = 0; r < data_.rows.size(); ++r) {
-    g[kDefects * N + r] = row_terms(data_.rows[r], x, integrals, vars, grad, nullptr);
+    g[kDefects * N + r] = row_terms(r, x, integrals, vars, grad, nullptr);
   }
 }
 
@@ -277,8 +282,8 @@ void MinTimeNlp::jacobian_values(const double* x, double* v) const {
   int vars[kRowVars];
   double grad[kRowVars];
   const std::vector<SubPointIntegral> integrals = sub_point_integrals(x, 1);
-  for (const ClearanceRow& row : data_.rows) {
-    row_terms(row, x, integrals, vars, grad, nullptr);
+  for (std::size_t r = 0; r < data_.rows.size(); ++r) {
+    row_terms(r, x, integrals, vars, grad, nullptr);
     for (int i = 0; i < kRowVars; ++i) v[n++] = grad[i];
   }
 }
@@ -332,7 +337,7 @@ void MinTimeNlp::hessian_values(const double* x, double /*sigma_f*/, const doubl
   const std::vector<SubPointIntegral> integrals = sub_point_integrals(x, 2);
   for (std::size_t r = 0; r < data_.rows.size(); ++r) {
     const double l = lambda[kDefects * N + r];
-    row_terms(data_.rows[r], x, integrals, vars, grad, hess);
+    row_terms(r, x, integrals, vars, grad, hess);
     for (int i = 0; i < kRowVars; ++i) {
       for (int c = 0; c <= i; ++c) v[n++] = l * hess[i][c];
     }
@@ -350,7 +355,7 @@ void MinTimeNlp::row_vars(const ClearanceRow& row, int vars[kRowVars]) const {
   vars[8] = var_index(k + 1, kV);
 }
 
-double MinTimeNlp::row_terms(const ClearanceRow& row, const double* x, const std::vector<SubPointIntegral>& integrals,
+double MinTimeNlp::row_terms(std::size_t r_index, const double* x, const std::vector<SubPointIntegral>& integrals,
                              int vars[kRowVars], double grad[kRowVars], double hess[kRowVars][kRowVars]) const {
   // g = d(P) - M_j with P the sub-point j (time fraction j / m of interval k, by the same quadrature as the
   // defects), tau = h / m the sub-intervals' duration. Each half of a sub-interval next to P (the half that is
@@ -366,15 +371,14 @@ double MinTimeNlp::row_terms(const ClearanceRow& row, const double* x, const std
   //    sub-intervals j - 1 and j, and M_j = (tau / 2) ((1 - c_{j-1}) v_k + c_j v_{k+1}) (c_{-1} := c_0, c_m :=
   //    c_{m-1}) is at least both halves (v >= 0), linear, and exceeds the larger by at most h v_max / (2 m^2).
   // One row per sub-point and obstacle: m + 1 rows per interval.
+  const ClearanceRow& row = data_.rows[r_index];
   const int N = data_.intervals, k = row.interval, j = row.point, m = subpoints_of(data_, k);
-  const int key_m = data_.subpoints;  // the cache's key space
   row_vars(row, vars);
   double q[kQCount];
   q_values(x, k, q);
   static const SubPointIntegral kNode{};  // j = 0 and j = m: the node itself
-  const SubPointIntegral& sp =
-      j > 0 && j < m ? integrals[static_cast<std::size_t>(sub_point_slot_[static_cast<std::size_t>(k * (key_m + 1) + j)])]
-                     : kNode;
+  const int slot = row_integral_[r_index];
+  const SubPointIntegral& sp = slot >= 0 ? integrals[static_cast<std::size_t>(slot)] : kNode;
   const cplx s = sp.s;
   const auto& ds = sp.ds;
   const auto& dds = sp.dds;
@@ -428,7 +432,7 @@ double MinTimeNlp::row_terms(const ClearanceRow& row, const double* x, const std
   double dz[kRowVars];
   for (int i = 0; i < kRowVars; ++i) dz[i] = u * (dT[i] * vj * c + T * dv[i] * c + T * vj * dc[i]);
   const double phi = std::hypot(z, kMarginSmoothingM), dphi = z / phi;
-  const double acc = std::hypot(data_.limits.a_max_mps2, data_.limits.v_max_mps * data_.limits.omega_max_radps);
+  const double acc = max_acceleration_;
   const double tau = 2.0 * u * T, dtau = 2.0 * u;  // d tau / dT
   for (int i = 0; i < kRowVars; ++i) grad[i] -= dphi * dz[i];
   grad[iT] -= 0.25 * acc * tau * dtau;

@@ -97,15 +97,17 @@ class MinTimeNlp : public solvers::NlpProblem {
   /// The pose integrals of every sub-point a row uses, at x, to derivative order `order` (in sub_points_ order).
   std::vector<SubPointIntegral> sub_point_integrals(const double* x, int order) const;
   /// Value, gradient (kRowVars) and, when `hess` is not null, the lower triangle of the Hessian (kRowVars^2, row
-  /// major) of clearance row `row` at x, from the sub-point integrals at x; `vars` gets the variable indices.
-  double row_terms(const ClearanceRow& row, const double* x, const std::vector<SubPointIntegral>& integrals,
+  /// major) of clearance row data_.rows[r_index] at x, from the sub-point integrals at x; `vars` gets the variable
+  /// indices.
+  double row_terms(std::size_t r_index, const double* x, const std::vector<SubPointIntegral>& integrals,
                    int vars[kRowVars], double grad[kRowVars], double hess[kRowVars][kRowVars]) const;
 
   MinTimeNlpData data_;
   std::vector<double> c_, w_;  ///< quadrature nodes and weights on [0, 1] (all panels)
   std::vector<int> sub_points_;  ///< k (m + 1) + j of every inner sub-point (0 < j < m) a row uses, once each
-  std::vector<int> sub_point_slot_;  ///< per k (m + 1) + j: its position in sub_points_ (-1: not used)
+  std::vector<int> row_integral_;  ///< per row: its sub-point's position in sub_points_ (-1: a node, no integral)
   std::vector<char> convex_;  ///< per obstacle and wall: the distance to it is convex (circle, convex polygon, wall)
+  double max_acceleration_;   ///< A = sqrt(a_max^2 + (v_max omega_max)^2), the largest |d^2 p / dt^2| (row_terms)
 };
 
 }  // namespace huygens::refine_detail
