@@ -6,8 +6,9 @@
 //   build-f/bench/bench_identify --explore 20                (the 1024 counts/rev variants of issue 9 (b))
 //   build-f/bench/bench_identify --segment-rule 20           (the automatic segment length on those logs)
 //   build-f/bench/bench_identify --sysid-lag                 (SysId's kA against the lag of the logged speed)
-//   build-f/bench/bench_identify --sysid-pipeline FILE.json [--window A:B] [--delay D] [--duration S]   (SysId's gains, variants)
-//   build-f/bench/bench_identify --sysid-synthetic           (SysId's kA and ours on two-part synthetic plants)
+//   build-f/bench/bench_identify --sysid-pipeline FILE.json [--window A:B] [--delay D] [--duration S]   (SysId's gains,
+//   variants) build-f/bench/bench_identify --sysid-synthetic           (SysId's kA and ours on two-part synthetic
+//   plants)
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -38,7 +39,8 @@ void BM_Identify(benchmark::State& state, RobotDynamics truth, double counts_per
 BENCHMARK_CAPTURE(BM_Identify, wheels_60s, testing::wheel_robot(), 4096.0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Identify, unicycle_60s, testing::unicycle_robot(), 4096.0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Identify, wheels_60s_1024_counts, testing::wheel_robot(), 1024.0)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Identify, unicycle_60s_1024_counts, testing::unicycle_robot(), 1024.0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Identify, unicycle_60s_1024_counts, testing::unicycle_robot(), 1024.0)
+    ->Unit(benchmark::kMillisecond);
 
 /// Issue 10: the voltage model from a SysId log, the four-test fit alone (cross_validate off) and with the four
 /// leave-one-test-out fits and simulations (what `huygens identify FILE.json` runs). `synthetic`: the 2 x 12 s
@@ -47,7 +49,8 @@ BENCHMARK_CAPTURE(BM_Identify, unicycle_60s_1024_counts, testing::unicycle_robot
 void BM_IdentifySysId(benchmark::State& state, bool real, bool cross_validate) {
   SysIdLog log;
   if (real) {
-    const std::string path = std::string(HUYGENS_SOURCE_DIR) + "/../shared/data/real/frc7028-2022-tank/sysid_data20220317-195249.json";
+    const std::string path =
+        std::string(HUYGENS_SOURCE_DIR) + "/../shared/data/real/frc7028-2022-tank/sysid_data20220317-195249.json";
     if (!std::filesystem::exists(path) || !read_sysid_log(path, &log).ok()) {
       state.SkipWithError("../shared/data/real is absent");
       return;
@@ -102,41 +105,49 @@ void campaign(const RobotDynamics& truth, double counts, bool output_error, int 
     converged += r.status.ok();
     time += r.solver.time_s;
     nrmse = std::max({nrmse, r.held_out.nrmse_speed_left, r.held_out.nrmse_speed_right});
-    for (std::size_t i = 0; i < t.size(); ++i) stats[i].add(r.parameters[i].value, r.parameters[i].std, r.parameters[i].std_white);
+    for (std::size_t i = 0; i < t.size(); ++i)
+      stats[i].add(r.parameters[i].value, r.parameters[i].std, r.parameters[i].std_white);
     if (output_error) {  // crude initial guess: alternately x2.5 and /2.5 (b1 stays 0)
       RobotDynamics guess = truth;
       std::vector<double> p = parameter_values(truth);
       for (std::size_t i = 0; i < p.size(); ++i) p[i] *= (i + static_cast<std::size_t>(s)) % 2 ? 2.5 : 0.4;
-      if (truth.model == DynamicsModel::kUnicycle) p[1] = std::copysign(std::min(std::abs(p[1]), 0.9 * p[0]), p[1]), p[6] = 0.0;
+      if (truth.model == DynamicsModel::kUnicycle)
+        p[1] = std::copysign(std::min(std::abs(p[1]), 0.9 * p[0]), p[1]), p[6] = 0.0;
       guess = RobotDynamics{};
       guess.model = truth.model;
-      if (truth.model == DynamicsModel::kWheels) guess.wheels.left = {p[0], p[1], p[2]}, guess.wheels.right = {p[3], p[4], p[5]};
-      else guess.unicycle = truth.unicycle, guess.unicycle.m11_kgm2 = p[0], guess.unicycle.m12_kgm2 = p[1],
-           guess.unicycle.coriolis_kgm2 = p[2], guess.unicycle.d11_Nms = p[3], guess.unicycle.d22_Nms = p[4],
-           guess.unicycle.friction = {p[5], p[6], p[7], p[8]};
+      if (truth.model == DynamicsModel::kWheels)
+        guess.wheels.left = {p[0], p[1], p[2]}, guess.wheels.right = {p[3], p[4], p[5]};
+      else
+        guess.unicycle = truth.unicycle, guess.unicycle.m11_kgm2 = p[0], guess.unicycle.m12_kgm2 = p[1],
+        guess.unicycle.coriolis_kgm2 = p[2], guess.unicycle.d11_Nms = p[3], guess.unicycle.d22_Nms = p[4],
+        guess.unicycle.friction = {p[5], p[6], p[7], p[8]};
       o.initial_guess = guess;
       const IdentifyReport c = identify(log, o);
       bool ok = c.status.ok();
       for (std::size_t i = 0; i < t.size(); ++i)
         if (i != 6 || truth.model == DynamicsModel::kWheels)
-          ok = ok && std::abs(c.parameters[i].value - r.parameters[i].value) <= 0.01 * std::abs(t[i]) + 3 * r.parameters[i].std;
+          ok = ok && std::abs(c.parameters[i].value - r.parameters[i].value) <=
+                         0.01 * std::abs(t[i]) + 3 * r.parameters[i].std;
       crude_converged += ok;
     }
   }
-  std::printf("\n%s, %g counts/rev, %s, %d seeds: converged %d/%d, crude guess %d/%d, mean solve %.3f s, worst held-out speed NRMSE %.4f\n",
-              to_string(truth.model), counts, output_error ? "output error" : "equation error alone", seeds, converged,
-              seeds, crude_converged, output_error ? seeds : 0, time / seeds, nrmse);
-  std::printf("| parameter | truth | bias %% | spread %% | mean reported std %% | reported/spread | white std/spread |\n"
-              "|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "\n%s, %g counts/rev, %s, %d seeds: converged %d/%d, crude guess %d/%d, mean solve %.3f s, worst held-out speed "
+      "NRMSE %.4f\n",
+      to_string(truth.model), counts, output_error ? "output error" : "equation error alone", seeds, converged, seeds,
+      crude_converged, output_error ? seeds : 0, time / seeds, nrmse);
+  std::printf(
+      "| parameter | truth | bias %% | spread %% | mean reported std %% | reported/spread | white std/spread |\n"
+      "|---|---|---|---|---|---|---|\n");
   const double scale_m = truth.model == DynamicsModel::kUnicycle ? t[0] : 0.0;  // m12 relative to m11
   for (std::size_t i = 0; i < t.size(); ++i) {
     const double ref = (i == 1 && scale_m > 0) ? scale_m : std::abs(t[i]);
     if (ref == 0.0) continue;
     const Stats& st = stats[i];
     const double spread = st.spread();
-    std::printf("| %s | %.6g | %+.3f | %.3f | %.3f | %.2f | %.2f |\n", names[i].c_str(), t[i], 100 * (st.mean() - t[i]) / ref,
-                100 * spread / ref, 100 * st.std_sum / st.n / ref, spread > 0 ? st.std_sum / st.n / spread : 0.0,
-                spread > 0 ? st.white_sum / st.n / spread : 0.0);
+    std::printf("| %s | %.6g | %+.3f | %.3f | %.3f | %.2f | %.2f |\n", names[i].c_str(), t[i],
+                100 * (st.mean() - t[i]) / ref, 100 * spread / ref, 100 * st.std_sum / st.n / ref,
+                spread > 0 ? st.std_sum / st.n / spread : 0.0, spread > 0 ? st.white_sum / st.n / spread : 0.0);
   }
 }
 
@@ -150,13 +161,18 @@ void explore(int seeds) {
   };
   const Variant variants[] = {{"4096, defaults (automatic length)", 4096, 0.0, 1.0, 1.0},
                               {"1024, defaults (automatic length)", 1024, 0.0, 1.0, 1.0},
-                              {"4096, 1 s segments", 4096, 1.0, 1.0, 1.0},   {"1024, 1 s segments", 1024, 1.0, 1.0, 1.0},
+                              {"4096, 1 s segments", 4096, 1.0, 1.0, 1.0},
+                              {"1024, 1 s segments", 1024, 1.0, 1.0, 1.0},
                               {"4096, 2 s segments", 4096, 2.0, 1.0, 1.0},
-                              {"1024, 2 s segments", 1024, 2.0, 1.0, 1.0},   {"1024, 4 s segments", 1024, 4.0, 1.0, 1.0},
-                              {"1024, 0.5 s segments", 1024, 0.5, 1.0, 1.0}, {"1024, 1 s, continuity x10", 1024, 1.0, 10.0, 1.0},
+                              {"1024, 2 s segments", 1024, 2.0, 1.0, 1.0},
+                              {"1024, 4 s segments", 1024, 4.0, 1.0, 1.0},
+                              {"1024, 0.5 s segments", 1024, 0.5, 1.0, 1.0},
+                              {"1024, 1 s, continuity x10", 1024, 1.0, 10.0, 1.0},
                               {"1024, 1 s, excitation x2", 1024, 1.0, 1.0, 2.0}};
   const RobotDynamics truth = testing::wheel_robot();
-  std::printf("| variant | H_left spread %% | H_right spread %% | mean reported std H %% | converged |\n|---|---|---|---|---|\n");
+  std::printf(
+      "| variant | H_left spread %% | H_right spread %% | mean reported std H %% | converged "
+      "|\n|---|---|---|---|---|\n");
   for (const Variant& v : variants) {
     Stats hl, hr;
     int converged = 0;
@@ -228,7 +244,9 @@ void sysid_lag() {
 /// sysid_pipeline.hpp, with its window variants (docs/real_logs.md item 6); one line.
 int sysid_pipeline_command(int argc, char** argv) {
   auto usage = [](const std::string& why) {
-    std::fprintf(stderr, "bench_identify --sysid-pipeline: %s (usage: --sysid-pipeline FILE.json [--window A:B] [--delay D] [--duration S])\n",
+    std::fprintf(stderr,
+                 "bench_identify --sysid-pipeline: %s (usage: --sysid-pipeline FILE.json [--window A:B] [--delay D] "
+                 "[--duration S])\n",
                  why.c_str());
     return 2;
   };
@@ -268,10 +286,11 @@ int sysid_pipeline_command(int argc, char** argv) {
   for (const SysIdPipelineStep& s : r.steps)
     steps += (steps.empty() ? "" : ", ") + s.test.substr(5) + (s.right ? " right" : " left") + " from " +
              std::to_string(static_cast<int>(std::lround(1000 * s.start_after_step_s))) + " ms";
-  std::printf("%s: SysId's pipeline kS %.4f V, kV %.4f V s/m, kA %.4f V s^2/m, R^2 %.3f; speed threshold %.4f m/s, "
-              "step duration %.2f s; %zu quasistatic + %zu dynamic samples; windows %s\n",
-              path.c_str(), r.kS_V, r.kV_Vspm, r.kA_Vs2pm, r.r_squared, r.speed_threshold_mps, r.step_duration_s,
-              r.quasistatic_samples, r.dynamic_samples, steps.c_str());
+  std::printf(
+      "%s: SysId's pipeline kS %.4f V, kV %.4f V s/m, kA %.4f V s^2/m, R^2 %.3f; speed threshold %.4f m/s, "
+      "step duration %.2f s; %zu quasistatic + %zu dynamic samples; windows %s\n",
+      path.c_str(), r.kS_V, r.kV_Vspm, r.kA_Vs2pm, r.r_squared, r.speed_threshold_mps, r.step_duration_s,
+      r.quasistatic_samples, r.dynamic_samples, steps.c_str());
   return 0;
 }
 
@@ -291,7 +310,8 @@ void sysid_synthetic() {
                         {"the same, motion 60 ms after the command", first_lead},
                         {"two parts: 80 % with 0.05 s, 20 % with 0.4 s", two},
                         {"two parts, motion 60 ms after the command", two_lead}};
-  std::printf("| plant | SysId's pipeline: kA | ours: kA | ours: held-out fast-forward position NRMSE |\n|---|---|---|---|\n");
+  std::printf(
+      "| plant | SysId's pipeline: kA | ours: kA | ours: held-out fast-forward position NRMSE |\n|---|---|---|---|\n");
   for (const Case& c : cases) {
     const SysIdLog log = testing::synthetic_talonfx_log(c.plant);
     const SysIdPipelineResult s = sysid_pipeline(log);

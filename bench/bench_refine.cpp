@@ -67,7 +67,8 @@ void BM_Refine(benchmark::State& state) {
     r = refine_min_time(c.warm_start, c.limits, o, c.clearance);
     benchmark::ClobberMemory();  // (DoNotOptimize on a double member garbled it with this GCC and benchmark)
   }
-  state.SetLabel(c.name + (o.exact_hessian ? " exact" : " lbfgs") + " m" + std::to_string(o.clearance_subpoints) + (r.status.ok() ? "" : " FAILED: " + r.status.message));
+  state.SetLabel(c.name + (o.exact_hessian ? " exact" : " lbfgs") + " m" + std::to_string(o.clearance_subpoints) +
+                 (r.status.ok() ? "" : " FAILED: " + r.status.message));
   state.counters["iterations"] = r.iterations;
   state.counters["rounds"] = r.rounds;
   state.counters["warm_start_s"] = r.warm_start_duration_s;
@@ -75,7 +76,7 @@ void BM_Refine(benchmark::State& state) {
   state.counters["gained_share"] = r.gained ? 1.0 - r.duration_s / r.warm_start_duration_s : 0.0;
   state.counters["ok"] = r.gained ? 1.0 : 0.0;
   state.counters["clearance_rows"] = r.clearance_constraints;
-  state.counters["m_used"] = r.clearance_subpoints;  // 1 after a fallback from M = 4
+  state.counters["m_used"] = r.clearance_subpoints;         // 1 after a fallback from M = 4
   state.counters["ipopt_wall_ms"] = 1e3 * r.solve_seconds;  // of the last iteration: Ipopt alone
   if (r.clearance && c.clearance) {
     const double required = required_distance(c.clearance->map, c.clearance->footprint_radius_m);

@@ -39,7 +39,8 @@ MapCase load(int index) {
   const ScenarioResult s = load_scenario_file(std::string(HUYGENS_SOURCE_DIR) + "/examples/" + name + ".yaml");
   MapCase c{name, {}, {}, {}};
   if (!s.status.ok() || !s.scenario.route) return c;
-  c.request = {s.scenario.route->map, s.scenario.path.start, s.scenario.route->goal, s.scenario.robot.footprint_radius()};
+  c.request = {s.scenario.route->map, s.scenario.path.start, s.scenario.route->goal,
+               s.scenario.robot.footprint_radius()};
   c.options = s.scenario.route->planner;
   c.limits = s.scenario.limits;
   return c;

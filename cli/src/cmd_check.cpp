@@ -55,8 +55,9 @@ int run_check(const CheckCommandOptions& options, std::ostream& out, std::ostrea
 
 Command add_check_command(CLI::App& app) {
   auto options = std::make_shared<CheckCommandOptions>();
-  CLI::App* sub = app.add_subcommand("check", "Verify a trajectory or tracking CSV file against hard limits "
-                                              "(exit 0 ok, 1 violation, 2 bad input)");
+  CLI::App* sub = app.add_subcommand("check",
+                                     "Verify a trajectory or tracking CSV file against hard limits "
+                                     "(exit 0 ok, 1 violation, 2 bad input)");
   sub->add_option("file", options->trajectory_csv, "trajectory CSV (columns t,x,y,theta,v,omega,a,alpha by name)")
       ->required();
   sub->add_option("--scenario", options->scenario, "scenario YAML whose limits to use");

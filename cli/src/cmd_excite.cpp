@@ -25,8 +25,9 @@ int run_excite(const ExciteCommandOptions& options, std::ostream& out, std::ostr
 
 Command add_excite_command(CLI::App& app) {
   auto o = std::make_shared<ExciteCommandOptions>();
-  CLI::App* sub = app.add_subcommand("excite", "Write an excitation torque sequence t,tau_left,tau_right to play on a "
-                                               "robot for identification");
+  CLI::App* sub = app.add_subcommand("excite",
+                                     "Write an excitation torque sequence t,tau_left,tau_right to play on a "
+                                     "robot for identification");
   sub->add_option("-o,--out", o->out_csv, "output CSV file")->required();
   add_excitation_flags(sub, &o->excitation);
   return {sub, [o] { return run_excite(*o, std::cout, std::cerr); }};

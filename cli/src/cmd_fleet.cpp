@@ -81,9 +81,10 @@ int run_fleet(const FleetCommandOptions& o, std::ostream& out, std::ostream& err
 
 Command add_fleet_command(CLI::App& app) {
   auto o = std::make_shared<FleetCommandOptions>();
-  CLI::App* sub = app.add_subcommand(
-      "fleet", "Coordinated path following of a group of robots (docs/fleet.md); write robot_<id>.csv, "
-               "coordination.csv, summary.json, fleet.png and fleet.svg to OUTDIR");
+  CLI::App* sub =
+      app.add_subcommand("fleet",
+                         "Coordinated path following of a group of robots (docs/fleet.md); write robot_<id>.csv, "
+                         "coordination.csv, summary.json, fleet.png and fleet.svg to OUTDIR");
   sub->add_option("scenario", o->scenario, "scenario YAML with a fleet: block (docs/scenario.md)")->required();
   sub->add_option("-o,--out", o->out_dir, "output directory, created when the files are written")->required();
   sub->add_option("--delay", o->delay_s, "communication delay tau [s], overrides fleet.communication.delay");

@@ -96,51 +96,62 @@ int run_identify(const IdentifyCommandOptions& options, std::ostream& out, std::
   const std::string& path = options.log_csv;
   if (path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0) return run_identify_sysid(options, out, err);
   if (!options.reference.empty()) return fail(Status::BadInput("identify: --reference is for SysId .json logs only"));
-  if (options.input_delay_s != 0.0) return fail(Status::BadInput("identify: --input-delay is for SysId .json logs only"));
+  if (options.input_delay_s != 0.0)
+    return fail(Status::BadInput("identify: --input-delay is for SysId .json logs only"));
   if (options.skip_onset_s != 0.0) return fail(Status::BadInput("identify: --skip-onset is for SysId .json logs only"));
   if (options.robot.empty()) return fail(Status::BadInput("identify: --robot ROBOT.yaml is required for a CSV log"));
   if (const Status s = resolve(options, &run); !s.ok()) return fail(s);
   if (options.progress) {
-    err << "identify: fitting " << parameter_names(run.options.model).size() << " parameters to "
-        << run.log.size() << " rows (" << run.log.t_s.back() - run.log.t_s.front() << " s of log)...\n";
+    err << "identify: fitting " << parameter_names(run.options.model).size() << " parameters to " << run.log.size()
+        << " rows (" << run.log.t_s.back() - run.log.t_s.front() << " s of log)...\n";
   }
   run.report = identify(run.log, run.options);
   if (run.report.status.code == StatusCode::kBadInput) return fail(run.report.status);
   if (options.progress) err << "identify: solved in " << run.report.solver.time_s << " s\n";
   if (const Status s = write_outputs(run); !s.ok()) return fail(s);
   print_summary(run, out);
-  if (!run.report.status.ok()) return fail(Status{run.report.status.code, run.report.status.message +
-                                                                            " (report.json written, no robot.yaml)"});
+  if (!run.report.status.ok())
+    return fail(Status{run.report.status.code, run.report.status.message + " (report.json written, no robot.yaml)"});
   return kExitOk;
 }
 
 Command add_identify_command(CLI::App& app) {
   auto o = std::make_shared<IdentifyCommandOptions>();
-  CLI::App* sub = app.add_subcommand("identify", "Identify wheel inertias and friction from a wheel log; write "
-                                                 "robot.yaml, report.json, identify.png and identify.svg to OUTDIR");
-  sub->add_option("log", o->log_csv, "wheel log CSV: t, phi_* or ticks_*, tau_* or current_* (docs/identification.md), "
-                                     "or a WPILib SysId drivetrain log FILE.json (docs/real_logs.md)")
+  CLI::App* sub = app.add_subcommand("identify",
+                                     "Identify wheel inertias and friction from a wheel log; write "
+                                     "robot.yaml, report.json, identify.png and identify.svg to OUTDIR");
+  sub->add_option("log", o->log_csv,
+                  "wheel log CSV: t, phi_* or ticks_*, tau_* or current_* (docs/identification.md), "
+                  "or a WPILib SysId drivetrain log FILE.json (docs/real_logs.md)")
       ->required();
-  sub->add_option("--robot", o->robot, "robot file giving wheel_radius and track_width (docs/scenario.md); required "
-                                       "for a CSV log");
-  sub->add_option("--reference", o->reference, "SysId log only: robot file with model: voltage (e.g. SysId's gains) "
-                                               "simulated on the same tests");
+  sub->add_option("--robot", o->robot,
+                  "robot file giving wheel_radius and track_width (docs/scenario.md); required "
+                  "for a CSV log");
+  sub->add_option("--reference", o->reference,
+                  "SysId log only: robot file with model: voltage (e.g. SysId's gains) "
+                  "simulated on the same tests");
   sub->add_option("-o,--out", o->out_dir, "output directory, created when the files are written")->required();
-  sub->add_option("--model", o->model, "wheels (default for a CSV log), unicycle or voltage (inputs in V); a SysId log is always voltage")
+  sub->add_option("--model", o->model,
+                  "wheels (default for a CSV log), unicycle or voltage (inputs in V); a SysId log is always voltage")
       ->capture_default_str();
   sub->add_option("--counts-per-rev", o->counts_per_rev, "encoder counts per revolution (needed for ticks_* columns)");
   sub->add_option("--motor-constant", o->motor_constant_Nm_per_A, "k_t [N m/A] (needed for current_* columns)");
   sub->add_option("--max-iterations", o->max_iterations, "output-error solver iterations")->capture_default_str();
   sub->add_option("--time-budget", o->time_budget_s, "output-error solver time limit [s]")->capture_default_str();
-  sub->add_option("--input-delay", o->input_delay_s, "SysId log only: dead time between the logged voltage and "
-                                                     "the motor [s], >= 0")->capture_default_str();
-  sub->add_option("--skip-onset", o->skip_onset_s, "SysId log only: the fit leaves out the first S seconds after "
-                                                   "each step test's step, in [0, 1) (docs/real_logs.md)")
+  sub->add_option("--input-delay", o->input_delay_s,
+                  "SysId log only: dead time between the logged voltage and "
+                  "the motor [s], >= 0")
       ->capture_default_str();
-  sub->add_option("--segment-length", o->segment_length_s, "multiple-shooting segment length [s]; 0: automatic, "
-                                                           "from the log's encoder resolution and motion")
+  sub->add_option("--skip-onset", o->skip_onset_s,
+                  "SysId log only: the fit leaves out the first S seconds after "
+                  "each step test's step, in [0, 1) (docs/real_logs.md)")
       ->capture_default_str();
-  sub->add_flag_callback("--no-plot", [o] { o->plot = false; }, "do not write identify.png and identify.svg");
+  sub->add_option("--segment-length", o->segment_length_s,
+                  "multiple-shooting segment length [s]; 0: automatic, "
+                  "from the log's encoder resolution and motion")
+      ->capture_default_str();
+  sub->add_flag_callback(
+      "--no-plot", [o] { o->plot = false; }, "do not write identify.png and identify.svg");
   o->progress = ::isatty(STDERR_FILENO) != 0;
   return {sub, [o] { return run_identify(*o, std::cout, std::cerr); }};
 }

@@ -26,7 +26,7 @@ namespace huygens {
 namespace {
 
 constexpr int kExitOk = 0;
-constexpr int kExitInternal = 4;  // the planner produced a trajectory that fails the checker
+constexpr int kExitInternal = 4;      // the planner produced a trajectory that fails the checker
 constexpr int kExitNotConverged = 4;  // --refine: the refinement failed; the warm start is written
 /// Most rows a trajectory.csv may have (about 0.5 GB of text): beyond it --dt is too small for the path.
 constexpr double kMaxRows = 5e6;
@@ -75,7 +75,8 @@ Status write_outputs(const PlanCommandOptions& o, const PlanRun& run, const Plan
   if (status.ok() && refinement) {
     status = dir.stage("warm_start.csv", write_csv_string(trajectory_to_csv(refinement->warm_start)));
   }
-  if (status.ok()) status = dir.stage("summary.json", refinement ? refined_summary_json(run, *refinement) : plan_summary_json(run));
+  if (status.ok())
+    status = dir.stage("summary.json", refinement ? refined_summary_json(run, *refinement) : plan_summary_json(run));
   if (status.ok() && o.plot) status = plot::stage_figure(dir, plan_figure(run), "plan");
   return status.ok() ? dir.commit() : status;
 }
@@ -94,8 +95,8 @@ void print_summary(const PlanCommandOptions& o, const PlanRun& run, bool refined
     if (const QuantityWorst* w = run.report.find(q)) os << " " << q << " " << w->worst_abs / w->limit;
   }
   if (run.route) os << "\n" << route_summary_line(*run.route);
-  os << "\nplan: wrote " << o.out_dir << "/{" << trajectory_file_name(run) << ", " << (refined ? "warm_start.csv, " : "")
-     << "summary.json" << (o.plot ? ", plan.png, plan.svg}" : "}") << "\n";
+  os << "\nplan: wrote " << o.out_dir << "/{" << trajectory_file_name(run) << ", "
+     << (refined ? "warm_start.csv, " : "") << "summary.json" << (o.plot ? ", plan.png, plan.svg}" : "}") << "\n";
   out << os.str();
 }
 
@@ -120,7 +121,8 @@ int run_plan(const PlanCommandOptions& options, std::ostream& out, std::ostream&
     }
   }
   run.profile = compute_speed_profile(run.built.path, run.used.limits, run.used.speeds);
-  if (!run.profile.status.ok()) return fail(err, Status{run.profile.status.code, "plan: " + run.profile.status.message});
+  if (!run.profile.status.ok())
+    return fail(err, Status{run.profile.status.code, "plan: " + run.profile.status.message});
   if (run.profile.duration_s / options.dt_s > kMaxRows) {
     return fail(err, Status::BadInput("plan: --dt " + str(options.dt_s) + " s gives more than " + str(kMaxRows) +
                                       " rows over " + str(run.profile.duration_s) + " s"));
@@ -149,16 +151,19 @@ int run_plan(const PlanCommandOptions& options, std::ostream& out, std::ostream&
 
 Command add_plan_command(CLI::App& app) {
   auto o = std::make_shared<PlanCommandOptions>();
-  CLI::App* sub = app.add_subcommand("plan", "Plan the time-optimal trajectory of a scenario; write trajectory.csv, "
-                                             "summary.json, plan.png and plan.svg to OUTDIR");
+  CLI::App* sub = app.add_subcommand("plan",
+                                     "Plan the time-optimal trajectory of a scenario; write trajectory.csv, "
+                                     "summary.json, plan.png and plan.svg to OUTDIR");
   sub->add_option("scenario", o->scenario, "scenario YAML (docs/scenario.md)")->required();
   sub->add_option("-o,--out", o->out_dir, "output directory, created when the files are written")->required();
-  sub->add_option("--dt", o->dt_s, "row spacing [s], > 0; rows are also written at every switch")->capture_default_str();
+  sub->add_option("--dt", o->dt_s, "row spacing [s], > 0; rows are also written at every switch")
+      ->capture_default_str();
   sub->add_option("--transitions", o->transitions, "clothoid or stop (overrides the scenario)");
   add_limit_flags(sub, &o->limit_flags);
   sub->add_option("--v-start", o->v_start_mps, "speed at the start [m/s]")->capture_default_str();
   sub->add_option("--v-end", o->v_end_mps, "speed at the end [m/s]")->capture_default_str();
-  sub->add_flag_callback("--no-plot", [o] { o->plot = false; }, "do not write plan.png and plan.svg");
+  sub->add_flag_callback(
+      "--no-plot", [o] { o->plot = false; }, "do not write plan.png and plan.svg");
   sub->add_flag("--refine", o->refine.enabled, "refine into a minimum-time trajectory with Ipopt (docs/cli.md)");
   sub->add_option("--refine-intervals", o->refine.intervals, "transcription intervals, >= 2")->capture_default_str();
   sub->add_option("--refine-hessian", o->refine.hessian, "exact or lbfgs")->capture_default_str();

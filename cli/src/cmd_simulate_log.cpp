@@ -63,15 +63,17 @@ int run_simulate_log(const SimulateLogCommandOptions& options, std::ostream& out
 
 Command add_simulate_log_command(CLI::App& app) {
   auto o = std::make_shared<SimulateLogCommandOptions>();
-  CLI::App* sub = app.add_subcommand("simulate-log", "Simulate a wheel log (t, angles, torques) of a robot with known "
-                                                     "dynamics, for testing identification");
+  CLI::App* sub = app.add_subcommand("simulate-log",
+                                     "Simulate a wheel log (t, angles, torques) of a robot with known "
+                                     "dynamics, for testing identification");
   sub->add_option("robot", o->robot, "robot file with robot.dynamics (docs/scenario.md)")->required();
   sub->add_option("-o,--out", o->out_csv, "output log CSV")->required();
   add_excitation_flags(sub, &o->excitation);
   sub->add_option("--counts-per-rev", o->counts_per_rev, "encoder counts per wheel revolution; 0: exact angles")
       ->capture_default_str();
   sub->add_option("--jitter", o->jitter_s, "timestamp jitter bound [s]")->capture_default_str();
-  sub->add_option("--torque-noise", o->torque_noise_Nm, "sigma of the logged torque's noise [N m]")->capture_default_str();
+  sub->add_option("--torque-noise", o->torque_noise_Nm, "sigma of the logged torque's noise [N m]")
+      ->capture_default_str();
   sub->add_flag("--ticks", o->ticks, "write ticks_left,ticks_right [counts] instead of phi_left,phi_right [rad]");
   return {sub, [o] { return run_simulate_log(*o, std::cout, std::cerr); }};
 }

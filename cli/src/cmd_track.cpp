@@ -30,8 +30,7 @@ void print_summary(const TrackCommandOptions& o, const TrackSetup& setup, const 
      << value_text("%.3f", m.completion_time_s) << " s (reference " << setup.reference_duration()
      << " s); final distance " << kMm * m.final_position_error_m << " mm; " << m.clipped_commands
      << " clipped commands\n"
-     << "track: wrote " << o.out_dir << "/{tracking.csv, summary.json"
-     << (o.plot ? ", tracking.png, tracking.svg" : "")
+     << "track: wrote " << o.out_dir << "/{tracking.csv, summary.json" << (o.plot ? ", tracking.png, tracking.svg" : "")
      << (o.plot && run.wheels ? ", synchronization.png, synchronization.svg" : "")
      << (o.paper_figures ? ", paper_figures.png, paper_figures.svg}" : "}") << "\n";
   out << os.str();

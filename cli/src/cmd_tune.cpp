@@ -71,26 +71,27 @@ struct HeldOut {
 
 std::string report_json(const TuneCommandOptions& o, const TrackSetup& setup, const TuneReport& r, int tuning_offsets,
                         const HeldOut& held) {
-  Json j = {{"status", r.status.ok() ? "ok" : "failed"},
-            {"message", r.status.message},
-            {"scenario", setup.scenario_file},
-            {"controller", o.controller},
-            {"algorithm", "sbplx"},
-            {"algorithm_reason", kAlgorithmReason},
-            {"cost_definition", kCostDefinition},
-            {"tuning_offsets", {{"seed", o.seed}, {"seeded", o.offsets}, {"count", tuning_offsets},
-                                {"includes_scenario_start_offset", true}}},
-            {"max_evaluations", o.evaluations},
-            {"evaluations", r.evaluations},
-            {"time_budget_s", number(o.time_budget_s)},
-            {"seconds", number(r.seconds)},
-            {"hit_time_budget", r.hit_time_budget},
-            {"termination", r.termination},
-            {"initial_cost", number(r.initial_cost)},
-            {"best_cost", number(r.best_cost)},
-            {"improved", r.best_cost < r.initial_cost},
-            {"initial_gains", gains_json(r.initial)},
-            {"best_gains", gains_json(r.best)}};
+  Json j = {
+      {"status", r.status.ok() ? "ok" : "failed"},
+      {"message", r.status.message},
+      {"scenario", setup.scenario_file},
+      {"controller", o.controller},
+      {"algorithm", "sbplx"},
+      {"algorithm_reason", kAlgorithmReason},
+      {"cost_definition", kCostDefinition},
+      {"tuning_offsets",
+       {{"seed", o.seed}, {"seeded", o.offsets}, {"count", tuning_offsets}, {"includes_scenario_start_offset", true}}},
+      {"max_evaluations", o.evaluations},
+      {"evaluations", r.evaluations},
+      {"time_budget_s", number(o.time_budget_s)},
+      {"seconds", number(r.seconds)},
+      {"hit_time_budget", r.hit_time_budget},
+      {"termination", r.termination},
+      {"initial_cost", number(r.initial_cost)},
+      {"best_cost", number(r.best_cost)},
+      {"improved", r.best_cost < r.initial_cost},
+      {"initial_gains", gains_json(r.initial)},
+      {"best_gains", gains_json(r.best)}};
   j["held_out"] = {{"seed", held.seed},
                    {"offsets", held.offsets},
                    {"initial_gains", cost_json(held.start)},
@@ -101,8 +102,8 @@ std::string report_json(const TuneCommandOptions& o, const TrackSetup& setup, co
 
 std::string gains_header(const TuneCommandOptions& o, const TrackSetup& setup, const TuneReport& r) {
   std::ostringstream os;
-  os << "huygens tune " << setup.scenario_file << " --controller " << o.controller << " --evaluations "
-     << o.evaluations << " --offsets " << o.offsets << " --seed " << o.seed << "\n"
+  os << "huygens tune " << setup.scenario_file << " --controller " << o.controller << " --evaluations " << o.evaluations
+     << " --offsets " << o.offsets << " --seed " << o.seed << "\n"
      << "cost " << format_csv_number(r.initial_cost) << " -> " << format_csv_number(r.best_cost) << " after "
      << r.evaluations << " evaluations (" << r.termination << "); tune_report.json has the details";
   return os.str();
@@ -153,10 +154,10 @@ int run_tune(const TuneCommandOptions& o, std::ostream& out, std::ostream& err) 
 
   const bool failed = !report.status.ok() || report.best_cost >= kRejectedCost;
   std::ostringstream os;
-  os << "tune: " << o.scenario << ", " << o.controller << ": cost " << format_csv_number(report.initial_cost)
-     << " -> " << format_csv_number(report.best_cost) << " in " << report.evaluations << " evaluations, "
-     << plot::number_text("%.1f", report.seconds) << " s (" << report.termination << "); held out: "
-     << format_csv_number(held.start.cost) << " -> " << format_csv_number(held.tuned.cost) << "\n"
+  os << "tune: " << o.scenario << ", " << o.controller << ": cost " << format_csv_number(report.initial_cost) << " -> "
+     << format_csv_number(report.best_cost) << " in " << report.evaluations << " evaluations, "
+     << plot::number_text("%.1f", report.seconds) << " s (" << report.termination
+     << "); held out: " << format_csv_number(held.start.cost) << " -> " << format_csv_number(held.tuned.cost) << "\n"
      << "tune: wrote " << o.out_dir << "/{gains.yaml, tune_report.json}\n";
   out << os.str();
   if (failed) {

@@ -24,14 +24,16 @@ Status excitation_options(const ExcitationFlags& f, const std::string& command, 
   if (!parse_excitation_kind(f.kind, &o.kind)) {
     return Status::BadInput(command + ": --excitation '" + f.kind + "' must be 'multisine' or 'steps'");
   }
-  if (!(f.duration_s > 0.0 && std::isfinite(f.duration_s))) return bad("--duration", f.duration_s, "s must be positive");
+  if (!(f.duration_s > 0.0 && std::isfinite(f.duration_s)))
+    return bad("--duration", f.duration_s, "s must be positive");
   if (!(f.rate_hz > 0.0 && std::isfinite(f.rate_hz))) return bad("--rate", f.rate_hz, "Hz must be positive");
   if (!(f.amplitude_Nm >= 0.0 && std::isfinite(f.amplitude_Nm))) {
     return bad("--amplitude", f.amplitude_Nm, "N m must be >= 0");
   }
   if (f.duration_s * f.rate_hz > kMaxExcitationRows) {
-    return bad("--duration", f.duration_s, "s at --rate " + format_csv_number(f.rate_hz) + " Hz gives more than " +
-                                               format_csv_number(kMaxExcitationRows) + " samples");
+    return bad("--duration", f.duration_s,
+               "s at --rate " + format_csv_number(f.rate_hz) + " Hz gives more than " +
+                   format_csv_number(kMaxExcitationRows) + " samples");
   }
   o.duration_s = f.duration_s;
   o.rate_hz = f.rate_hz;

@@ -118,16 +118,24 @@ summary::Json fleet_summary(const std::string& scenario_file, const FleetOptions
   used["sample_time_s"] = number(o.sample_time_s);
   used["limits"] = summary::limits_json(o.limits);
   used["torque_limit_Nm"] = number(o.plant.torque_limit_Nm);
-  used["gains"] = {{"k1_per_s", number(o.path_following.k1_per_s)}, {"k2_per_m2", number(o.path_following.k2_per_m2)},
-                   {"k3_per_s", number(o.path_following.k3_per_s)}, {"k_wheel_per_s", number(o.path_following.k_wheel_per_s)},
-                   {"k_xi_per_s", number(o.coordination.k_xi_per_s)}, {"k_cc_per_s2", number(o.coordination.k_cc_per_s2)},
+  used["gains"] = {{"k1_per_s", number(o.path_following.k1_per_s)},
+                   {"k2_per_m2", number(o.path_following.k2_per_m2)},
+                   {"k3_per_s", number(o.path_following.k3_per_s)},
+                   {"k_wheel_per_s", number(o.path_following.k_wheel_per_s)},
+                   {"k_xi_per_s", number(o.coordination.k_xi_per_s)},
+                   {"k_cc_per_s2", number(o.coordination.k_cc_per_s2)},
                    {"gamma", number(o.coordination.gamma)}};
-  used["leader"] = {{"theta", number(o.leader.theta)}, {"w_constant", number(o.leader.w0)},
-                    {"w_amplitude", number(o.leader.w_amplitude)}, {"w_frequency_radps", number(o.leader.w_frequency_radps)},
-                    {"estimate", !o.leader.followers_know_theta}, {"theta_hat0", number(o.leader.theta_hat0)}};
+  used["leader"] = {{"theta", number(o.leader.theta)},
+                    {"w_constant", number(o.leader.w0)},
+                    {"w_amplitude", number(o.leader.w_amplitude)},
+                    {"w_frequency_radps", number(o.leader.w_frequency_radps)},
+                    {"estimate", !o.leader.followers_know_theta},
+                    {"theta_hat0", number(o.leader.theta_hat0)}};
   used["position_noise_std_m"] = number(o.position_noise_std_m);
-  used["friction"] = {{"a1_N", number(o.plant.friction.a1_N)}, {"b1_Nspm", number(o.plant.friction.b1_Nspm)},
-                      {"a2_Nm", number(o.plant.friction.a2_Nm)}, {"b2_Nms", number(o.plant.friction.b2_Nms)}};
+  used["friction"] = {{"a1_N", number(o.plant.friction.a1_N)},
+                      {"b1_Nspm", number(o.plant.friction.b1_Nspm)},
+                      {"a2_Nm", number(o.plant.friction.a2_Nm)},
+                      {"b2_Nms", number(o.plant.friction.b2_Nms)}};
   used["delay_s"] = number(o.channel.delay_s);
   used["packet_loss"] = number(o.channel.packet_loss);
   used["predict_neighbours"] = o.predict_neighbours;

@@ -9,8 +9,8 @@
 
 namespace huygens {
 
-/// robot_<id>.csv of robot i (0-based): t, pose, target (x_ref, y_ref, theta_ref as in tracking.csv), errors (4), speeds, torques, commands, s, s_dot, xi,
-/// theta_hat, v_L_hat, d.
+/// robot_<id>.csv of robot i (0-based): t, pose, target (x_ref, y_ref, theta_ref as in tracking.csv), errors (4),
+/// speeds, torques, commands, s, s_dot, xi, theta_hat, v_L_hat, d.
 std::string fleet_robot_csv(const FleetResult& result, int i);
 /// coordination.csv: t, then for each edge i-j "s_i-s_j" and the desired "d_i-d_j".
 std::string fleet_coordination_csv(const FleetOptions& options, const FleetResult& result);

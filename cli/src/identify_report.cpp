@@ -26,9 +26,13 @@ Json parameters_json(const IdentifyReport& report) {
     const ParameterEstimate* p = find_parameter(report, k.parameter);
     if (!p) continue;
     const double relative = p->value != 0.0 ? p->std / std::abs(p->value) : std::numeric_limits<double>::infinity();
-    parameters[k.key] = {{"name", p->name},          {"unit", k.unit},
-                         {"estimate", number(p->value)}, {"std", number(p->std)}, {"std_white", number(p->std_white)},
-                         {"relative_std", number(relative)}, {"identifiable", p->identifiable},
+    parameters[k.key] = {{"name", p->name},
+                         {"unit", k.unit},
+                         {"estimate", number(p->value)},
+                         {"std", number(p->std)},
+                         {"std_white", number(p->std_white)},
+                         {"relative_std", number(relative)},
+                         {"identifiable", p->identifiable},
                          {"equation_error", number(p->initial)}};
   }
   return parameters;
@@ -47,7 +51,9 @@ Json held_out_json(const IdentifyRun& run) {
 }
 
 Json solver_json(const SolverSummary& s) {
-  Json j = {{"iterations", s.iterations}, {"time_s", number(s.time_s)}, {"termination", s.termination},
+  Json j = {{"iterations", s.iterations},
+            {"time_s", number(s.time_s)},
+            {"termination", s.termination},
             {"converged", s.converged}};
   j["initial_cost"] = number(s.initial_cost);
   j["final_cost"] = number(s.final_cost);
@@ -118,7 +124,8 @@ std::string identified_robot_yaml(const IdentifyRun& run) {
                                 ": estimated dynamics (std and fit quality in report.json)",
                             flagged.empty() ? "every parameter is identifiable from this log (std <= 20 % of value)"
                                             : "not identifiable from this log (std > 20 % of value), written as "
-                                              "estimated: " + flagged});
+                                              "estimated: " +
+                                                  flagged});
 }
 
 }  // namespace huygens

@@ -14,7 +14,7 @@ struct IdentifyRun {
   IdentifyCommandOptions command;  ///< the flags as given
   RobotSpec robot;                 ///< the --robot file (its geometry is used)
   WheelLog log;
-  IdentifyOptions options;         ///< what identify() was given
+  IdentifyOptions options;  ///< what identify() was given
   IdentifyReport report;
 };
 

@@ -34,7 +34,8 @@ Status resolve(const IdentifyCommandOptions& c, SysIdRun* run) {
   run->command = c;
   if (!c.model.empty() && c.model != "voltage")  // a JSON log is always the voltage model
     return Status::BadInput("identify: --model '" + c.model + "': a SysId log identifies the voltage model");
-  if (c.max_iterations < 1) return Status::BadInput("identify: --max-iterations " + std::to_string(c.max_iterations) + " must be >= 1");
+  if (c.max_iterations < 1)
+    return Status::BadInput("identify: --max-iterations " + std::to_string(c.max_iterations) + " must be >= 1");
   if (!(c.time_budget_s > 0.0 && std::isfinite(c.time_budget_s)))
     return Status::BadInput("identify: --time-budget " + format_csv_number(c.time_budget_s) + " s must be positive");
   if (!(c.segment_length_s >= 0.0 && std::isfinite(c.segment_length_s)))
@@ -97,15 +98,20 @@ std::string report_json(const SysIdRun& run) {
   const SysIdFitReport& r = run.report;
   Json j = {{"status", r.status.ok() ? "converged" : "not_converged"}, {"message", r.status.message}};
   j["model"] = "voltage";
-  j["log"] = {{"file", run.command.log_csv}, {"angular", run.log.angular},
+  j["log"] = {{"file", run.command.log_csv},
+              {"angular", run.log.angular},
               {"units_per_rotation_m", run.log.units_per_rotation_m},
               {"position_resolution_m", number(run.log.position_resolution_m)}};
   Json params = Json::object();
   for (const DynamicsKey& k : dynamics_keys(DynamicsModel::kVoltage))
     for (const ParameterEstimate& p : r.fit.parameters)
       if (p.name == k.parameter)
-        params[k.key] = {{"name", p.name}, {"unit", k.unit}, {"estimate", number(p.value)}, {"std", number(p.std)},
-                         {"std_white", number(p.std_white)}, {"identifiable", p.identifiable},
+        params[k.key] = {{"name", p.name},
+                         {"unit", k.unit},
+                         {"estimate", number(p.value)},
+                         {"std", number(p.std)},
+                         {"std_white", number(p.std_white)},
+                         {"identifiable", p.identifiable},
                          {"equation_error", number(p.initial)}};
   j["parameters"] = params;
   Json flagged = Json::array();
@@ -115,14 +121,19 @@ std::string report_json(const SysIdRun& run) {
   j["not_identifiable"] = flagged;
   if (r.track_width) {
     const TrackWidthEstimate& t = *r.track_width;
-    j["track_width"] = {{"estimate_m", number(t.track_width_m)}, {"std_m", number(t.std_m)},
-                        {"per_test_m", {number(t.per_test_m[0]), number(t.per_test_m[1]), number(t.per_test_m[2]), number(t.per_test_m[3])}},
-                        {"sysid_formula_m", number(t.sysid_formula_m)}};
+    j["track_width"] = {
+        {"estimate_m", number(t.track_width_m)},
+        {"std_m", number(t.std_m)},
+        {"per_test_m",
+         {number(t.per_test_m[0]), number(t.per_test_m[1]), number(t.per_test_m[2]), number(t.per_test_m[3])}},
+        {"sysid_formula_m", number(t.sysid_formula_m)}};
   }
   if (run.sysid) {
     const SysIdPipelineResult& p = *run.sysid;
-    j["sysid_pipeline"] = p.status.ok() ? Json{{"kS_V", number(p.kS_V)}, {"kV_Vspm", number(p.kV_Vspm)},
-                                               {"kA_Vs2pm", number(p.kA_Vs2pm)}, {"r_squared", number(p.r_squared)}}
+    j["sysid_pipeline"] = p.status.ok() ? Json{{"kS_V", number(p.kS_V)},
+                                               {"kV_Vspm", number(p.kV_Vspm)},
+                                               {"kA_Vs2pm", number(p.kA_Vs2pm)},
+                                               {"r_squared", number(p.r_squared)}}
                                         : Json{{"error", p.status.message}};
   }
   j["logged_speed_lag_s"] = number(r.logged_speed_lag_s);
@@ -136,10 +147,15 @@ std::string report_json(const SysIdRun& run) {
     j["reference"] = {{"file", run.command.reference}, {"parameters", ref}};
   }
   const SolverSummary& s = r.fit.solver;
-  j["solver"] = {{"iterations", s.iterations}, {"time_s", number(s.time_s)}, {"termination", s.termination},
-                 {"converged", s.converged}, {"segments", s.num_segments}};
-  j["used"] = {{"coulomb_width_mps", run.options.coulomb_width_mps}, {"substeps", run.options.substeps},
-               {"input_delay_s", run.options.input_delay_s}, {"skip_onset_s", run.options.skip_onset_s},
+  j["solver"] = {{"iterations", s.iterations},
+                 {"time_s", number(s.time_s)},
+                 {"termination", s.termination},
+                 {"converged", s.converged},
+                 {"segments", s.num_segments}};
+  j["used"] = {{"coulomb_width_mps", run.options.coulomb_width_mps},
+               {"substeps", run.options.substeps},
+               {"input_delay_s", run.options.input_delay_s},
+               {"skip_onset_s", run.options.skip_onset_s},
                {"segment_length_s", run.options.segment_length_s}};
   return summary::dump(j);
 }
@@ -177,8 +193,8 @@ plot::Figure sysid_figure(const SysIdRun& run) {
     std::string line;
     for (int i = 3 * side; i < 3 * side + 3 && i < static_cast<int>(run.report.fit.parameters.size()); ++i) {
       const ParameterEstimate& e = run.report.fit.parameters[i];
-      line += (line.empty() ? "" : ";  ") + plot::literal(e.name) + " = " + plot::number_text("%.4g", e.value) +
-              " ± " + plot::number_text("%.2g", e.std);
+      line += (line.empty() ? "" : ";  ") + plot::literal(e.name) + " = " + plot::number_text("%.4g", e.value) + " ± " +
+              plot::number_text("%.2g", e.std);
     }
     notes.text_lines.push_back(line);
   }
@@ -224,8 +240,9 @@ int run_identify_sysid(const IdentifyCommandOptions& options, std::ostream& out,
   if (s.ok()) s = dir.commit();
   if (!s.ok()) return fail(s);
   const SolverSummary& solver = run.report.fit.solver;
-  out << "identify: " << options.log_csv << " (SysId " << (run.log.angular ? "angular" : "linear") << "), voltage: "
-      << solver.termination << " after " << solver.iterations << " iterations, " << solver.time_s << " s";
+  out << "identify: " << options.log_csv << " (SysId " << (run.log.angular ? "angular" : "linear")
+      << "), voltage: " << solver.termination << " after " << solver.iterations << " iterations, " << solver.time_s
+      << " s";
   if (!run.report.tests.empty()) {
     out << "; held-out position NRMSE";
     for (const SysIdTestSimulation& t : run.report.tests) out << " " << t.test << " " << t.nrmse_position_held_out;
@@ -238,7 +255,8 @@ int run_identify_sysid(const IdentifyCommandOptions& options, std::ostream& out,
         << run.sysid->kV_Vspm << " V s/m, kA " << run.sysid->kA_Vs2pm << " V s^2/m";
   out << "\nidentify: wrote " << options.out_dir << "/{" << (run.report.status.ok() ? "robot.yaml, " : "")
       << "report.json" << (options.plot ? ", identify.png, identify.svg}" : "}") << "\n";
-  if (!run.report.status.ok()) return fail(Status{run.report.status.code, run.report.status.message + " (report.json written, no robot.yaml)"});
+  if (!run.report.status.ok())
+    return fail(Status{run.report.status.code, run.report.status.message + " (report.json written, no robot.yaml)"});
   return 0;
 }
 

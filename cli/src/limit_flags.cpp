@@ -37,7 +37,8 @@ const std::vector<LimitFlag>& limit_flags() {
 void add_limit_flags(CLI::App* sub, LimitFlags* flags) {
   for (const LimitFlag& f : limit_flags()) {
     const auto field = f.value;
-    sub->add_option_function<double>(f.name, [flags, field](const double& x) { flags->*field = x; }, f.help);
+    sub->add_option_function<double>(
+        f.name, [flags, field](const double& x) { flags->*field = x; }, f.help);
   }
 }
 

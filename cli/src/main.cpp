@@ -48,15 +48,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   const std::vector<huygens::Command> commands = {
-      huygens::add_check_command(app),
-      huygens::add_plan_command(app),
-      huygens::add_track_command(app),
-      huygens::add_compare_command(app),
-      huygens::add_tune_command(app),
-      huygens::add_simulate_log_command(app),
-      huygens::add_excite_command(app),
-      huygens::add_identify_command(app),
-      huygens::add_fleet_command(app),
+      huygens::add_check_command(app),   huygens::add_plan_command(app),     huygens::add_track_command(app),
+      huygens::add_compare_command(app), huygens::add_tune_command(app),     huygens::add_simulate_log_command(app),
+      huygens::add_excite_command(app),  huygens::add_identify_command(app), huygens::add_fleet_command(app),
   };
 
   if (argc > 1 && argv[1][0] != '-' && !is_command(commands, argv[1])) {

@@ -26,7 +26,9 @@ double gained_share(const PlanRefinement& r) {
 
 Json refine_json(const PlanRefinement& r) {
   const RefineResult& res = r.result;
-  Json j = {{"status", r.refined ? "ok" : r.no_gain ? "no_gain" : "not_converged"},
+  Json j = {{"status", r.refined   ? "ok"
+                       : r.no_gain ? "no_gain"
+                                   : "not_converged"},
             {"reason", r.reason},
             {"intervals", r.options.intervals},
             {"hessian", r.options.exact_hessian ? "exact" : "lbfgs"},
@@ -65,8 +67,8 @@ Json refine_json(const PlanRefinement& r) {
 Status validate_refine_flags(const PlanCommandOptions& o) {
   const RefineFlags& f = o.refine;
   if (o.v_start_mps != 0.0 || o.v_end_mps != 0.0) {
-    return Status::BadInput("plan: --refine plans from rest to rest: --v-start " + str(o.v_start_mps) + " and --v-end " +
-                            str(o.v_end_mps) + " must be 0");
+    return Status::BadInput("plan: --refine plans from rest to rest: --v-start " + str(o.v_start_mps) +
+                            " and --v-end " + str(o.v_end_mps) + " must be 0");
   }
   if (f.intervals < 2) {
     return Status::BadInput("plan: --refine-intervals " + std::to_string(f.intervals) + " must be >= 2");

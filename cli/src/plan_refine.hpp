@@ -15,12 +15,12 @@
 namespace huygens {
 
 struct PlanRefinement {
-  bool refined = false;        ///< the refined trajectory replaced the warm start in the PlanRun
-  bool no_gain = false;        ///< Ipopt converged to the warm start's duration: the warm start is kept, exit 0
-  std::string reason;          ///< why not, one line (empty when refined)
-  RefineOptions options;       ///< the options used
+  bool refined = false;   ///< the refined trajectory replaced the warm start in the PlanRun
+  bool no_gain = false;   ///< Ipopt converged to the warm start's duration: the warm start is kept, exit 0
+  std::string reason;     ///< why not, one line (empty when refined)
+  RefineOptions options;  ///< the options used
   RefineResult result;
-  Trajectory warm_start;       ///< the composite-path trajectory (written as warm_start.csv)
+  Trajectory warm_start;  ///< the composite-path trajectory (written as warm_start.csv)
   /// No trajectory between the route's start and goal is faster than this (route's length bound at v_max, a_max:
   /// path_length_bound.hpp); NaN without a route, or when the bound is not available.
   double duration_lower_bound_s = std::numeric_limits<double>::quiet_NaN();

@@ -65,8 +65,7 @@ std::string route_summary_line(const PlanRoute& route) {
   for (const RouteCorner& c : r.corners) fillets += c.fillet ? 1 : 0;
   std::ostringstream os;
   os << "plan: route: " << route.options.name << ", " << r.stats.iterations << " iterations in "
-     << 1e3 * r.stats.search_s << " ms (time budget " << (r.stats.time_budget_hit ? "hit" : "not hit")
-     << "), ";
+     << 1e3 * r.stats.search_s << " ms (time budget " << (r.stats.time_budget_hit ? "hit" : "not hit") << "), ";
   if (r.stats.first_solution_iteration >= 0) {
     os << "first solution at iteration " << r.stats.first_solution_iteration << " (" << 1e3 * r.stats.first_solution_s
        << " ms)";
@@ -75,14 +74,15 @@ std::string route_summary_line(const PlanRoute& route) {
   }
   os << "; OMPL route " << r.stats.raw_length_m << " m, simplified " << r.stats.simplified_length_m << " m";
   if (r.stats.tangent_route) {
-    os << ", tangent route " << r.stats.route_length_m << " m (the shortest path among the circles, as a polyline: the route)";
+    os << ", tangent route " << r.stats.route_length_m
+       << " m (the shortest path among the circles, as a polyline: the route)";
   }
   if (std::isfinite(r.length_lower_bound_m) && !r.approximate) {
     os << " (no route to the goal is shorter than " << r.length_lower_bound_m << " m)";
   }
-  os << ", " << r.corners.size() << " corners (" << fillets << " fillets, "
-     << r.corners.size() - fillets << " turns in place); clearance >= " << r.clearance.certified_lower_m
-     << " m (needs " << r.required_distance_m << " m)";
+  os << ", " << r.corners.size() << " corners (" << fillets << " fillets, " << r.corners.size() - fillets
+     << " turns in place); clearance >= " << r.clearance.certified_lower_m << " m (needs " << r.required_distance_m
+     << " m)";
   if (r.approximate) os << "; APPROXIMATE: ends " << r.goal_distance_m << " m from the goal";
   return os.str();
 }
@@ -92,32 +92,36 @@ Json route_summary_json(const PlanRoute& route) {
   const RouteStats& st = r.stats;
   std::size_t fillets = 0;
   for (const RouteCorner& c : r.corners) fillets += c.fillet ? 1 : 0;
-  return {{"planner", {{"name", route.options.name},
-                       {"iterations", route.options.iterations},
-                       {"time_budget_s", number(route.options.time_budget_s)},
-                       {"seed", route.options.seed},
-                       {"goal_bias", number(route.options.goal_bias)},
-                       {"planning_margin_m", number(route.options.planning_margin_m)},
-                       {"fillets", route.options.fillets},
-                       {"tangent_route", route.options.tangent_route}}},
+  return {{"planner",
+           {{"name", route.options.name},
+            {"iterations", route.options.iterations},
+            {"time_budget_s", number(route.options.time_budget_s)},
+            {"seed", route.options.seed},
+            {"goal_bias", number(route.options.goal_bias)},
+            {"planning_margin_m", number(route.options.planning_margin_m)},
+            {"fillets", route.options.fillets},
+            {"tangent_route", route.options.tangent_route}}},
           {"iterations_run", st.iterations},
           {"time_budget_hit", st.time_budget_hit},
           {"first_solution_iteration", st.first_solution_iteration >= 0 ? Json(st.first_solution_iteration) : Json()},
           {"tree_vertices", st.tree_vertices},
           {"approximate", r.approximate},
           {"goal_distance_m", number(r.goal_distance_m)},
-          {"map", {{"bounds", {number(route.request.map.x_min_m), number(route.request.map.y_min_m),
-                               number(route.request.map.x_max_m), number(route.request.map.y_max_m)}},
-                   {"circles", route.request.map.circles.size()},
-                   {"polygons", route.request.map.polygons.size()},
-                   {"clearance_m", number(route.request.map.clearance_m)}}},
+          {"map",
+           {{"bounds",
+             {number(route.request.map.x_min_m), number(route.request.map.y_min_m), number(route.request.map.x_max_m),
+              number(route.request.map.y_max_m)}},
+            {"circles", route.request.map.circles.size()},
+            {"polygons", route.request.map.polygons.size()},
+            {"clearance_m", number(route.request.map.clearance_m)}}},
           {"footprint_radius_m", number(route.request.footprint_radius_m)},
           {"required_distance_m", number(r.required_distance_m)},
-          {"clearance_check", {{"ok", r.clearance.ok},
-                               {"certified_lower_m", number(r.clearance.certified_lower_m)},
-                               {"min_distance_m", number(r.clearance.min_distance_m)},
-                               {"min_at_s_m", number(r.clearance.min_at)},
-                               {"evaluations", r.clearance.evaluations}}},
+          {"clearance_check",
+           {{"ok", r.clearance.ok},
+            {"certified_lower_m", number(r.clearance.certified_lower_m)},
+            {"min_distance_m", number(r.clearance.min_distance_m)},
+            {"min_at_s_m", number(r.clearance.min_at)},
+            {"evaluations", r.clearance.evaluations}}},
           {"ompl_route_length_m", number(st.raw_length_m)},
           {"simplified_length_m", number(st.simplified_length_m)},
           {"tangent_route", st.tangent_route},

@@ -35,11 +35,11 @@ struct PlanRoute {
 struct PlanRun {
   PlanInputs used;
   std::optional<PlanRoute> route;  ///< set for a scenario with `goal` and `map`
-  BuildPathResult built;    ///< the path, its transitions, requested vs realised end pose
+  BuildPathResult built;           ///< the path, its transitions, requested vs realised end pose
   ProfileResult profile;
-  Trajectory trajectory;    ///< the rows of trajectory.csv
-  bool refined = false;     ///< plan --refine accepted: `trajectory` is the refined one, drawn over the warm start
-  CheckReport report;       ///< check_trajectory of `trajectory` (row_base 0: rows are sample indices)
+  Trajectory trajectory;  ///< the rows of trajectory.csv
+  bool refined = false;   ///< plan --refine accepted: `trajectory` is the refined one, drawn over the warm start
+  CheckReport report;     ///< check_trajectory of `trajectory` (row_base 0: rows are sample indices)
 };
 
 /// Total time of the profile's arcs per constraint that shapes them [s], ordered by the enum.

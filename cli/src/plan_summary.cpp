@@ -15,7 +15,7 @@ using summary::pose_json;
 /// One limited quantity as the checker saw it: its peak |value| over the rows, peak / limit (1 when the
 /// limit is reached; the checker allows 1 + 1e-9), and where it occurs.
 struct PeakSpec {
-  const char* name;   ///< the checker's quantity name, also the key in "peaks"
+  const char* name;  ///< the checker's quantity name, also the key in "peaks"
   const char* unit;
 };
 constexpr PeakSpec kPeaks[] = {{"v", "m/s"}, {"a", "m/s^2"}, {"omega", "rad/s"}, {"alpha", "rad/s^2"}};
@@ -27,9 +27,12 @@ Json peaks_json(const PlanRun& run) {
     if (!worst) continue;
     const auto& rows = run.trajectory.samples;
     const double s = worst->row < rows.size() ? rows[worst->row].s_m : NAN;
-    peaks[spec.name] = {{"peak", number(worst->worst_abs)}, {"limit", number(worst->limit)},
-                        {"ratio", number(worst->worst_abs / worst->limit)},    {"unit", spec.unit},
-                        {"t_s", number(worst->time_s)},     {"s_m", number(s)}};
+    peaks[spec.name] = {{"peak", number(worst->worst_abs)},
+                        {"limit", number(worst->limit)},
+                        {"ratio", number(worst->worst_abs / worst->limit)},
+                        {"unit", spec.unit},
+                        {"t_s", number(worst->time_s)},
+                        {"s_m", number(s)}};
   }
   return peaks;
 }
@@ -81,13 +84,13 @@ std::map<ProfileConstraint, double> time_by_constraint(const ProfileResult& prof
   return time_s;
 }
 
-const char* transition_mode_name(TransitionMode mode) {
-  return mode == TransitionMode::kStop ? "stop" : "clothoid";
-}
+const char* transition_mode_name(TransitionMode mode) { return mode == TransitionMode::kStop ? "stop" : "clothoid"; }
 
 std::string plan_summary_json(const PlanRun& run) {
   const bool approximate = run.route && run.route->result.approximate;
-  Json json = {{"status", !run.report.ok ? "violation" : approximate ? "approximate" : "ok"},
+  Json json = {{"status", !run.report.ok ? "violation"
+                          : approximate  ? "approximate"
+                                         : "ok"},
                {"duration_s", number(run.profile.duration_s)},
                {"length_m", number(run.profile.length_m)},
                {"rows", run.trajectory.samples.size()}};

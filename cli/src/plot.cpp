@@ -40,7 +40,7 @@ constexpr double kLeftMarginChars = 6.2;  // tick labels and the y label, in tex
 struct Page {
   double width_mm = 1.0, height_mm = 1.0, text_mm = 1.0;
   double title_band() const { return 2.6 * kFigureTitleScale * text_mm / height_mm; }  // page fraction
-  double x_chars(double n) const { return n * text_mm / width_mm; }   // n text heights, as a page fraction
+  double x_chars(double n) const { return n * text_mm / width_mm; }  // n text heights, as a page fraction
   double y_chars(double n) const { return n * text_mm / height_mm; }
 };
 
@@ -158,7 +158,8 @@ Status render(const Figure& figure, Format format, const std::string& file, cons
     return cannot("empty figure grid or page");
   }
   const char* device = format == Format::kPng ? "pngcairo" : "svgcairo";
-  if (!have_device(device)) return cannot(std::string("PLplot has no '") + device + "' device (install plplot-driver-cairo)");
+  if (!have_device(device))
+    return cannot(std::string("PLplot has no '") + device + "' device (install plplot-driver-cairo)");
   g_plplot_error.clear();
   plsabort(capture_abort);
   {

@@ -35,9 +35,9 @@ enum class MarkerShape { kCircle, kSquare, kDiamond, kTriangle, kCross };
 struct Series {
   std::vector<double> x, y;
   Rgb colour = colour::kBlue;
-  std::string label;               ///< legend text; empty: no entry
+  std::string label;  ///< legend text; empty: no entry
   LineStyle style = LineStyle::kSolid;
-  double width = 2.0;              ///< line width (PLplot's units: 1 is the thinnest line)
+  double width = 2.0;  ///< line width (PLplot's units: 1 is the thinnest line)
 };
 
 /// A horizontal line across the panel, e.g. a limit; its label is written in place at the right end
@@ -56,7 +56,7 @@ struct Markers {
   Rgb colour = colour::kBlack;
   std::string label;
   MarkerShape shape = MarkerShape::kCircle;
-  double scale = 1.0;              ///< relative to the default marker size
+  double scale = 1.0;  ///< relative to the default marker size
 };
 
 /// An arrow from (x, y) along heading_rad, of a fixed length on the page: a pose.
@@ -73,7 +73,7 @@ struct Label {
   std::string text;
   Rgb colour = colour::kGrey;
   double offset_mm = 0.0, offset_rad = 0.0;
-  double scale = 0.9;              ///< relative to the base text height
+  double scale = 0.9;  ///< relative to the base text height
 };
 
 struct Range {
@@ -91,9 +91,9 @@ struct Cell {
 struct Panel {
   Cell cell;
   std::string title;
-  std::string x_label, y_label;    ///< with units, e.g. "t [s]"
-  bool equal_aspect = false;       ///< one unit in x is as long on the page as one unit in y
-  bool x_tick_labels = true;       ///< false for stacked panels that share the x axis of the one below
+  std::string x_label, y_label;           ///< with units, e.g. "t [s]"
+  bool equal_aspect = false;              ///< one unit in x is as long on the page as one unit in y
+  bool x_tick_labels = true;              ///< false for stacked panels that share the x axis of the one below
   std::optional<Range> x_range, y_range;  ///< default: the extent of everything drawn, padded 5 %
   std::vector<Series> series;
   std::vector<HLine> hlines;
@@ -106,7 +106,7 @@ struct Panel {
 };
 
 struct Figure {
-  std::string title;               ///< above the grid; empty: none
+  std::string title;  ///< above the grid; empty: none
   int rows = 1, cols = 1;
   int width_px = 1600, height_px = 1000;  ///< PNG pixels; SVG points
   std::vector<Panel> panels;

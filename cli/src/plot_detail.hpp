@@ -13,13 +13,13 @@ struct Range2 {
   Range x, y;
 };
 
-inline constexpr int kPaletteSize = 64;         // cmap0 entries; 0 is the background
+inline constexpr int kPaletteSize = 64;  // cmap0 entries; 0 is the background
 inline constexpr Rgb kAxisColour{40, 40, 40};
 inline constexpr Rgb kGridColour{225, 225, 225};
-inline constexpr double kTextHeight = 0.0125;   // base text height, fraction of the page height
-inline constexpr double kLabelScale = 1.0;      // axis labels, relative to the base height
-inline constexpr double kTitleScale = 1.05;     // panel titles
-inline constexpr double kNoteScale = 0.9;       // lines of a text panel
+inline constexpr double kTextHeight = 0.0125;  // base text height, fraction of the page height
+inline constexpr double kLabelScale = 1.0;     // axis labels, relative to the base height
+inline constexpr double kTitleScale = 1.05;    // panel titles
+inline constexpr double kNoteScale = 0.9;      // lines of a text panel
 inline constexpr double kFigureTitleScale = 1.3;
 
 /// Maps colours to cmap0 indices of one stream, registering each new colour once.

@@ -13,12 +13,12 @@
 namespace huygens {
 namespace {
 
-constexpr int kSnapshots = 6;          // instants at which the robots are drawn
+constexpr int kSnapshots = 6;             // instants at which the robots are drawn
 constexpr std::size_t kMaxPoints = 2000;  // per series, after thinning
-constexpr int kMaxLegendRobots = 8;    // robots / edges named in a legend
+constexpr int kMaxLegendRobots = 8;       // robots / edges named in a legend
 
-const plot::Rgb kColours[] = {plot::colour::kBlue,  plot::colour::kVermillion, plot::colour::kGreen,
-                              plot::colour::kOrange, plot::colour::kPurple,    plot::colour::kSky};
+const plot::Rgb kColours[] = {plot::colour::kBlue,   plot::colour::kVermillion, plot::colour::kGreen,
+                              plot::colour::kOrange, plot::colour::kPurple,     plot::colour::kSky};
 
 plot::Rgb colour_of(std::size_t i) { return kColours[i % (sizeof(kColours) / sizeof(kColours[0]))]; }
 
@@ -65,8 +65,8 @@ plot::Panel paths_panel(const FleetOptions& o, const FleetResult& r) {
         plot::colour::kGrey, "", plot::LineStyle::kDashed));
     p.series.back().width = 1.0;
     p.series.push_back(robot_series(
-        r.samples[i], [](const FleetSample& s) { return s.truth.x_m; }, [](const FleetSample& s) { return s.truth.y_m; },
-        colour_of(i), label));
+        r.samples[i], [](const FleetSample& s) { return s.truth.x_m; },
+        [](const FleetSample& s) { return s.truth.y_m; }, colour_of(i), label));
   }
   const std::size_t rows = r.samples.empty() ? 0 : r.samples[0].size();
   for (int k = 0; k < kSnapshots && rows > 0; ++k) {
@@ -88,8 +88,9 @@ plot::Panel paths_panel(const FleetOptions& o, const FleetResult& r) {
 }
 
 plot::Panel coordination_panel(const FleetOptions& o, const FleetResult& r, double t_end) {
-  plot::Panel p = plot::time_panel({0, 1, 1, 1}, "coordination s#di#u − s#dj#u (solid), desired d#di#u − d#dj#u (dashed)",
-                                   "[units of s]", t_end, false);
+  plot::Panel p =
+      plot::time_panel({0, 1, 1, 1}, "coordination s#di#u − s#dj#u (solid), desired d#di#u − d#dj#u (dashed)",
+                       "[units of s]", t_end, false);
   const std::size_t rows = r.edge_s_diff.size(), k = stride(rows);
   for (std::size_t e = 0; e < o.edges.size(); ++e) {
     plot::Series s, d;

@@ -26,8 +26,8 @@ plot::Panel time_axis_panel(const HeldOutFit& h, const plot::Cell& cell, const s
 
 plot::Panel speed_panel(const HeldOutFit& h, bool right) {
   const std::string wheel = right ? "right" : "left";
-  plot::Panel p = time_axis_panel(h, {0, right ? 1 : 0, 2, 1}, wheel + " wheel speed on the held-out part",
-                                  "wheel speed [rad/s]");
+  plot::Panel p =
+      time_axis_panel(h, {0, right ? 1 : 0, 2, 1}, wheel + " wheel speed on the held-out part", "wheel speed [rad/s]");
   p.series.push_back({h.t_s, right ? h.speed_measured_right : h.speed_measured_left, plot::colour::kGrey,
                       "measured (filtered angles)", plot::LineStyle::kSolid, 4.0});
   p.series.push_back({h.t_s, right ? h.speed_simulated_right : h.speed_simulated_left, plot::colour::kBlue,
@@ -37,8 +37,8 @@ plot::Panel speed_panel(const HeldOutFit& h, bool right) {
 }
 
 plot::Panel residual_panel(const HeldOutFit& h, bool right) {
-  plot::Panel p = time_axis_panel(h, {kResidualRow, right ? 1 : 0}, std::string("residual, ") +
-                                  (right ? "right" : "left"), "sim. − meas. [mrad/s]");
+  plot::Panel p = time_axis_panel(h, {kResidualRow, right ? 1 : 0},
+                                  std::string("residual, ") + (right ? "right" : "left"), "sim. − meas. [mrad/s]");
   const std::vector<double>& sim = right ? h.speed_simulated_right : h.speed_simulated_left;
   const std::vector<double>& meas = right ? h.speed_measured_right : h.speed_measured_left;
   plot::Series s{h.t_s, {}, plot::colour::kVermillion, "", plot::LineStyle::kSolid, 1.0};
@@ -60,22 +60,22 @@ plot::Panel notes_panel(const IdentifyRun& run) {
   for (const DynamicsKey& k : dynamics_keys(d.model)) {
     for (const ParameterEstimate& e : r.parameters) {
       if (e.name != k.parameter) continue;
-      const std::string value = number_text("%.5g", e.value) + (std::isfinite(e.std) ? " ± " + number_text("%.2g", e.std) : "");
+      const std::string value =
+          number_text("%.5g", e.value) + (std::isfinite(e.std) ? " ± " + number_text("%.2g", e.std) : "");
       line += (line.empty() ? "" : ";  ") + plot::literal(k.key) + " = " + value + " " + k.unit +
               (e.identifiable ? "" : " (not identifiable)");
     }
     if (line.size() > 150) p.text_lines.push_back(line), line.clear();
   }
   if (!line.empty()) p.text_lines.push_back(line);
-  p.text_lines.push_back("held-out NRMSE (last " + number_text("%g", 100.0 * run.options.held_out_fraction) +
-                         " %): angles " + number_text("%.3g", h.nrmse_angle_left) + " / " +
-                         number_text("%.3g", h.nrmse_angle_right) + ", speeds " +
-                         number_text("%.3g", h.nrmse_speed_left) + " / " + number_text("%.3g", h.nrmse_speed_right) +
-                         " (left / right)");
+  p.text_lines.push_back(
+      "held-out NRMSE (last " + number_text("%g", 100.0 * run.options.held_out_fraction) + " %): angles " +
+      number_text("%.3g", h.nrmse_angle_left) + " / " + number_text("%.3g", h.nrmse_angle_right) + ", speeds " +
+      number_text("%.3g", h.nrmse_speed_left) + " / " + number_text("%.3g", h.nrmse_speed_right) + " (left / right)");
   p.text_lines.push_back("solver: " + r.solver.termination + ", " + std::to_string(r.solver.iterations) +
                          " iterations, " + number_text("%.3g", r.solver.time_s) + " s, " +
-                         std::to_string(r.solver.num_segments) + " segments; log " + plot::literal(run.command.log_csv) +
-                         ", " + std::to_string(run.log.size()) + " rows");
+                         std::to_string(r.solver.num_segments) + " segments; log " +
+                         plot::literal(run.command.log_csv) + ", " + std::to_string(run.log.size()) + " rows");
   return p;
 }
 

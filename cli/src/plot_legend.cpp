@@ -32,12 +32,16 @@ void add(std::vector<Entry>& entries, Entry e) {
 
 PLINT position(LegendPlace place) {
   switch (place) {
-    case LegendPlace::kTopLeft: return PL_POSITION_TOP | PL_POSITION_LEFT;
-    case LegendPlace::kBottomRight: return PL_POSITION_BOTTOM | PL_POSITION_RIGHT;
-    case LegendPlace::kBottomLeft: return PL_POSITION_BOTTOM | PL_POSITION_LEFT;
+    case LegendPlace::kTopLeft:
+      return PL_POSITION_TOP | PL_POSITION_LEFT;
+    case LegendPlace::kBottomRight:
+      return PL_POSITION_BOTTOM | PL_POSITION_RIGHT;
+    case LegendPlace::kBottomLeft:
+      return PL_POSITION_BOTTOM | PL_POSITION_LEFT;
     case LegendPlace::kTopRight:
     case LegendPlace::kBelow:
-    case LegendPlace::kNone: break;
+    case LegendPlace::kNone:
+      break;
   }
   return PL_POSITION_TOP | PL_POSITION_RIGHT;
 }
@@ -82,11 +86,11 @@ void legend(plstream& pls, Palette& palette, const Panel& p, PLINT position, dou
   }
   const PLINT rows = static_cast<PLINT>((n + columns - 1) / columns);
   PLFLT width = 0.0, height = 0.0;
-  pls.legend(&width, &height, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX | PL_LEGEND_ROW_MAJOR, position, x, y,
-             0.04, palette.index({255, 255, 255}), palette.index(kGridColour), 1, rows, columns,
-             static_cast<PLINT>(n), opts.data(), 1.0, kTextScale, kTextSpacing, 0.0, text_colours.data(), texts.data(),
-             zeros.data(), zeros.data(), zero_scales.data(), zero_scales.data(), colours.data(), styles.data(),
-             widths.data(), colours.data(), symbol_scales.data(), symbol_numbers.data(), symbols.data());
+  pls.legend(&width, &height, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX | PL_LEGEND_ROW_MAJOR, position, x, y, 0.04,
+             palette.index({255, 255, 255}), palette.index(kGridColour), 1, rows, columns, static_cast<PLINT>(n),
+             opts.data(), 1.0, kTextScale, kTextSpacing, 0.0, text_colours.data(), texts.data(), zeros.data(),
+             zeros.data(), zero_scales.data(), zero_scales.data(), colours.data(), styles.data(), widths.data(),
+             colours.data(), symbol_scales.data(), symbol_numbers.data(), symbols.data());
 }
 
 }  // namespace

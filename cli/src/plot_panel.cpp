@@ -10,7 +10,7 @@
 namespace huygens::plot {
 namespace {
 
-constexpr double kPad = 0.05;              // extent padding, fraction of the range
+constexpr double kPad = 0.05;  // extent padding, fraction of the range
 constexpr double kArrowHeadFraction = 0.35;
 constexpr double kArrowHeadHalfAngle = 0.45;  // rad
 constexpr double kHLineLabelScale = 0.85;
@@ -93,11 +93,16 @@ int line_style(LineStyle s) { return s == LineStyle::kSolid ? 1 : s == LineStyle
 
 const char* glyph(MarkerShape s) {
   switch (s) {
-    case MarkerShape::kCircle: return "●";
-    case MarkerShape::kSquare: return "■";
-    case MarkerShape::kDiamond: return "◆";
-    case MarkerShape::kTriangle: return "▲";
-    case MarkerShape::kCross: return "✕";
+    case MarkerShape::kCircle:
+      return "●";
+    case MarkerShape::kSquare:
+      return "■";
+    case MarkerShape::kDiamond:
+      return "◆";
+    case MarkerShape::kTriangle:
+      return "▲";
+    case MarkerShape::kCross:
+      return "✕";
   }
   return "●";
 }

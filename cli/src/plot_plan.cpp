@@ -15,8 +15,8 @@
 namespace huygens {
 namespace {
 
-constexpr int kTimePoints = 4000;       // points over the whole duration in the time panels
-constexpr double kLimitHeadroom = 1.3;   // y range of a time panel: +-limit times this
+constexpr int kTimePoints = 4000;          // points over the whole duration in the time panels
+constexpr double kLimitHeadroom = 1.3;     // y range of a time panel: +-limit times this
 constexpr std::size_t kSharesPerLine = 3;  // constraints per line of the summary text
 
 std::string fmt(const char* format, double x) { return plot::number_text(format, x); }
@@ -66,9 +66,10 @@ std::string route_notes(const PlanRoute& route) {
   const RouteResult& r = route.result;
   std::size_t fillets = 0;
   for (const RouteCorner& c : r.corners) fillets += c.fillet ? 1 : 0;
-  return route.options.name + " seed " + std::to_string(route.options.seed) + ", " + std::to_string(r.stats.iterations) +
-         " iterations" + (r.stats.time_budget_hit ? " (time budget hit)" : "") + "; " + std::to_string(fillets) +
-         " fillets, " + std::to_string(r.corners.size() - fillets) + " turns in place at corners";
+  return route.options.name + " seed " + std::to_string(route.options.seed) + ", " +
+         std::to_string(r.stats.iterations) + " iterations" + (r.stats.time_budget_hit ? " (time budget hit)" : "") +
+         "; " + std::to_string(fillets) + " fillets, " + std::to_string(r.corners.size() - fillets) +
+         " turns in place at corners";
 }
 
 /// The route's certified clearance (and how far an approximate route ends from the goal) in one line.
@@ -101,7 +102,8 @@ plot::Panel notes_panel(const PlanRun& run, const plot::Cell& cell) {
   std::sort(shares.rbegin(), shares.rend());
   std::vector<std::string> time;  // kSharesPerLine to a line
   for (std::size_t i = 0; i < shares.size(); ++i) {
-    const std::string item = shares[i].second + " " + fmt("%.1f", 100.0 * shares[i].first / run.profile.duration_s) + " %";
+    const std::string item =
+        shares[i].second + " " + fmt("%.1f", 100.0 * shares[i].first / run.profile.duration_s) + " %";
     if (i % kSharesPerLine != 0) {
       time.back() += ", " + item;
     } else {
@@ -109,22 +111,22 @@ plot::Panel notes_panel(const PlanRun& run, const plot::Cell& cell) {
     }
   }
   const std::string rows = std::to_string(run.trajectory.samples.size()) + " rows";
-  p.text_lines = {
-      run.refined && !run.trajectory.samples.empty()
-          ? "refined: " + fmt("%.6g", run.trajectory.duration()) + " s, " +
-                fmt("%.6g", run.trajectory.samples.back().s_m) + " m, " + rows + "; warm start " +
-                fmt("%.6g", run.profile.duration_s) + " s, " + fmt("%.6g", run.profile.length_m) + " m"
-          : fmt("%.6g", run.profile.duration_s) + " s, " + fmt("%.6g", run.profile.length_m) + " m, " + rows +
-                " (every " + fmt("%g", run.used.dt_s) + " s and at switches)",
-      "limits: v " + fmt("%.4g", l.v_max_mps) + " m/s, a " + fmt("%.4g", l.a_max_mps2) + " m/s², ω " +
-          fmt("%.4g", l.omega_max_radps) + " rad/s, α " + fmt("%.4g", l.alpha_max_radps2) + " rad/s²",
-      peaks,
-      run.route ? route_notes(*run.route)
-      : run.used.transitions == TransitionMode::kStop
-          ? std::string("transitions: stop (exact geometry; the profile stops at every curvature jump)")
-          : std::to_string(run.built.transitions.size()) + " clothoid transitions (" + std::to_string(shortened) +
-                " shortened), end pose moved " + fmt("%.3g", 1000.0 * run.built.end_position_shift_m) + " mm, " +
-                fmt("%.3g", run.built.end_heading_shift_rad) + " rad"};
+  p.text_lines = {run.refined && !run.trajectory.samples.empty()
+                      ? "refined: " + fmt("%.6g", run.trajectory.duration()) + " s, " +
+                            fmt("%.6g", run.trajectory.samples.back().s_m) + " m, " + rows + "; warm start " +
+                            fmt("%.6g", run.profile.duration_s) + " s, " + fmt("%.6g", run.profile.length_m) + " m"
+                      : fmt("%.6g", run.profile.duration_s) + " s, " + fmt("%.6g", run.profile.length_m) + " m, " +
+                            rows + " (every " + fmt("%g", run.used.dt_s) + " s and at switches)",
+                  "limits: v " + fmt("%.4g", l.v_max_mps) + " m/s, a " + fmt("%.4g", l.a_max_mps2) + " m/s², ω " +
+                      fmt("%.4g", l.omega_max_radps) + " rad/s, α " + fmt("%.4g", l.alpha_max_radps2) + " rad/s²",
+                  peaks,
+                  run.route ? route_notes(*run.route)
+                  : run.used.transitions == TransitionMode::kStop
+                      ? std::string("transitions: stop (exact geometry; the profile stops at every curvature jump)")
+                      : std::to_string(run.built.transitions.size()) + " clothoid transitions (" +
+                            std::to_string(shortened) + " shortened), end pose moved " +
+                            fmt("%.3g", 1000.0 * run.built.end_position_shift_m) + " mm, " +
+                            fmt("%.3g", run.built.end_heading_shift_rad) + " rad"};
   if (run.route) p.text_lines.push_back(route_clearance_note(*run.route));
   p.text_lines.insert(p.text_lines.end(), time.begin(), time.end());
   return p;
@@ -137,8 +139,8 @@ plot::Figure plan_figure(const PlanRun& run) {
   f.rows = 4;
   f.cols = 5;
   f.title = "huygens plan: " + plot::literal(std::filesystem::path(run.used.scenario_file).filename().string()) + ", " +
-            fmt("%.4g", run.profile.length_m) + " m in " + fmt("%.4g", run.profile.duration_s) + " s (transitions: " +
-            transition_mode_name(run.used.transitions) + ")" +
+            fmt("%.4g", run.profile.length_m) + " m in " + fmt("%.4g", run.profile.duration_s) +
+            " s (transitions: " + transition_mode_name(run.used.transitions) + ")" +
             (run.refined ? ", refined (Ipopt): " + fmt("%.4g", run.trajectory.duration()) + " s" : "");
   f.panels.push_back(plan_path_panel(run, {0, 0, 3, 2}));
   f.panels.push_back(notes_panel(run, {3, 0, 1, 2}));
@@ -147,7 +149,8 @@ plot::Figure plan_figure(const PlanRun& run) {
       {"linear speed v", "v [m/s]", "v#dmax#u", "m/s", l.v_max_mps, &ProfileState::v_mps, &TrajectorySample::v_mps},
       {"angular velocity ω", "ω [rad/s]", "ω#dmax#u", "rad/s", l.omega_max_radps, &ProfileState::omega_radps,
        &TrajectorySample::omega_radps},
-      {"linear acceleration a", "a [m/s²]", "a#dmax#u", "m/s²", l.a_max_mps2, &ProfileState::a_mps2, &TrajectorySample::a_mps2},
+      {"linear acceleration a", "a [m/s²]", "a#dmax#u", "m/s²", l.a_max_mps2, &ProfileState::a_mps2,
+       &TrajectorySample::a_mps2},
       {"angular acceleration α", "α [rad/s²]", "α#dmax#u", "rad/s²", l.alpha_max_radps2, &ProfileState::alpha_radps2,
        &TrajectorySample::alpha_radps2}};
   for (int i = 0; i < 4; ++i) f.panels.push_back(time_panel(run, quantities[i], i, i == 3));

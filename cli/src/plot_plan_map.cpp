@@ -11,8 +11,8 @@
 namespace huygens {
 namespace {
 
-constexpr int kCirclePoints = 96;   // points on a drawn circle
-constexpr int kCornerPoints = 16;   // points on the rounded corner of an offset polygon
+constexpr int kCirclePoints = 96;  // points on a drawn circle
+constexpr int kCornerPoints = 16;  // points on the rounded corner of an offset polygon
 
 plot::Series circle_series(double x, double y, double r, const plot::Rgb& colour, const std::string& label,
                            plot::LineStyle style, double width) {
@@ -73,15 +73,21 @@ void add_route_layers(const PlanRoute& route, plot::Panel* panel) {
   const double r = route.request.footprint_radius_m;
   std::vector<plot::Series> layers;
   const std::string clearance = "footprint + clearance";
-  layers.push_back(polyline({{map.x_min_m, map.y_min_m}, {map.x_max_m, map.y_min_m}, {map.x_max_m, map.y_max_m},
-                             {map.x_min_m, map.y_max_m}, {map.x_min_m, map.y_min_m}},
+  layers.push_back(polyline({{map.x_min_m, map.y_min_m},
+                             {map.x_max_m, map.y_min_m},
+                             {map.x_max_m, map.y_max_m},
+                             {map.x_min_m, map.y_max_m},
+                             {map.x_min_m, map.y_min_m}},
                             plot::colour::kBlack, "obstacle", plot::LineStyle::kSolid, 2.5));
-  layers.push_back(polyline({{map.x_min_m + d, map.y_min_m + d}, {map.x_max_m - d, map.y_min_m + d},
-                             {map.x_max_m - d, map.y_max_m - d}, {map.x_min_m + d, map.y_max_m - d},
+  layers.push_back(polyline({{map.x_min_m + d, map.y_min_m + d},
+                             {map.x_max_m - d, map.y_min_m + d},
+                             {map.x_max_m - d, map.y_max_m - d},
+                             {map.x_min_m + d, map.y_max_m - d},
                              {map.x_min_m + d, map.y_min_m + d}},
                             plot::colour::kVermillion, clearance, plot::LineStyle::kDashed, 1.2));
   for (const CircleObstacle& c : map.circles) {
-    layers.push_back(circle_series(c.x_m, c.y_m, c.radius_m, plot::colour::kBlack, "obstacle", plot::LineStyle::kSolid, 2.5));
+    layers.push_back(
+        circle_series(c.x_m, c.y_m, c.radius_m, plot::colour::kBlack, "obstacle", plot::LineStyle::kSolid, 2.5));
     layers.push_back(circle_series(c.x_m, c.y_m, c.radius_m + d, plot::colour::kVermillion, clearance,
                                    plot::LineStyle::kDashed, 1.2));
   }
@@ -92,10 +98,13 @@ void add_route_layers(const PlanRoute& route, plot::Panel* panel) {
     if (d > 0) layers.push_back(offset_polygon(poly, d, plot::colour::kVermillion, clearance));
   }
   for (const Pose2& p : {route.request.start, route.request.goal}) {
-    if (r > 0) layers.push_back(circle_series(p.x_m, p.y_m, r, plot::colour::kGreen, "footprint", plot::LineStyle::kDotted, 1.2));
+    if (r > 0)
+      layers.push_back(
+          circle_series(p.x_m, p.y_m, r, plot::colour::kGreen, "footprint", plot::LineStyle::kDotted, 1.2));
   }
   layers.push_back(polyline(route.result.raw_route, plot::colour::kGrey, "OMPL route", plot::LineStyle::kSolid, 1.0));
-  const char* label = route.result.stats.tangent_route ? "tangent route (shortest among the circles)" : "simplified route";
+  const char* label =
+      route.result.stats.tangent_route ? "tangent route (shortest among the circles)" : "simplified route";
   layers.push_back(polyline(route.result.route, plot::colour::kSky, label, plot::LineStyle::kDashed, 1.5));
   panel->series.insert(panel->series.begin(), layers.begin(), layers.end());
 }

@@ -59,8 +59,12 @@ plot::Panel plan_path_panel(const PlanRun& run, const plot::Cell& cell) {
     }
     const bool transition = piece.role == PieceRole::kTransition;
     if (p.series.empty() || (p.series.back().label == "clothoid transition") != transition) {
-      p.series.push_back({{}, {}, transition ? plot::colour::kOrange : plot::colour::kBlue,
-                          transition ? "clothoid transition" : "segment", plot::LineStyle::kSolid, transition ? 5.0 : 2.5});
+      p.series.push_back({{},
+                          {},
+                          transition ? plot::colour::kOrange : plot::colour::kBlue,
+                          transition ? "clothoid transition" : "segment",
+                          plot::LineStyle::kSolid,
+                          transition ? 5.0 : 2.5});
     }
     const int n = std::clamp(static_cast<int>(std::ceil(piece.length_m / kPathStepM)), 1, kMaxPointsPerPiece);
     for (int k = 0; k <= n; ++k) {

@@ -51,8 +51,8 @@ plot::Figure synchronization_figure(const TrackSetup& setup, const ControllerRun
       w, t_end, 0, "wheel errors e#di#u = φ#di#u − φ#ddi#u", "e [rad]",
       [](const WheelSimSample& s) { return s.e_rad[0]; }, [](const WheelSimSample& s) { return s.e_rad[1]; },
       "e#d1#u (left)", "e#d2#u (right)"));
-  plot::Panel eps = plot::time_panel({1, 0, 1, 1}, "synchronization error ε = c#d1#u e#d1#u + c#d2#u e#d2#u",
-                                     "ε [rad]", t_end, false);
+  plot::Panel eps = plot::time_panel({1, 0, 1, 1}, "synchronization error ε = c#d1#u e#d1#u + c#d2#u e#d2#u", "ε [rad]",
+                                     t_end, false);
   eps.series.push_back(wheel_series(
       w, t_end, [](const WheelSimSample& s) { return s.eps_rad; }, plot::colour::kGreen, "ε"));
   eps.hlines = {{0.0, plot::colour::kGrey, "", plot::LineStyle::kSolid, 1.0}};

@@ -112,7 +112,8 @@ SegmentSpec read_segment(const YAML::Node& item, int index) {
 namespace {
 
 std::vector<SegmentSpec> read_path(const YAML::Node& root) {
-  if (!root["path"]) fail(root, std::string(kTopLevel) + ": missing required key 'path' (or goal and map: a route search)");
+  if (!root["path"])
+    fail(root, std::string(kTopLevel) + ": missing required key 'path' (or goal and map: a route search)");
   const YAML::Node path = root["path"];
   if (!path.IsSequence()) fail(key_node(root, "path"), "path must be a list of segments, got " + schema::kind_of(path));
   if (path.size() == 0) fail(path, "path is empty: give at least one segment");
@@ -124,11 +125,15 @@ std::vector<SegmentSpec> read_path(const YAML::Node& root) {
 
 Scenario read_scenario(const YAML::Node& root, const std::string& source) {
   if (!root.IsMap()) {
-    fail(root, "a scenario is a map with keys robot, limits, start, transitions, path (or goal, map, planner), reference, tracking; got " + schema::kind_of(root));
+    fail(root,
+         "a scenario is a map with keys robot, limits, start, transitions, path (or goal, map, planner), reference, "
+         "tracking; got " +
+             schema::kind_of(root));
   }
-  check_keys(root,
-             {"robot", "limits", "start", "transitions", "path", "goal", "map", "planner", "reference", "tracking", "fleet"},
-             kTopLevel, root);
+  check_keys(
+      root,
+      {"robot", "limits", "start", "transitions", "path", "goal", "map", "planner", "reference", "tracking", "fleet"},
+      kTopLevel, root);
   Scenario s;
   s.source = source;
   s.robot = read_robot(root);

@@ -57,8 +57,10 @@ FleetPath read_fleet_path(const YAML::Node& robot, const std::string& ctx, const
   const YAML::Node node = schema::require_key(robot, "path", ctx);
   const std::string pctx = ctx + ".path";
   if (!node.IsMap() || node.size() != 1) {
-    fail(key_node(robot, "path"), pctx + " must be one entry such as 'sinusoid: {amplitude: 10, wavenumber: 0.1}' "
-                                         "or 'segments: [...]', got " + schema::kind_of(node));
+    fail(key_node(robot, "path"), pctx +
+                                      " must be one entry such as 'sinusoid: {amplitude: 10, wavenumber: 0.1}' "
+                                      "or 'segments: [...]', got " +
+                                      schema::kind_of(node));
   }
   const YAML::Node type_node = node.begin()->first;
   const YAML::Node body = node.begin()->second;
@@ -115,11 +117,16 @@ std::vector<std::pair<int, int>> read_graph(const YAML::Node& fleet, int n) {
   std::vector<std::pair<int, int>> edges;
   if (node.IsScalar()) {
     const std::string name = node.Scalar();
-    if (name == "line") edges = line_edges(n);
-    else if (name == "ring") edges = ring_edges(n);
-    else if (name == "complete") edges = complete_edges(n);
-    else fail(node, ctx + ": unknown graph '" + name + "'" + schema::suggestion(name, {"line", "ring", "complete"}, "graphs") +
-                        ", or give a list of edges [[1, 2], ...]");
+    if (name == "line")
+      edges = line_edges(n);
+    else if (name == "ring")
+      edges = ring_edges(n);
+    else if (name == "complete")
+      edges = complete_edges(n);
+    else
+      fail(node, ctx + ": unknown graph '" + name + "'" +
+                     schema::suggestion(name, {"line", "ring", "complete"}, "graphs") +
+                     ", or give a list of edges [[1, 2], ...]");
   } else if (node.IsSequence()) {
     for (const YAML::Node& e : node) {
       int a = 0, b = 0;
@@ -134,7 +141,8 @@ std::vector<std::pair<int, int>> read_graph(const YAML::Node& fleet, int n) {
       edges.emplace_back(a - 1, b - 1);
     }
   } else {
-    fail(key_node(fleet, "graph"), ctx + " must be line, ring, complete or a list of edges, got " + schema::kind_of(node));
+    fail(key_node(fleet, "graph"),
+         ctx + " must be line, ring, complete or a list of edges, got " + schema::kind_of(node));
   }
   CommGraph graph;
   if (const Status s = CommGraph::Make(n, edges, &graph); !s.ok()) fail(node, "fleet." + s.message);
@@ -186,7 +194,8 @@ void read_formation(const YAML::Node& fleet, int n, FormationSchedule* f) {
   check_keys(node, {"switch_duration", "schedule"}, c, key_node(fleet, "formation"));
   f->switch_duration_s = read_positive(node, "switch_duration", c, "s", f->switch_duration_s);
   const YAML::Node list = schema::require_key(node, "schedule", c);
-  if (!list.IsSequence() || list.size() == 0) fail(key_node(node, "schedule"), c + ".schedule must be a non-empty list");
+  if (!list.IsSequence() || list.size() == 0)
+    fail(key_node(node, "schedule"), c + ".schedule must be a non-empty list");
   int index = 0;
   for (const YAML::Node& item : list) {
     const std::string ic = c + ".schedule[" + std::to_string(++index) + "]";
@@ -196,13 +205,15 @@ void read_formation(const YAML::Node& fleet, int n, FormationSchedule* f) {
     require(t.value >= 0.0, t, ic, "must be >= 0");
     if (!f->steps.empty()) {
       require(t.value >= f->steps.back().t_s + f->switch_duration_s, t, ic,
-              "must be at least switch_duration after the step before it (" + format_csv_number(f->steps.back().t_s) + " s)");
+              "must be at least switch_duration after the step before it (" + format_csv_number(f->steps.back().t_s) +
+                  " s)");
     }
     step.t_s = t.value;
     const YAML::Node offsets = schema::require_key(item, "offsets", ic);
     if (!offsets.IsSequence() || static_cast<int>(offsets.size()) != n) {
-      fail(key_node(item, "offsets"), ic + ".offsets must be a list of " + std::to_string(n) + " numbers (one per robot), got " +
-                                          (offsets.IsSequence() ? std::to_string(offsets.size()) + " entries" : schema::kind_of(offsets)));
+      fail(key_node(item, "offsets"),
+           ic + ".offsets must be a list of " + std::to_string(n) + " numbers (one per robot), got " +
+               (offsets.IsSequence() ? std::to_string(offsets.size()) + " entries" : schema::kind_of(offsets)));
     }
     for (const YAML::Node& v : offsets) {
       double x = 0.0;
@@ -219,9 +230,12 @@ void read_disturbances(const YAML::Node& fleet, FleetOptions* o) {
   if (const YAML::Node node = fleet["noise"]) {
     const std::string c = "fleet.noise";
     check_keys(node, {"position_variance", "position_std", "seed"}, c, key_node(fleet, "noise"));
-    if (node["position_variance"] && node["position_std"]) fail(node, c + ": give position_variance or position_std, not both");
-    if (node["position_variance"]) o->position_noise_std_m = std::sqrt(read_nonnegative(node, "position_variance", c, "m^2", 0.0));
-    else o->position_noise_std_m = read_nonnegative(node, "position_std", c, "m", 0.0);
+    if (node["position_variance"] && node["position_std"])
+      fail(node, c + ": give position_variance or position_std, not both");
+    if (node["position_variance"])
+      o->position_noise_std_m = std::sqrt(read_nonnegative(node, "position_variance", c, "m^2", 0.0));
+    else
+      o->position_noise_std_m = read_nonnegative(node, "position_std", c, "m", 0.0);
     o->noise_seed = static_cast<std::uint64_t>(read_nonnegative(node, "seed", c, "", 1.0));
   }
   if (const YAML::Node node = fleet["friction"]) {
@@ -255,14 +269,17 @@ void read_disturbances(const YAML::Node& fleet, FleetOptions* o) {
 
 FleetOptions read_fleet(const YAML::Node& root, const Scenario& scenario) {
   const YAML::Node fleet = root["fleet"];
-  check_keys(fleet, {"duration", "sample_time", "metrics_from", "torque_limit", "robots", "graph", "gains", "leader",
-                     "formation", "noise", "friction", "communication", "divergence"},
+  check_keys(fleet,
+             {"duration", "sample_time", "metrics_from", "torque_limit", "robots", "graph", "gains", "leader",
+              "formation", "noise", "friction", "communication", "divergence"},
              kFleet, key_node(root, "fleet"));
   FleetOptions o;
   if (scenario.robot.dynamics) {
     if (scenario.robot.dynamics->model != DynamicsModel::kUnicycle) {
-      fail(key_node(root, "robot"), "robot.dynamics: huygens fleet needs model unicycle (eq. (1) of the coordination "
-                                    "paper), got " + std::string(to_string(scenario.robot.dynamics->model)));
+      fail(key_node(root, "robot"),
+           "robot.dynamics: huygens fleet needs model unicycle (eq. (1) of the coordination "
+           "paper), got " +
+               std::string(to_string(scenario.robot.dynamics->model)));
     }
     const double limit = o.plant.torque_limit_Nm;
     o.plant = scenario.robot.dynamics->unicycle;
@@ -273,7 +290,8 @@ FleetOptions read_fleet(const YAML::Node& root, const Scenario& scenario) {
   o.duration_s = read_positive(fleet, "duration", kFleet, "s", o.duration_s);
   o.sample_time_s = read_positive(fleet, "sample_time", kFleet, "s", o.sample_time_s);
   const Number from = read_number(fleet, "metrics_from", kFleet, "s", 0.5 * o.duration_s);
-  require(from.value >= 0.0 && from.value <= o.duration_s, from, kFleet, "must be within [0, duration = " + format_csv_number(o.duration_s) + " s]");
+  require(from.value >= 0.0 && from.value <= o.duration_s, from, kFleet,
+          "must be within [0, duration = " + format_csv_number(o.duration_s) + " s]");
   o.metrics_from_s = from.value;
 
   const YAML::Node robots = schema::require_key(fleet, "robots", kFleet);

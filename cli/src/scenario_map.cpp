@@ -17,7 +17,7 @@ using schema::fail;
 using schema::key_node;
 using schema::read_number;
 
-constexpr double kMaxIterations = 1e8;    ///< planner.iterations at most (memory: one tree vertex per iteration)
+constexpr double kMaxIterations = 1e8;     ///< planner.iterations at most (memory: one tree vertex per iteration)
 constexpr double kMaxSeed = 4294967295.0;  ///< planner.seed fits 32 bits
 
 std::string schema_integer(double x) { return std::to_string(static_cast<long long>(x)); }
@@ -52,8 +52,12 @@ void read_bounds(const YAML::Node& map_node, ObstacleMap* map) {
   double b[4];
   const char* names[4] = {"x_min", "y_min", "x_max", "y_max"};
   for (std::size_t i = 0; i < 4; ++i) b[i] = list_number(bounds[i], std::string("map.bounds: ") + names[i]);
-  if (!(b[0] < b[2])) fail(bounds[2], "map.bounds: x_max " + bounds[2].Scalar() + " m must be greater than x_min " + bounds[0].Scalar() + " m");
-  if (!(b[1] < b[3])) fail(bounds[3], "map.bounds: y_max " + bounds[3].Scalar() + " m must be greater than y_min " + bounds[1].Scalar() + " m");
+  if (!(b[0] < b[2]))
+    fail(bounds[2],
+         "map.bounds: x_max " + bounds[2].Scalar() + " m must be greater than x_min " + bounds[0].Scalar() + " m");
+  if (!(b[1] < b[3]))
+    fail(bounds[3],
+         "map.bounds: y_max " + bounds[3].Scalar() + " m must be greater than y_min " + bounds[1].Scalar() + " m");
   map->x_min_m = b[0];
   map->y_min_m = b[1];
   map->x_max_m = b[2];
@@ -105,8 +109,9 @@ ObstacleMap read_map(const YAML::Node& root) {
   const YAML::Node obstacles = node["obstacles"];
   if (!obstacles) return map;
   if (!obstacles.IsSequence()) {
-    fail(key_node(node, "obstacles"), "map.obstacles must be a list of circles {x, y, r} and polygons [[x, y], ...], got " +
-                                          schema::kind_of(obstacles));
+    fail(key_node(node, "obstacles"),
+         "map.obstacles must be a list of circles {x, y, r} and polygons [[x, y], ...], got " +
+             schema::kind_of(obstacles));
   }
   std::vector<int> polygon_source;  // the map holds circles first: keep each obstacle's place in the file for messages
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
@@ -130,7 +135,8 @@ RoutePlannerOptions read_planner(const YAML::Node& root) {
   RoutePlannerOptions o;
   const YAML::Node node = root["planner"];
   if (!node) return o;
-  check_keys(node, {"name", "iterations", "time_budget", "seed", "tangent_route"}, "planner", key_node(root, "planner"));
+  check_keys(node, {"name", "iterations", "time_budget", "seed", "tangent_route"}, "planner",
+             key_node(root, "planner"));
   if (const YAML::Node name = node["name"]) {
     const std::string text = name.IsScalar() ? name.Scalar() : "";
     schema::Keys known(std::begin(kRoutePlannerNames), std::end(kRoutePlannerNames));

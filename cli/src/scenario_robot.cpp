@@ -19,9 +19,12 @@ constexpr const char* kContext = "robot.dynamics";
 /// What the bound requires, for messages.
 const char* bound_text(DynamicsBound bound) {
   switch (bound) {
-    case DynamicsBound::kPositive: return "must be positive";
-    case DynamicsBound::kNonNegative: return "must be >= 0";
-    case DynamicsBound::kFinite: return "must be finite";
+    case DynamicsBound::kPositive:
+      return "must be positive";
+    case DynamicsBound::kNonNegative:
+      return "must be >= 0";
+    case DynamicsBound::kFinite:
+      return "must be finite";
   }
   return "";
 }
@@ -94,7 +97,8 @@ const std::vector<DynamicsKey>& dynamics_keys(DynamicsModel model) {
       {"a2", "N m", "a2_Nm", B::kNonNegative, [](D* d) { return &d->unicycle.friction.a2_Nm; }},
       {"b2", "N m s", "b2_Nms", B::kNonNegative, [](D* d) { return &d->unicycle.friction.b2_Nms; }},
   };
-  static const std::vector<DynamicsKey> voltage = {  // issue 10, V = kS sgn(v) + kV v + kA a per side, in parameter_names() order
+  static const std::vector<DynamicsKey> voltage = {
+      // issue 10, V = kS sgn(v) + kV v + kA a per side, in parameter_names() order
       {"kA_left", "V s^2/m", "left.kA_Vs2pm", B::kPositive, [](D* d) { return &d->voltage.left.kA_Vs2pm; }},
       {"kV_left", "V s/m", "left.kV_Vspm", B::kPositive, [](D* d) { return &d->voltage.left.kV_Vspm; }},
       {"kS_left", "V", "left.kS_V", B::kNonNegative, [](D* d) { return &d->voltage.left.kS_V; }},
@@ -127,8 +131,8 @@ std::string robot_yaml(const RobotSpec& robot, const std::vector<std::string>& c
   std::string text;
   for (const std::string& line : comment_lines) text += "# " + line + "\n";
   const auto number = [](double x) { return format_csv_number(x); };
-  text += "robot:\n  wheel_radius: " + number(robot.wheel_radius_m) + "\n  track_width: " + number(robot.track_width_m) +
-          "\n";
+  text += "robot:\n  wheel_radius: " + number(robot.wheel_radius_m) +
+          "\n  track_width: " + number(robot.track_width_m) + "\n";
   if (robot.footprint_radius_m) text += "  footprint_radius: " + number(*robot.footprint_radius_m) + "\n";
   if (!robot.dynamics) return text;
   RobotDynamics d = *robot.dynamics;

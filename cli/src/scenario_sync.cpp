@@ -30,7 +30,8 @@ void read_wheel_gains(const YAML::Node& node, const std::string& ctx, SyncWheelG
   for (const SyncGainKey& k : kSyncGainKeys) {
     if (!node[k.key]) continue;
     const schema::Number n = schema::read_number(node, k.key, ctx, k.unit);
-    schema::require(k.zero_ok ? n.value >= 0.0 : n.value > 0.0, n, ctx, k.zero_ok ? "must be >= 0" : "must be positive");
+    schema::require(k.zero_ok ? n.value >= 0.0 : n.value > 0.0, n, ctx,
+                    k.zero_ok ? "must be >= 0" : "must be positive");
     out->*k.field = n.value;
     if (out2) out2->*k.field = n.value;
   }
@@ -55,11 +56,13 @@ void read_synchronization_gains(const YAML::Node& gains, const std::string& cont
   schema::check_keys(node, keys, ctx, schema::key_node(gains, "synchronization"));
   if (const YAML::Node form = node["beta_form"]) {
     const std::string text = form.IsScalar() ? form.Scalar() : "";
-    if (text == "coupling_weighted") out->beta_form = BetaForm::kCouplingWeighted;
-    else if (text == "extraction") out->beta_form = BetaForm::kExtraction;
+    if (text == "coupling_weighted")
+      out->beta_form = BetaForm::kCouplingWeighted;
+    else if (text == "extraction")
+      out->beta_form = BetaForm::kExtraction;
     else {
       schema::fail(form, ctx + ": unknown beta_form '" + text + "'" +
-                     schema::suggestion(text, {"coupling_weighted", "extraction"}, "beta forms"));
+                             schema::suggestion(text, {"coupling_weighted", "extraction"}, "beta forms"));
     }
   }
   if (const YAML::Node form = node["coupling"]) {
@@ -107,15 +110,15 @@ std::optional<TimeLawSpec> read_time_law(const YAML::Node& root) {
   const YAML::Node c = schema::require_key(node, "coefficients", ctx);
   if (!c.IsSequence() || c.size() < 2) {
     schema::fail(schema::key_node(node, "coefficients"),
-         ctx + ".coefficients must be a list of at least 2 numbers [m, m/s, m/s^2, ...], got " +
-             (c.IsSequence() ? std::to_string(c.size()) + " entries" : schema::kind_of(c)));
+                 ctx + ".coefficients must be a list of at least 2 numbers [m, m/s, m/s^2, ...], got " +
+                     (c.IsSequence() ? std::to_string(c.size()) + " entries" : schema::kind_of(c)));
   }
   TimeLawSpec spec;
   for (std::size_t k = 0; k < c.size(); ++k) {
     double value = 0.0;
     if (!c[k].IsScalar() || !YAML::convert<double>::decode(c[k], value) || !std::isfinite(value)) {
       schema::fail(c[k], ctx + ".coefficients[" + std::to_string(k) + "] '" + (c[k].IsScalar() ? c[k].Scalar() : "") +
-                     "' is not a finite number");
+                             "' is not a finite number");
     }
     spec.coefficients.push_back(value);
   }

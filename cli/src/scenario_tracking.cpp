@@ -76,8 +76,8 @@ void read_gains(const YAML::Node& gains, const std::string& prefix, const char* 
 
 }  // namespace
 
-void read_gains_block(const YAML::Node& gains, const std::string& context, const YAML::Node& owner, ControllerGains* out,
-                      SynchronizationOptions* sync) {
+void read_gains_block(const YAML::Node& gains, const std::string& context, const YAML::Node& owner,
+                      ControllerGains* out, SynchronizationOptions* sync) {
   schema::Keys keys{"linear", "pure_pursuit", "bang_bang"};
   if (sync) keys.push_back(kSynchronizationController);
   check_keys(gains, keys, context, owner);
@@ -93,13 +93,14 @@ TrackingSettings read_tracking(const YAML::Node& root, const Limits& limits) {
   const YAML::Node t = root["tracking"];
   if (!t) return s;
   const std::string ctx = "tracking";
-  check_keys(t, {"controller", "sample_time", "reference_limits", "encoder", "start_offset", "settle_time", "gains",
-                "initial_wheel_error"},
-             ctx,
-             key_node(root, "tracking"));
+  check_keys(t,
+             {"controller", "sample_time", "reference_limits", "encoder", "start_offset", "settle_time", "gains",
+              "initial_wheel_error"},
+             ctx, key_node(root, "tracking"));
   if (const YAML::Node c = t["controller"]) {
     const std::string name = c.IsScalar() ? c.Scalar() : "";
-    if (const Status known = check_controller_name(name, "tracking.controller", true); !known.ok()) fail(c, known.message);
+    if (const Status known = check_controller_name(name, "tracking.controller", true); !known.ok())
+      fail(c, known.message);
     s.controller = name;
   }
   s.simulation.sample_time_s = schema::read_positive(t, "sample_time", ctx, "s", s.simulation.sample_time_s);

@@ -18,8 +18,8 @@ namespace huygens {
 /// Reads a gains block {linear: {...}, pure_pursuit: {...}, bang_bang: {...}} (every part optional) into
 /// `out`: `tracking.gains` of a scenario, or a gains.yaml written by `huygens tune`. With `sync` the block may
 /// also hold `synchronization: {...}` (scenarios only).
-void read_gains_block(const YAML::Node& gains, const std::string& context, const YAML::Node& owner, ControllerGains* out,
-                      SynchronizationOptions* sync = nullptr);
+void read_gains_block(const YAML::Node& gains, const std::string& context, const YAML::Node& owner,
+                      ControllerGains* out, SynchronizationOptions* sync = nullptr);
 
 // scenario_sync.cpp: the synchronization controller's keys.
 /// `CONTEXT.synchronization` {beta_form, k_p, k_d, beta, mu1, mu2, left: {...}, right: {...}} into `out`.

@@ -10,8 +10,8 @@
 
 #include "controllers.hpp"
 #include "gains_file.hpp"
-#include "plan_route.hpp"
 #include "huygens/planner/speed_profile.hpp"
+#include "plan_route.hpp"
 
 namespace huygens {
 namespace {
@@ -102,13 +102,14 @@ Status prepare_tracking(const std::string& command, const std::string& scenario_
     setup->built = std::move(route.built);
   } else {
     setup->built = build_path(setup->scenario.path, t.reference_limits);
-    if (!setup->built.status.ok()) return {setup->built.status.code, scenario_file + ": " + setup->built.status.message};
+    if (!setup->built.status.ok())
+      return {setup->built.status.code, scenario_file + ": " + setup->built.status.message};
   }
   if (synchronization) return prepare_synchronization(command, setup);
   ProfileResult profile = compute_speed_profile(setup->built.path, t.reference_limits);
   if (!profile.status.ok()) return {profile.status.code, command + ": reference: " + profile.status.message};
-  if (Status s = check_sample_count(command, profile.duration_s + t.simulation.settle_time_s,
-                                    t.simulation.sample_time_s);
+  if (Status s =
+          check_sample_count(command, profile.duration_s + t.simulation.settle_time_s, t.simulation.sample_time_s);
       !s.ok()) {
     return s;
   }
@@ -134,7 +135,8 @@ const char* ControllerRun::status_name() const {
 std::string ControllerRun::message() const {
   if (!report.ok) {
     const std::string first = report.violations.empty() ? "" : ": " + report.violations.front();
-    const char* what = wheels ? ": the true motion exceeds the scenario's limits (" : ": the true motion fails the checker (";
+    const char* what =
+        wheels ? ": the true motion exceeds the scenario's limits (" : ": the true motion fails the checker (";
     return controller + what + std::to_string(report.violation_count) + " violations)" + first;
   }
   return result.status.message;

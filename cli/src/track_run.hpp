@@ -52,7 +52,8 @@ struct TrackSetup {
 };
 
 /// Validates the flags (no file needed), loads the scenario, applies the flags (the gains file over
-/// tracking.gains) and `controller` (when not empty) over its tracking block, then plans the reference. `command` prefixes flag messages
+/// tracking.gains) and `controller` (when not empty) over its tracking block, then plans the reference. `command`
+/// prefixes flag messages
 /// ("track: --sample-time -1 s must be positive"). kBadInput, or the planner's kNoSolution.
 Status prepare_tracking(const std::string& command, const std::string& scenario_file, const TrackingFlags& flags,
                         const std::string& controller, TrackSetup* setup);
@@ -64,7 +65,7 @@ Status check_sample_count(const std::string& command, double simulated_s, double
 struct ControllerRun {
   std::string controller;
   SimulationResult result;  ///< for synchronization: the body motion of `wheels` in the same form
-  CheckReport report;  ///< check_trajectory of result.truth() against the actuator limits (row_base 2: CSV lines)
+  CheckReport report;       ///< check_trajectory of result.truth() against the actuator limits (row_base 2: CSV lines)
   std::optional<WheelSimResult> wheels;  ///< the torque-level run of the synchronization controller
 
   bool diverged() const { return result.status.code == StatusCode::kNotConverged; }

@@ -37,22 +37,23 @@ Json synchronization_json(const TrackSetup& setup, const WheelSimResult& wheels)
   if (setup.scenario.time_law) {
     law = {{"coefficients", setup.scenario.time_law->coefficients}, {"duration_s", number(setup.motion->duration())}};
   }
-  return {{"epsilon0_rad", number(m.eps0_rad)},
-          {"peak_torque_Nm", number(m.peak_torque_Nm)},
-          {"e_settle_s", number(m.e_settle_s)},
-          {"epsilon_settle_s", number(m.eps_settle_s)},
-          {"settle_threshold_rad", number(WheelSimOptions{}.threshold_rad)},
-          {"max_abs_e_after_2s_rad", number(m.max_abs_e_after_2s_rad)},
-          {"max_abs_epsilon_rad", number(m.max_abs_eps_rad)},
-          {"max_abs_epsilon_after_1s_rad", number(m.max_abs_eps_after_1s_rad)},
-          {"max_velocity_error_radps", number(m.max_velocity_error_radps)},
-          {"max_velocity_error_after_1s_radps", number(m.max_velocity_error_after_1s_radps)},
-          {"clamped_torques", m.clamped_torques},
-          {"beta_form", t.synchronization.beta_form == BetaForm::kCouplingWeighted ? "coupling_weighted" : "extraction"},
-          {"coupling", coupling_form_name(wheels.coupling)},
-          {"initial_wheel_error_rad", {{"left", number(t.initial_wheel_error_rad[0])},
-                                       {"right", number(t.initial_wheel_error_rad[1])}}},
-          {"time_law", law}};
+  return {
+      {"epsilon0_rad", number(m.eps0_rad)},
+      {"peak_torque_Nm", number(m.peak_torque_Nm)},
+      {"e_settle_s", number(m.e_settle_s)},
+      {"epsilon_settle_s", number(m.eps_settle_s)},
+      {"settle_threshold_rad", number(WheelSimOptions{}.threshold_rad)},
+      {"max_abs_e_after_2s_rad", number(m.max_abs_e_after_2s_rad)},
+      {"max_abs_epsilon_rad", number(m.max_abs_eps_rad)},
+      {"max_abs_epsilon_after_1s_rad", number(m.max_abs_eps_after_1s_rad)},
+      {"max_velocity_error_radps", number(m.max_velocity_error_radps)},
+      {"max_velocity_error_after_1s_radps", number(m.max_velocity_error_after_1s_radps)},
+      {"clamped_torques", m.clamped_torques},
+      {"beta_form", t.synchronization.beta_form == BetaForm::kCouplingWeighted ? "coupling_weighted" : "extraction"},
+      {"coupling", coupling_form_name(wheels.coupling)},
+      {"initial_wheel_error_rad",
+       {{"left", number(t.initial_wheel_error_rad[0])}, {"right", number(t.initial_wheel_error_rad[1])}}},
+      {"time_law", law}};
 }
 
 }  // namespace

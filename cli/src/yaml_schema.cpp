@@ -89,8 +89,8 @@ YAML::Node require_key(const YAML::Node& map, const std::string& key, const std:
   return node;
 }
 
-Number read_number(const YAML::Node& map, const std::string& key, const std::string& context,
-                   const std::string& unit, std::optional<double> fallback) {
+Number read_number(const YAML::Node& map, const std::string& key, const std::string& context, const std::string& unit,
+                   std::optional<double> fallback) {
   if (!map[key] && fallback) return {*fallback, YAML::Node(YAML::NodeType::Undefined), key, unit};
   Number n{0.0, require_key(map, key, context), key, unit};
   if (!n.node.IsScalar()) fail(n.node, context + ": " + key + " must be a number, got " + kind_of(n.node));
@@ -101,8 +101,8 @@ Number read_number(const YAML::Node& map, const std::string& key, const std::str
   return n;
 }
 
-double read_positive(const YAML::Node& map, const std::string& key, const std::string& context,
-                     const std::string& unit, std::optional<double> fallback) {
+double read_positive(const YAML::Node& map, const std::string& key, const std::string& context, const std::string& unit,
+                     std::optional<double> fallback) {
   const Number n = read_number(map, key, context, unit, fallback);
   require(n.value > 0.0, n, context, "must be positive");
   return n.value;

@@ -50,12 +50,12 @@ struct Number {
 };
 
 /// The finite number under `key`, or `fallback` when the key is absent (required when there is none).
-Number read_number(const YAML::Node& map, const std::string& key, const std::string& context,
-                   const std::string& unit, std::optional<double> fallback = std::nullopt);
+Number read_number(const YAML::Node& map, const std::string& key, const std::string& context, const std::string& unit,
+                   std::optional<double> fallback = std::nullopt);
 
 /// Like read_number, and the number must be > 0.
-double read_positive(const YAML::Node& map, const std::string& key, const std::string& context,
-                     const std::string& unit, std::optional<double> fallback = std::nullopt);
+double read_positive(const YAML::Node& map, const std::string& key, const std::string& context, const std::string& unit,
+                     std::optional<double> fallback = std::nullopt);
 
 /// An angle given as `key` [rad] or `key_deg` [deg], never both; `value` in radians.
 Number read_angle(const YAML::Node& map, const std::string& key, const std::string& context,

@@ -67,7 +67,7 @@ RobotDynamics equation_error_fit(const WheelLog& log, std::size_t n_fit, const I
   double lp = x(0) + x(1), lm = x(0) - x(1);  // M's eigenvalues, clamped positive
   lp = std::max(lp, kMinInertia);
   lm = std::max(lm, kMinInertia);
-  p = {0.5 * (lp + lm), 0.5 * (lp - lm), x(2), std::max(x(3), 0.0), std::max(x(4), 0.0), std::max(x(5), 0.0), b1,
+  p = {0.5 * (lp + lm),     0.5 * (lp - lm),    x(2), std::max(x(3), 0.0), std::max(x(4), 0.0), std::max(x(5), 0.0), b1,
        std::max(x(6), 0.0), std::max(x(7), 0.0)};
   return to_dynamics(o.model, p, o.geometry);
 }

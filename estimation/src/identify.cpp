@@ -22,7 +22,6 @@ double nrmse(const std::vector<double>& sim, const std::vector<double>& meas) {
   return var > 0.0 ? std::sqrt(se / var) : std::numeric_limits<double>::infinity();
 }
 
-
 HeldOutFit held_out_fit(const WheelLog& log, std::size_t n_fit, const RobotDynamics& d, const IdentifyOptions& o) {
   HeldOutFit h;
   const WheelLog v = slice(log, n_fit, log.size());
@@ -33,7 +32,8 @@ HeldOutFit held_out_fit(const WheelLog& log, std::size_t n_fit, const RobotDynam
   const PlantState x0{v.phi_left_rad[0] + half_q, v.phi_right_rad[0] + half_q, h.speed_measured_left[0],
                       h.speed_measured_right[0]};
   std::vector<PlantState> x;
-  const double step = 1.01 * (v.t_s.back() - v.t_s.front()) / static_cast<double>(v.size() - 1) / o.substeps;  // as in the fit (about)
+  const double step =
+      1.01 * (v.t_s.back() - v.t_s.front()) / static_cast<double>(v.size() - 1) / o.substeps;  // as in the fit (about)
   if (!simulate_plant(d, v.t_s, v.tau_left_Nm, v.tau_right_Nm, x0, {step, o.coulomb_width_radps}, &x).ok()) return h;
   h.t_s = v.t_s;
   std::vector<double> pl, pr;
@@ -60,11 +60,13 @@ bool IdentifyOptions::IsValid(std::string* error) const {
     return false;
   };
   if (!geometry.IsValid(error)) return false;
-  if (!(coulomb_width_radps > 0.0)) return bad("Coulomb smoothing width [rad/s]", coulomb_width_radps, "must be positive");
+  if (!(coulomb_width_radps > 0.0))
+    return bad("Coulomb smoothing width [rad/s]", coulomb_width_radps, "must be positive");
   if (!(segment_length_s >= 0.0 && std::isfinite(segment_length_s)))
     return bad("segment length [s]", segment_length_s, "must be >= 0 (0: automatic)");
   if (!(continuity_weight > 0.0)) return bad("continuity weight", continuity_weight, "must be positive");
-  if (!(held_out_fraction >= 0.0 && held_out_fraction < 0.9)) return bad("held-out fraction", held_out_fraction, "must be in [0, 0.9)");
+  if (!(held_out_fraction >= 0.0 && held_out_fraction < 0.9))
+    return bad("held-out fraction", held_out_fraction, "must be in [0, 0.9)");
   if (filter_half_window < 2) return bad("filter half window", filter_half_window, "must be >= 2 samples");
   if (!(angle_noise_rad >= 0.0)) return bad("angle noise [rad]", angle_noise_rad, "must be >= 0");
   if (substeps < 1) return bad("substeps", substeps, "must be >= 1");
@@ -128,15 +130,18 @@ IdentifyReport identify(const WheelLog& log, const IdentifyOptions& o) {
   std::string why;
   if (!o.IsValid(&why)) return rep.status = Status::BadInput("identify: " + why), rep;
   const std::vector<std::string> names = parameter_names(o.model);
-  const std::size_t n_fit = static_cast<std::size_t>(std::floor((1.0 - o.held_out_fraction) * static_cast<double>(log.size())));
+  const std::size_t n_fit =
+      static_cast<std::size_t>(std::floor((1.0 - o.held_out_fraction) * static_cast<double>(log.size())));
   const std::size_t min_rows = std::max<std::size_t>(names.size(), 2 * o.filter_half_window + 2);
   Status s = validate_wheel_log(log, "log", min_rows);
   if (!s.ok()) return rep.status = s, rep;
   const bool hold_out = o.held_out_fraction > 0.0;  // 0: every row is fitted, no held-out fit
   if (n_fit < min_rows || (hold_out && log.size() - n_fit < 2))
     return rep.status = Status::BadInput("identify: " + std::to_string(log.size()) +
-                                         " rows leave too few to fit and to hold out"), rep;
-  const double b1 = o.initial_guess && o.model == DynamicsModel::kUnicycle ? o.initial_guess->unicycle.friction.b1_Nspm : 0.0;
+                                         " rows leave too few to fit and to hold out"),
+           rep;
+  const double b1 =
+      o.initial_guess && o.model == DynamicsModel::kUnicycle ? o.initial_guess->unicycle.friction.b1_Nspm : 0.0;
   rep.equation_error = o.initial_guess ? *o.initial_guess : detail::equation_error_fit(log, n_fit, o, b1);
   rep.equation_error.model = o.model;
   if (o.model == DynamicsModel::kUnicycle) {  // geometry from the options, whatever the guess says
@@ -168,11 +173,13 @@ IdentifyReport identify(const WheelLog& log, const IdentifyOptions& o) {
   }
   rep.estimate = detail::to_dynamics(o.model, p, o.geometry);
   for (std::size_t i = 0; i < p.size(); ++i)
-    rep.parameters.push_back({names[i], p[i], stds[i], white[i], p0[i], stds[i] <= o.identifiable_rel_std * std::abs(p[i])});
+    rep.parameters.push_back(
+        {names[i], p[i], stds[i], white[i], p0[i], stds[i] <= o.identifiable_rel_std * std::abs(p[i])});
   if (hold_out && rep.estimate.IsValid(&why)) rep.held_out = held_out_fit(log, n_fit, rep.estimate, o);
   if (!rep.solver.converged)
-    rep.status = Status::NotConverged("identify: the output-error fit stopped with " + rep.solver.termination +
-                                      " after " + std::to_string(rep.solver.iterations) + " iterations; the estimate is its last iterate");
+    rep.status =
+        Status::NotConverged("identify: the output-error fit stopped with " + rep.solver.termination + " after " +
+                             std::to_string(rep.solver.iterations) + " iterations; the estimate is its last iterate");
   return rep;
 }
 

@@ -28,7 +28,7 @@ struct OutputErrorResult {
   /// The white-residual covariance sigma^2 (J^T J)^-1 (what Ceres gives), kept for comparison (docs/identification.md).
   std::vector<std::vector<double>> covariance_white;
   bool covariance_ok = false;
-  double residual_variance = 1.0;               ///< of the weighted residuals
+  double residual_variance = 1.0;  ///< of the weighted residuals
   SolverSummary summary;
 };
 

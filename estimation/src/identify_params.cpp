@@ -27,7 +27,7 @@ std::vector<double> parameter_values(const RobotDynamics& d) {
             w.right.inertia_kgm2, w.right.viscous_Nms, w.right.coulomb_Nm};
   }
   const UnicycleDynamics& u = d.unicycle;
-  return {u.m11_kgm2,       u.m12_kgm2,          u.coriolis_kgm2,    u.d11_Nms,          u.d22_Nms,
+  return {u.m11_kgm2,      u.m12_kgm2,         u.coriolis_kgm2,  u.d11_Nms,        u.d22_Nms,
           u.friction.a1_N, u.friction.b1_Nspm, u.friction.a2_Nm, u.friction.b2_Nms};
 }
 

@@ -47,8 +47,10 @@ struct SegmentCost {
       if (j >= steps) break;
       const T tau[2] = {T(log->tau_left_Nm[k]), T(log->tau_right_Nm[k])};
       auto accel = [&](const T* w, T* dw) {
-        if (unicycle) unicycle_accelerations(p, w, tau, r, b, width, dw);
-        else wheel_accelerations(p, w, tau, width, dw);
+        if (unicycle)
+          unicycle_accelerations(p, w, tau, r, b, width, dw);
+        else
+          wheel_accelerations(p, w, tau, width, dw);
       };
       const double h = (log->t_s[k + 1] - log->t_s[k]) / substeps;
       for (int i = 0; i < substeps; ++i) rk4_step(accel, x, h);
@@ -61,9 +63,13 @@ struct SegmentCost {
     return true;
   }
   template <typename T>
-  bool operator()(const T* z, const T* x0, const T* x1, T* res) const { return run(z, x0, x1, res); }
+  bool operator()(const T* z, const T* x0, const T* x1, T* res) const {
+    return run(z, x0, x1, res);
+  }
   template <typename T>
-  bool operator()(const T* z, const T* x0, T* res) const { return run(z, x0, static_cast<const T*>(nullptr), res); }
+  bool operator()(const T* z, const T* x0, T* res) const {
+    return run(z, x0, static_cast<const T*>(nullptr), res);
+  }
 };
 
 std::vector<double> to_z(const std::vector<double>& p, bool unicycle) {
@@ -91,7 +97,8 @@ std::vector<double> cluster_robust_covariance(ceres::Problem& problem, const std
   if (clusters < 2) return {};
   std::vector<int> cluster_of_row(jac.num_rows);
   for (int c = 0, row = 0; c < clusters; ++c)
-    for (int k = 0; k < problem.GetCostFunctionForResidualBlock(ids[c])->num_residuals(); ++k) cluster_of_row[row++] = c;
+    for (int k = 0; k < problem.GetCostFunctionForResidualBlock(ids[c])->num_residuals(); ++k)
+      cluster_of_row[row++] = c;
   std::vector<Eigen::Triplet<double>> triplets;
   Eigen::MatrixXd g = Eigen::MatrixXd::Zero(n, clusters);
   for (int i = 0; i < jac.num_rows; ++i)
@@ -160,16 +167,28 @@ OutputErrorResult output_error_fit(const WheelLog& log, std::size_t n_fit, const
   std::vector<ceres::ResidualBlockId> blocks_of_segment(ns);
   for (std::size_t s = 0; s < ns; ++s) {
     const bool next = linked[s];
-    auto* f = new SegmentCost{&log, starts[s], ends[s] - starts[s], next, uni, 1.0 / sigma,
-                              o.continuity_weight / sigma, o.continuity_weight * dt_mean / sigma, o.coulomb_width_radps,
-                              o.geometry.wheel_radius_m, 0.5 * o.geometry.track_width_m, uni ? p0[6] : 0.0, o.substeps};
+    auto* f = new SegmentCost{&log,
+                              starts[s],
+                              ends[s] - starts[s],
+                              next,
+                              uni,
+                              1.0 / sigma,
+                              o.continuity_weight / sigma,
+                              o.continuity_weight * dt_mean / sigma,
+                              o.coulomb_width_radps,
+                              o.geometry.wheel_radius_m,
+                              0.5 * o.geometry.track_width_m,
+                              uni ? p0[6] : 0.0,
+                              o.substeps};
     const int nres = static_cast<int>(2 * f->count + (next ? 4 : 0));
     if (next) {
-      ceres::CostFunction* c = uni ? static_cast<ceres::CostFunction*>(new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, 8, 4, 4>(f, nres))
+      ceres::CostFunction* c = uni ? static_cast<ceres::CostFunction*>(
+                                         new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, 8, 4, 4>(f, nres))
                                    : new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, 6, 4, 4>(f, nres);
       blocks_of_segment[s] = problem.AddResidualBlock(c, nullptr, z.data(), x0[s].data(), x0[s + 1].data());
     } else {
-      ceres::CostFunction* c = uni ? static_cast<ceres::CostFunction*>(new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, 8, 4>(f, nres))
+      ceres::CostFunction* c = uni ? static_cast<ceres::CostFunction*>(
+                                         new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, 8, 4>(f, nres))
                                    : new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, 6, 4>(f, nres);
       blocks_of_segment[s] = problem.AddResidualBlock(c, nullptr, z.data(), x0[s].data());
     }

@@ -62,16 +62,21 @@ double evaluate(const ExcitationOptions& o, const WheelSignal& s, double t, doub
 const char* to_string(ExcitationKind kind) { return kind == ExcitationKind::kMultisine ? "multisine" : "steps"; }
 
 bool parse_excitation_kind(const std::string& text, ExcitationKind* out) {
-  if (text == "multisine") *out = ExcitationKind::kMultisine;
-  else if (text == "steps") *out = ExcitationKind::kSteps;
-  else return false;
+  if (text == "multisine")
+    *out = ExcitationKind::kMultisine;
+  else if (text == "steps")
+    *out = ExcitationKind::kSteps;
+  else
+    return false;
   return true;
 }
 
 bool ExcitationOptions::IsValid(std::string* error) const {
-  if (!(duration_s > 0.0 && std::isfinite(duration_s))) return fail(error, "duration [s]", duration_s, "must be positive");
+  if (!(duration_s > 0.0 && std::isfinite(duration_s)))
+    return fail(error, "duration [s]", duration_s, "must be positive");
   if (!(rate_hz > 0.0 && std::isfinite(rate_hz))) return fail(error, "rate [Hz]", rate_hz, "must be positive");
-  if (!(amplitude_Nm >= 0.0 && std::isfinite(amplitude_Nm))) return fail(error, "amplitude [N m]", amplitude_Nm, "must be >= 0");
+  if (!(amplitude_Nm >= 0.0 && std::isfinite(amplitude_Nm)))
+    return fail(error, "amplitude [N m]", amplitude_Nm, "must be >= 0");
   if (!std::isfinite(offset_Nm)) return fail(error, "offset [N m]", offset_Nm, "must be finite");
   if (num_sines < 1) return fail(error, "number of sines", num_sines, "must be >= 1");
   if (!(f_min_hz > 0.0 && f_max_hz >= f_min_hz && std::isfinite(f_max_hz)))
@@ -138,8 +143,10 @@ Status simulate_log_from(const RobotDynamics& dynamics, const Excitation& applie
     auto encoder = [q](double phi) { return q > 0.0 ? std::floor(phi / q) * q : phi; };
     log->phi_left_rad.push_back(encoder(x[k][0]));
     log->phi_right_rad.push_back(encoder(x[k][1]));
-    log->tau_left_Nm.push_back(std::clamp(applied.tau_left_Nm[k], -limit, limit) + options.torque_noise_Nm * noise(rng));
-    log->tau_right_Nm.push_back(std::clamp(applied.tau_right_Nm[k], -limit, limit) + options.torque_noise_Nm * noise(rng));
+    log->tau_left_Nm.push_back(std::clamp(applied.tau_left_Nm[k], -limit, limit) +
+                               options.torque_noise_Nm * noise(rng));
+    log->tau_right_Nm.push_back(std::clamp(applied.tau_right_Nm[k], -limit, limit) +
+                                options.torque_noise_Nm * noise(rng));
   }
   return Status::Ok();
 }

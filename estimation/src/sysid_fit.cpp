@@ -42,10 +42,12 @@ bool simulate_test(const VoltageDynamics& v, const SysIdTest& t, double width_mp
   std::vector<PlantState> x;
   const double step = (t.t_s.back() - t.t_s.front()) / static_cast<double>(t.size() - 1) / substeps;
   if (!simulate_plant(d, t.t_s, delayed_volts(t, false, delay_s), delayed_volts(t, true, delay_s), x0,
-                      {step, width_mps / r}, &x).ok())
+                      {step, width_mps / r}, &x)
+           .ok())
     return false;
   sl->clear(), sr->clear(), pl->clear(), pr->clear();
-  for (const PlantState& s : x) pl->push_back(r * s[0]), pr->push_back(r * s[1]), sl->push_back(r * s[2]), sr->push_back(r * s[3]);
+  for (const PlantState& s : x)
+    pl->push_back(r * s[0]), pr->push_back(r * s[1]), sl->push_back(r * s[2]), sr->push_back(r * s[3]);
   return true;
 }
 
@@ -56,7 +58,8 @@ double nrmse2(const std::vector<double>& sl, const std::vector<double>& ml, cons
   for (const auto& [s, m] : {std::pair{&sl, &ml}, std::pair{&sr, &mr}}) {
     double mean = 0.0;
     for (double x : *m) mean += x / static_cast<double>(m->size());
-    for (std::size_t k = 0; k < m->size(); ++k) se += ((*s)[k] - (*m)[k]) * ((*s)[k] - (*m)[k]), var += ((*m)[k] - mean) * ((*m)[k] - mean);
+    for (std::size_t k = 0; k < m->size(); ++k)
+      se += ((*s)[k] - (*m)[k]) * ((*s)[k] - (*m)[k]), var += ((*m)[k] - mean) * ((*m)[k] - mean);
   }
   return var > 0.0 ? std::sqrt(se / var) : std::numeric_limits<double>::infinity();
 }
@@ -143,7 +146,8 @@ SysIdFitReport identify_sysid(const SysIdLog& log, const SysIdFitOptions& o) {
     if (onset >= t.size() || t.t_s.back() - t.t_s[onset] < o.skip_onset_s + kMinStepKeptS)
       return rep.status = Status::BadInput("identify_sysid: test '" + t.name + "' keeps less than " +
                                            std::to_string(kMinStepKeptS) + " s after skipping " +
-                                           std::to_string(o.skip_onset_s) + " s from its step"), rep;
+                                           std::to_string(o.skip_onset_s) + " s from its step"),
+             rep;
   }
   rep.fit = fit_tests(log, {0, 1, 2, 3}, io, o);
   rep.status = rep.fit.status;
@@ -176,8 +180,8 @@ SysIdFitReport identify_sysid(const SysIdLog& log, const SysIdFitOptions& o) {
       *np = nrmse2(pl, t.position_left_m, pr, t.position_right_m);
       *ns = nrmse2(*sl, s.speed_positions_left_mps, *sr, s.speed_positions_right_mps);
     };
-    judge(h.estimate.voltage, o.input_delay_s, &s.speed_held_out_left_mps, &s.speed_held_out_right_mps, &s.nrmse_position_held_out,
-          &s.nrmse_speed_held_out);
+    judge(h.estimate.voltage, o.input_delay_s, &s.speed_held_out_left_mps, &s.speed_held_out_right_mps,
+          &s.nrmse_position_held_out, &s.nrmse_speed_held_out);
     std::vector<double> al, ar;
     judge(rep.fit.estimate.voltage, o.input_delay_s, &al, &ar, &s.nrmse_position_all, &s.nrmse_speed_all);
     if (o.reference) {

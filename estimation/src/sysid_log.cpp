@@ -35,7 +35,8 @@ Status read_test(const nlohmann::json& rows, const std::string& source, const st
     const nlohmann::json& row = rows[k];
     const std::string where = at + " row " + std::to_string(k + 1);
     if (!row.is_array() || row.size() != kColumns)
-      return bad(source, where + ": must be " + std::to_string(kColumns) + " numbers [t, VL, VR, pL, pR, vL, vR, theta, omega]");
+      return bad(source, where + ": must be " + std::to_string(kColumns) +
+                             " numbers [t, VL, VR, pL, pR, vL, vR, theta, omega]");
     double v[kColumns];
     for (std::size_t c = 0; c < kColumns; ++c) {
       if (!row[c].is_number()) return bad(source, where + " column " + kColumnNames[c] + ": not a number");
@@ -179,7 +180,10 @@ TrackWidthEstimate track_width_from_spin(const SysIdLog& log) {
         turned += std::abs(t.heading_rad[k] - t.heading_rad[k - 1]);
       }
     }
-    if (!(pp > 0.0)) return e.status = Status::BadInput(std::string("track width: the heading never changes in test '") + t.name + "'"), e;
+    if (!(pp > 0.0))
+      return e.status =
+                 Status::BadInput(std::string("track width: the heading never changes in test '") + t.name + "'"),
+             e;
     e.per_test_m[i] = dd / pp;
   }
   double mean = 0.0, var = 0.0;

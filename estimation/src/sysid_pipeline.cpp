@@ -52,7 +52,8 @@ bool SysIdPipelineOptions::IsValid(std::string* error) const {
     if (error) *error = what;
     return false;
   };
-  if (!(delay_s >= 0.0 && std::isfinite(delay_s))) return bad("delay " + format_csv_number(delay_s) + " s must be >= 0");
+  if (!(delay_s >= 0.0 && std::isfinite(delay_s)))
+    return bad("delay " + format_csv_number(delay_s) + " s must be >= 0");
   if (window_s && !(std::isfinite(window_s->first) && std::isfinite(window_s->second) && window_s->first >= 0.0 &&
                     window_s->first < window_s->second))
     return bad("window " + format_csv_number(window_s->first) + ":" + format_csv_number(window_s->second) +

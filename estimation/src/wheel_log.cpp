@@ -13,8 +13,8 @@ std::string where(const std::string& source, std::size_t row, const std::string&
 
 std::size_t file_row(std::size_t k) { return k + 2; }  // line 1 is the header
 
-Status pick(const CsvTable& table, const std::string& source, const char* a, double scale,
-            const char* needs, std::vector<double>* left, std::vector<double>* right, bool* found) {
+Status pick(const CsvTable& table, const std::string& source, const char* a, double scale, const char* needs,
+            std::vector<double>* left, std::vector<double>* right, bool* found) {
   const std::vector<double>* l = table.column(std::string(a) + "_left");
   const std::vector<double>* r = table.column(std::string(a) + "_right");
   *found = l || r;
@@ -22,7 +22,8 @@ Status pick(const CsvTable& table, const std::string& source, const char* a, dou
   if (!l || !r)
     return Status::BadInput(where(source, 1, std::string(a) + (l ? "_right" : "_left")) + " missing column (" + a +
                             "_left and " + a + "_right go together)");
-  if (!(scale > 0.0 && std::isfinite(scale))) return Status::BadInput(source + ": column '" + a + "_left' needs " + needs + " > 0");
+  if (!(scale > 0.0 && std::isfinite(scale)))
+    return Status::BadInput(source + ": column '" + a + "_left' needs " + needs + " > 0");
   left->resize(l->size());
   right->resize(r->size());
   for (std::size_t k = 0; k < l->size(); ++k) (*left)[k] = scale * (*l)[k], (*right)[k] = scale * (*r)[k];

@@ -63,11 +63,16 @@ struct TrajectoryField {
   bool required;
 };
 constexpr TrajectoryField kTrajectoryFields[] = {
-    {"t", &TrajectorySample::t_s, true},           {"s", &TrajectorySample::s_m, false},
-    {"x", &TrajectorySample::x_m, true},           {"y", &TrajectorySample::y_m, true},
-    {"theta", &TrajectorySample::theta_rad, true}, {"kappa", &TrajectorySample::kappa_per_m, false},
-    {"v", &TrajectorySample::v_mps, true},         {"a", &TrajectorySample::a_mps2, true},
-    {"omega", &TrajectorySample::omega_radps, true}, {"alpha", &TrajectorySample::alpha_radps2, true},
+    {"t", &TrajectorySample::t_s, true},
+    {"s", &TrajectorySample::s_m, false},
+    {"x", &TrajectorySample::x_m, true},
+    {"y", &TrajectorySample::y_m, true},
+    {"theta", &TrajectorySample::theta_rad, true},
+    {"kappa", &TrajectorySample::kappa_per_m, false},
+    {"v", &TrajectorySample::v_mps, true},
+    {"a", &TrajectorySample::a_mps2, true},
+    {"omega", &TrajectorySample::omega_radps, true},
+    {"alpha", &TrajectorySample::alpha_radps2, true},
 };
 
 }  // namespace

@@ -7,18 +7,25 @@ namespace huygens {
 
 const char* to_string(DynamicsModel model) {
   switch (model) {
-    case DynamicsModel::kWheels: return "wheels";
-    case DynamicsModel::kUnicycle: return "unicycle";
-    case DynamicsModel::kVoltage: return "voltage";
+    case DynamicsModel::kWheels:
+      return "wheels";
+    case DynamicsModel::kUnicycle:
+      return "unicycle";
+    case DynamicsModel::kVoltage:
+      return "voltage";
   }
   return "";
 }
 
 bool parse_dynamics_model(const std::string& text, DynamicsModel* out) {
-  if (text == "wheels") *out = DynamicsModel::kWheels;
-  else if (text == "unicycle") *out = DynamicsModel::kUnicycle;
-  else if (text == "voltage") *out = DynamicsModel::kVoltage;
-  else return false;
+  if (text == "wheels")
+    *out = DynamicsModel::kWheels;
+  else if (text == "unicycle")
+    *out = DynamicsModel::kUnicycle;
+  else if (text == "voltage")
+    *out = DynamicsModel::kVoltage;
+  else
+    return false;
   return true;
 }
 
@@ -43,7 +50,7 @@ void plant_accelerations(const RobotDynamics& d, const double* w, const double* 
     wheel_accelerations(p, w, tau, width, dw);
   } else {
     const UnicycleDynamics& u = d.unicycle;
-    const double p[9] = {u.m11_kgm2,         u.m12_kgm2,          u.coriolis_kgm2,    u.d11_Nms,         u.d22_Nms,
+    const double p[9] = {u.m11_kgm2,      u.m12_kgm2,         u.coriolis_kgm2,  u.d11_Nms,        u.d22_Nms,
                          u.friction.a1_N, u.friction.b1_Nspm, u.friction.a2_Nm, u.friction.b2_Nms};
     unicycle_accelerations(p, w, tau, u.wheel_radius_m, u.half_track_m, width, dw);
   }
@@ -62,7 +69,8 @@ Status simulate_plant(const RobotDynamics& dynamics, const std::vector<double>& 
   PlantState x = x0;
   for (std::size_t k = 0; k + 1 < t.size(); ++k) {
     const double h = t[k + 1] - t[k];
-    if (!(h > 0.0)) return Status::BadInput("simulate_plant: t is not strictly increasing at sample " + std::to_string(k + 1));
+    if (!(h > 0.0))
+      return Status::BadInput("simulate_plant: t is not strictly increasing at sample " + std::to_string(k + 1));
     const double tau[2] = {std::clamp(tau_left[k], -limit, limit), std::clamp(tau_right[k], -limit, limit)};
     const int n = std::max(1, static_cast<int>(std::ceil(h / options.max_step_s - 1e-9)));
     auto accel = [&](const double* w, double* dw) {

@@ -64,8 +64,18 @@ class Checker {
       if (i + 1 < s.size()) check_interval(i);
     }
     const bool consistency = opt_.check_consistency;
-    const std::array<bool, kCount> active = {true, true, true, true, true, true, true, true, consistency,
-                                             consistency, consistency, consistency && opt_.check_arc_length,
+    const std::array<bool, kCount> active = {true,
+                                             true,
+                                             true,
+                                             true,
+                                             true,
+                                             true,
+                                             true,
+                                             true,
+                                             consistency,
+                                             consistency,
+                                             consistency,
+                                             consistency && opt_.check_arc_length,
                                              consistency && opt_.check_curvature};
     for (std::size_t q = 0; q < kCount; ++q) {
       if (!active[q]) continue;

@@ -19,8 +19,10 @@ bool check(bool ok, const std::string& name, double value, const char* rule, std
 bool side_ok(const char* side, const VoltageSide& s, std::string* e) {
   const std::string n(side);
   return check(std::isfinite(s.kS_V) && s.kS_V >= 0.0, n + " kS [V]", s.kS_V, "must be >= 0 and finite", e) &&
-         check(std::isfinite(s.kV_Vspm) && s.kV_Vspm > 0.0, n + " kV [V s/m]", s.kV_Vspm, "must be positive and finite", e) &&
-         check(std::isfinite(s.kA_Vs2pm) && s.kA_Vs2pm > 0.0, n + " kA [V s^2/m]", s.kA_Vs2pm, "must be positive and finite", e);
+         check(std::isfinite(s.kV_Vspm) && s.kV_Vspm > 0.0, n + " kV [V s/m]", s.kV_Vspm, "must be positive and finite",
+               e) &&
+         check(std::isfinite(s.kA_Vs2pm) && s.kA_Vs2pm > 0.0, n + " kA [V s^2/m]", s.kA_Vs2pm,
+               "must be positive and finite", e);
 }
 
 }  // namespace

@@ -16,8 +16,12 @@ bool check(bool ok, const char* name, double value, const char* rule, std::strin
   return false;
 }
 
-bool positive(const char* name, double v, std::string* e) { return check(std::isfinite(v) && v > 0.0, name, v, "must be positive and finite", e); }
-bool nonnegative(const char* name, double v, std::string* e) { return check(std::isfinite(v) && v >= 0.0, name, v, "must be >= 0 and finite", e); }
+bool positive(const char* name, double v, std::string* e) {
+  return check(std::isfinite(v) && v > 0.0, name, v, "must be positive and finite", e);
+}
+bool nonnegative(const char* name, double v, std::string* e) {
+  return check(std::isfinite(v) && v >= 0.0, name, v, "must be >= 0 and finite", e);
+}
 
 }  // namespace
 

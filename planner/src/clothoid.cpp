@@ -6,12 +6,12 @@ namespace huygens {
 namespace {
 
 using cd = std::complex<double>;
-constexpr double kSeriesLimit = 1.6;              // |x| below which the Fresnel power series is used
-constexpr double kTaylorQuadraticPhase = 4.0;      // |sigma| s^2 / 2 up to which the Taylor form may be used
-constexpr double kSmallQuadraticPhase = 1e-3;      // below this the Taylor form is always used
-constexpr double kLargePhase = 100.0;              // kappa0^2 / (2|sigma|) above which completing the square loses digits
-constexpr double kMomentSeriesLimit = 6.0;         // |w| below which moments use their power series
-constexpr double kRoundoff = 1e-17;                // series truncation, relative
+constexpr double kSeriesLimit = 1.6;           // |x| below which the Fresnel power series is used
+constexpr double kTaylorQuadraticPhase = 4.0;  // |sigma| s^2 / 2 up to which the Taylor form may be used
+constexpr double kSmallQuadraticPhase = 1e-3;  // below this the Taylor form is always used
+constexpr double kLargePhase = 100.0;          // kappa0^2 / (2|sigma|) above which completing the square loses digits
+constexpr double kMomentSeriesLimit = 6.0;     // |w| below which moments use their power series
+constexpr double kRoundoff = 1e-17;            // series truncation, relative
 
 // F(x) = sum_n (i pi/2)^n x^(2n+1) / (n! (2n+1)).
 cd fresnel_series(double x) {

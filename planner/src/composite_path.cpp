@@ -21,10 +21,14 @@ Pose2 advance_curve(const PathPiece& p, double ds) {
 
 const char* segment_type_name(SegmentType type) {
   switch (type) {
-    case SegmentType::kLine: return "line";
-    case SegmentType::kArc: return "arc";
-    case SegmentType::kLaneChange: return "lane_change";
-    case SegmentType::kTurn: return "turn";
+    case SegmentType::kLine:
+      return "line";
+    case SegmentType::kArc:
+      return "arc";
+    case SegmentType::kLaneChange:
+      return "lane_change";
+    case SegmentType::kTurn:
+      return "turn";
   }
   return "?";
 }

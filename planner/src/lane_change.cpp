@@ -46,8 +46,8 @@ bool lane_change_feasible(double offset_m, double length_m, std::string* why) {
   } else if (!std::isfinite(offset_m) || offset_m == 0.0) {
     os << "offset " << offset_m << " m must be finite and non-zero (use a line for no shift)";
   } else if (std::abs(offset_m) >= ratio(kMaxPeakHeading) * length_m) {
-    os << "offset " << offset_m << " m is too large for length " << length_m << " m (at most "
-       << ratio(kMaxPeakHeading) << " x length, peak heading " << kMaxPeakHeading << " rad)";
+    os << "offset " << offset_m << " m is too large for length " << length_m << " m (at most " << ratio(kMaxPeakHeading)
+       << " x length, peak heading " << kMaxPeakHeading << " rad)";
   } else {
     return true;
   }
@@ -58,7 +58,7 @@ bool lane_change_feasible(double offset_m, double length_m, std::string* why) {
 std::vector<PieceDesc> lane_change_pieces(double offset_m, double length_m, int segment_index) {
   const double target = std::abs(offset_m) / length_m;
   double lo = 0.0, hi = kMaxPeakHeading;  // ratio() increases with the peak heading
-  for (int it = 0; it < 200; ++it) {  // until the bracket is a single floating-point step
+  for (int it = 0; it < 200; ++it) {      // until the bracket is a single floating-point step
     const double mid = 0.5 * (lo + hi);
     if (mid <= lo || mid >= hi) break;
     (ratio(mid) < target ? lo : hi) = mid;

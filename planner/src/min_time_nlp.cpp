@@ -82,10 +82,18 @@ PointDistance point_distance(const ObstacleMap& map, int index, double x, double
   const int n = map.obstacle_count();
   if (index >= n) {  // walls: x - x_min, x_max - x, y - y_min, y_max - y (linear)
     switch (index - n) {
-      case 0: out.d = x - map.x_min_m, out.gx = 1.0; break;
-      case 1: out.d = map.x_max_m - x, out.gx = -1.0; break;
-      case 2: out.d = y - map.y_min_m, out.gy = 1.0; break;
-      default: out.d = map.y_max_m - y, out.gy = -1.0; break;
+      case 0:
+        out.d = x - map.x_min_m, out.gx = 1.0;
+        break;
+      case 1:
+        out.d = map.x_max_m - x, out.gx = -1.0;
+        break;
+      case 2:
+        out.d = y - map.y_min_m, out.gy = 1.0;
+        break;
+      default:
+        out.d = map.y_max_m - y, out.gy = -1.0;
+        break;
     }
     return out;
   }
@@ -136,10 +144,10 @@ MinTimeNlp::MinTimeNlp(MinTimeNlpData data)
   sub_points_.erase(std::unique(sub_points_.begin(), sub_points_.end()), sub_points_.end());
   for (const ClearanceRow& row : data_.rows) {
     const int j = row.point, key = row.interval * (m + 1) + j;
-    row_integral_.push_back(j > 0 && j < subpoints_of(data_, row.interval)
-                                ? static_cast<int>(std::lower_bound(sub_points_.begin(), sub_points_.end(), key) -
-                                                   sub_points_.begin())
-                                : -1);
+    row_integral_.push_back(
+        j > 0 && j < subpoints_of(data_, row.interval)
+            ? static_cast<int>(std::lower_bound(sub_points_.begin(), sub_points_.end(), key) - sub_points_.begin())
+            : -1);
   }
 }
 
@@ -423,9 +431,9 @@ double MinTimeNlp::row_terms(std::size_t r_index, const double* x, const std::ve
   dth[ith] = 1.0, dth[iom] = beta * T, dth[ial] = 0.5 * beta * beta * T * T, dth[iT] = om * beta + al * beta * beta * T;
   dT[iT] = 1.0;
   const double ex = std::cos(th), ey = std::sin(th);
-  const double c = pd.gx * ex + pd.gy * ey, sn = -pd.gx * ey + pd.gy * ex;  // grad d . e, grad d . e'
-  const double hex = pd.hxx * ex + pd.hxy * ey, hey = pd.hxy * ex + pd.hyy * ey;      // H e
-  const double hpx = -pd.hxx * ey + pd.hxy * ex, hpy = -pd.hxy * ey + pd.hyy * ex;    // H e'
+  const double c = pd.gx * ex + pd.gy * ey, sn = -pd.gx * ey + pd.gy * ex;          // grad d . e, grad d . e'
+  const double hex = pd.hxx * ex + pd.hxy * ey, hey = pd.hxy * ex + pd.hyy * ey;    // H e
+  const double hpx = -pd.hxx * ey + pd.hxy * ex, hpy = -pd.hxy * ey + pd.hyy * ex;  // H e'
   double dc[kRowVars];
   for (int i = 0; i < kRowVars; ++i) dc[i] = hex * px[i] + hey * py[i] + sn * dth[i];
   const double z = u * T * vj * c;
@@ -438,7 +446,7 @@ double MinTimeNlp::row_terms(std::size_t r_index, const double* x, const std::ve
   grad[iT] -= 0.25 * acc * tau * dtau;
   if (hess) {
     const double ddphi = kMarginSmoothingM * kMarginSmoothingM / (phi * phi * phi);
-    auto dd = [&](int r, int cc, const double (&f)[kQCount][kQCount]) {  // a q-block entry (0 outside it)
+    auto dd = [&](int r, int cc, const double(&f)[kQCount][kQCount]) {  // a q-block entry (0 outside it)
       return r >= 2 && cc >= 2 && r < 2 + kQCount && cc < 2 + kQCount ? f[r - 2][cc - 2] : 0.0;
     };
     double dds_x[kQCount][kQCount] = {}, dds_y[kQCount][kQCount] = {};
@@ -462,8 +470,8 @@ double MinTimeNlp::row_terms(std::size_t r_index, const double* x, const std::ve
         if (pd.rho != 0.0) {
           const double he_r = hex * px[r] + hey * py[r], he_c = hex * px[cc] + hey * py[cc];
           const double g_r = pd.gx * px[r] + pd.gy * py[r], g_c = pd.gx * px[cc] + pd.gy * py[cc];
-          const double h_rc = pd.hxx * px[r] * px[cc] + pd.hxy * (px[r] * py[cc] + py[r] * px[cc]) +
-                              pd.hyy * py[r] * py[cc];
+          const double h_rc =
+              pd.hxx * px[r] * px[cc] + pd.hxy * (px[r] * py[cc] + py[r] * px[cc]) + pd.hyy * py[r] * py[cc];
           third = -(he_r * g_c + he_c * g_r + h_rc * c) / pd.rho;
         }
         const double ddc = third + hex * dd(r, cc, dds_x) + hey * dd(r, cc, dds_y) +

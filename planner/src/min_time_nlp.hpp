@@ -49,15 +49,15 @@ struct MinTimeNlpData {
   Limits limits;
   int intervals = 0;
   Pose2 start, goal;
-  double t_max_s = 0.0;                 ///< upper bound of T
-  int panels = 1;                       ///< Gauss-Legendre panels per interval
-  int subpoints = 1;                    ///< m: clearance sub-intervals per interval (the most, with the next)
+  double t_max_s = 0.0;  ///< upper bound of T
+  int panels = 1;        ///< Gauss-Legendre panels per interval
+  int subpoints = 1;     ///< m: clearance sub-intervals per interval (the most, with the next)
   /// m_k of each interval, 1 <= m_k <= subpoints; empty: `subpoints` on every interval.
   std::vector<int> interval_subpoints;
-  ObstacleMap map;                      ///< what the clearance rows refer to (a copy: the problem owns it)
-  double required_m = 0.0;              ///< required distance + kClearanceSlack
+  ObstacleMap map;          ///< what the clearance rows refer to (a copy: the problem owns it)
+  double required_m = 0.0;  ///< required distance + kClearanceSlack
   std::vector<ClearanceRow> rows;
-  std::vector<double> x0;               ///< start point
+  std::vector<double> x0;  ///< start point
 };
 
 /// The pose integral over the first j / m of interval k (0 < j < m) and its first and second derivatives in the
@@ -103,8 +103,8 @@ class MinTimeNlp : public solvers::NlpProblem {
                    int vars[kRowVars], double grad[kRowVars], double hess[kRowVars][kRowVars]) const;
 
   MinTimeNlpData data_;
-  std::vector<double> c_, w_;  ///< quadrature nodes and weights on [0, 1] (all panels)
-  std::vector<int> sub_points_;  ///< k (m + 1) + j of every inner sub-point (0 < j < m) a row uses, once each
+  std::vector<double> c_, w_;      ///< quadrature nodes and weights on [0, 1] (all panels)
+  std::vector<int> sub_points_;    ///< k (m + 1) + j of every inner sub-point (0 < j < m) a row uses, once each
   std::vector<int> row_integral_;  ///< per row: its sub-point's position in sub_points_ (-1: a node, no integral)
   std::vector<char> convex_;  ///< per obstacle and wall: the distance to it is convex (circle, convex polygon, wall)
   double max_acceleration_;   ///< A = sqrt(a_max^2 + (v_max omega_max)^2), the largest |d^2 p / dt^2| (row_terms)

@@ -2,8 +2,8 @@
 #include "huygens/planner/min_time_refine.hpp"
 
 #include <algorithm>
-#include <memory>
 #include <cmath>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <tuple>
@@ -47,7 +47,8 @@ TrajectorySample interpolate(const Trajectory& tr, double t) {
   const auto& s = tr.samples;
   if (t <= s.front().t_s) return s.front();
   if (t >= s.back().t_s) return s.back();
-  const auto it = std::upper_bound(s.begin(), s.end(), t, [](double u, const TrajectorySample& r) { return u < r.t_s; });
+  const auto it =
+      std::upper_bound(s.begin(), s.end(), t, [](double u, const TrajectorySample& r) { return u < r.t_s; });
   const TrajectorySample& b = *it;
   const TrajectorySample& a = *(it - 1);
   const double f = (t - a.t_s) / (b.t_s - a.t_s);
@@ -77,8 +78,8 @@ std::vector<double> initial_point(const Trajectory& warm, const Limits& L, int N
   }
   for (int k = 0; k < N; ++k) {
     x[var_index(k, kA)] = std::clamp((x[var_index(k + 1, kV)] - x[var_index(k, kV)]) / h, -L.a_max_mps2, L.a_max_mps2);
-    x[var_index(k, kAlpha)] =
-        std::clamp((x[var_index(k + 1, kOmega)] - x[var_index(k, kOmega)]) / h, -L.alpha_max_radps2, L.alpha_max_radps2);
+    x[var_index(k, kAlpha)] = std::clamp((x[var_index(k + 1, kOmega)] - x[var_index(k, kOmega)]) / h,
+                                         -L.alpha_max_radps2, L.alpha_max_radps2);
   }
   return x;
 }
@@ -136,8 +137,8 @@ RefinedMotion rebuild(const std::vector<double>& x, const Limits& L, int N, cons
     m.a_mps2[k] = (m.v_mps[k + 1] - m.v_mps[k]) / h;
     m.alpha_radps2[k] = (m.omega_radps[k + 1] - m.omega_radps[k]) / h;
     double dx = 0.0, dy = 0.0;
-    unicycle_displacement({m.v_mps[k], m.a_mps2[k], m.theta_rad[k], m.omega_radps[k], m.alpha_radps2[k]}, h, panels, &dx,
-                          &dy);
+    unicycle_displacement({m.v_mps[k], m.a_mps2[k], m.theta_rad[k], m.omega_radps[k], m.alpha_radps2[k]}, h, panels,
+                          &dx, &dy);
     m.x_m[k + 1] = m.x_m[k] + dx;
     m.y_m[k + 1] = m.y_m[k] + dy;
     m.theta_rad[k + 1] = m.theta_rad[k] + 0.5 * h * (m.omega_radps[k] + m.omega_radps[k + 1]);
@@ -309,8 +310,8 @@ RefineResult finish(RefineResult out, const MinTimeNlpData& data, const Trajecto
   out.end_position_error_m = std::hypot(m.x_m.back() - data.goal.x_m, m.y_m.back() - data.goal.y_m);
   out.end_heading_error_rad = std::abs(m.theta_rad.back() - data.goal.theta_rad);
   if (out.end_position_error_m > kGoalTolerance || out.end_heading_error_rad > kGoalTolerance) {
-    out.status = Status::NotConverged("refine: the refined trajectory ends " + num(out.end_position_error_m) + " m and " +
-                                      num(out.end_heading_error_rad) + " rad from the goal");
+    out.status = Status::NotConverged("refine: the refined trajectory ends " + num(out.end_position_error_m) +
+                                      " m and " + num(out.end_heading_error_rad) + " rad from the goal");
     return out;
   }
   if (out.duration_s > T_ws * (1.0 + kNoGainRel)) {
@@ -371,8 +372,12 @@ RefineResult refine_once(const Trajectory& warm_start, const Limits& limits, con
     if (clearance) {
       const RefinedMotion& m = out.motion;
       out.clearance = check_curve_clearance(
-          clearance->map, [&m](double t) { const TrajectorySample s = m.at(t); return Point2{s.x_m, s.y_m}; }, 0.0,
-          m.duration(), limits.v_max_mps, required, m.h_s, kClearanceResolutionRel * std::max(1.0, m.duration()));
+          clearance->map,
+          [&m](double t) {
+            const TrajectorySample s = m.at(t);
+            return Point2{s.x_m, s.y_m};
+          },
+          0.0, m.duration(), limits.v_max_mps, required, m.h_s, kClearanceResolutionRel * std::max(1.0, m.duration()));
       if (!out.clearance->ok) {
         const std::size_t before = rows.size();
         add_rows(clearance->map, required, options.obstacle_reach_m, data, r.x, &rows);
@@ -426,8 +431,7 @@ namespace huygens {
 
 std::unique_ptr<solvers::NlpProblem> min_time_problem(const Trajectory& warm_start, const Limits& limits,
                                                       const RefineOptions& options,
-                                                      const std::optional<RefineClearance>& clearance,
-                                                      Status* status) {
+                                                      const std::optional<RefineClearance>& clearance, Status* status) {
   *status = validate_inputs(warm_start, limits, options, clearance);
   if (!status->ok()) return nullptr;
   std::set<std::tuple<int, int, int>> rows;

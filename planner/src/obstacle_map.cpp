@@ -42,7 +42,6 @@ bool segments_intersect(const Point2& a, const Point2& b, const Point2& c, const
          (d4 == 0 && on_segment(a, b, d));
 }
 
-
 MapDistance polygon_distance(const PolygonObstacle& polygon, int index, const Point2& p) {
   double best = std::numeric_limits<double>::infinity();
   Point2 closest;
@@ -77,8 +76,8 @@ MapDistance polygon_distance(const PolygonObstacle& polygon, int index, const Po
 std::string ObstacleMap::obstacle_name(int index) const {
   const std::size_t i = static_cast<std::size_t>(index);
   const int k = i < source_index.size() ? source_index[i] : index;
-  return "map.obstacles[" + std::to_string(k) + "] (" + (index < static_cast<int>(circles.size()) ? "circle" : "polygon") +
-         ")";
+  return "map.obstacles[" + std::to_string(k) + "] (" +
+         (index < static_cast<int>(circles.size()) ? "circle" : "polygon") + ")";
 }
 
 bool point_in_polygon(const PolygonObstacle& polygon, const Point2& p) {

@@ -23,8 +23,8 @@ struct Disc {
 
 struct Graph {
   std::vector<Point2> nodes;
-  std::vector<int> disc;       ///< the disc a node lies on, -1 for the start and the goal
-  std::vector<double> angle;   ///< its angle on that disc
+  std::vector<int> disc;      ///< the disc a node lies on, -1 for the start and the goal
+  std::vector<double> angle;  ///< its angle on that disc
   struct Edge {
     int to;
     double length;

@@ -13,7 +13,10 @@ struct Poly {
   std::array<double, kMaxDegree + 1> c{};  ///< c[i] multiplies x^i
 
   Poly() = default;
-  Poly(double c0, double c1 = 0.0) { c[0] = c0; c[1] = c1; }
+  Poly(double c0, double c1 = 0.0) {
+    c[0] = c0;
+    c[1] = c1;
+  }
 
   double operator()(double x) const;
   int degree() const;

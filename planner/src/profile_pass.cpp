@@ -8,10 +8,10 @@ namespace huygens::detail {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kOnCurveRel = 1e-12;   // u within this of the MVC counts as on it
-constexpr double kSkipRel = 1e-13;      // roots this close to the current point (relative to span) are the point itself
-constexpr int kMaxEvents = 10000;       // per span; a handful in practice
-constexpr double kTangentRel = 1e-6;    // crossings flatter than this (relative) are tangencies
+constexpr double kOnCurveRel = 1e-12;  // u within this of the MVC counts as on it
+constexpr double kSkipRel = 1e-13;     // roots this close to the current point (relative to span) are the point itself
+constexpr int kMaxEvents = 10000;      // per span; a handful in practice
+constexpr double kTangentRel = 1e-6;   // crossings flatter than this (relative) are tangencies
 
 Curve lin(double xs, double us, double m, ProfileConstraint c) {
   Curve r;
@@ -213,7 +213,8 @@ std::vector<LocalArc> lower_envelope(const Span& sp, const std::vector<LocalArc>
       const double span_d = std::max({std::abs(d(x)), std::abs(d(xe)), std::abs(d(0.5 * (x + xe)))});
       std::vector<double> cuts{x};
       for (double r : roots_in(d, x, xe))
-        if (r > cuts.back() + skip && r < xe - skip && std::abs(dd(r)) * (xe - x) > kTangentRel * span_d) cuts.push_back(r);
+        if (r > cuts.back() + skip && r < xe - skip && std::abs(dd(r)) * (xe - x) > kTangentRel * span_d)
+          cuts.push_back(r);
       cuts.push_back(xe);
       for (std::size_t q = 0; q + 1 < cuts.size(); ++q) {
         if (cuts[q + 1] - cuts[q] < skip && !out.empty()) {  // a touch point, not an arc

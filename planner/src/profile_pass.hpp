@@ -39,10 +39,10 @@ struct LocalArc {
 };
 
 struct PassLimits {
-  double v2 = 0.0;      ///< v_max^2
-  double w2 = 0.0;      ///< omega_max^2
-  double a = 0.0;       ///< a_max
-  double alpha = 0.0;   ///< alpha_max
+  double v2 = 0.0;     ///< v_max^2
+  double w2 = 0.0;     ///< omega_max^2
+  double a = 0.0;      ///< a_max
+  double alpha = 0.0;  ///< alpha_max
 };
 
 double value(const Curve& c, const Span& sp, double x);

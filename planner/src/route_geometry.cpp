@@ -9,9 +9,9 @@
 namespace huygens::route {
 namespace {
 
-constexpr int kFilletTries = 8;                  ///< fillet curvatures tried per corner: the widest, then doubled
-constexpr double kClearanceSeedStepM = 0.02;     ///< check_curve_clearance's first sampling step along s [m]
-constexpr double kClearanceResolutionM = 1e-6;   ///< ... and the shortest interval it bisects to [m]
+constexpr int kFilletTries = 8;                 ///< fillet curvatures tried per corner: the widest, then doubled
+constexpr double kClearanceSeedStepM = 0.02;    ///< check_curve_clearance's first sampling step along s [m]
+constexpr double kClearanceResolutionM = 1e-6;  ///< ... and the shortest interval it bisects to [m]
 
 }  // namespace
 
@@ -82,8 +82,8 @@ std::vector<Point2> circumscribed_polyline(const ObstacleMap& map, const CircleP
   std::vector<Point2> out{nodes.front().point};
   for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
     if (nodes[k].turn_rad == 0.0) continue;  // straight on to the next node
-    const CirclePathNode& from = nodes[k];    // where the path reaches the circle
-    double turn = from.turn_rad;              // consecutive arcs of one circle are one arc
+    const CirclePathNode& from = nodes[k];   // where the path reaches the circle
+    double turn = from.turn_rad;             // consecutive arcs of one circle are one arc
     while (k + 2 < nodes.size() && nodes[k + 1].turn_rad != 0.0 && nodes[k + 1].circle == from.circle) {
       turn += nodes[++k].turn_rad;
     }

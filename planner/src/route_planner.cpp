@@ -34,12 +34,12 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using Clock = std::chrono::steady_clock;
 
-constexpr double kGoalToleranceM = 1e-9;        ///< OMPL's goal threshold: the goal sample itself reaches it
-constexpr double kClearanceSeedStepM = 0.01;    ///< re-check of the whole path: first sampling step along s [m]
-constexpr double kClearanceResolutionM = 1e-7;  ///< ... and the shortest interval it bisects to [m]
-constexpr double kTangentSlackM = 1e-6;         ///< step 2b inflates the circles this much beyond the threshold [m]
-constexpr double kTangentRoundingM = 1e-12;     ///< ... and accepts a segment this much below it (rounding) [m]
-constexpr double kTangentPieceRad = M_PI / 4.0; ///< ... and turns at most this much at a corner, first
+constexpr double kGoalToleranceM = 1e-9;         ///< OMPL's goal threshold: the goal sample itself reaches it
+constexpr double kClearanceSeedStepM = 0.01;     ///< re-check of the whole path: first sampling step along s [m]
+constexpr double kClearanceResolutionM = 1e-7;   ///< ... and the shortest interval it bisects to [m]
+constexpr double kTangentSlackM = 1e-6;          ///< step 2b inflates the circles this much beyond the threshold [m]
+constexpr double kTangentRoundingM = 1e-12;      ///< ... and accepts a segment this much below it (rounding) [m]
+constexpr double kTangentPieceRad = M_PI / 4.0;  ///< ... and turns at most this much at a corner, first
 
 std::string fmt(double v) {
   std::ostringstream out;
@@ -50,7 +50,8 @@ std::string fmt(double v) {
 
 std::string point_text(const Point2& p) { return "(" + fmt(p.x_m) + ", " + fmt(p.y_m) + ")"; }
 
-/// "map.obstacles[2] (circle) at (1, 1) r 0.5" / "map.obstacles[0] (polygon)" / "the walls of map.bounds": what a distance was measured to.
+/// "map.obstacles[2] (circle) at (1, 1) r 0.5" / "map.obstacles[0] (polygon)" / "the walls of map.bounds": what a
+/// distance was measured to.
 std::string obstacle_text(const ObstacleMap& map, int index) {
   if (index == kWallsIndex) return "the walls of map.bounds";
   const int circles = static_cast<int>(map.circles.size());
@@ -175,8 +176,8 @@ Search search(const RouteRequest& request, const RoutePlannerOptions& options, d
   Search out;
   int iteration = 0;
   const Clock::time_point t0 = Clock::now();
-  const Clock::time_point deadline = t0 + std::chrono::duration_cast<Clock::duration>(
-                                              std::chrono::duration<double>(options.time_budget_s));
+  const Clock::time_point deadline =
+      t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.time_budget_s));
   pdef->setIntermediateSolutionCallback([&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost) {
     if (out.stats.first_solution_iteration < 0) {
       out.stats.first_solution_iteration = iteration;
@@ -307,7 +308,8 @@ RouteResult plan_route(const RouteRequest& request, const Limits& limits, const 
   }
   // The search keeps `margin` more than required, as far as the start and the goal allow it.
   const Point2 start{request.start.x_m, request.start.y_m}, goal{request.goal.x_m, request.goal.y_m};
-  const double slack = std::min(nearest_distance(map, start).distance_m, nearest_distance(map, goal).distance_m) - required;
+  const double slack =
+      std::min(nearest_distance(map, start).distance_m, nearest_distance(map, goal).distance_m) - required;
   const double threshold = required + std::clamp(slack, 0.0, options.planning_margin_m);
 
   Search found;
@@ -319,10 +321,10 @@ RouteResult plan_route(const RouteRequest& request, const Limits& limits, const 
   }
   result.stats = found.stats;
   if (found.route.empty()) {
-    result.status = Status::NoSolution("no route from " + point_text(start) + " to " + point_text(goal) + " within " +
-                                       std::to_string(found.stats.iterations) + " iterations" +
-                                       (found.stats.time_budget_hit ? " (time budget " + fmt(options.time_budget_s) +
-                                                                          " s hit)" : ""));
+    result.status = Status::NoSolution(
+        "no route from " + point_text(start) + " to " + point_text(goal) + " within " +
+        std::to_string(found.stats.iterations) + " iterations" +
+        (found.stats.time_budget_hit ? " (time budget " + fmt(options.time_budget_s) + " s hit)" : ""));
     return result;
   }
   if (found.exact) {  // OMPL's ends are within kGoalToleranceM of the exact poses: use the exact ones
@@ -339,17 +341,20 @@ RouteResult plan_route(const RouteRequest& request, const Limits& limits, const 
 
   // Steps 3 and 4 on a polyline: the composite path, its corners and its certified clearance.
   const auto convert = [&](const std::vector<Point2>& polyline) {
-    route::ConvertedRoute converted =
-        route::polyline_to_path(map, polyline, request.start.theta_rad,
-                                found.exact ? std::optional<double>(request.goal.theta_rad) : std::nullopt, limits,
-                                required, options.fillets);
+    route::ConvertedRoute converted = route::polyline_to_path(
+        map, polyline, request.start.theta_rad,
+        found.exact ? std::optional<double>(request.goal.theta_rad) : std::nullopt, limits, required, options.fillets);
     result.route = polyline;
     result.path = std::move(converted.path);
     result.corners = std::move(converted.corners);
     const CompositePath& path = result.path;
     result.clearance = check_curve_clearance(
-        map, [&path](double s) { const Pose2 p = path.eval(s).pose; return Point2{p.x_m, p.y_m}; }, 0.0,
-        path.length(), 1.0, required, kClearanceSeedStepM, kClearanceResolutionM);
+        map,
+        [&path](double s) {
+          const Pose2 p = path.eval(s).pose;
+          return Point2{p.x_m, p.y_m};
+        },
+        0.0, path.length(), 1.0, required, kClearanceSeedStepM, kClearanceResolutionM);
   };
   const std::vector<Point2> searched = result.route;
   if (found.exact && options.tangent_route && searched.size() > 2) {
@@ -364,10 +369,10 @@ RouteResult plan_route(const RouteRequest& request, const Limits& limits, const 
   const Point2 end = result.route.back();
   result.goal_distance_m = std::hypot(goal.x_m - end.x_m, goal.y_m - end.y_m);
   if (!result.clearance.ok) {
-    result.status = Status::NotConverged("route: the converted path comes within " +
-                                         fmt(result.clearance.certified_lower_m) + " m of " +
-                                         obstacle_text(map, result.clearance.min_index) + " near s = " +
-                                         fmt(result.clearance.min_at) + " m; it needs " + fmt(required) + " m");
+    result.status =
+        Status::NotConverged("route: the converted path comes within " + fmt(result.clearance.certified_lower_m) +
+                             " m of " + obstacle_text(map, result.clearance.min_index) +
+                             " near s = " + fmt(result.clearance.min_at) + " m; it needs " + fmt(required) + " m");
     return result;
   }
   if (result.approximate) {

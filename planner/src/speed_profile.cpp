@@ -92,7 +92,8 @@ ProfileArc curve_arc(const Span& sp, const LocalArc& a, double t0) {
   // An alpha curve that reaches k = 0 is the constant speed v^2 = alpha_max/|kappa'| (any other member of
   // the family u = A + C/k^2 blows up there): keep it exactly constant rather than amplify round-off by 1/k^3.
   const double k_end = sp.k(a.x1);
-  if (r.kind == ProfileArc::Kind::kInverseSquare && std::min(r.k0, k_end) <= kZeroCurvatureRel * std::max(r.k0, k_end)) {
+  if (r.kind == ProfileArc::Kind::kInverseSquare &&
+      std::min(r.k0, k_end) <= kZeroCurvatureRel * std::max(r.k0, k_end)) {
     r.kind = ProfileArc::Kind::kLinear;
     r.m = 0.0;
     r.v0_mps = r.v1_mps = std::max(r.v0_mps, r.v1_mps);
@@ -140,14 +141,22 @@ void append_turn(const TurnAt& turn, const Limits& lim, std::vector<ProfileArc>*
 
 const char* profile_constraint_name(ProfileConstraint c) {
   switch (c) {
-    case ProfileConstraint::kAccel: return "accel";
-    case ProfileConstraint::kDecel: return "decel";
-    case ProfileConstraint::kVelocity: return "v_max";
-    case ProfileConstraint::kOmega: return "omega_max";
-    case ProfileConstraint::kAlphaAccel: return "alpha_accel";
-    case ProfileConstraint::kAlphaDecel: return "alpha_decel";
-    case ProfileConstraint::kAlphaBand: return "alpha_band";
-    case ProfileConstraint::kTurn: return "turn";
+    case ProfileConstraint::kAccel:
+      return "accel";
+    case ProfileConstraint::kDecel:
+      return "decel";
+    case ProfileConstraint::kVelocity:
+      return "v_max";
+    case ProfileConstraint::kOmega:
+      return "omega_max";
+    case ProfileConstraint::kAlphaAccel:
+      return "alpha_accel";
+    case ProfileConstraint::kAlphaDecel:
+      return "alpha_decel";
+    case ProfileConstraint::kAlphaBand:
+      return "alpha_band";
+    case ProfileConstraint::kTurn:
+      return "turn";
   }
   return "?";
 }
@@ -181,7 +190,8 @@ ProfileResult compute_speed_profile(const CompositePath& path, const Limits& lim
   const std::size_t n = L.spans.size();
   result.length_m = path.length();
   if ((L.starts_with_turn && u_start > 0.0) || (L.ends_with_turn && u_end > 0.0)) {
-    result.status = Status::BadInput("a path that starts or ends with a turn in place starts and ends at rest: v_start and v_end must be 0");
+    result.status = Status::BadInput(
+        "a path that starts or ends with a turn in place starts and ends at rest: v_start and v_end must be 0");
     return result;
   }
 
@@ -192,12 +202,15 @@ ProfileResult compute_speed_profile(const CompositePath& path, const Limits& lim
     return result;
   };
   if (n == 0) {
-    if (u_start > 0.0 || u_end > 0.0) return fail("v_start/v_end", std::max(options.v_start_mps, options.v_end_mps), 0.0);
+    if (u_start > 0.0 || u_end > 0.0)
+      return fail("v_start/v_end", std::max(options.v_start_mps, options.v_end_mps), 0.0);
   } else {
     const double cap0 = std::sqrt(detail::mvc(L.spans.front(), lim, 0.0)) * (1.0 + tol::kLimitRel);
     const double capn = std::sqrt(detail::mvc(L.spans.back(), lim, L.spans.back().len)) * (1.0 + tol::kLimitRel);
-    if (std::sqrt(L.cap.front()) > cap0) return fail("v_start", options.v_start_mps, std::min(cap0, std::sqrt(L.cap.front())));
-    if (std::sqrt(L.cap.back()) > capn) return fail("v_end", options.v_end_mps, std::min(capn, std::sqrt(L.cap.back())));
+    if (std::sqrt(L.cap.front()) > cap0)
+      return fail("v_start", options.v_start_mps, std::min(cap0, std::sqrt(L.cap.front())));
+    if (std::sqrt(L.cap.back()) > capn)
+      return fail("v_end", options.v_end_mps, std::min(capn, std::sqrt(L.cap.back())));
   }
 
   // Forward and backward bounds, span by span, then their lower envelope.
@@ -210,7 +223,8 @@ ProfileResult compute_speed_profile(const CompositePath& path, const Limits& lim
   double t = 0.0;
   std::size_t next_turn = 0;
   for (std::size_t j = 0; j <= n; ++j) {
-    while (next_turn < L.turns.size() && L.turns[next_turn].boundary == j) append_turn(L.turns[next_turn++], limits, &result.arcs, &t);
+    while (next_turn < L.turns.size() && L.turns[next_turn].boundary == j)
+      append_turn(L.turns[next_turn++], limits, &result.arcs, &t);
     if (j == n) break;
     const Span& sp = L.spans[j];
     for (const LocalArc& a : detail::lower_envelope(sp, fwd[j], bwd[j])) {
@@ -289,7 +303,8 @@ ProfileState ProfileResult::at_arc(std::size_t i, double tau) const {
 
 ProfileState ProfileResult::at(double t) const {
   if (arcs.empty()) return {};
-  auto it = std::upper_bound(arcs.begin(), arcs.end(), t, [](double value, const ProfileArc& a) { return value < a.t0_s; });
+  auto it =
+      std::upper_bound(arcs.begin(), arcs.end(), t, [](double value, const ProfileArc& a) { return value < a.t0_s; });
   const std::size_t i = (it == arcs.begin()) ? 0 : static_cast<std::size_t>(it - arcs.begin()) - 1;
   return at_arc(i, t - arcs[i].t0_s);
 }

@@ -32,13 +32,20 @@ double trampoline(const std::vector<double>& x, std::vector<double>& /*grad*/, v
 
 const char* describe(nlopt::result r) {
   switch (r) {
-    case nlopt::SUCCESS: return "success";
-    case nlopt::STOPVAL_REACHED: return "stop value reached";
-    case nlopt::FTOL_REACHED: return "function tolerance reached";
-    case nlopt::XTOL_REACHED: return "step tolerance reached";
-    case nlopt::MAXEVAL_REACHED: return "evaluation budget reached";
-    case nlopt::MAXTIME_REACHED: return "time budget reached";
-    default: return "failure";
+    case nlopt::SUCCESS:
+      return "success";
+    case nlopt::STOPVAL_REACHED:
+      return "stop value reached";
+    case nlopt::FTOL_REACHED:
+      return "function tolerance reached";
+    case nlopt::XTOL_REACHED:
+      return "step tolerance reached";
+    case nlopt::MAXEVAL_REACHED:
+      return "evaluation budget reached";
+    case nlopt::MAXTIME_REACHED:
+      return "time budget reached";
+    default:
+      return "failure";
   }
 }
 
@@ -47,8 +54,8 @@ const char* describe(nlopt::result r) {
 bool BoundedMinimizeOptions::IsValid(std::string* error) const {
   std::ostringstream os;
   if (x0.empty() || lower.size() != x0.size() || upper.size() != x0.size()) {
-    os << "bounded minimisation needs x0, lower and upper of one size (got " << x0.size() << ", " << lower.size() << ", "
-       << upper.size() << ")";
+    os << "bounded minimisation needs x0, lower and upper of one size (got " << x0.size() << ", " << lower.size()
+       << ", " << upper.size() << ")";
   } else if (algorithm != "sbplx" && algorithm != "bobyqa") {
     os << "algorithm '" << algorithm << "' must be 'sbplx' or 'bobyqa'";
   } else if (max_evaluations <= 0 || !(time_budget_s > 0.0)) {
@@ -74,7 +81,8 @@ BoundedMinimizeResult minimize_bounded(const std::function<double(const std::vec
     r.status = Status::BadInput(why);
     return r;
   }
-  nlopt::opt opt(options.algorithm == "bobyqa" ? nlopt::LN_BOBYQA : nlopt::LN_SBPLX, static_cast<unsigned>(options.x0.size()));
+  nlopt::opt opt(options.algorithm == "bobyqa" ? nlopt::LN_BOBYQA : nlopt::LN_SBPLX,
+                 static_cast<unsigned>(options.x0.size()));
   opt.set_lower_bounds(options.lower);
   opt.set_upper_bounds(options.upper);
   opt.set_maxeval(options.max_evaluations);

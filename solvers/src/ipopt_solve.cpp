@@ -180,12 +180,16 @@ void map_status(Ipopt::ApplicationReturnStatus s, NlpResult* r) {
   }
   const std::string what = "Ipopt: " + r->ipopt_status;
   switch (s) {
-    case A::Solve_Succeeded: r->status = Status::Ok(); break;
+    case A::Solve_Succeeded:
+      r->status = Status::Ok();
+      break;
     case A::Solved_To_Acceptable_Level:
       r->status = Status::Ok();
       r->acceptable = true;
       break;
-    case A::Infeasible_Problem_Detected: r->status = Status::NoSolution(what + " (locally infeasible)"); break;
+    case A::Infeasible_Problem_Detected:
+      r->status = Status::NoSolution(what + " (locally infeasible)");
+      break;
     case A::Maximum_Iterations_Exceeded:
       r->hit_iteration_limit = true;
       r->status = Status::NotConverged(what);
@@ -196,8 +200,12 @@ void map_status(Ipopt::ApplicationReturnStatus s, NlpResult* r) {
       break;
     case A::Not_Enough_Degrees_Of_Freedom:
     case A::Invalid_Problem_Definition:
-    case A::Invalid_Option: r->status = Status::BadInput(what); break;
-    default: r->status = Status::NotConverged(what); break;
+    case A::Invalid_Option:
+      r->status = Status::BadInput(what);
+      break;
+    default:
+      r->status = Status::NotConverged(what);
+      break;
   }
 }
 

@@ -49,7 +49,8 @@ DerivativeCheck check_derivatives(const NlpProblem& p, const std::vector<double>
     std::vector<double> xp = x, xm = x;
     xp[j] += h;
     xm[j] -= h;
-    out.gradient_error = std::max(out.gradient_error, rel_error(grad[j], (p.objective(xp.data()) - p.objective(xm.data())) / (2 * h)));
+    out.gradient_error =
+        std::max(out.gradient_error, rel_error(grad[j], (p.objective(xp.data()) - p.objective(xm.data())) / (2 * h)));
     p.constraints(xp.data(), gp.data());
     p.constraints(xm.data(), gm.data());
     for (int i = 0; i < m; ++i) {
@@ -74,9 +75,11 @@ DerivativeCheck check_derivatives(const NlpProblem& p, const std::vector<double>
     std::vector<double> xp = x, xm = x;
     xp[j] += h;
     xm[j] -= h;
-    const std::vector<double> lp = lagrangian_gradient(p, xp, sigma_f, lambda), lm = lagrangian_gradient(p, xm, sigma_f, lambda);
+    const std::vector<double> lp = lagrangian_gradient(p, xp, sigma_f, lambda),
+                              lm = lagrangian_gradient(p, xm, sigma_f, lambda);
     for (int i = 0; i < n; ++i) {
-      out.hessian_error = std::max(out.hessian_error, rel_error(hess[static_cast<std::size_t>(i) * n + j], (lp[i] - lm[i]) / (2 * h)));
+      out.hessian_error =
+          std::max(out.hessian_error, rel_error(hess[static_cast<std::size_t>(i) * n + j], (lp[i] - lm[i]) / (2 * h)));
     }
   }
   return out;

@@ -19,7 +19,8 @@ struct RunResult {
 
 /// `huygens ARGS`, its output kept in `dir` (out.txt, err.txt).
 inline RunResult run_huygens(const TempDir& dir, const std::string& args) {
-  const std::string cmd = std::string(HUYGENS_EXE) + " " + args + " >" + dir.file("out.txt") + " 2>" + dir.file("err.txt");
+  const std::string cmd =
+      std::string(HUYGENS_EXE) + " " + args + " >" + dir.file("out.txt") + " 2>" + dir.file("err.txt");
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, dir.read("out.txt"), dir.read("err.txt")};
 }

@@ -50,12 +50,14 @@ TEST_F(CliTest, CheckViolationExitsOne) {
 TEST_F(CliTest, FlagOverridesScenarioLimit) {
   const std::string scenario = std::string(HUYGENS_SOURCE_DIR) + "/examples/default.yaml";  // v_max 0.2
   EXPECT_EQ(huygens("check " + straight_csv("fast.csv", 0.3) + " --scenario " + scenario).exit_code, 1);
-  EXPECT_EQ(huygens("check " + straight_csv("fast.csv", 0.3) + " --scenario " + scenario + " --v-max 0.4").exit_code, 0);
+  EXPECT_EQ(huygens("check " + straight_csv("fast.csv", 0.3) + " --scenario " + scenario + " --v-max 0.4").exit_code,
+            0);
 }
 
 TEST_F(CliTest, BadScenarioExitsTwoWithOneLine) {
-  const std::string scenario = dir_.write("bad.yaml", "limits: {v_max: 0.2, a_max: 0.2, omega_max: 0.7, alpha_max: 0.7}\n"
-                                                 "path:\n  - arc: {radius: -0.5, angle: 1}\n");
+  const std::string scenario = dir_.write("bad.yaml",
+                                          "limits: {v_max: 0.2, a_max: 0.2, omega_max: 0.7, alpha_max: 0.7}\n"
+                                          "path:\n  - arc: {radius: -0.5, angle: 1}\n");
   const RunResult r = huygens("check " + straight_csv("ok.csv", 0.1) + " --scenario " + scenario);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(lines(r.err), 1) << r.err;
@@ -71,7 +73,8 @@ TEST_F(CliTest, UnknownFlagExitsTwoWithOneLine) {
 }
 
 TEST_F(CliTest, NonNumericFlagExitsTwo) {
-  const RunResult r = huygens("check " + straight_csv("ok.csv", 0.1) + " --v-max fast --a-max 1 --omega-max 1 --alpha-max 1");
+  const RunResult r =
+      huygens("check " + straight_csv("ok.csv", 0.1) + " --v-max fast --a-max 1 --omega-max 1 --alpha-max 1");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(lines(r.err), 1) << r.err;
 }

@@ -29,14 +29,15 @@ TEST(FleetCli, AdaptiveExampleWritesEveryFileAndRecoversTheta) {
   const std::string out = dir.file("out");
   const RunResult r = testing::run_huygens(dir, "fleet " + example("fleet_adaptive.yaml") + " -o " + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* f : {"robot_1.csv", "robot_2.csv", "robot_3.csv", "coordination.csv", "summary.json", "fleet.png",
-                        "fleet.svg"}) {
+  for (const char* f :
+       {"robot_1.csv", "robot_2.csv", "robot_3.csv", "coordination.csv", "summary.json", "fleet.png", "fleet.svg"}) {
     EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
   }
   CsvTable robot;
   ASSERT_TRUE(read_csv(out + "/robot_2.csv", &robot).ok());
-  for (const char* c : {"t", "x", "y", "theta", "x_ref", "y_ref", "theta_ref", "e_x", "e_y", "e_theta", "v", "omega",
-                        "tau_left", "tau_right", "v_cmd", "omega_cmd", "s", "s_dot", "xi", "theta_hat", "v_L_hat"}) {
+  for (const char* c : {"t",     "x",         "y",       "theta", "x_ref", "y_ref",     "theta_ref",
+                        "e_x",   "e_y",       "e_theta", "v",     "omega", "tau_left",  "tau_right",
+                        "v_cmd", "omega_cmd", "s",       "s_dot", "xi",    "theta_hat", "v_L_hat"}) {
     EXPECT_NE(robot.column(c), nullptr) << c;
   }
   EXPECT_NEAR(robot.column("theta_hat")->back(), 4.0, 1e-3);
@@ -57,7 +58,8 @@ TEST(FleetCli, EveryExampleRuns) {
   testing::TempDir dir("fleet_examples");
   for (const char* e : {"fleet_sinusoid_inline.yaml", "fleet_circles_reconfigure.yaml", "fleet_noise_friction.yaml",
                         "fleet_delay.yaml", "fleet_composite.yaml"}) {
-    const RunResult r = testing::run_huygens(dir, std::string("fleet ") + example(e) + " -o " + dir.file(e) + " --no-plot");
+    const RunResult r =
+        testing::run_huygens(dir, std::string("fleet ") + example(e) + " -o " + dir.file(e) + " --no-plot");
     EXPECT_EQ(r.exit_code, 0) << e << ": " << r.err;
     EXPECT_EQ(read_json(dir.file(e) + "/summary.json")["status"], "ok") << e;
   }
@@ -66,7 +68,8 @@ TEST(FleetCli, EveryExampleRuns) {
 TEST(FleetCli, DelayBeyondThresholdExits4WithFiles) {
   testing::TempDir dir("fleet_delay");
   const std::string out = dir.file("out");
-  const RunResult r = testing::run_huygens(dir, "fleet " + example("fleet_delay.yaml") + " -o " + out + " --delay 0.8 --no-plot");
+  const RunResult r =
+      testing::run_huygens(dir, "fleet " + example("fleet_delay.yaml") + " -o " + out + " --delay 0.8 --no-plot");
   EXPECT_EQ(r.exit_code, 4) << r.err;
   EXPECT_NE(r.err.find("diverged"), std::string::npos) << r.err;
   const nlohmann::json s = read_json(out + "/summary.json");

@@ -128,14 +128,16 @@ TEST_F(IdentifyCli, FullRoundTripGivesConsistentParameters) {
   const RunResult sim = run("simulate-log " + first + "/robot.yaml --duration 20 --seed 8 -o " + file("again20.csv"));
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
   const std::string second = file("id_again");
-  const RunResult id = run("identify " + file("again20.csv") + " --robot " + first + "/robot.yaml --no-plot -o " + second);
+  const RunResult id =
+      run("identify " + file("again20.csv") + " --robot " + first + "/robot.yaml --no-plot -o " + second);
   ASSERT_EQ(id.exit_code, 0) << id.err;
   const nlohmann::json a = report("wheels");
   const nlohmann::json b = nlohmann::json::parse(dir_->read("id_again/report.json"));
   for (const char* key : {"H_left", "viscous_left", "coulomb_left", "H_right", "viscous_right", "coulomb_right"}) {
     const double va = a["parameters"][key]["estimate"], vb = b["parameters"][key]["estimate"];
     const double sa = a["parameters"][key]["std"], sb = b["parameters"][key]["std"];
-    EXPECT_LE(std::abs(va - vb), 3.0 * std::hypot(sa, sb)) << key << ": " << va << " +- " << sa << " then " << vb << " +- " << sb;
+    EXPECT_LE(std::abs(va - vb), 3.0 * std::hypot(sa, sb))
+        << key << ": " << va << " +- " << sa << " then " << vb << " +- " << sb;
     EXPECT_TRUE(b["parameters"][key]["identifiable"].get<bool>()) << key;
   }
 }

@@ -24,7 +24,8 @@ const std::string kReference = std::string(HUYGENS_SOURCE_DIR) + "/docs/data/sys
 
 TEST(IdentifySysIdCli, BadFilesAndFlagsExitTwoWithOneLine) {
   testing::TempDir dir("test_identify_sysid_bad");
-  const std::string bad = dir.write("bad.json", "{\"sysid\": true, \"test\": \"Drivetrain\", \"unitsPerRotation\": 0.5}");
+  const std::string bad =
+      dir.write("bad.json", "{\"sysid\": true, \"test\": \"Drivetrain\", \"unitsPerRotation\": 0.5}");
   RunResult r = testing::run_huygens(dir, "identify " + bad + " -o " + dir.file("out"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(testing::line_count(r.err), 1) << r.err;
@@ -52,8 +53,8 @@ TEST(IdentifySysIdCli, VoltageModelRoundTripOnACsvLog) {
   // within 2 % (the sgn() smoothing of 20 mm/s biases them by about 1 %: docs/real_logs.md).
   testing::TempDir dir("test_identify_voltage_csv");
   const std::string robot = kReference + "frc7028-195249.robot.yaml";
-  RunResult r = testing::run_huygens(dir, "simulate-log " + robot + " --amplitude 6 --duration 30 --torque-noise 0.05 -o " +
-                                              dir.file("v.csv"));
+  RunResult r = testing::run_huygens(
+      dir, "simulate-log " + robot + " --amplitude 6 --duration 30 --torque-noise 0.05 -o " + dir.file("v.csv"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = testing::run_huygens(dir, "identify " + dir.file("v.csv") + " --robot " + robot +
                                     " --model voltage --counts-per-rev 4096 --no-plot -o " + dir.file("id"));
@@ -73,8 +74,8 @@ TEST(IdentifySysIdCli, RealLinearLogWritesAVoltageRobotTheSimulatorDrives) {
   if (!fs::exists(log)) GTEST_SKIP() << "real SysId logs not found at " << log << " (../shared/data/real is absent)";
   testing::TempDir dir("test_identify_sysid");
   const std::string out = dir.file("id");
-  const RunResult r = testing::run_huygens(dir, "identify " + log + " --reference " + kReference +
-                                                    "frc8744-134230.robot.yaml -o " + out);
+  const RunResult r = testing::run_huygens(
+      dir, "identify " + log + " --reference " + kReference + "frc8744-134230.robot.yaml -o " + out);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   for (const char* name : {"robot.yaml", "report.json", "identify.png", "identify.svg"})
     EXPECT_TRUE(fs::exists(out + "/" + name)) << name;
@@ -93,8 +94,8 @@ TEST(IdentifySysIdCli, RealLinearLogWritesAVoltageRobotTheSimulatorDrives) {
   ASSERT_EQ(robot.robot.dynamics->model, DynamicsModel::kVoltage);
   EXPECT_EQ(robot.robot.dynamics->voltage.left.kV_Vspm, j["parameters"]["kV_left"]["estimate"].get<double>());
   EXPECT_NEAR(robot.robot.wheel_radius_m, 0.4787 / (2 * M_PI), 1e-12);  // from unitsPerRotation
-  const RunResult sim = testing::run_huygens(dir, "simulate-log " + out + "/robot.yaml --duration 2 --amplitude 6 -o " +
-                                                      dir.file("sim.csv"));
+  const RunResult sim = testing::run_huygens(
+      dir, "simulate-log " + out + "/robot.yaml --duration 2 --amplitude 6 -o " + dir.file("sim.csv"));
   EXPECT_EQ(sim.exit_code, 0) << sim.err;
 }
 

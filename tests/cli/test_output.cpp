@@ -73,7 +73,8 @@ TEST(OutputDir, SupersededFilesOfAnEarlierRunGoOnCommitOnly) {
   const testing::TempDir dir("test_output");
   {
     OutputDir first(dir.file("run"));
-    for (const char* name : {"trajectory.csv", "warm_start.csv", "notes.txt"}) ASSERT_TRUE(first.stage(name, "old\n").ok());
+    for (const char* name : {"trajectory.csv", "warm_start.csv", "notes.txt"})
+      ASSERT_TRUE(first.stage(name, "old\n").ok());
     ASSERT_TRUE(first.commit().ok());
   }
   {

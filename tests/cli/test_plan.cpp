@@ -77,7 +77,8 @@ TEST_F(PlanTest, TrajectoryReadBackPassesTheChecker) {
     options.check_consistency = true;
     const CheckReport report = check_trajectory(read_trajectory(name), scenario.scenario.limits, options);
     EXPECT_TRUE(report.ok) << name << "\n" << format_check_report(report, scenario.scenario.limits);
-    const RunResult r = run("check " + out(name) + "/trajectory.csv --scenario " + example(std::string(name) + ".yaml"));
+    const RunResult r =
+        run("check " + out(name) + "/trajectory.csv --scenario " + example(std::string(name) + ".yaml"));
     EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   }
 }

@@ -76,13 +76,15 @@ TEST_F(PlanRefineTest, RouteScenarioIsRefinedClearOfItsMap) {
   ASSERT_TRUE(read_csv(out("narrow") + "/trajectory.csv", &table).ok());
   ASSERT_TRUE(trajectory_from_csv(table, &trajectory, "trajectory.csv").ok());
   for (const TrajectorySample& row : trajectory.samples) {
-    ASSERT_GE(testing::independent_clearance(loaded.scenario.route->map, {row.x_m, row.y_m}), required) << "t " << row.t_s;
+    ASSERT_GE(testing::independent_clearance(loaded.scenario.route->map, {row.x_m, row.y_m}), required)
+        << "t " << row.t_s;
   }
 }
 
 TEST_F(PlanRefineTest, SameInputsGiveByteIdenticalFiles) {
   for (const char* name : {"same_a", "same_b"}) {
-    const RunResult r = run("plan " + example("default.yaml") + " -o " + out(name) + " --refine --no-plot --refine-intervals 60");
+    const RunResult r =
+        run("plan " + example("default.yaml") + " -o " + out(name) + " --refine --no-plot --refine-intervals 60");
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   EXPECT_EQ(dir_->read("same_a/trajectory.csv"), dir_->read("same_b/trajectory.csv"));
@@ -94,8 +96,8 @@ TEST_F(PlanRefineTest, SameInputsGiveByteIdenticalFiles) {
 
 TEST_F(PlanRefineTest, FailedRefinementWritesTheWarmStartAndExitsFour) {
   // An iteration budget cannot be set from the command line; a CPU budget this small stops Ipopt at once.
-  const RunResult r = run("plan " + example("default.yaml") + " -o " + out("budget") +
-                          " --refine --no-plot --refine-time-budget 1e-9");
+  const RunResult r =
+      run("plan " + example("default.yaml") + " -o " + out("budget") + " --refine --no-plot --refine-time-budget 1e-9");
   EXPECT_EQ(r.exit_code, 4) << r.out << r.err;
   EXPECT_EQ(testing::line_count(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("Maximum_CpuTime_Exceeded"), std::string::npos) << r.err;
@@ -131,9 +133,9 @@ TEST_F(PlanRefineTest, TimeOptimalWarmStartIsKept) {
 
 TEST_F(PlanRefineTest, BadRefineFlagsExitTwoAndWriteNothing) {
   const std::string scenario = example("default.yaml") + " --refine";
-  for (const std::string& args : {scenario + " --refine-intervals 1", scenario + " --refine-hessian newton",
-                                  scenario + " --refine-time-budget 0", scenario + " --refine-time-budget -1",
-                                  scenario + " --v-end 0.1"}) {
+  for (const std::string& args :
+       {scenario + " --refine-intervals 1", scenario + " --refine-hessian newton", scenario + " --refine-time-budget 0",
+        scenario + " --refine-time-budget -1", scenario + " --v-end 0.1"}) {
     const RunResult r = run("plan " + args + " -o " + out("bad/nested"));
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
     EXPECT_EQ(testing::line_count(r.err), 1) << args << ": " << r.err;

@@ -30,7 +30,9 @@ const char* const kMaps[] = {"map_office", "map_circles", "map_narrow"};
 std::string walled_scenario(const std::string& start, const std::string& goal) {
   return "limits: {v_max: 0.2, a_max: 0.2, omega_max: 0.7853981633974483, alpha_max: 0.7853981633974483}\n"
          "robot: {footprint_radius: 0.2}\n"
-         "start: " + start + "\ngoal: " + goal + "\n"
+         "start: " +
+         start + "\ngoal: " + goal +
+         "\n"
          "map:\n  bounds: [0, 0, 6, 4]\n  obstacles:\n    - [[2.9, -1], [3.1, -1], [3.1, 5], [2.9, 5]]\n"
          "planner: {iterations: 400}\n";
 }
@@ -62,7 +64,8 @@ TEST_F(PlanRouteTest, ShippedMapsPassTheCheckerAndEndAtTheGoal) {
       EXPECT_TRUE(fs::exists(out(name) + "/" + file)) << file;
     }
     EXPECT_FALSE(fs::exists(out(name) + "/approximate_trajectory.csv"));
-    const RunResult check = run("check " + out(name) + "/trajectory.csv --scenario " + example(std::string(name) + ".yaml"));
+    const RunResult check =
+        run("check " + out(name) + "/trajectory.csv --scenario " + example(std::string(name) + ".yaml"));
     EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
     const nlohmann::json s = summary(name);
     EXPECT_EQ(s["status"], "ok");
@@ -103,16 +106,19 @@ TEST_F(PlanRouteTest, SameSeedGivesByteIdenticalFilesInAnotherProcess) {
 }
 
 TEST_F(PlanRouteTest, StopTransitionsTurnInPlaceAtEveryCorner) {
-  const RunResult r = run("plan " + example("map_circles.yaml") + " -o " + out("circles_stop") + " --transitions stop --no-plot");
+  const RunResult r =
+      run("plan " + example("map_circles.yaml") + " -o " + out("circles_stop") + " --transitions stop --no-plot");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json s = summary("circles_stop");
   EXPECT_EQ(s["route"]["fillets"], 0);
   EXPECT_EQ(s["route"]["turns_in_place_at_corners"], s["route"]["corners"].size());
-  EXPECT_EQ(run("check " + out("circles_stop") + "/trajectory.csv --scenario " + example("map_circles.yaml")).exit_code, 0);
+  EXPECT_EQ(run("check " + out("circles_stop") + "/trajectory.csv --scenario " + example("map_circles.yaml")).exit_code,
+            0);
 }
 
 TEST_F(PlanRouteTest, NoRouteExitsThreeAndWritesOnlyTheApproximateTrajectory) {
-  const std::string scenario = dir_->write("walled.yaml", walled_scenario("{x: 1, y: 2, theta: 0}", "{x: 5, y: 2, theta: 0}"));
+  const std::string scenario =
+      dir_->write("walled.yaml", walled_scenario("{x: 1, y: 2, theta: 0}", "{x: 5, y: 2, theta: 0}"));
   const RunResult r = run("plan " + scenario + " -o " + out("walled"));
   EXPECT_EQ(r.exit_code, 3) << r.out << r.err;
   EXPECT_EQ(testing::line_count(r.err), 1) << r.err;
@@ -133,12 +139,14 @@ TEST_F(PlanRouteTest, NoRouteExitsThreeAndWritesOnlyTheApproximateTrajectory) {
 // huygens track follows the same route search (under tracking's reference limits) and tracks it; no route is exit 3
 // there too, with nothing written.
 TEST_F(PlanRouteTest, TrackFollowsTheSearchedRoute) {
-  const RunResult r = run("track " + example("map_circles.yaml") + " --controller linear --no-plot -o " + out("track_circles"));
+  const RunResult r =
+      run("track " + example("map_circles.yaml") + " --controller linear --no-plot -o " + out("track_circles"));
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   const nlohmann::json s = summary("track_circles");
   EXPECT_EQ(s["status"], "ok");
   EXPECT_LT(s["final_distance_m"].get<double>(), 0.02);
-  const std::string scenario = dir_->write("walled_track.yaml", walled_scenario("{x: 1, y: 2, theta: 0}", "{x: 5, y: 2, theta: 0}"));
+  const std::string scenario =
+      dir_->write("walled_track.yaml", walled_scenario("{x: 1, y: 2, theta: 0}", "{x: 5, y: 2, theta: 0}"));
   const RunResult none = run("track " + scenario + " --no-plot -o " + out("walled_track"));
   EXPECT_EQ(none.exit_code, 3) << none.err;
   EXPECT_EQ(testing::line_count(none.err), 1) << none.err;
@@ -146,12 +154,14 @@ TEST_F(PlanRouteTest, TrackFollowsTheSearchedRoute) {
 }
 
 TEST_F(PlanRouteTest, StartOrGoalInCollisionOrOutsideExitsThreeAndWritesNothing) {
-  const std::string in_wall = dir_->write("in_wall.yaml", walled_scenario("{x: 3, y: 2, theta: 0}", "{x: 5, y: 2, theta: 0}"));
+  const std::string in_wall =
+      dir_->write("in_wall.yaml", walled_scenario("{x: 3, y: 2, theta: 0}", "{x: 5, y: 2, theta: 0}"));
   RunResult r = run("plan " + in_wall + " -o " + out("in_wall"));
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_NE(r.err.find("start (3, 2) is in collision"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out("in_wall")));
-  const std::string outside = dir_->write("outside.yaml", walled_scenario("{x: 1, y: 2, theta: 0}", "{x: 7, y: 2, theta: 0}"));
+  const std::string outside =
+      dir_->write("outside.yaml", walled_scenario("{x: 1, y: 2, theta: 0}", "{x: 7, y: 2, theta: 0}"));
   r = run("plan " + outside + " -o " + out("outside"));
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_NE(r.err.find("goal (7, 2) is outside map.bounds"), std::string::npos) << r.err;

@@ -22,8 +22,11 @@ const std::string kWheels =
 /// A unicycle robot file with `overrides` replacing the default line of each key ("m12: -0.4").
 std::string unicycle(const std::string& m12 = "-0.01455", const std::string& extra = "") {
   return "robot:\n  wheel_radius: 0.15\n  track_width: 1.5\n  dynamics:\n    model: unicycle\n    m11: 0.37955\n"
-         "    m12: " + m12 + "\n    c: 0.135\n    d11: 0.2\n    d22: 0.22\n    a1: 0.05\n    b1: 0.01\n"
-         "    a2: 0.25\n    b2: 0.3\n" + extra;
+         "    m12: " +
+         m12 +
+         "\n    c: 0.135\n    d11: 0.2\n    d22: 0.22\n    a1: 0.05\n    b1: 0.01\n"
+         "    a2: 0.25\n    b2: 0.3\n" +
+         extra;
 }
 
 /// Parses `yaml` as "bad.yaml" and expects kBadInput, one line, with every one of `parts` in the message.
@@ -83,18 +86,20 @@ TEST(RobotFile, WriterRoundTripsAtFullPrecision) {
 }
 
 TEST(RobotFile, ScenariosAcceptTheSameBlock) {
-  const ScenarioResult r =
-      parse_scenario(kWheels + "limits: {v_max: 0.2, a_max: 0.2, omega_max: 0.7, alpha_max: 0.7}\n"
-                               "path:\n  - line: {length: 1}\n",
-                     "scenario.yaml");
+  const ScenarioResult r = parse_scenario(kWheels +
+                                              "limits: {v_max: 0.2, a_max: 0.2, omega_max: 0.7, alpha_max: 0.7}\n"
+                                              "path:\n  - line: {length: 1}\n",
+                                          "scenario.yaml");
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   ASSERT_TRUE(r.scenario.robot.dynamics.has_value());
   EXPECT_EQ(r.scenario.robot.dynamics->wheels.right.inertia_kgm2, 0.52);
   const ScenarioResult bad = parse_scenario(
       "robot: {dynamics: {model: wheel}}\nlimits: {v_max: 1, a_max: 1, omega_max: 1, alpha_max: 1}\n"
-      "path:\n  - line: {length: 1}\n", "bad.yaml");
+      "path:\n  - line: {length: 1}\n",
+      "bad.yaml");
   EXPECT_NE(bad.status.message.find("bad.yaml:1:27: robot.dynamics: unknown model 'wheel'; did you mean 'wheels'?"),
-            std::string::npos) << bad.status.message;
+            std::string::npos)
+      << bad.status.message;
 }
 
 TEST(RobotFile, RejectsAnUnknownModel) {
@@ -123,12 +128,14 @@ TEST(RobotFile, RejectsANonPositiveInertia) {
 
 TEST(RobotFile, RejectsMissingUnknownAndMisplacedKeys) {
   expect_bad("robot:\n  dynamics: {model: wheels, H_left: 0.5}\n", {"missing required key"});
-  expect_bad("robot:\n  dynamics: {model: unicycle, m11: 1, m12: 0, c: 0, d11: 0, d22: 0, a1: 0, b1: 0, a2: 0, "
-             "b2: 0, H_left: 1}\n",
-             {"unknown key 'H_left'"});
-  expect_bad("robot:\n  dynamics: {model: wheels, H_left: 0.5, H_right: 0.5, viscous_left: 0, viscous_right: 0, "
-             "coulomb_left: 0, coulomb_right: 0, torque_limit: 0}\n",
-             {"torque_limit 0 N m must be positive"});
+  expect_bad(
+      "robot:\n  dynamics: {model: unicycle, m11: 1, m12: 0, c: 0, d11: 0, d22: 0, a1: 0, b1: 0, a2: 0, "
+      "b2: 0, H_left: 1}\n",
+      {"unknown key 'H_left'"});
+  expect_bad(
+      "robot:\n  dynamics: {model: wheels, H_left: 0.5, H_right: 0.5, viscous_left: 0, viscous_right: 0, "
+      "coulomb_left: 0, coulomb_right: 0, torque_limit: 0}\n",
+      {"torque_limit 0 N m must be positive"});
   expect_bad("robot: {wheel_radius: 0.1}\nlimits: {}\n", {"bad.yaml:2:1:", "unknown key 'limits' in the robot file"});
   expect_bad("robot:\n  dynamics: 3\n", {"robot.dynamics must be a map"});
 }

@@ -13,8 +13,11 @@ namespace {
 
 std::string voltage(const std::string& ka_left = "0.3", const std::string& extra = "") {
   return "robot:\n  wheel_radius: 0.0762\n  track_width: 0.66\n  dynamics:\n    model: voltage\n"
-         "    kA_left: " + ka_left + "\n    kV_left: 2.48\n    kS_left: 0.71\n"
-         "    kA_right: 0.31\n    kV_right: 2.5\n    kS_right: 0.7\n" + extra;
+         "    kA_left: " +
+         ka_left +
+         "\n    kV_left: 2.48\n    kS_left: 0.71\n"
+         "    kA_right: 0.31\n    kV_right: 2.5\n    kS_right: 0.7\n" +
+         extra;
 }
 
 void expect_bad(const std::string& yaml, std::initializer_list<std::string> parts) {

@@ -90,7 +90,8 @@ TEST(ScenarioBadInput, UnknownKeySuggestsNearest) {
 
 TEST(ScenarioBadInput, UnknownTopLevelKeyListsKnownKeys) {
   expect_bad(with_path("  - line: {length: 2}\n") + "controllers: {k: 1}\n",
-             {"bad.yaml:4:1:", "unknown key 'controllers'", "known keys: robot, limits, start, transitions, path, goal, map, planner, reference, tracking"});
+             {"bad.yaml:4:1:", "unknown key 'controllers'",
+              "known keys: robot, limits, start, transitions, path, goal, map, planner, reference, tracking"});
 }
 
 TEST(ScenarioBadInput, DuplicateKey) {

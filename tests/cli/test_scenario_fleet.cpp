@@ -51,27 +51,30 @@ TEST(ScenarioFleet, DefaultsAndNoPathNeeded) {
 }
 
 TEST(ScenarioFleet, ParsesEveryKey) {
-  const std::string yaml =
-      kLimits +
-      "fleet:\n"
-      "  duration: 80\n"
-      "  sample_time: 0.005\n"
-      "  metrics_from: 40\n"
-      "  torque_limit: 30\n"
-      "  robots:\n"
-      "    - {start: {x: 1, y: 2, theta_deg: 90}, s0: 3, path: {sinusoid: {amplitude: 10, wavenumber: 0.1, phase_deg: 90, x0: 1, y0: 2}}}\n"
-      "    - {path: {tanh: {amplitude: 20, wavenumber: 0.2, x0: -1, y0: 5}}}\n"
-      "    - {path: {circle: {cx: 1, cy: 50, radius: 25, rate: 0.04, phase: -1.5}}}\n"
-      "    - {path: {line: {x0: 1, y0: 2, heading_deg: 45}}}\n"
-      "    - {path_start: {x: 0, y: 3, theta: 0}, path: {segments: [{line: {length: 5}}, {arc: {radius: 4, angle_deg: 90}}]}}\n"
-      "  graph: [[1, 2], [2, 3], [3, 4], [4, 5]]\n"
-      "  gains: {k1: 1.5, k2: 0.7, k3: 2.5, k_wheel: 12, k_xi: 0.5, k_cc: 1.5, gamma: 2}\n"
-      "  leader: {theta: 4, w: {constant: 0.5, amplitude: 1, frequency: 2, phase_deg: 30}, estimate: true, theta_hat0: 1}\n"
-      "  formation: {switch_duration: 4, schedule: [{t: 0, offsets: [0, 0, 0, 0, 0]}, {t: 50, offsets: [5, 0, 0, 1, 2]}]}\n"
-      "  noise: {position_variance: 0.2, seed: 9}\n"
-      "  friction: {a1: 0.05, b1: 0.01, a2: 0.25, b2: 0.3}\n"
-      "  communication: {delay: 0.2, packet_loss: 0.1, seed: 4, predict: true}\n"
-      "  divergence: {position: 20, coordination: 10}\n";
+  const std::string yaml = kLimits +
+                           "fleet:\n"
+                           "  duration: 80\n"
+                           "  sample_time: 0.005\n"
+                           "  metrics_from: 40\n"
+                           "  torque_limit: 30\n"
+                           "  robots:\n"
+                           "    - {start: {x: 1, y: 2, theta_deg: 90}, s0: 3, path: {sinusoid: {amplitude: 10, "
+                           "wavenumber: 0.1, phase_deg: 90, x0: 1, y0: 2}}}\n"
+                           "    - {path: {tanh: {amplitude: 20, wavenumber: 0.2, x0: -1, y0: 5}}}\n"
+                           "    - {path: {circle: {cx: 1, cy: 50, radius: 25, rate: 0.04, phase: -1.5}}}\n"
+                           "    - {path: {line: {x0: 1, y0: 2, heading_deg: 45}}}\n"
+                           "    - {path_start: {x: 0, y: 3, theta: 0}, path: {segments: [{line: {length: 5}}, {arc: "
+                           "{radius: 4, angle_deg: 90}}]}}\n"
+                           "  graph: [[1, 2], [2, 3], [3, 4], [4, 5]]\n"
+                           "  gains: {k1: 1.5, k2: 0.7, k3: 2.5, k_wheel: 12, k_xi: 0.5, k_cc: 1.5, gamma: 2}\n"
+                           "  leader: {theta: 4, w: {constant: 0.5, amplitude: 1, frequency: 2, phase_deg: 30}, "
+                           "estimate: true, theta_hat0: 1}\n"
+                           "  formation: {switch_duration: 4, schedule: [{t: 0, offsets: [0, 0, 0, 0, 0]}, {t: 50, "
+                           "offsets: [5, 0, 0, 1, 2]}]}\n"
+                           "  noise: {position_variance: 0.2, seed: 9}\n"
+                           "  friction: {a1: 0.05, b1: 0.01, a2: 0.25, b2: 0.3}\n"
+                           "  communication: {delay: 0.2, packet_loss: 0.1, seed: 4, predict: true}\n"
+                           "  divergence: {position: 20, coordination: 10}\n";
   const ScenarioResult r = parse_scenario(yaml, "good.yaml");
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   const FleetOptions& o = *r.scenario.fleet;
@@ -152,8 +155,10 @@ TEST(ScenarioFleet, BadTopLevelValues) {
   expect_bad(fleet_yaml("  torque_limit: 0\n"), {"torque_limit"});
   expect_bad(fleet_yaml("  robot: []\n"), {"robot", "did you mean 'robots'"});
   expect_bad(kLimits + "fleet:\n  robots: []\n  graph: line\n", {"fleet.robots", "non-empty list"});
-  expect_bad(kLimits + "robot: {dynamics: {model: wheels, H_left: 0.5, viscous_left: 0, coulomb_left: 0, H_right: 0.5, "
-                       "viscous_right: 0, coulomb_right: 0}}\n" + "fleet:\n" + kRobots + "  graph: line\n",
+  expect_bad(kLimits +
+                 "robot: {dynamics: {model: wheels, H_left: 0.5, viscous_left: 0, coulomb_left: 0, H_right: 0.5, "
+                 "viscous_right: 0, coulomb_right: 0}}\n" +
+                 "fleet:\n" + kRobots + "  graph: line\n",
              {"needs model unicycle"});
 }
 

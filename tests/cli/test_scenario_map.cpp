@@ -102,7 +102,8 @@ TEST(ScenarioMapBadInput, GoalNeedsMapAndMapNeedsGoal) {
 }
 
 TEST(ScenarioMapBadInput, Goal) {
-  expect_bad(kLimits + "goal: {x: 1}\nmap: {bounds: [0, 0, 5, 5]}\n", {"bad.yaml:2:", "goal: missing required key 'y'"});
+  expect_bad(kLimits + "goal: {x: 1}\nmap: {bounds: [0, 0, 5, 5]}\n",
+             {"bad.yaml:2:", "goal: missing required key 'y'"});
   expect_bad(kLimits + "goal: {x: 1, y: 2}\nmap: {bounds: [0, 0, 5, 5]}\n",
              {"bad.yaml:2:", "goal: missing required key 'theta' (or 'theta_deg')"});
   expect_bad(kLimits + "goal: {x: .nan, y: 2, theta: 0}\nmap: {bounds: [0, 0, 5, 5]}\n",
@@ -122,44 +123,56 @@ TEST(ScenarioMapBadInput, Bounds) {
 }
 
 TEST(ScenarioMapBadInput, ClearanceAndUnknownKeys) {
-  expect_bad(with_map("  bounds: [0, 0, 5, 5]\n  clearance: -0.1\n"), {"bad.yaml:5:14:", "map: clearance -0.1 m must be >= 0"});
+  expect_bad(with_map("  bounds: [0, 0, 5, 5]\n  clearance: -0.1\n"),
+             {"bad.yaml:5:14:", "map: clearance -0.1 m must be >= 0"});
   expect_bad(with_map("  bounds: [0, 0, 5, 5]\n  clearence: 0.1\n"),
              {"bad.yaml:5:3:", "unknown key 'clearence' in map; did you mean 'clearance'?"});
-  expect_bad(with_map("  bounds: [0, 0, 5, 5]\n  obstacles: {x: 1}\n"), {"bad.yaml:5:3:", "map.obstacles must be a list"});
+  expect_bad(with_map("  bounds: [0, 0, 5, 5]\n  obstacles: {x: 1}\n"),
+             {"bad.yaml:5:3:", "map.obstacles must be a list"});
 }
 
 TEST(ScenarioMapBadInput, Circles) {
   const std::string b = "  bounds: [0, 0, 5, 5]\n  obstacles:\n";  // obstacles from line 6
-  expect_bad(with_map(b + "    - {x: 1, y: 1, r: 0}\n"), {"bad.yaml:6:23:", "map.obstacles[0] (circle): r 0 m must be positive"});
+  expect_bad(with_map(b + "    - {x: 1, y: 1, r: 0}\n"),
+             {"bad.yaml:6:23:", "map.obstacles[0] (circle): r 0 m must be positive"});
   expect_bad(with_map(b + "    - {x: 1, y: 1, r: 1}\n    - {x: 1, y: 1, r: -2}\n"),
              {"bad.yaml:7:23:", "map.obstacles[1] (circle): r -2 m must be positive"});
   expect_bad(with_map(b + "    - {x: 1, y: 1, radius: 1}\n"),
              {"bad.yaml:6:20:", "unknown key 'radius' in map.obstacles[0] (circle)"});
-  expect_bad(with_map(b + "    - {x: 1, r: 1}\n"), {"bad.yaml:6:", "map.obstacles[0] (circle): missing required key 'y'"});
+  expect_bad(with_map(b + "    - {x: 1, r: 1}\n"),
+             {"bad.yaml:6:", "map.obstacles[0] (circle): missing required key 'y'"});
   expect_bad(with_map(b + "    - 3\n"), {"bad.yaml:6:7:", "map.obstacles[0] must be a circle {x, y, r} or a polygon"});
 }
 
 TEST(ScenarioMapBadInput, Polygons) {
   const std::string b = "  bounds: [0, 0, 5, 5]\n  obstacles:\n";
-  expect_bad(with_map(b + "    - [[0, 0], [1, 0]]\n"), {"bad.yaml:6:7:", "map.obstacles[0] (polygon): 2 vertices, at least 3"});
+  expect_bad(with_map(b + "    - [[0, 0], [1, 0]]\n"),
+             {"bad.yaml:6:7:", "map.obstacles[0] (polygon): 2 vertices, at least 3"});
   expect_bad(with_map(b + "    - [[0, 0], [1, 0], [1]]\n"),
              {"bad.yaml:6:24:", "map.obstacles[0] (polygon): vertex 2 must be a pair [x, y] [m], got a list"});
-  expect_bad(with_map(b + "    - [[0, 0], [1, 0], [1, y]]\n"), {"bad.yaml:6:28:", "vertex 2 y must be a number, got 'y'"});
+  expect_bad(with_map(b + "    - [[0, 0], [1, 0], [1, y]]\n"),
+             {"bad.yaml:6:28:", "vertex 2 y must be a number, got 'y'"});
   expect_bad(with_map(b + "    - {x: 1, y: 1, r: 1}\n    - [[0, 0], [1, 1], [1, 0], [0, 1]]\n"),
              {"bad.yaml:7:7:", "map.obstacles[1] (polygon): edges 0 and 2 intersect"});
-  expect_bad(with_map(b + "    - [[0, 0], [1, 1], [2, 2]]\n"), {"bad.yaml:6:7:", "map.obstacles[0] (polygon): zero area"});
+  expect_bad(with_map(b + "    - [[0, 0], [1, 1], [2, 2]]\n"),
+             {"bad.yaml:6:7:", "map.obstacles[0] (polygon): zero area"});
 }
 
 TEST(ScenarioMapBadInput, Planner) {
   const std::string b = with_map("  bounds: [0, 0, 5, 5]\n");  // planner at line 5
   expect_bad(b + "planner: {name: rrt}\n", {"bad.yaml:5:17:", "planner: unknown name 'rrt'", "rrt_star"});
-  expect_bad(b + "planner: {iterations: 0}\n", {"bad.yaml:5:23:", "planner: iterations 0 must be a whole number in [1,"});
+  expect_bad(b + "planner: {iterations: 0}\n",
+             {"bad.yaml:5:23:", "planner: iterations 0 must be a whole number in [1,"});
   expect_bad(b + "planner: {iterations: 10.5}\n", {"bad.yaml:5:23:", "iterations 10.5 must be a whole number"});
-  expect_bad(b + "planner: {seed: -1}\n", {"bad.yaml:5:17:", "planner: seed -1 must be a whole number in [0, 4294967295]"});
+  expect_bad(b + "planner: {seed: -1}\n",
+             {"bad.yaml:5:17:", "planner: seed -1 must be a whole number in [0, 4294967295]"});
   expect_bad(b + "planner: {time_budget: 0}\n", {"bad.yaml:5:24:", "planner: time_budget 0 s must be positive"});
-  expect_bad(b + "planner: {tangent_route: yes}\n", {"bad.yaml:5:26:", "planner: tangent_route 'yes' must be true or false"});
-  expect_bad(b + "planner: {tangent_route: [1]}\n", {"bad.yaml:5:26:", "planner: tangent_route a list must be true or false"});
-  expect_bad(b + "planner: {iteration: 10}\n", {"bad.yaml:5:11:", "unknown key 'iteration' in planner; did you mean 'iterations'?"});
+  expect_bad(b + "planner: {tangent_route: yes}\n",
+             {"bad.yaml:5:26:", "planner: tangent_route 'yes' must be true or false"});
+  expect_bad(b + "planner: {tangent_route: [1]}\n",
+             {"bad.yaml:5:26:", "planner: tangent_route a list must be true or false"});
+  expect_bad(b + "planner: {iteration: 10}\n",
+             {"bad.yaml:5:11:", "unknown key 'iteration' in planner; did you mean 'iterations'?"});
 }
 
 TEST(ScenarioMapBadInput, FootprintRadius) {

@@ -77,7 +77,9 @@ TEST(ScenarioTracking, AcceptsEveryController) {
   }
 }
 
-TEST(ScenarioTrackingBadInput, NegativeSampleTime) { expect_bad("tracking: {sample_time: -0.02}\n", {"bad.yaml:4:", "sample_time", "-0.02"}); }
+TEST(ScenarioTrackingBadInput, NegativeSampleTime) {
+  expect_bad("tracking: {sample_time: -0.02}\n", {"bad.yaml:4:", "sample_time", "-0.02"});
+}
 TEST(ScenarioTrackingBadInput, ZeroEncoderResolution) {
   expect_bad("tracking:\n  encoder: {counts_per_rev: 0}\n", {"bad.yaml:5:", "counts_per_rev", "0"});
 }
@@ -87,19 +89,24 @@ TEST(ScenarioTrackingBadInput, FractionalEncoderResolution) {
 TEST(ScenarioTrackingBadInput, UnknownController) {
   expect_bad("tracking: {controller: pure_persuit}\n", {"bad.yaml:4:", "pure_persuit", "did you mean 'pure_pursuit'"});
 }
-TEST(ScenarioTrackingBadInput, OffsetWithNaN) { expect_bad("tracking:\n  start_offset: {x: .nan}\n", {"bad.yaml:5:", "x"}); }
+TEST(ScenarioTrackingBadInput, OffsetWithNaN) {
+  expect_bad("tracking:\n  start_offset: {x: .nan}\n", {"bad.yaml:5:", "x"});
+}
 TEST(ScenarioTrackingBadInput, OffsetWithBothAngles) {
   expect_bad("tracking:\n  start_offset: {theta: 0.1, theta_deg: 5}\n", {"bad.yaml:5:", "theta"});
 }
 TEST(ScenarioTrackingBadInput, UnknownGainKey) {
   expect_bad("tracking:\n  gains:\n    linear: {k_z: 1}\n", {"bad.yaml:6:", "k_z"});
 }
-TEST(ScenarioTrackingBadInput, NegativeGain) { expect_bad("tracking:\n  gains:\n    linear: {k_x: -1}\n", {"bad.yaml:6:", "k_x", "-1"}); }
+TEST(ScenarioTrackingBadInput, NegativeGain) {
+  expect_bad("tracking:\n  gains:\n    linear: {k_x: -1}\n", {"bad.yaml:6:", "k_x", "-1"});
+}
 TEST(ScenarioTrackingBadInput, ZeroParkReach) {
   expect_bad("tracking:\n  gains:\n    bang_bang: {park_reach: 0}\n", {"bad.yaml:6:", "park_reach", "0"});
 }
 TEST(ScenarioTrackingBadInput, InconsistentLookahead) {
-  expect_bad("tracking:\n  gains:\n    pure_pursuit: {lookahead_min: 1, lookahead_max: 0.5}\n", {"bad.yaml:6:", "lookahead_max"});
+  expect_bad("tracking:\n  gains:\n    pure_pursuit: {lookahead_min: 1, lookahead_max: 0.5}\n",
+             {"bad.yaml:6:", "lookahead_max"});
 }
 TEST(ScenarioTrackingBadInput, NegativeReferenceLimit) {
   expect_bad("tracking:\n  reference_limits: {v_max: -1}\n", {"bad.yaml:5:", "v_max", "-1"});

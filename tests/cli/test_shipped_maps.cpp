@@ -20,7 +20,7 @@ TEST(ShippedMaps, CirclesMapBlocksTheStraightStartGoalSegment) {
   const Pose2 a = r.scenario.path.start, b = r.scenario.route->goal;
   const double required = required_distance(map, r.scenario.robot.footprint_radius());
   constexpr int kSamples = 10000;  // 1.2 mm apart on the 12.2 m diagonal
-  int blocked = 0;  // samples where the footprint would not fit
+  int blocked = 0;                 // samples where the footprint would not fit
   for (int i = 0; i <= kSamples; ++i) {
     const double f = static_cast<double>(i) / kSamples;
     const Point2 p{a.x_m + f * (b.x_m - a.x_m), a.y_m + f * (b.y_m - a.y_m)};

@@ -25,9 +25,9 @@ using testing::example;
 using testing::RunResult;
 
 constexpr const char* kColumns[] = {
-    "t",     "x",     "y",         "theta", "v",         "omega",    "a",         "alpha",    // true state
-    "x_ref", "y_ref", "theta_ref", "v_ref", "omega_ref", "e_x",      "e_y",       "e_theta",  // target, errors
-    "x_est", "y_est", "theta_est", "v_cmd", "omega_cmd", "phi_left", "phi_right"};             // estimate, command
+    "t",     "x",     "y",         "theta", "v",         "omega",    "a",        "alpha",    // true state
+    "x_ref", "y_ref", "theta_ref", "v_ref", "omega_ref", "e_x",      "e_y",      "e_theta",  // target, errors
+    "x_est", "y_est", "theta_est", "v_cmd", "omega_cmd", "phi_left", "phi_right"};           // estimate, command
 
 /// Tracks the default scenario with each controller, and compares them, when a test first asks (CTest runs
 /// each test in its own process: a test pays only for the runs it reads).

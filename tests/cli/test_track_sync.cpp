@@ -66,8 +66,8 @@ TEST_F(TrackSyncTest, PaperCircleWritesItsFilesAndReportsTheLimitViolation) {
   // milliseconds: exit 1 with the files written, as `track` does for a violation.
   EXPECT_EQ(circle_result_.exit_code, 1) << circle_result_.out << circle_result_.err;
   EXPECT_NE(circle_result_.err.find("exceeds the scenario's limits"), std::string::npos) << circle_result_.err;
-  for (const char* file : {"tracking.csv", "summary.json", "tracking.png", "tracking.svg", "synchronization.png",
-                           "synchronization.svg"}) {
+  for (const char* file :
+       {"tracking.csv", "summary.json", "tracking.png", "tracking.svg", "synchronization.png", "synchronization.svg"}) {
     EXPECT_TRUE(fs::exists(dir + "/" + file)) << file;
   }
   const nlohmann::json s = nlohmann::json::parse(text(dir + "/summary.json"));
@@ -92,8 +92,8 @@ TEST_F(TrackSyncTest, PaperCircleWritesItsFilesAndReportsTheLimitViolation) {
 TEST_F(TrackSyncTest, TrackingCsvHasTheWheelColumns) {
   CsvTable t;
   ASSERT_TRUE(read_csv(circle() + "/tracking.csv", &t).ok());
-  for (const char* column : {"t", "x", "y", "theta", "x_ref", "e_y", "e_theta", "phi_left", "phi_right",
-                             "phi_left_ref", "phi_right_ref", "tau_left", "tau_right", "epsilon", "e_left", "e_right"}) {
+  for (const char* column : {"t", "x", "y", "theta", "x_ref", "e_y", "e_theta", "phi_left", "phi_right", "phi_left_ref",
+                             "phi_right_ref", "tau_left", "tau_right", "epsilon", "e_left", "e_right"}) {
     EXPECT_GE(t.column_index(column), 0) << column;
   }
   const std::vector<double>& time = *t.column("t");

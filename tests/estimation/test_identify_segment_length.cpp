@@ -60,7 +60,8 @@ TEST(SegmentLength, OptionZeroIsAutomaticAndNegativeIsRejected) {
   ASSERT_EQ(o.segment_length_s, 0.0);  // the default
   const IdentifyReport r = identify(log, o);
   const std::size_t n_fit = static_cast<std::size_t>(std::floor(0.8 * static_cast<double>(log.size())));
-  EXPECT_DOUBLE_EQ(r.solver.segment_length_s, automatic_segment_length_s(log, n_fit, log.angle_resolution_rad / std::sqrt(12.0)));
+  EXPECT_DOUBLE_EQ(r.solver.segment_length_s,
+                   automatic_segment_length_s(log, n_fit, log.angle_resolution_rad / std::sqrt(12.0)));
   EXPECT_GT(r.solver.segment_length_s, 1.0);  // coarse counts: longer than the former fixed 1 s
   o.segment_length_s = 1.5;
   EXPECT_DOUBLE_EQ(identify(log, o).solver.segment_length_s, 1.5);
@@ -72,8 +73,8 @@ TEST(SegmentLength, OptionZeroIsAutomaticAndNegativeIsRejected) {
 /// relative to the truth, with the default options; every fit must converge.
 std::vector<double> inertia_rms_error(const RobotDynamics& truth, double counts, int seeds) {
   const std::vector<double> t = parameter_values(truth);
-  const std::vector<std::size_t> idx = truth.model == DynamicsModel::kWheels ? std::vector<std::size_t>{0, 3}
-                                                                              : std::vector<std::size_t>{0, 1};
+  const std::vector<std::size_t> idx =
+      truth.model == DynamicsModel::kWheels ? std::vector<std::size_t>{0, 3} : std::vector<std::size_t>{0, 1};
   std::vector<double> se(idx.size(), 0.0);
   for (int s = 1; s <= seeds; ++s) {
     WheelLog log;
@@ -91,7 +92,8 @@ std::vector<double> inertia_rms_error(const RobotDynamics& truth, double counts,
 }
 
 void expect_coarse_within_factor_two(const RobotDynamics& truth, int seeds) {
-  const std::vector<double> fine = inertia_rms_error(truth, 4096, seeds), coarse = inertia_rms_error(truth, 1024, seeds);
+  const std::vector<double> fine = inertia_rms_error(truth, 4096, seeds),
+                            coarse = inertia_rms_error(truth, 1024, seeds);
   for (std::size_t j = 0; j < fine.size(); ++j) {
     std::printf("%s inertia %zu: rms error 4096 %.3f %%, 1024 %.3f %% (x%.2f)\n", to_string(truth.model), j,
                 100 * fine[j], 100 * coarse[j], coarse[j] / fine[j]);

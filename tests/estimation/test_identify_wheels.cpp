@@ -78,7 +78,8 @@ TEST(IdentifyWheels, FlagsFrictionItCannotSeeWhenTheWheelsNeverSlowDown) {
   ASSERT_TRUE(simulate_log(truth, lo, &log).ok());
   const IdentifyReport r = identify(log, identify_options(truth));
   for (const ParameterEstimate& p : r.parameters)
-    std::printf("%-20s %12.6g +- %10.3g %s\n", p.name.c_str(), p.value, p.std, p.identifiable ? "" : "not identifiable");
+    std::printf("%-20s %12.6g +- %10.3g %s\n", p.name.c_str(), p.value, p.std,
+                p.identifiable ? "" : "not identifiable");
   EXPECT_FALSE(r.parameters[1].identifiable && r.parameters[2].identifiable);
   EXPECT_FALSE(r.parameters[4].identifiable && r.parameters[5].identifiable);
 }
@@ -159,14 +160,15 @@ TEST(IdentifyWheels, ReportedStdMatchesTheSpreadOverSeeds) {
     ASSERT_TRUE(r.status.ok()) << r.status.message;
     for (std::size_t i = 0; i < np; ++i) {
       const double v = r.parameters[i].value;
-      sum[i] += v, sum2[i] += v * v, reported[i] += r.parameters[i].std / seeds, white[i] += r.parameters[i].std_white / seeds;
+      sum[i] += v, sum2[i] += v * v, reported[i] += r.parameters[i].std / seeds,
+          white[i] += r.parameters[i].std_white / seeds;
     }
   }
   for (std::size_t i = 0; i < np; ++i) {
     const double spread = std::sqrt((sum2[i] - sum[i] * sum[i] / seeds) / (seeds - 1));
     const double ratio = reported[i] / spread;
-    std::printf("%-20s spread %.3g  reported %.3g (x%.2f)  white %.3g (x%.2f)\n", parameter_names(truth.model)[i].c_str(),
-                spread, reported[i], ratio, white[i], white[i] / spread);
+    std::printf("%-20s spread %.3g  reported %.3g (x%.2f)  white %.3g (x%.2f)\n",
+                parameter_names(truth.model)[i].c_str(), spread, reported[i], ratio, white[i], white[i] / spread);
     EXPECT_GT(ratio, 0.5) << parameter_names(truth.model)[i];
     EXPECT_LT(ratio, 2.0) << parameter_names(truth.model)[i];
     EXPECT_LT(white[i], reported[i]) << parameter_names(truth.model)[i];

@@ -23,11 +23,13 @@ std::string row(double t, double v, double p, double theta) {
 }
 
 /// A tiny angular log: four tests of two rows; `tweak` edits the text before parsing.
-std::string tiny_log(const std::string& first_test = "[" + row(1.0, 0.0, 0.0, 0.0) + "," + row(1.005, 1.0, 0.1, -0.5) + "]") {
+std::string tiny_log(const std::string& first_test = "[" + row(1.0, 0.0, 0.0, 0.0) + "," + row(1.005, 1.0, 0.1, -0.5) +
+                                                     "]") {
   const std::string two = "[" + row(2.0, 0.0, 0.0, 0.0) + "," + row(2.005, 1.0, 0.1, -0.5) + "]";
   return "{\"sysid\": true, \"test\": \"Drivetrain (Angular)\", \"units\": \"Meters\", \"unitsPerRotation\": 0.5, "
-         "\"slow-forward\": " + first_test + ", \"slow-backward\": " + two + ", \"fast-forward\": " + two +
-         ", \"fast-backward\": " + two + "}";
+         "\"slow-forward\": " +
+         first_test + ", \"slow-backward\": " + two + ", \"fast-forward\": " + two + ", \"fast-backward\": " + two +
+         "}";
 }
 
 void expect_rejected(const std::string& text, const std::string& what) {
@@ -47,7 +49,7 @@ TEST(SysIdLog, ReadsUnitsAndTurnsTheHeadingIntoRep103) {
   EXPECT_EQ(t.name, "slow-forward");
   EXPECT_DOUBLE_EQ(t.position_right_m[1], 0.05);  // 0.1 rotations of 0.5 m
   EXPECT_DOUBLE_EQ(t.position_left_m[1], -0.05);
-  EXPECT_DOUBLE_EQ(t.heading_rad[1], 0.5);         // SysId's theta fell: counter-clockwise, +0.5 in REP-103
+  EXPECT_DOUBLE_EQ(t.heading_rad[1], 0.5);  // SysId's theta fell: counter-clockwise, +0.5 in REP-103
   EXPECT_DOUBLE_EQ(log.position_resolution_m, 0.05);
   EXPECT_NEAR(log.wheel_radius_m(), 0.5 / (2 * M_PI), 1e-15);
 }
@@ -58,9 +60,12 @@ TEST(SysIdLog, RejectsBadFilesWithOneLineNamingTheItem) {
   std::string t = tiny_log();
   expect_rejected(std::string(t).replace(t.find("Drivetrain (Angular)"), 20, "Arm"), "test 'Arm' is not a drivetrain");
   expect_rejected(std::string(t).replace(t.find("0.5, "), 3, "0.0"), "unitsPerRotation 0 must be > 0");
-  expect_rejected(std::string(t).replace(t.find("\"fast-backward\""), 15, "\"fast-backwards\""), "test 'fast-backward' is missing");
-  expect_rejected(tiny_log("[[1,2,3]," + row(1.005, 1.0, 0.1, 0.0) + "]"), "test 'slow-forward' row 1: must be 9 numbers");
-  expect_rejected(tiny_log("[" + row(1.0, 0, 0, 0) + "," + row(1.0, 1, 0.1, 0) + "]"), "row 2 column t: timestamp 1 repeats");
+  expect_rejected(std::string(t).replace(t.find("\"fast-backward\""), 15, "\"fast-backwards\""),
+                  "test 'fast-backward' is missing");
+  expect_rejected(tiny_log("[[1,2,3]," + row(1.005, 1.0, 0.1, 0.0) + "]"),
+                  "test 'slow-forward' row 1: must be 9 numbers");
+  expect_rejected(tiny_log("[" + row(1.0, 0, 0, 0) + "," + row(1.0, 1, 0.1, 0) + "]"),
+                  "row 2 column t: timestamp 1 repeats");
   expect_rejected(tiny_log("[" + row(1.0, 0, 0, 0) + ",[1.1,0,0,\"x\",0,0,0,0,0]]"), "row 2 column pL: not a number");
   expect_rejected(tiny_log("[" + row(1.0, 0, 0, 0) + "]"), "test 'slow-forward' has 1 rows, fewer than 2");
 }
@@ -72,7 +77,7 @@ TEST(SysIdFit, RecoversTheVoltageModelFromASyntheticSysIdLog) {
   o.reference = truth;
   const SysIdFitReport r = identify_sysid(log, o);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
-  const double want[6] = {truth.left.kA_Vs2pm, truth.left.kV_Vspm, truth.left.kS_V,
+  const double want[6] = {truth.left.kA_Vs2pm,  truth.left.kV_Vspm,  truth.left.kS_V,
                           truth.right.kA_Vs2pm, truth.right.kV_Vspm, truth.right.kS_V};
   for (int i = 0; i < 6; ++i) {
     const ParameterEstimate& p = r.fit.parameters[i];
@@ -94,10 +99,12 @@ TEST(SysIdFit, RecoversTheVoltageModelFromASyntheticSysIdLog) {
 
 TEST(SysIdLog, DelayedVoltsAreTheLoggedOnesShiftedWithZeroBefore) {
   SysIdTest t;
-  for (int k = 0; k < 6; ++k) t.t_s.push_back(0.005 * k), t.volts_left_V.push_back(k + 1.0), t.volts_right_V.push_back(-k);
+  for (int k = 0; k < 6; ++k)
+    t.t_s.push_back(0.005 * k), t.volts_left_V.push_back(k + 1.0), t.volts_right_V.push_back(-k);
   EXPECT_EQ(delayed_volts(t, false, 0.0), t.volts_left_V);
   EXPECT_EQ(delayed_volts(t, false, 0.01), (std::vector<double>{0, 0, 1, 2, 3, 4}));
-  EXPECT_EQ(delayed_volts(t, true, 0.012), (std::vector<double>{0, 0, 0, 0, -1, -2}));  // held: the last one at or before
+  EXPECT_EQ(delayed_volts(t, true, 0.012),
+            (std::vector<double>{0, 0, 0, 0, -1, -2}));  // held: the last one at or before
 }
 
 TEST(SysIdLog, SkipOnsetDropsTheFirstSecondsAfterTheStepOfTheFastTestsOnly) {
@@ -114,7 +121,7 @@ TEST(SysIdLog, SkipOnsetDropsTheFirstSecondsAfterTheStepOfTheFastTestsOnly) {
       continue;
     }
     const std::size_t onset = step_onset(t);
-    EXPECT_EQ(onset, 1u) << t.name;  // the synthetic steps start at the second sample
+    EXPECT_EQ(onset, 1u) << t.name;              // the synthetic steps start at the second sample
     const std::size_t first = t.size() - n_cut;  // the first sample kept
     EXPECT_GE(t.t_s[first], t.t_s[onset] + 0.1) << t.name;
     EXPECT_LT(t.t_s[first - 1], t.t_s[onset] + 0.1) << t.name;
@@ -137,7 +144,7 @@ TEST(SysIdFit, SkippingTheStepOnsetsStillRecoversTheSyntheticGains) {
   o.cross_validate = false;
   const SysIdFitReport r = identify_sysid(log, o);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
-  const double want[6] = {truth.left.kA_Vs2pm, truth.left.kV_Vspm, truth.left.kS_V,
+  const double want[6] = {truth.left.kA_Vs2pm,  truth.left.kV_Vspm,  truth.left.kS_V,
                           truth.right.kA_Vs2pm, truth.right.kV_Vspm, truth.right.kS_V};
   for (int i = 0; i < 6; ++i)  // within 1 % here
     EXPECT_NEAR(r.fit.parameters[i].value, want[i], 0.02 * want[i]) << r.fit.parameters[i].name;
@@ -204,9 +211,9 @@ TEST(SysIdFit, TrackWidthOfASyntheticSpin) {
 
 std::string real(const std::string& file) { return std::string(HUYGENS_SOURCE_DIR) + "/../shared/data/real/" + file; }
 
-#define REAL_LOG_OR_SKIP(path)                                                                        \
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "real SysId logs not found at " << (path) \
-                                                   << " (../shared/data/real is not in this checkout)"
+#define REAL_LOG_OR_SKIP(path)        \
+  if (!std::filesystem::exists(path)) \
+  GTEST_SKIP() << "real SysId logs not found at " << (path) << " (../shared/data/real is not in this checkout)"
 
 TEST(SysIdReal, Frc5409LinearAgreesWithSysIdOnKvAndBeatsItsGainsOnHeldOutSteps) {
   const std::string path = real("frc5409-2022-tank/sysid_data20220224-162846.json");
@@ -217,7 +224,7 @@ TEST(SysIdReal, Frc5409LinearAgreesWithSysIdOnKvAndBeatsItsGainsOnHeldOutSteps) 
   SysIdFitOptions o;
   o.reference = synthetic_truth();
   o.reference->left = o.reference->right = {0.61192, 5.041, 0.31042};  // SysId's GUI (README of the folder)
-  o.held_out_tests = {2, 3};  // the step tests
+  o.held_out_tests = {2, 3};                                           // the step tests
   const SysIdFitReport r = identify_sysid(log, o);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   for (int side = 0; side < 2; ++side) {

@@ -19,9 +19,9 @@ using testing::TwoPartPlant;
 
 std::string real(const std::string& file) { return std::string(HUYGENS_SOURCE_DIR) + "/../shared/data/real/" + file; }
 
-#define REAL_LOG_OR_SKIP(path)                                                                        \
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "real SysId logs not found at " << (path) \
-                                                   << " (../shared/data/real is not in this checkout)"
+#define REAL_LOG_OR_SKIP(path)        \
+  if (!std::filesystem::exists(path)) \
+  GTEST_SKIP() << "real SysId logs not found at " << (path) << " (../shared/data/real is not in this checkout)"
 
 struct Published {
   const char* file;
@@ -61,7 +61,8 @@ TEST(SysIdPipelineReal, LaterStepSamplesWantALargerKaOn5409) {
   SysIdPipelineOptions early, late, delayed;
   early.window_s = {0.0, 0.25}, late.window_s = {0.25, 0.5}, delayed.delay_s = 0.05;
   const double base = sysid_pipeline(log).kA_Vs2pm;
-  const SysIdPipelineResult e = sysid_pipeline(log, early), l = sysid_pipeline(log, late), d = sysid_pipeline(log, delayed);
+  const SysIdPipelineResult e = sysid_pipeline(log, early), l = sysid_pipeline(log, late),
+                            d = sysid_pipeline(log, delayed);
   ASSERT_TRUE(e.status.ok() && l.status.ok() && d.status.ok());
   EXPECT_NEAR(e.kA_Vs2pm, 0.262, 0.002);  // docs/real_logs.md's table
   EXPECT_NEAR(l.kA_Vs2pm, 1.85, 0.01);

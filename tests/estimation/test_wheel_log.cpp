@@ -25,7 +25,8 @@ void expect_rejected(const std::string& text, const std::string& where, WheelLog
 
 TEST(WheelLog, MatchesColumnsByNameInAnyOrder) {
   WheelLog log;
-  ASSERT_TRUE(parse("tau_right,t,extra,phi_right,tau_left,phi_left\n1,0,9,0.5,2,0.25\n3,0.01,9,0.6,4,0.3\n", &log).ok());
+  ASSERT_TRUE(
+      parse("tau_right,t,extra,phi_right,tau_left,phi_left\n1,0,9,0.5,2,0.25\n3,0.01,9,0.6,4,0.3\n", &log).ok());
   EXPECT_EQ(log.size(), 2u);
   EXPECT_DOUBLE_EQ(log.tau_right_Nm[1], 3.0);
   EXPECT_DOUBLE_EQ(log.phi_left_rad[1], 0.3);
@@ -55,13 +56,13 @@ TEST(WheelLog, RejectsEveryBadLogNamingRowAndColumn) {
   expect_rejected("phi_left,phi_right,tau_left,tau_right\n0,0,0,0\n", "log.csv:1:t:");
   expect_rejected("t,phi_left,tau_left,tau_right\n0,0,0,0\n", "log.csv:1:phi_right:");
   expect_rejected("t,phi_left,phi_right\n0,0,0\n", "log.csv:1:tau_left:");
-  expect_rejected(h + "0,0,0,0,0\n0.01,0,0,0,0\n0.01,0,0,0,0\n", "log.csv:4:t:");        // repeated
-  expect_rejected(h + "0,0,0,0,0\n0.02,0,0,0,0\n0.01,0,0,0,0\n", "log.csv:4:t:");        // goes back
-  expect_rejected(h + "0,0,0,0,0\n0.01,0,nan,0,0\n", "log.csv:3:phi_right:");            // NaN
-  expect_rejected(h + "0,0,0,0,0\n0.01,0,0,0,inf\n", "log.csv:3:tau_right:");            // infinite
+  expect_rejected(h + "0,0,0,0,0\n0.01,0,0,0,0\n0.01,0,0,0,0\n", "log.csv:4:t:");  // repeated
+  expect_rejected(h + "0,0,0,0,0\n0.02,0,0,0,0\n0.01,0,0,0,0\n", "log.csv:4:t:");  // goes back
+  expect_rejected(h + "0,0,0,0,0\n0.01,0,nan,0,0\n", "log.csv:3:phi_right:");      // NaN
+  expect_rejected(h + "0,0,0,0,0\n0.01,0,0,0,inf\n", "log.csv:3:tau_right:");      // infinite
   WheelLogReadOptions need;
   need.min_rows = 6;
-  expect_rejected(h + "0,0,0,0,0\n0.01,0,0,0,0\n", "log.csv:3:t:", need);               // fewer rows than parameters
+  expect_rejected(h + "0,0,0,0,0\n0.01,0,0,0,0\n", "log.csv:3:t:", need);  // fewer rows than parameters
 }
 
 TEST(WheelLog, CsvRoundTripKeepsEveryBit) {

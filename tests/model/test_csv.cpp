@@ -32,9 +32,15 @@ void expect_error(const std::string& text, const std::string& where, const std::
 }
 
 TEST(Csv, DoublesRoundTripBitExact) {
-  std::vector<double> values = {0.0, -0.0, 0.1, 1.0 / 3.0, -2.5e-300,
-                                std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::max(),
-                                std::numeric_limits<double>::lowest(), std::numeric_limits<double>::infinity(),
+  std::vector<double> values = {0.0,
+                                -0.0,
+                                0.1,
+                                1.0 / 3.0,
+                                -2.5e-300,
+                                std::numeric_limits<double>::denorm_min(),
+                                std::numeric_limits<double>::max(),
+                                std::numeric_limits<double>::lowest(),
+                                std::numeric_limits<double>::infinity(),
                                 -std::numeric_limits<double>::infinity()};
   std::mt19937_64 rng(42);
   while (values.size() < 3000) {

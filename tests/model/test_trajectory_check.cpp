@@ -25,8 +25,8 @@ std::vector<std::string> violated_names(const CheckReport& report) {
 
 TEST(TrajectoryCheck, CorrectTrajectoriesPassOnRegularAndIrregularSampling) {
   const std::pair<const char*, testing::TimedMotion> motions[] = {{"line", testing::line_motion(kLimits)},
-                                                                   {"arc", testing::arc_motion()},
-                                                                   {"turn", testing::turn_in_place_motion(kLimits)}};
+                                                                  {"arc", testing::arc_motion()},
+                                                                  {"turn", testing::turn_in_place_motion(kLimits)}};
   for (const auto& [name, motion] : motions) {
     std::vector<std::vector<double>> grids{testing::regular_times(motion.duration_s, 0.01),
                                            testing::regular_times(motion.duration_s, 0.1)};
@@ -104,8 +104,8 @@ TEST(TrajectoryCheck, EdgeCases) {
   EXPECT_FALSE(check_trajectory(one, kLimits, negative).ok);
   CheckOptions exact;  // zero tolerances: an exactly representable motion still passes
   exact.consistency_abs_m = exact.consistency_abs_rad = exact.curvature_abs_radps = exact.roundoff_rel = 0.0;
-  EXPECT_TRUE(check_trajectory(sample_motion(testing::turn_in_place_motion(kLimits), {0.0, 0.25, 0.5}), kLimits,
-                               exact).ok);
+  EXPECT_TRUE(
+      check_trajectory(sample_motion(testing::turn_in_place_motion(kLimits), {0.0, 0.25, 0.5}), kLimits, exact).ok);
   Trajectory wheels = one;
   wheels.phi_left_rad = {0.0, 1.0};
   wheels.phi_right_rad = {0.0, 1.0};

@@ -16,7 +16,7 @@ namespace huygens {
 namespace {
 
 const Limits kLimits{1.0, 0.5, 1.0, 2.0};  // v_max, a_max, omega_max, alpha_max
-constexpr std::size_t kRow = 150;         // the row each test spoils (t = 1.5 s)
+constexpr std::size_t kRow = 150;          // the row each test spoils (t = 1.5 s)
 
 Trajectory sampled(const testing::TimedMotion& motion, double dt_s) {
   return testing::sample_motion(motion, testing::regular_times(motion.duration_s, dt_s));

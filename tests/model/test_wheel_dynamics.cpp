@@ -43,7 +43,8 @@ TEST(WheelDynamics, CoulombSignExactAndSmoothed) {
   EXPECT_NEAR(coulomb_sign(0.02, 0.02), std::tanh(1.0), 1e-15);
 }
 
-// H w' + b w + c = tau (w > 0): w(t) = w_inf + (w0 - w_inf) e^{-b t / H}, phi(t) = w_inf t + (w0 - w_inf) H/b (1 - e^{-bt/H}).
+// H w' + b w + c = tau (w > 0): w(t) = w_inf + (w0 - w_inf) e^{-b t / H}, phi(t) = w_inf t + (w0 - w_inf) H/b (1 -
+// e^{-bt/H}).
 TEST(Plant, WheelsMatchTheAnalyticResponseOnJitteredTimestampsAtFourthOrder) {
   RobotDynamics d;
   d.wheels = synchronization_wheels();
@@ -97,7 +98,8 @@ TEST(Plant, UnicycleFrictionMappingDoesTheSameVirtualWork) {
   const double w[2] = {1.3, 2.1}, tau[2] = {0.0, 0.0};
   double dw[2];
   plant_accelerations(d, w, tau, 0.0, dw);
-  const double power = (u.m11_kgm2 * dw[1] + u.m12_kgm2 * dw[0]) * w[1] + (u.m12_kgm2 * dw[1] + u.m11_kgm2 * dw[0]) * w[0];
+  const double power =
+      (u.m11_kgm2 * dw[1] + u.m12_kgm2 * dw[0]) * w[1] + (u.m12_kgm2 * dw[1] + u.m11_kgm2 * dw[0]) * w[0];
   const double v = 0.5 * u.wheel_radius_m * (w[0] + w[1]);
   const double om = u.wheel_radius_m * (w[1] - w[0]) / (2.0 * u.half_track_m);
   const double body = (0.05 + 0.01 * v) * v + (0.25 + 0.3 * om) * om;

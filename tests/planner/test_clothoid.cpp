@@ -71,7 +71,7 @@ TEST(ClothoidDisplacement, RandomPiecesInEveryRegimeMatchQuadrature) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int i = 0; i < 4000; ++i) {
-    const double s = std::pow(10.0, 1.5 * u(rng));            // 0.03 .. 30 m
+    const double s = std::pow(10.0, 1.5 * u(rng));                // 0.03 .. 30 m
     const double kappa0 = std::pow(10.0, 2.0 * u(rng)) * u(rng);  // |kappa0| up to 100
     const double sigma = (i % 4 == 0) ? 0.0 : std::pow(10.0, 4.0 * u(rng) - 2.0) * u(rng) / (s * s);
     const cld ref = quadrature(kappa0, sigma, s);

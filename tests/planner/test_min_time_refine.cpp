@@ -69,8 +69,10 @@ std::vector<SegmentSpec> corridor_path() { return {line(3.0), arc(0.5, M_PI / 2)
 
 /// x(tau) + i y(tau) by composite 6-node Gauss-Legendre with 400 panels in long double (an independent reference).
 void reference_displacement(const UnicycleInterval& in, double tau, long double* dx, long double* dy) {
-  static const long double xg[3] = {0.2386191860831969086305017L, 0.6612093864662645136613996L, 0.9324695142031520278123016L};
-  static const long double wg[3] = {0.4679139345726910473898703L, 0.3607615730481386075698335L, 0.1713244923791703450402961L};
+  static const long double xg[3] = {0.2386191860831969086305017L, 0.6612093864662645136613996L,
+                                    0.9324695142031520278123016L};
+  static const long double wg[3] = {0.4679139345726910473898703L, 0.3607615730481386075698335L,
+                                    0.1713244923791703450402961L};
   const int panels = 400;
   const long double l = static_cast<long double>(tau) / panels;
   long double sx = 0, sy = 0;
@@ -127,26 +129,26 @@ TEST(MinTimeNlp, DerivativesMatchFiniteDifferences) {
   RefineClearance with_l = corridor_map();
   with_l.map.polygons.push_back({{{0.0, 2.0}, {1.0, 2.0}, {1.0, 2.3}, {0.3, 2.3}, {0.3, 3.0}, {0.0, 3.0}}});
   for (const RefineClearance& c : {corridor_map(), with_l}) {
-  SCOPED_TRACE(std::to_string(c.map.polygons.size()) + " polygons");
-  const Trajectory warm = warm_start(corridor_path(), kLimits);
-  RefineOptions o;
-  o.intervals = 12;
-  o.obstacle_reach_m = 5.0;  // every obstacle and wall on every interval
-  Status status;
-  const auto problem = min_time_problem(warm, kLimits, o, c, &status);
-  ASSERT_TRUE(problem) << status.message;
-  std::mt19937_64 rng(7);
-  std::normal_distribution<double> n01(0.0, 1.0);
-  for (int trial = 0; trial < 3; ++trial) {
-    std::vector<double> x = problem->start();
-    for (double& xi : x) xi += 0.05 * n01(rng);  // off the warm start, so no term is trivially zero
-    std::vector<double> lambda(problem->constraint_count());
-    for (double& l : lambda) l = n01(rng);
-    const solvers::DerivativeCheck d = solvers::check_derivatives(*problem, x, 1.0, lambda);
-    EXPECT_LT(d.gradient_error, 1e-8);
-    EXPECT_LT(d.jacobian_error, 1e-6) << "row " << d.worst_jacobian_row << " col " << d.worst_jacobian_col;
-    EXPECT_LT(d.hessian_error, 1e-5);
-  }
+    SCOPED_TRACE(std::to_string(c.map.polygons.size()) + " polygons");
+    const Trajectory warm = warm_start(corridor_path(), kLimits);
+    RefineOptions o;
+    o.intervals = 12;
+    o.obstacle_reach_m = 5.0;  // every obstacle and wall on every interval
+    Status status;
+    const auto problem = min_time_problem(warm, kLimits, o, c, &status);
+    ASSERT_TRUE(problem) << status.message;
+    std::mt19937_64 rng(7);
+    std::normal_distribution<double> n01(0.0, 1.0);
+    for (int trial = 0; trial < 3; ++trial) {
+      std::vector<double> x = problem->start();
+      for (double& xi : x) xi += 0.05 * n01(rng);  // off the warm start, so no term is trivially zero
+      std::vector<double> lambda(problem->constraint_count());
+      for (double& l : lambda) l = n01(rng);
+      const solvers::DerivativeCheck d = solvers::check_derivatives(*problem, x, 1.0, lambda);
+      EXPECT_LT(d.gradient_error, 1e-8);
+      EXPECT_LT(d.jacobian_error, 1e-6) << "row " << d.worst_jacobian_row << " col " << d.worst_jacobian_col;
+      EXPECT_LT(d.hessian_error, 1e-5);
+    }
   }
 }
 
@@ -212,7 +214,8 @@ TEST(RefineMinTime, SubIntervalsWasteLessClearance) {
     EXPECT_EQ(r.clearance_subpoints, o.clearance_subpoints);
     EXPECT_TRUE(r.fallback_reason.empty()) << r.fallback_reason;
     double least = std::numeric_limits<double>::infinity();
-    for (const TrajectorySample& s : r.trajectory.samples) least = std::min(least, nearest_distance(c.map, {s.x_m, s.y_m}).distance_m);
+    for (const TrajectorySample& s : r.trajectory.samples)
+      least = std::min(least, nearest_distance(c.map, {s.x_m, s.y_m}).distance_m);
     ASSERT_GE(least, required);
     excess[i] = least - required;
     duration[i] = r.duration_s;

@@ -69,12 +69,12 @@ TEST(RefineMinTimeMaps, SameInputsGiveTheSameTrajectory) {
   ASSERT_EQ(a.trajectory.samples.size(), b.trajectory.samples.size());
   for (std::size_t i = 0; i < a.trajectory.samples.size(); ++i) {
     const TrajectorySample &p = a.trajectory.samples[i], &q = b.trajectory.samples[i];
-    ASSERT_TRUE(p.t_s == q.t_s && p.x_m == q.x_m && p.y_m == q.y_m && p.theta_rad == q.theta_rad && p.v_mps == q.v_mps &&
-                p.omega_radps == q.omega_radps && p.a_mps2 == q.a_mps2 && p.alpha_radps2 == q.alpha_radps2)
+    ASSERT_TRUE(p.t_s == q.t_s && p.x_m == q.x_m && p.y_m == q.y_m && p.theta_rad == q.theta_rad &&
+                p.v_mps == q.v_mps && p.omega_radps == q.omega_radps && p.a_mps2 == q.a_mps2 &&
+                p.alpha_radps2 == q.alpha_radps2)
         << "row " << i;
   }
 }
 
 }  // namespace
 }  // namespace huygens
-

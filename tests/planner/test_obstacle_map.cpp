@@ -77,9 +77,11 @@ TEST(ObstacleMap, GradientsMatchFiniteDifferencesAndDistanceIsOneLipschitz) {
       const MapDistance d = obstacle_distance(map, i, p);
       const double h = 1e-7;
       const double gx = (obstacle_distance(map, i, {p.x_m + h, p.y_m}).distance_m -
-                         obstacle_distance(map, i, {p.x_m - h, p.y_m}).distance_m) / (2 * h);
+                         obstacle_distance(map, i, {p.x_m - h, p.y_m}).distance_m) /
+                        (2 * h);
       const double gy = (obstacle_distance(map, i, {p.x_m, p.y_m + h}).distance_m -
-                         obstacle_distance(map, i, {p.x_m, p.y_m - h}).distance_m) / (2 * h);
+                         obstacle_distance(map, i, {p.x_m, p.y_m - h}).distance_m) /
+                        (2 * h);
       // Skip the measure-zero set where the nearest feature switches (medial axis), detected by a non-unit FD slope.
       if (std::abs(std::hypot(gx, gy) - 1.0) > 1e-5) continue;
       EXPECT_NEAR(d.gradient.x_m, gx, 1e-5);
@@ -120,13 +122,13 @@ TEST(ObstacleMap, CurveClearanceIsCertifiedBetweenSamples) {
   auto line = [](double s) { return Point2{1.0 + s, 4.5}; };
   // Seed step 1 m: samples at x = 1, 2, 3, 4 hit the closest point; use an offset seed so they miss it.
   const double true_min = 0.5;
-  const ClearanceCheck pass = check_curve_clearance(map, [&](double s) { return line(s + 0.37); }, 0, 4, 1.0,
-                                                    true_min - 1e-3, 1.0, 1e-6);
+  const ClearanceCheck pass = check_curve_clearance(
+      map, [&](double s) { return line(s + 0.37); }, 0, 4, 1.0, true_min - 1e-3, 1.0, 1e-6);
   EXPECT_TRUE(pass.ok);
   EXPECT_LE(pass.certified_lower_m, true_min + 1e-12);
   EXPECT_GE(pass.certified_lower_m, true_min - 1e-3);
-  const ClearanceCheck fail = check_curve_clearance(map, [&](double s) { return line(s + 0.37); }, 0, 4, 1.0,
-                                                    true_min + 1e-3, 1.0, 1e-6);
+  const ClearanceCheck fail = check_curve_clearance(
+      map, [&](double s) { return line(s + 0.37); }, 0, 4, 1.0, true_min + 1e-3, 1.0, 1e-6);
   EXPECT_FALSE(fail.ok);
   EXPECT_LT(fail.min_distance_m, true_min + 1e-3);  // it found a point that is too close
   EXPECT_GE(fail.min_distance_m, true_min - 1e-12);

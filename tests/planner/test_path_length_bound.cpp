@@ -107,7 +107,8 @@ double polygon_reference(const std::vector<CircleObstacle>& discs, const Point2&
   for (const CircleObstacle& d : discs) {
     const double R = d.radius_m / std::cos(M_PI / K) * (1.0 + 1e-9);
     for (int k = 0; k < K; ++k) {
-      const Point2 q{d.x_m + R * std::cos(2.0 * M_PI * (k + 0.5) / K), d.y_m + R * std::sin(2.0 * M_PI * (k + 0.5) / K)};
+      const Point2 q{d.x_m + R * std::cos(2.0 * M_PI * (k + 0.5) / K),
+                     d.y_m + R * std::sin(2.0 * M_PI * (k + 0.5) / K)};
       if (!inside(q)) p.push_back(q);
     }
   }
@@ -149,7 +150,8 @@ DiscField random_disc_field(std::mt19937_64& rng, int trial) {
   const int n = 1 + static_cast<int>(rng() % 12);
   for (int i = 0; i < n; ++i) {
     CircleObstacle d{-3.0 + 6.0 * u(rng), -3.0 + 6.0 * u(rng), 0.2 + 1.5 * u(rng)};
-    if (trial % 3 == 0 && i > 0 && u(rng) < 0.3) d = {m.circles[0].x_m + 0.3 * u(rng), m.circles[0].y_m + 0.3 * u(rng), 0.05 + 0.2 * u(rng)};
+    if (trial % 3 == 0 && i > 0 && u(rng) < 0.3)
+      d = {m.circles[0].x_m + 0.3 * u(rng), m.circles[0].y_m + 0.3 * u(rng), 0.05 + 0.2 * u(rng)};
     m.circles.push_back(d);
   }
   auto pick = [&]() {

@@ -38,7 +38,8 @@ void expect_profile_within_limits(const ProfileResult& p, const Limits& l, int p
     ASSERT_GE(st.v_mps, 0.0);
     ASSERT_LE(std::abs(st.a_mps2), l.a_max_mps2 * r) << "case " << c << " t " << st.t_s;
     ASSERT_LE(std::abs(st.omega_radps), l.omega_max_radps * r) << "case " << c << " t " << st.t_s;
-    ASSERT_LE(std::abs(st.alpha_radps2), l.alpha_max_radps2 * r) << "case " << c << " t " << st.t_s << " arc " << st.arc;
+    ASSERT_LE(std::abs(st.alpha_radps2), l.alpha_max_radps2 * r)
+        << "case " << c << " t " << st.t_s << " arc " << st.arc;
   };
   for (std::size_t i = 0; i < p.arcs.size(); ++i) {
     const double d = p.arcs[i].t1_s - p.arcs[i].t0_s;
@@ -63,8 +64,10 @@ TEST(SpeedProfileProperty, RandomPathsLieBetweenRelaxedAndConservativeGrids) {
     ASSERT_TRUE(p.status.ok()) << "case " << c << ": " << p.status.message;
     fill_grid(b.path, lim, 100000, g);
     const double lower = relaxed_time(g, lim), upper = conservative_time(g, lim);
-    ASSERT_LE(lower, p.duration_s * (1 + kSumRoundoff)) << "case " << c << " lower " << lower << " exact " << p.duration_s;
-    ASSERT_GE(upper, p.duration_s * (1 - kSumRoundoff)) << "case " << c << " upper " << upper << " exact " << p.duration_s;
+    ASSERT_LE(lower, p.duration_s * (1 + kSumRoundoff))
+        << "case " << c << " lower " << lower << " exact " << p.duration_s;
+    ASSERT_GE(upper, p.duration_s * (1 - kSumRoundoff))
+        << "case " << c << " upper " << upper << " exact " << p.duration_s;
     ASSERT_LT(upper - lower, 0.01 * p.duration_s) << "case " << c;  // both are close at 10^5 points
     expect_profile_within_limits(p, lim, 8, c);
     const Trajectory t = sample_trajectory(b.path, p, {0.05});

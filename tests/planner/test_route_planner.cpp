@@ -133,7 +133,8 @@ TEST(RoutePlanner, EndpointsOutsideOrInCollisionSayWhy) {
   c.goal = {2.5, 3.1, 0};  // 0.1 m from the circle, 0.2 needed
   r = plan(c, fast_options(1));
   EXPECT_EQ(r.status.code, StatusCode::kNoSolution);
-  EXPECT_NE(r.status.message.find("goal (2.5, 3.1) is in collision: 0.1 m from map.obstacles[0] (circle)"), std::string::npos)
+  EXPECT_NE(r.status.message.find("goal (2.5, 3.1) is in collision: 0.1 m from map.obstacles[0] (circle)"),
+            std::string::npos)
       << r.status.message;
   c.goal = {4, 4, 0};
   c.start = {0.1, 1, 0};  // 0.1 m from the wall
@@ -178,7 +179,7 @@ TEST(RoutePlanner, RrtStarShortensTheRouteWithMoreIterations) {
   ASSERT_TRUE(many.status.ok()) << many.status.message;
   EXPECT_LE(many.stats.raw_length_m, few.stats.raw_length_m);
   EXPECT_LE(many.stats.simplified_length_m, many.stats.raw_length_m + 1e-12);  // the shortcut never lengthens
-  EXPECT_LE(many.stats.route_length_m, many.stats.simplified_length_m);       // nor does step 2b
+  EXPECT_LE(many.stats.route_length_m, many.stats.simplified_length_m);        // nor does step 2b
 }
 
 /// Smallest distance from the polyline's segments to the map's circles, minus their radii, exact.
@@ -200,7 +201,8 @@ double dense_polyline_clearance(const ObstacleMap& map, const std::vector<Point2
     const int n = std::max(1, static_cast<int>(std::ceil(std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) / kDenseStepM)));
     for (int i = 0; i <= n; ++i) {
       const double t = static_cast<double>(i) / n;
-      best = std::min(best, testing::independent_clearance(map, {a.x_m + t * (b.x_m - a.x_m), a.y_m + t * (b.y_m - a.y_m)}));
+      best = std::min(best,
+                      testing::independent_clearance(map, {a.x_m + t * (b.x_m - a.x_m), a.y_m + t * (b.y_m - a.y_m)}));
     }
   }
   return best;
@@ -211,7 +213,8 @@ double search_threshold(const ObstacleMap& map, const Pose2& start, const Pose2&
                         const RoutePlannerOptions& o) {
   const double required = footprint + map.clearance_m;
   const double slack = std::min(testing::independent_clearance(map, {start.x_m, start.y_m}),
-                                testing::independent_clearance(map, {goal.x_m, goal.y_m})) - required;
+                                testing::independent_clearance(map, {goal.x_m, goal.y_m})) -
+                       required;
   return required + std::clamp(slack, 0.0, o.planning_margin_m);
 }
 

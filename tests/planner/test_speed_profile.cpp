@@ -14,8 +14,8 @@ namespace {
 constexpr double kRel = 1e-9;  // closed-form cases match to this (relative)
 const Limits kPaper{0.2, 0.2, M_PI / 4, M_PI / 4};
 
-ProfileResult profile_of(const std::vector<SegmentSpec>& segs, const Limits& lim, TransitionMode mode = TransitionMode::kStop,
-                         ProfileOptions opt = {}) {
+ProfileResult profile_of(const std::vector<SegmentSpec>& segs, const Limits& lim,
+                         TransitionMode mode = TransitionMode::kStop, ProfileOptions opt = {}) {
   PathSpec spec;
   spec.segments = segs;
   spec.transitions = mode;

@@ -8,7 +8,9 @@
 namespace huygens::solvers {
 namespace {
 
-double rosenbrock(const std::vector<double>& x) { return 100 * std::pow(x[1] - x[0] * x[0], 2) + std::pow(1 - x[0], 2); }
+double rosenbrock(const std::vector<double>& x) {
+  return 100 * std::pow(x[1] - x[0] * x[0], 2) + std::pow(1 - x[0], 2);
+}
 
 TEST(BoundedMinimize, FindsTheRosenbrockMinimumWithEitherAlgorithm) {
   for (const char* algorithm : {"sbplx", "bobyqa"}) {

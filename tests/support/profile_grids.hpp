@@ -126,7 +126,12 @@ inline double relaxed_time(const Grid& g, const Limits& l) {
 struct Lines {  // constraints c_p p + c_q q <= d for one interval
   double cp[8], cq[8], d[8];
   int n = 0;
-  void add(double a, double b, double c) { cp[n] = a; cq[n] = b; d[n] = c; ++n; }
+  void add(double a, double b, double c) {
+    cp[n] = a;
+    cq[n] = b;
+    d[n] = c;
+    ++n;
+  }
 };
 
 inline Lines interval_lines(const Grid& g, std::size_t i, const Limits& l) {
@@ -135,8 +140,8 @@ inline Lines interval_lines(const Grid& g, std::size_t i, const Limits& l) {
   L.add(-1.0, 1.0, 2 * l.a_max_mps2 * h);
   L.add(1.0, -1.0, 2 * l.a_max_mps2 * h);
   for (double sg : {1.0, -1.0}) {
-    L.add(sg * (s - ka / (2 * h)), sg * ka / (2 * h), al);   // alpha at the start
-    L.add(sg * (-kb / (2 * h)), sg * (s + kb / (2 * h)), al); // alpha at the end
+    L.add(sg * (s - ka / (2 * h)), sg * ka / (2 * h), al);     // alpha at the start
+    L.add(sg * (-kb / (2 * h)), sg * (s + kb / (2 * h)), al);  // alpha at the end
   }
   return L;
 }
@@ -151,13 +156,18 @@ inline double max_reachable_q(const Lines& L, double p, double q_max) {
 /// The largest p <= p_max from which some q in [0, q_max] satisfies every constraint of L: q eliminated by
 /// pairing each lower bound on q with each upper bound (Fourier-Motzkin). Negative when no p >= 0 does.
 inline double max_controllable_p(const Lines& L, double q_max, double p_max) {
-  struct Bound { double c0, c1; };  // c0 + c1 p
+  struct Bound {
+    double c0, c1;
+  };  // c0 + c1 p
   Bound lo[9] = {{0.0, 0.0}}, up[9] = {{q_max, 0.0}};
   int nlo = 1, nup = 1;
   for (int j = 0; j < L.n; ++j) {
-    if (L.cq[j] > 0) up[nup++] = {L.d[j] / L.cq[j], -L.cp[j] / L.cq[j]};
-    else if (L.cq[j] < 0) lo[nlo++] = {L.d[j] / L.cq[j], -L.cp[j] / L.cq[j]};
-    else if (L.cp[j] > 0) p_max = std::min(p_max, L.d[j] / L.cp[j]);
+    if (L.cq[j] > 0)
+      up[nup++] = {L.d[j] / L.cq[j], -L.cp[j] / L.cq[j]};
+    else if (L.cq[j] < 0)
+      lo[nlo++] = {L.d[j] / L.cq[j], -L.cp[j] / L.cq[j]};
+    else if (L.cp[j] > 0)
+      p_max = std::min(p_max, L.d[j] / L.cp[j]);
   }
   for (int a = 0; a < nlo; ++a)
     for (int b = 0; b < nup; ++b) {

@@ -68,7 +68,8 @@ inline PolygonObstacle rotated_box(double cx, double cy, double hx, double hy, d
 }
 
 /// A free pose in the x-range [x_lo, x_hi] of the box (rejection sampling; the box centre when none is found).
-inline Pose2 random_free_pose(std::mt19937_64& rng, const ObstacleMap& map, double required_m, double x_lo, double x_hi) {
+inline Pose2 random_free_pose(std::mt19937_64& rng, const ObstacleMap& map, double required_m, double x_lo,
+                              double x_hi) {
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   for (int attempt = 0; attempt < 10000; ++attempt) {
     const Point2 p{x_lo + (x_hi - x_lo) * u01(rng), map.y_min_m + (map.y_max_m - map.y_min_m) * u01(rng)};
@@ -105,8 +106,10 @@ inline RandomMapCase random_map(std::uint64_t seed) {
 inline RandomMapCase blocked_map(std::uint64_t seed) {
   RandomMapCase c = random_map(seed);
   const double x = 0.5 * c.map.x_max_m;
-  c.map.polygons.push_back({{{x - 0.1, c.map.y_min_m - 1.0}, {x + 0.1, c.map.y_min_m - 1.0},
-                             {x + 0.1, c.map.y_max_m + 1.0}, {x - 0.1, c.map.y_max_m + 1.0}}});
+  c.map.polygons.push_back({{{x - 0.1, c.map.y_min_m - 1.0},
+                             {x + 0.1, c.map.y_min_m - 1.0},
+                             {x + 0.1, c.map.y_max_m + 1.0},
+                             {x - 0.1, c.map.y_max_m + 1.0}}});
   return c;
 }
 

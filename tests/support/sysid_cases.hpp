@@ -103,7 +103,8 @@ inline SysIdLog synthetic_talonfx_log(const TwoPartPlant& plant) {
           v1 = v2 = 0.0;
           continue;
         }
-        const double target = std::abs(Va) > plant.kS_V ? std::copysign((std::abs(Va) - plant.kS_V) / plant.kV_Vspm, Va) : 0.0;
+        const double target =
+            std::abs(Va) > plant.kS_V ? std::copysign((std::abs(Va) - plant.kS_V) / plant.kV_Vspm, Va) : 0.0;
         v1 += h * (plant.fast_share * target - v1) / plant.tau_fast_s;
         v2 += h * ((1.0 - plant.fast_share) * target - v2) / plant.tau_slow_s;
         p += h * (v1 + v2);
@@ -116,7 +117,7 @@ inline SysIdLog synthetic_talonfx_log(const TwoPartPlant& plant) {
 inline VoltageDynamics synthetic_truth() {
   VoltageDynamics v;
   v.wheel_radius_m = 0.0762;
-  v.left = {0.65, 2.5, 0.30};   // kS, kV, kA: a 2022 FRC drivetrain (frc7028's gains)
+  v.left = {0.65, 2.5, 0.30};  // kS, kV, kA: a 2022 FRC drivetrain (frc7028's gains)
   v.right = {0.70, 2.6, 0.25};
   return v;
 }

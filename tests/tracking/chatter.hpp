@@ -11,11 +11,12 @@
 namespace huygens::testing {
 
 struct ChatterCount {
-  int alternations = 0;           ///< "+,-,+" / "-,+,-" triples whose last sample is at or after from_t_s
-  double first_t_s = NAN;         ///< time of the first one (NaN when none)
+  int alternations = 0;    ///< "+,-,+" / "-,+,-" triples whose last sample is at or after from_t_s
+  double first_t_s = NAN;  ///< time of the first one (NaN when none)
 };
 
-inline ChatterCount count_chatter(const std::vector<TrackingSample>& samples, double from_t_s, double significant_radps) {
+inline ChatterCount count_chatter(const std::vector<TrackingSample>& samples, double from_t_s,
+                                  double significant_radps) {
   ChatterCount out;
   for (std::size_t k = 3; k < samples.size(); ++k) {
     if (samples[k].t_s < from_t_s) continue;

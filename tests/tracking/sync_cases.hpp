@@ -74,7 +74,8 @@ inline std::shared_ptr<PlannedMotion> composite_motion() {
                          seg(SegmentType::kLine, 1.0, 0, 0, 0)});
 }
 
-/// A path the coefficients (11) cannot take: line 0.5 m, turn in place +90 deg, line 0.5 m, clockwise arc r = 0.12 m by 90 deg
+/// A path the coefficients (11) cannot take: line 0.5 m, turn in place +90 deg, line 0.5 m, clockwise arc r = 0.12 m by
+/// 90 deg
 /// (|kappa| R = 1.21 with the paper's R = 0.145 m: the inner wheel turns backwards), line 0.3 m, turn -45 deg,
 /// CCW arc r = 0.145 m (|kappa| R = 1: the left wheel stands still) by 60 deg, line 0.5 m.
 inline std::shared_ptr<PlannedMotion> tight_motion() {

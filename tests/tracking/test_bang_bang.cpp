@@ -6,10 +6,10 @@
 #include <cstdio>
 #include <random>
 
+#include "chatter.hpp"
 #include "huygens/planner/path_builder.hpp"
 #include "huygens/tracking/bang_bang.hpp"
 #include "huygens/tracking/simulator.hpp"
-#include "chatter.hpp"
 #include "support/random_paths.hpp"
 
 namespace huygens {
@@ -54,7 +54,8 @@ TEST(SampledBangBang, ReachesZeroNearTheContinuousOptimumWithoutOvershootOrChatt
         if (last_acc != 0.0 && (acc > 0) != (last_acc > 0)) ++sign_changes;
         last_acc = acc;
       }
-      if (settled < 0 && std::abs(run.e[k]) < 1e-9 * std::abs(e0) && std::abs(run.r[k]) < 1e-9) settled = static_cast<int>(k);
+      if (settled < 0 && std::abs(run.e[k]) < 1e-9 * std::abs(e0) && std::abs(run.r[k]) < 1e-9)
+        settled = static_cast<int>(k);
     }
     EXPECT_LE(sign_changes, 1) << "e0 " << e0;  // accelerate, then brake: one switch, as in continuous time
     ASSERT_GE(settled, 0) << "e0 " << e0;
@@ -89,8 +90,10 @@ TEST(LandingCurve, BoundsTenWithThePapersNumbers) {
 double land(const SimulationResult& r) {
   double landed = NAN;
   for (const TrackingSample& s : r.samples) {
-    if (std::abs(s.errors.e_y_m) >= 1e-3) landed = NAN;
-    else if (std::isnan(landed)) landed = s.t_s;
+    if (std::abs(s.errors.e_y_m) >= 1e-3)
+      landed = NAN;
+    else if (std::isnan(landed))
+      landed = s.t_s;
   }
   return landed;
 }
@@ -182,8 +185,10 @@ TEST(BandedPose, FollowsTheMotionWithinTheBandAndTheMeasurementOutsideIt) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> jitter(-3e-4, 3e-4);
   for (int k = 0; k < 200; ++k) {
-    if (k > 0) truth = {truth.x_m + 0.1 / 0.5 * (std::sin(truth.theta_rad + 0.5 * T) - std::sin(truth.theta_rad)),
-                        truth.y_m - 0.1 / 0.5 * (std::cos(truth.theta_rad + 0.5 * T) - std::cos(truth.theta_rad)), truth.theta_rad + 0.5 * T};
+    if (k > 0)
+      truth = {truth.x_m + 0.1 / 0.5 * (std::sin(truth.theta_rad + 0.5 * T) - std::sin(truth.theta_rad)),
+               truth.y_m - 0.1 / 0.5 * (std::cos(truth.theta_rad + 0.5 * T) - std::cos(truth.theta_rad)),
+               truth.theta_rad + 0.5 * T};
     // (The first reading is exact: odometry starts from the true pose.)
     const double dx = k > 0 ? jitter(rng) / 6 : 0.0, dth = k > 0 ? jitter(rng) : 0.0;
     const Pose2& e = est.update({truth.x_m + dx, truth.y_m, truth.theta_rad + dth}, tw, T, band, pband);
@@ -252,14 +257,17 @@ ChatterCampaign chatter_campaign(int counts_per_rev) {
       continue;
     }
     out.latest_landing_s = std::max(out.latest_landing_s, landed);
-    const int n = testing::count_chatter(r.samples, landed, 0.01 * limits.alpha_max_radps2 * opt.sample_time_s).alternations;
+    const int n =
+        testing::count_chatter(r.samples, landed, 0.01 * limits.alpha_max_radps2 * opt.sample_time_s).alternations;
     out.alternations += n;
     out.worst_run = std::max(out.worst_run, n);
     out.runs_with_any += n > 0;
   }
-  std::printf("%d counts/rev: %d alternations after landing in all (worst run %d, %d runs with any); %d of %d runs never "
-              "land, the latest lands at %.2f s\n",
-              counts_per_rev, out.alternations, out.worst_run, out.runs_with_any, out.never_landed, out.runs, out.latest_landing_s);
+  std::printf(
+      "%d counts/rev: %d alternations after landing in all (worst run %d, %d runs with any); %d of %d runs never "
+      "land, the latest lands at %.2f s\n",
+      counts_per_rev, out.alternations, out.worst_run, out.runs_with_any, out.never_landed, out.runs,
+      out.latest_landing_s);
   return out;
 }
 

@@ -15,8 +15,8 @@
 namespace huygens {
 namespace {
 
-constexpr double kConsensusTol = 1e-3;     // |s_i - s_j - (d_i - d_j)| at the end [units of s]
-constexpr double kPositionTol_m = 1e-2;    // robot-target distance at the end
+constexpr double kConsensusTol = 1e-3;   // |s_i - s_j - (d_i - d_j)| at the end [units of s]
+constexpr double kPositionTol_m = 1e-2;  // robot-target distance at the end
 constexpr double kThetaTol = 1e-3;
 
 /// n robots on parallel lines 4 m apart, each starting at rest at its target (s0 random in [-5, 5]).
@@ -98,7 +98,7 @@ TEST(Fleet, LeaderThetaRecoveredUnderPersistentExcitation) {
     o.edges = random_connected_edges(n, n, 5 + c);
     o.leader.theta = std::uniform_real_distribution<double>(1.0, 4.0)(rng);
     o.leader.w0 = 0.0;
-    o.leader.w_amplitude = 1.0;       // w = sin t: persistently exciting (16)
+    o.leader.w_amplitude = 1.0;  // w = sin t: persistently exciting (16)
     o.leader.w_frequency_radps = 1.0;
     o.leader.followers_know_theta = false;
     o.leader.theta_hat0 = 0.0;
@@ -241,8 +241,8 @@ TEST(Fleet, NoiseAndFrictionKeepTheFormation) {
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   EXPECT_LT(worst_pair_error(o, r), kConsensusTol);
   for (const FleetRobotMetrics& m : r.robots) {
-    EXPECT_LT(m.rms_position_error_m, 0.2);  // bounded (UUB), well below the noise's std 0.45 m
-    EXPECT_GT(m.rms_position_error_m, 1e-3); // and not zero: the noise does reach the robots
+    EXPECT_LT(m.rms_position_error_m, 0.2);   // bounded (UUB), well below the noise's std 0.45 m
+    EXPECT_GT(m.rms_position_error_m, 1e-3);  // and not zero: the noise does reach the robots
   }
   expect_within_limits(o, r, "noise");
 }

@@ -90,7 +90,8 @@ TEST(Synchronization, AngleCouplingScalesEquation11AndIsDefinedEverywhere) {
     }
     const BodyMotion ma = motion->at(t - h), mc = motion->at(t + h);
     if (ma.turning_in_place != mc.turning_in_place || ma.dkappa_ds_per_m2 != mc.dkappa_ds_per_m2) continue;
-    const WheelReference a = wheel_reference(ma, g, CouplingForm::kAngle), c = wheel_reference(mc, g, CouplingForm::kAngle);
+    const WheelReference a = wheel_reference(ma, g, CouplingForm::kAngle),
+                         c = wheel_reference(mc, g, CouplingForm::kAngle);
     for (int i = 0; i < 2; ++i) {
       EXPECT_NEAR((c.c[i] - a.c[i]) / (2 * h), b.dc[i], 1e-5) << t;
       EXPECT_NEAR((c.dc[i] - a.dc[i]) / (2 * h), b.ddc[i], 1e-3) << t;
@@ -123,7 +124,7 @@ TEST(Synchronization, TurnsInPlaceAndTightArcsWithTheAngleForm) {
   }
   EXPECT_LT(eps_smooth, 1e-4);
   EXPECT_LE(eps_at_jumps, 2.0 * e_max);  // |c| |e|_2 <= sqrt(2) sqrt(2) max |e_i|
-  EXPECT_GT(eps_at_jumps, eps_smooth);  // the jumps are where the largest |eps| comes from
+  EXPECT_GT(eps_at_jumps, eps_smooth);   // the jumps are where the largest |eps| comes from
   SynchronizationOptions eq11 = testing::paper_gains();
   eq11.coupling = CouplingForm::kCurvature;
   const WheelSimResult refused = simulate_synchronization(*motion, testing::paper_robot(), eq11, testing::paper_sim());
@@ -154,14 +155,14 @@ TEST(Synchronization, ObserverConvergesOnAKnownTorque) {
 }
 
 TEST(Synchronization, PaperCircleFigure3) {
-  const WheelSimResult r =
-      simulate_synchronization(*testing::paper_circle(), testing::paper_robot(), testing::paper_gains(), testing::paper_sim());
+  const WheelSimResult r = simulate_synchronization(*testing::paper_circle(), testing::paper_robot(),
+                                                    testing::paper_gains(), testing::paper_sim());
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   EXPECT_NEAR(r.metrics.eps0_rad, 0.0787, 2e-4);
   EXPECT_LT(r.metrics.max_abs_e_after_2s_rad, kSettled);
-  EXPECT_LT(r.metrics.e_settle_s, 1.0);    // Fig. 3: within about one second
+  EXPECT_LT(r.metrics.e_settle_s, 1.0);  // Fig. 3: within about one second
   EXPECT_LT(r.metrics.eps_settle_s, 0.05);
-  EXPECT_LT(r.metrics.max_velocity_error_after_1s_radps, 1e-3);   // observer
+  EXPECT_LT(r.metrics.max_velocity_error_after_1s_radps, 1e-3);  // observer
   EXPECT_LT(r.metrics.max_velocity_error_after_1s_radps, 0.1 * r.metrics.max_velocity_error_radps);
   EXPECT_GT(r.metrics.peak_torque_Nm, 1000.0);  // order K_d beta eps(0): reported, not clipped
 }
@@ -185,7 +186,7 @@ TEST(Synchronization, BetaFormsOnBothTurnDirectionsAndStraight) {
     } else if (dir > 0) {
       EXPECT_EQ(x.status.code, StatusCode::kNotConverged);
     } else {
-      EXPECT_GT(x.metrics.max_abs_e_after_2s_rad, 1.0);   // the uncorrected common offset
+      EXPECT_GT(x.metrics.max_abs_e_after_2s_rad, 1.0);  // the uncorrected common offset
       EXPECT_LT(x.metrics.max_abs_eps_after_1s_rad, 1e-4);
     }
   }
@@ -223,7 +224,9 @@ TEST(Synchronization, RobustToMismatchFrictionAndQuantisation) {
   const DiffDriveGeometry g = testing::paper_robot();
   for (double scale : {0.9, 1.1})
     EXPECT_LT(simulate_synchronization(*ref, g, testing::paper_gains(500, scale), testing::paper_sim())
-                  .metrics.max_abs_e_after_2s_rad, kSettled) << scale;
+                  .metrics.max_abs_e_after_2s_rad,
+              kSettled)
+        << scale;
   WheelSimOptions o = testing::paper_sim();
   o.plant = synchronization_wheels();
   EXPECT_LT(simulate_synchronization(*ref, g, testing::paper_gains(), o).metrics.max_abs_e_after_2s_rad, kSettled);

@@ -18,8 +18,9 @@ void write_csv(const std::string& name, const WheelSimResult& r, int every, doub
   if (!dir) return;
   FILE* f = std::fopen((std::string(dir) + "/" + name).c_str(), "w");
   ASSERT_NE(f, nullptr);
-  std::fprintf(f, "t,e_left,e_right,epsilon,tau_left,tau_right,omega_err_left,omega_err_right,x,y,theta,x_ref,y_ref,"
-                  "theta_ref,cross_track,heading_err\n");
+  std::fprintf(f,
+               "t,e_left,e_right,epsilon,tau_left,tau_right,omega_err_left,omega_err_right,x,y,theta,x_ref,y_ref,"
+               "theta_ref,cross_track,heading_err\n");
   for (std::size_t k = 0; k < r.samples.size(); ++k) {
     const WheelSimSample& s = r.samples[k];
     if (s.t_s > t_max) break;
@@ -35,13 +36,13 @@ void write_csv(const std::string& name, const WheelSimResult& r, int every, doub
 
 void print(const char* label, const WheelSimResult& r) {
   const WheelSimMetrics& m = r.metrics;
-  std::printf("%-34s %s eps0 %.5f peak_tau %.1f e_settle %.3f eps_settle %.3f max|e|>2s %.2e max|eps| %.3e "
-              "max|eps|>1s %.2e dw %.2e dw>1s %.2e ct_max %.2e ct_rms %.2e head_max %.2e final(ex %.2e ey %.2e eth %.2e)\n",
-              label, r.status.ok() ? "ok" : r.status.message.c_str(), m.eps0_rad, m.peak_torque_Nm, m.e_settle_s,
-              m.eps_settle_s, m.max_abs_e_after_2s_rad, m.max_abs_eps_rad, m.max_abs_eps_after_1s_rad,
-              m.max_velocity_error_radps, m.max_velocity_error_after_1s_radps, m.max_cross_track_m,
-              m.rms_cross_track_m, m.max_heading_rad, m.final_errors.e_x_m, m.final_errors.e_y_m,
-              m.final_errors.e_theta_rad);
+  std::printf(
+      "%-34s %s eps0 %.5f peak_tau %.1f e_settle %.3f eps_settle %.3f max|e|>2s %.2e max|eps| %.3e "
+      "max|eps|>1s %.2e dw %.2e dw>1s %.2e ct_max %.2e ct_rms %.2e head_max %.2e final(ex %.2e ey %.2e eth %.2e)\n",
+      label, r.status.ok() ? "ok" : r.status.message.c_str(), m.eps0_rad, m.peak_torque_Nm, m.e_settle_s,
+      m.eps_settle_s, m.max_abs_e_after_2s_rad, m.max_abs_eps_rad, m.max_abs_eps_after_1s_rad,
+      m.max_velocity_error_radps, m.max_velocity_error_after_1s_radps, m.max_cross_track_m, m.rms_cross_track_m,
+      m.max_heading_rad, m.final_errors.e_x_m, m.final_errors.e_y_m, m.final_errors.e_theta_rad);
 }
 
 // Remark 3: c_i are computed from the desired curvature kappa_d(t); the robot's actual curvature is
@@ -53,15 +54,16 @@ void print_remark3(const char* label, const WheelSimResult& r, double R, double 
     const double w1 = s.omega_true_radps[0], w2 = s.omega_true_radps[1];
     if (s.t_s < t0 || 0.5 * rw * (w1 + w2) < 0.05) continue;
     const double ka = (w2 - w1) / (R * (w1 + w2)), kd = s.kappa_ref_per_m;
-    const double ca[2] = {1.0 / (1.0 - ka * R), -1.0 / (1.0 + ka * R)}, cd[2] = {1.0 / (1.0 - kd * R), -1.0 / (1.0 + kd * R)};
+    const double ca[2] = {1.0 / (1.0 - ka * R), -1.0 / (1.0 + ka * R)},
+                 cd[2] = {1.0 / (1.0 - kd * R), -1.0 / (1.0 + kd * R)};
     dk = std::fmax(dk, std::abs(ka - kd));
     dc = std::fmax(dc, std::fmax(std::abs(ca[0] - cd[0]), std::abs(ca[1] - cd[1])));
     const double ea = ca[0] * s.e_rad[0] + ca[1] * s.e_rad[1];
     deps = std::fmax(deps, std::abs(ea - s.eps_rad));
     eps = std::fmax(eps, std::abs(s.eps_rad));
   }
-  std::printf("remark 3 %-26s max|ka-kd| %.3e 1/m  max|dc| %.3e  max|eps_a-eps_d| %.3e rad (max|eps_d| %.3e)\n", label, dk,
-              dc, deps, eps);
+  std::printf("remark 3 %-26s max|ka-kd| %.3e 1/m  max|dc| %.3e  max|eps_a-eps_d| %.3e rad (max|eps_d| %.3e)\n", label,
+              dk, dc, deps, eps);
 }
 
 TEST(SynchronizationRepro, Figure3AndComparisons) {
@@ -82,7 +84,8 @@ TEST(SynchronizationRepro, Figure3AndComparisons) {
   extraction.beta_form = BetaForm::kExtraction;
   for (const auto* m : {cw.get(), ccw.get(), line.get()}) {
     const char* name = m == cw.get() ? "cw" : m == ccw.get() ? "ccw" : "straight";
-    print((std::string("coupling-weighted ") + name).c_str(), simulate_synchronization(*m, robot, testing::paper_gains(), sim));
+    print((std::string("coupling-weighted ") + name).c_str(),
+          simulate_synchronization(*m, robot, testing::paper_gains(), sim));
     print((std::string("extraction ") + name).c_str(), simulate_synchronization(*m, robot, extraction, sim));
   }
 
@@ -96,18 +99,21 @@ TEST(SynchronizationRepro, Figure3AndComparisons) {
   fr0.plant = synchronization_wheels();
   for (double beta : {500.0, 0.0}) {
     const std::string b = beta > 0 ? " beta 500" : " beta 0";
-    print(("circle, e0=0, friction," + b).c_str(), simulate_synchronization(*cw, robot, testing::paper_gains(beta), fr0));
+    print(("circle, e0=0, friction," + b).c_str(),
+          simulate_synchronization(*cw, robot, testing::paper_gains(beta), fr0));
     const WheelSimResult c = simulate_synchronization(*composite, robot, testing::paper_gains(beta), fr0);
     print(("composite, e0=0, friction," + b).c_str(), c);
     print_remark3(("composite friction" + b).c_str(), c, 0.145, 0.04, 0.5);
-    write_csv(beta > 0 ? "synchronization_composite_friction.csv" : "synchronization_composite_friction_beta0.csv", c, 100, 1e9);
+    write_csv(beta > 0 ? "synchronization_composite_friction.csv" : "synchronization_composite_friction_beta0.csv", c,
+              100, 1e9);
   }
   print_remark3("composite e0=(0.2,0.1)", comp, 0.145, 0.04, 0.5);
   print_remark3("circle e0=(0.2,0.1)", fig3, 0.145, 0.04, 0.5);
 
   // Robustness on the paper's circle.
   for (double scale : {0.9, 1.1})
-    print(scale < 1 ? "H model -10%" : "H model +10%", simulate_synchronization(*cw, robot, testing::paper_gains(500, scale), sim));
+    print(scale < 1 ? "H model -10%" : "H model +10%",
+          simulate_synchronization(*cw, robot, testing::paper_gains(500, scale), sim));
   WheelSimOptions friction = sim;
   friction.plant = synchronization_wheels();
   print("plant friction (unmodelled)", simulate_synchronization(*cw, robot, testing::paper_gains(), friction));
@@ -115,7 +121,8 @@ TEST(SynchronizationRepro, Figure3AndComparisons) {
   for (int counts : {4096, 1024}) {
     WheelSimOptions enc = sim;
     enc.counts_per_rev = counts;
-    print(counts == 4096 ? "encoder 4096" : "encoder 1024", simulate_synchronization(*cw, robot, testing::paper_gains(), enc));
+    print(counts == 4096 ? "encoder 4096" : "encoder 1024",
+          simulate_synchronization(*cw, robot, testing::paper_gains(), enc));
   }
 }
 

@@ -49,8 +49,10 @@ std::string campaign_failure(const SimulationResult& r, const Limits& limits, do
   if (!testing::TrajectoryWithinLimits(truth, limits)) os << "the true motion exceeds a limit; ";
   CheckOptions consistency;
   consistency.check_arc_length = consistency.check_curvature = false;
-  if (!testing::KinematicallyConsistent(truth, limits, consistency)) os << "the true motion is not kinematically consistent; ";
-  if (!(std::abs(r.metrics.final_errors.e_y_m) < final_lateral_bound)) os << "final lateral error " << r.metrics.final_errors.e_y_m << " m; ";
+  if (!testing::KinematicallyConsistent(truth, limits, consistency))
+    os << "the true motion is not kinematically consistent; ";
+  if (!(std::abs(r.metrics.final_errors.e_y_m) < final_lateral_bound))
+    os << "final lateral error " << r.metrics.final_errors.e_y_m << " m; ";
   if (!(r.metrics.final_position_error_m < final_position_bound))
     os << "final distance to the end pose " << r.metrics.final_position_error_m << " m (heading error "
        << r.metrics.final_errors.e_theta_rad << " rad); ";
@@ -79,11 +81,13 @@ void run_random_campaign(const std::string& controller, double final_lateral_bou
     st.worst_final_lateral = std::max(st.worst_final_lateral, std::abs(r.metrics.final_errors.e_y_m));
     st.worst_final_position = std::max(st.worst_final_position, r.metrics.final_position_error_m);
   }
-  std::printf("%s: worst final lateral error %.4g m, worst final position error %.4g m over %d runs (diverged runs excluded); "
-              "%zu failing runs\n",
-              controller.c_str(), st.worst_final_lateral, st.worst_final_position, cases, failures.size());
+  std::printf(
+      "%s: worst final lateral error %.4g m, worst final position error %.4g m over %d runs (diverged runs excluded); "
+      "%zu failing runs\n",
+      controller.c_str(), st.worst_final_lateral, st.worst_final_position, cases, failures.size());
   for (const std::string& f : failures) std::printf("  %s %s\n", controller.c_str(), f.c_str());
-  EXPECT_TRUE(failures.empty()) << controller << ": " << failures.size() << " of " << cases << " runs fail (listed above)";
+  EXPECT_TRUE(failures.empty()) << controller << ": " << failures.size() << " of " << cases
+                                << " runs fail (listed above)";
 }
 
 TEST(TrackingCampaign, LinearTrackerOnRandomPlannedPaths) { run_random_campaign("linear", 0.02, 0.02); }
@@ -114,7 +118,9 @@ TEST(Tracking, ADivergingControllerIsReportedAsSuch) {
   const PlannedReference ref = plan(spec, limits.scaled(0.5));
   struct Unstable final : KinematicController {
     std::string name() const override { return "unstable"; }
-    Twist step(const TrackingContext& c) override { return shape_command({0.2, 5.0 * c.estimate.y_m + 0.3}, c.previous_command, c.limits, c.dt_s); }
+    Twist step(const TrackingContext& c) override {
+      return shape_command({0.2, 5.0 * c.estimate.y_m + 0.3}, c.previous_command, c.limits, c.dt_s);
+    }
   } ctl;
   const SimulationResult r = simulate_tracking(ref, kRobot, limits, ctl);
   EXPECT_EQ(r.status.code, StatusCode::kNotConverged);

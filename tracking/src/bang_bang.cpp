@@ -31,7 +31,8 @@ Facing facing(double dx, double dy, double heading_rad) {
   return f;
 }
 
-void BangBangTracker::choose_park(const TrackingErrors& e, double heading_rad, double target_heading_rad, const Limits& l) {
+void BangBangTracker::choose_park(const TrackingErrors& e, double heading_rad, double target_heading_rad,
+                                  const Limits& l) {
   // Turning toward the target's point costs two turns of up to pi/2 (to face it, then to take the target's
   // heading); at omega_max = 0.31 rad/s (case 207 of the 1000-case campaign) they take 11 s, and the robot had
   // not started to drive when the run ended 5 s after the target stopped, 2.9 cm off. The shallow manoeuvre
@@ -42,8 +43,9 @@ void BangBangTracker::choose_park(const TrackingErrors& e, double heading_rad, d
   // psi = sqrt(|e_y| alpha_max / a_max); steeper where D would exceed park_reach. Both manoeuvres' times are
   // estimated with rest-to-rest bang-bang moves under the limits; the faster is kept until the robot is on the line.
   const double lateral = std::abs(e.e_y_m);
-  const double psi = std::clamp(std::max(std::sqrt(lateral * l.alpha_max_radps2 / l.a_max_mps2), std::atan(lateral / gains_.park_reach_m)),
-                                kMinParkApproachRad, kMaxParkApproachRad);
+  const double psi = std::clamp(
+      std::max(std::sqrt(lateral * l.alpha_max_radps2 / l.a_max_mps2), std::atan(lateral / gains_.park_reach_m)),
+      kMinParkApproachRad, kMaxParkApproachRad);
   const double d = lateral / std::tan(psi);
   const double c = std::cos(target_heading_rad), sn = std::sin(target_heading_rad);
   auto turn_to = [&](double qx) {  // robot -> (qx, e_y) in the target's frame: the least turn to face it
@@ -53,10 +55,11 @@ void BangBangTracker::choose_park(const TrackingErrors& e, double heading_rad, d
   const double turn_ahead = turn_to(d), turn_behind = turn_to(-d);
   // Ties (the robot along the line): the side of the target's point, which leaves the shorter drive back.
   const double side = std::abs(turn_ahead - turn_behind) > kParkTieRad ? (turn_ahead < turn_behind ? 1.0 : -1.0)
-                                                                        : (e.e_x_m >= 0.0 ? 1.0 : -1.0);
+                                                                       : (e.e_x_m >= 0.0 ? 1.0 : -1.0);
   auto turn = [&](double a) { return move_time(a, l.alpha_max_radps2, l.omega_max_radps); };
   auto drive = [&](double x) { return move_time(x, l.a_max_mps2, l.v_max_mps); };
-  const double shallow = turn(std::min(turn_ahead, turn_behind)) + drive(std::hypot(d, lateral)) + turn(psi) + drive(side * d - e.e_x_m);
+  const double shallow =
+      turn(std::min(turn_ahead, turn_behind)) + drive(std::hypot(d, lateral)) + turn(psi) + drive(side * d - e.e_x_m);
   const Facing to_point = facing(c * e.e_x_m - sn * e.e_y_m, sn * e.e_x_m + c * e.e_y_m, heading_rad);
   const double direct = turn(to_point.bearing_rad) + drive(std::hypot(e.e_x_m, e.e_y_m)) +
                         turn(wrap_angle(target_heading_rad - heading_rad - to_point.bearing_rad));
@@ -65,24 +68,33 @@ void BangBangTracker::choose_park(const TrackingErrors& e, double heading_rad, d
   } else {
     park_mode_ = ParkMode::kShallow;
     park_psi_rad_ = psi;
-    park_heading_rad_ = heading_rad + facing(c * side * d - sn * e.e_y_m, sn * side * d + c * e.e_y_m, heading_rad).bearing_rad;
+    park_heading_rad_ =
+        heading_rad + facing(c * side * d - sn * e.e_y_m, sn * side * d + c * e.e_y_m, heading_rad).bearing_rad;
   }
 }
 
 bool BangBangGains::IsValid(std::string* error) const {
   std::ostringstream os;
-  if (!(cx_fraction > 0.0 && cx_fraction <= 1.0)) os << "bang_bang cx_fraction " << cx_fraction << " must be in (0, 1]";
-  else if (!(cx_min_fraction > 0.0 && cx_min_fraction <= cx_fraction)) os << "bang_bang cx_min_fraction " << cx_min_fraction << " must be in (0, cx_fraction]";
-  else if (!(v_floor_mps > 0.0) || !std::isfinite(v_floor_mps)) os << "bang_bang v_floor " << v_floor_mps << " m/s must be positive";
-  else if (!(v_rest_mps >= 0.0) || !std::isfinite(v_rest_mps)) os << "bang_bang v_rest " << v_rest_mps << " m/s must be >= 0";
-  else if (!(landing_layer_m >= 0.0) || !std::isfinite(landing_layer_m)) os << "bang_bang landing_layer " << landing_layer_m << " m must be >= 0";
-  else if (!(settle_samples >= 0.0) || !std::isfinite(settle_samples)) os << "bang_bang settle_samples " << settle_samples << " must be >= 0";
+  if (!(cx_fraction > 0.0 && cx_fraction <= 1.0))
+    os << "bang_bang cx_fraction " << cx_fraction << " must be in (0, 1]";
+  else if (!(cx_min_fraction > 0.0 && cx_min_fraction <= cx_fraction))
+    os << "bang_bang cx_min_fraction " << cx_min_fraction << " must be in (0, cx_fraction]";
+  else if (!(v_floor_mps > 0.0) || !std::isfinite(v_floor_mps))
+    os << "bang_bang v_floor " << v_floor_mps << " m/s must be positive";
+  else if (!(v_rest_mps >= 0.0) || !std::isfinite(v_rest_mps))
+    os << "bang_bang v_rest " << v_rest_mps << " m/s must be >= 0";
+  else if (!(landing_layer_m >= 0.0) || !std::isfinite(landing_layer_m))
+    os << "bang_bang landing_layer " << landing_layer_m << " m must be >= 0";
+  else if (!(settle_samples >= 0.0) || !std::isfinite(settle_samples))
+    os << "bang_bang settle_samples " << settle_samples << " must be >= 0";
   else if (!(park_leave_m > 0.0 && park_enter_m >= park_leave_m && std::isfinite(park_enter_m)))
     os << "bang_bang park_enter " << park_enter_m << " m must be >= park_leave " << park_leave_m << " m > 0";
   else if (!(park_drive_bearing_rad > 0.0 && park_drive_bearing_rad < M_PI / 2))
     os << "bang_bang park_drive_bearing " << park_drive_bearing_rad << " rad must be in (0, pi/2)";
-  else if (!(park_reach_m > 0.0) || !std::isfinite(park_reach_m)) os << "bang_bang park_reach " << park_reach_m << " m must be positive";
-  else return true;
+  else if (!(park_reach_m > 0.0) || !std::isfinite(park_reach_m))
+    os << "bang_bang park_reach " << park_reach_m << " m must be positive";
+  else
+    return true;
   if (error) *error = os.str();
   return false;
 }
@@ -95,7 +107,8 @@ double sampled_bang_bang(double e, double r, double A, double T, double tau) {
   const double E = e - 0.5 * T * r;
   // Near zero the rate is also capped by |E| / tau (a first-order approach over a few samples): the bare
   // law is deadbeat there, and deadbeat corrections alternate the sign of the acceleration every sample.
-  const double mirror = std::min(A * (std::sqrt(T * T + 2.0 * std::abs(E) / A) - T), tau > 0.0 ? std::abs(E) / tau : INFINITY);
+  const double mirror =
+      std::min(A * (std::sqrt(T * T + 2.0 * std::abs(E) / A) - T), tau > 0.0 ? std::abs(E) / tau : INFINITY);
   const double wanted = E >= 0.0 ? mirror : -mirror;
   return std::clamp(wanted, r - A * T, r + A * T);
 }
@@ -113,8 +126,8 @@ LandingCurve landing_curve(double e_y, double cx, double layer_m) {
     const double k = edge.heading_offset_rad / layer_m;
     return {k * y, edge.curvature_per_m * y / layer_m, k};
   }
-  const double x = std::cbrt(y / cx);            // |x_L| of the robot on y = C x^3
-  const double slope = 3.0 * cx * x * x;          // dy/dx there
+  const double x = std::cbrt(y / cx);     // |x_L| of the robot on y = C x^3
+  const double slope = 3.0 * cx * x * x;  // dy/dx there
   const double q = 1.0 + slope * slope;
   // d atan(3 C x^2) / d|e_y| with x = (|e_y|/C)^(1/3): 6 C x dx/dy / q, dx/dy = 1 / (3 C x^2).
   const double dheading = x > 0.0 ? 2.0 / (x * q) : 0.0;
@@ -122,7 +135,7 @@ LandingCurve landing_curve(double e_y, double cx, double layer_m) {
 }
 
 const Pose2& BandedPose::update(const Pose2& measured, const Twist& now, double dt_s, double heading_band_rad,
-                               double position_band_m) {
+                                double position_band_m) {
   if (!started_) {
     pose_ = measured;
   } else {
@@ -139,9 +152,9 @@ const Pose2& BandedPose::update(const Pose2& measured, const Twist& now, double 
       p.y_m += 0.5 * dt_s * w[i] * v * std::sin(th);
     }
     p.theta_rad += 0.5 * dt_s * (twist_.omega_radps + now.omega_radps);
-    pose_.theta_rad = heading_band_rad > 0.0
-                          ? std::clamp(p.theta_rad, measured.theta_rad - heading_band_rad, measured.theta_rad + heading_band_rad)
-                          : measured.theta_rad;
+    pose_.theta_rad = heading_band_rad > 0.0 ? std::clamp(p.theta_rad, measured.theta_rad - heading_band_rad,
+                                                          measured.theta_rad + heading_band_rad)
+                                             : measured.theta_rad;
     const double ex = p.x_m - measured.x_m, ey = p.y_m - measured.y_m, d = std::hypot(ex, ey);
     double keep = 0.0;  // no band: the measurement
     if (position_band_m > 0.0) keep = d > position_band_m ? position_band_m / d : 1.0;
@@ -189,8 +202,10 @@ Twist BangBangTracker::step(const TrackingContext& ctx) {
       // (ParkMode::kShallow, heading fixed on entry), when that is the faster manoeuvre (choose_park).
       const double lateral = std::abs(e.e_y_m);
       const bool off_line = lateral > (park_mode_ != ParkMode::kNone ? gains_.park_leave_m : gains_.park_enter_m);
-      if (!off_line) park_mode_ = ParkMode::kNone;
-      else if (park_mode_ == ParkMode::kNone) choose_park(e, estimate.theta_rad, target.pose.theta_rad, l);
+      if (!off_line)
+        park_mode_ = ParkMode::kNone;
+      else if (park_mode_ == ParkMode::kNone)
+        choose_park(e, estimate.theta_rad, target.pose.theta_rad, l);
       omega_p = domega_p = 0.0;
       if (park_mode_ == ParkMode::kShallow) {
         // Hold the approach heading; once within half the approach angle of it, drive the distance along the
@@ -198,14 +213,18 @@ Twist BangBangTracker::step(const TrackingContext& ctx) {
         const double to_heading = wrap_angle(park_heading_rad_ - estimate.theta_rad);
         const double across = std::sin(estimate.theta_rad - target.pose.theta_rad);
         theta_p = estimate.theta_rad + to_heading;
-        e_long = std::abs(to_heading) < 0.5 * park_psi_rad_ && std::abs(across) > 0.5 * std::sin(park_psi_rad_) ? e.e_y_m / across : 0.0;
+        e_long = std::abs(to_heading) < 0.5 * park_psi_rad_ && std::abs(across) > 0.5 * std::sin(park_psi_rad_)
+                     ? e.e_y_m / across
+                     : 0.0;
       } else {
         // Robot -> the target's point: (e_x, e_y) in the target's frame, rotated into the world frame.
         const double c = std::cos(target.pose.theta_rad), sn = std::sin(target.pose.theta_rad);
         const double ax = c * e.e_x_m - sn * e.e_y_m, ay = sn * e.e_x_m + c * e.e_y_m;
         const Facing f = facing(ax, ay, estimate.theta_rad);
         theta_p = estimate.theta_rad + f.bearing_rad;
-        e_long = std::abs(f.bearing_rad) < gains_.park_drive_bearing_rad ? f.direction * std::hypot(ax, ay) * std::cos(f.bearing_rad) : 0.0;
+        e_long = std::abs(f.bearing_rad) < gains_.park_drive_bearing_rad
+                     ? f.direction * std::hypot(ax, ay) * std::cos(f.bearing_rad)
+                     : 0.0;
       }
     }
   } else {
@@ -238,7 +257,8 @@ Twist BangBangTracker::step(const TrackingContext& ctx) {
   // alpha_t = alpha_max / 2 through a lane change; 415 of 848 commands clipped by the alpha bound, an
   // oscillation that grew until it diverged). The reference is planned under a fraction of the limits, so
   // the margin is normally at least half; the floor only keeps the law defined for a reference at the limits.
-  const double alpha_left = std::max(l.alpha_max_radps2 - std::abs(domega_p) / T, kMinAccelerationLeft * l.alpha_max_radps2);
+  const double alpha_left =
+      std::max(l.alpha_max_radps2 - std::abs(domega_p) / T, kMinAccelerationLeft * l.alpha_max_radps2);
   const double a_left = std::max(l.a_max_mps2 - std::abs(dv_ref) / T, kMinAccelerationLeft * l.a_max_mps2);
   const double omega = omega_p + domega_p + sampled_bang_bang(dtheta, prev.omega_radps - omega_p, alpha_left, T, tau);
   const double v = v_ref + dv_ref + sampled_bang_bang(e_long, prev.v_mps - v_ref, a_left, T, tau);

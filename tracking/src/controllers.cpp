@@ -47,16 +47,17 @@ const GainFields<PurePursuitGains>& pure_pursuit_gain_fields() {
 }
 
 const GainFields<BangBangGains>& bang_bang_gain_fields() {
-  static const GainFields<BangBangGains> fields = {{"cx_fraction", &BangBangGains::cx_fraction, true, 0.02, 1.0},
-                                                   {"cx_min_fraction", &BangBangGains::cx_min_fraction},
-                                                   {"v_floor", &BangBangGains::v_floor_mps},
-                                                   {"v_rest", &BangBangGains::v_rest_mps},
-                                                   {"settle_samples", &BangBangGains::settle_samples, true, 1.0, 10.0},
-                                                   {"landing_layer", &BangBangGains::landing_layer_m, true, 0.0005, 0.05},
-                                                   {"park_enter", &BangBangGains::park_enter_m},
-                                                   {"park_leave", &BangBangGains::park_leave_m},
-                                                   {"park_drive_bearing", &BangBangGains::park_drive_bearing_rad},
-                                                   {"park_reach", &BangBangGains::park_reach_m}};
+  static const GainFields<BangBangGains> fields = {
+      {"cx_fraction", &BangBangGains::cx_fraction, true, 0.02, 1.0},
+      {"cx_min_fraction", &BangBangGains::cx_min_fraction},
+      {"v_floor", &BangBangGains::v_floor_mps},
+      {"v_rest", &BangBangGains::v_rest_mps},
+      {"settle_samples", &BangBangGains::settle_samples, true, 1.0, 10.0},
+      {"landing_layer", &BangBangGains::landing_layer_m, true, 0.0005, 0.05},
+      {"park_enter", &BangBangGains::park_enter_m},
+      {"park_leave", &BangBangGains::park_leave_m},
+      {"park_drive_bearing", &BangBangGains::park_drive_bearing_rad},
+      {"park_reach", &BangBangGains::park_reach_m}};
   return fields;
 }
 

@@ -55,9 +55,10 @@ struct Rms {
 };
 
 /// The recorded sample of one robot at t; `errors` = (e_x, e_y, e_theta) of (4), `psi_d` the unwrapped target heading.
-FleetSample make_sample(double t, const Body& b, const PathGeometry& g, double psi_d, const std::array<double, 3>& errors,
-                        const PathFollowingCommand& cmd, const CoordinationState& x, const CoordinationRates& rates,
-                        double d, const UnicycleDynamics& plant) {
+FleetSample make_sample(double t, const Body& b, const PathGeometry& g, double psi_d,
+                        const std::array<double, 3>& errors, const PathFollowingCommand& cmd,
+                        const CoordinationState& x, const CoordinationRates& rates, double d,
+                        const UnicycleDynamics& plant) {
   FleetSample smp;
   smp.t_s = t;
   smp.truth = {b.x, b.y, b.psi};
@@ -213,8 +214,9 @@ FleetResult simulate_fleet(const FleetOptions& o) {
         why = "robot " + std::to_string(i + 1) + ": a state is not finite at t = " + format_csv_number(t) + " s";
       } else if (dist > o.divergence_position_m && !bad) {
         bad = true;
-        why = "robot " + std::to_string(i + 1) + " is " + std::to_string(dist) + " m from its target at t = " +
-              format_csv_number(t) + " s (bound " + format_csv_number(o.divergence_position_m) + " m)";
+        why = "robot " + std::to_string(i + 1) + " is " + std::to_string(dist) +
+              " m from its target at t = " + format_csv_number(t) + " s (bound " +
+              format_csv_number(o.divergence_position_m) + " m)";
       }
       FleetRobotMetrics& rm = result.robots[i];
       rm.final_position_error_m = dist;
@@ -231,8 +233,8 @@ FleetResult simulate_fleet(const FleetOptions& o) {
       psi_d_prev[i] = first[i] ? geo[i].psi_rad : unwrap_near(geo[i].psi_rad, psi_d_prev[i]);
       first[i] = 0;
       if (o.record_every > 0 && k % o.record_every == 0) {
-        result.samples[i].push_back(
-            make_sample(t, body[i], geo[i], psi_d_prev[i], {ex, ey, eth}, cmd[i], coord[i], rates[i], d[3 * i], o.plant));
+        result.samples[i].push_back(make_sample(t, body[i], geo[i], psi_d_prev[i], {ex, ey, eth}, cmd[i], coord[i],
+                                                rates[i], d[3 * i], o.plant));
       }
     }
     // Coordination errors per edge (true values, not the delayed ones a robot sees).

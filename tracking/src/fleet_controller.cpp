@@ -23,7 +23,8 @@ bool PathFollowingGains::IsValid(std::string* error) const {
       {"k1", k1_per_s}, {"k2", k2_per_m2}, {"k3", k3_per_s}, {"k_wheel", k_wheel_per_s}};
   for (const auto& [name, value] : gains) {
     if (!(value > 0.0) || !std::isfinite(value)) {
-      if (error) *error = std::string("path-following gain ") + name + " " + format_csv_number(value) + " must be positive";
+      if (error)
+        *error = std::string("path-following gain ") + name + " " + format_csv_number(value) + " must be positive";
       return false;
     }
   }

@@ -10,7 +10,8 @@ bool CoordinationGains::IsValid(std::string* error) const {
   const std::pair<const char*, double> gains[] = {{"k_xi", k_xi_per_s}, {"k_cc", k_cc_per_s2}, {"gamma", gamma}};
   for (const auto& [name, value] : gains) {
     if (!(value > 0.0) || !std::isfinite(value)) {
-      if (error) *error = std::string("coordination gain ") + name + " " + format_csv_number(value) + " must be positive";
+      if (error)
+        *error = std::string("coordination gain ") + name + " " + format_csv_number(value) + " must be positive";
       return false;
     }
   }
@@ -86,15 +87,15 @@ CoordinationRates coordination_law(const CoordinationState& x, double t, double 
                                    const LeaderSpeed& speed) {
   CoordinationRates r;
   const double s_tilde = x.s - d[0];
-  r.disagreement = degree * s_tilde - neighbour_s_tilde_sum;                          // (L s~)_i
-  const double v_cc = d[2] + g.k_xi_per_s * d[1] - g.k_cc_per_s2 * r.disagreement;    // (13), our reading
-  r.xi_dot = -g.k_xi_per_s * x.xi + v_cc;                                             // (8)
+  r.disagreement = degree * s_tilde - neighbour_s_tilde_sum;                        // (L s~)_i
+  const double v_cc = d[2] + g.k_xi_per_s * d[1] - g.k_cc_per_s2 * r.disagreement;  // (13), our reading
+  r.xi_dot = -g.k_xi_per_s * x.xi + v_cc;                                           // (8)
   const double w = speed.w(t);
   const bool estimates = !leader && !speed.followers_know_theta;
   const double theta = estimates ? x.theta_hat : speed.theta;
-  r.theta_hat_dot = estimates ? -g.gamma * w * r.disagreement : 0.0;                 // (19)
-  r.v_L_hat = w * theta;                                                              // (17)
-  r.s_dot = x.xi + r.v_L_hat;                                                         // (8), (18)
+  r.theta_hat_dot = estimates ? -g.gamma * w * r.disagreement : 0.0;  // (19)
+  r.v_L_hat = w * theta;                                              // (17)
+  r.s_dot = x.xi + r.v_L_hat;                                         // (8), (18)
   r.s_ddot = r.xi_dot + speed.w_dot(t) * theta + w * r.theta_hat_dot;
   return r;
 }

@@ -14,7 +14,8 @@ Status CommGraph::Make(int n, const std::vector<std::pair<int, int>>& edges, Com
   std::vector<int> degree(n, 0);
   for (const auto& [a, b] : edges) {
     const std::string name = "graph: edge " + std::to_string(a + 1) + "-" + std::to_string(b + 1);
-    if (a < 0 || b < 0 || a >= n || b >= n) return Status::BadInput(name + " names a robot outside 1.." + std::to_string(n));
+    if (a < 0 || b < 0 || a >= n || b >= n)
+      return Status::BadInput(name + " names a robot outside 1.." + std::to_string(n));
     if (a == b) return Status::BadInput(name + " is a self loop");
     const std::pair<int, int> key{std::min(a, b), std::max(a, b)};
     if (!seen.insert(key).second) return Status::BadInput(name + " is repeated");
@@ -30,7 +31,8 @@ Status CommGraph::Make(int n, const std::vector<std::pair<int, int>>& edges, Com
     g.neighbours_[fill[a]++] = b;
     g.neighbours_[fill[b]++] = a;
   }
-  for (int i = 0; i < n; ++i) std::sort(g.neighbours_.begin() + g.offsets_[i], g.neighbours_.begin() + g.offsets_[i + 1]);
+  for (int i = 0; i < n; ++i)
+    std::sort(g.neighbours_.begin() + g.offsets_[i], g.neighbours_.begin() + g.offsets_[i + 1]);
   *out = std::move(g);
   return Status::Ok();
 }

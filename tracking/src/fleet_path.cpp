@@ -46,18 +46,24 @@ PathGeometry composite_geometry(const CompositePath& path, double s) {
 
 const char* to_string(FleetPathType type) {
   switch (type) {
-    case FleetPathType::kComposite: return "composite";
-    case FleetPathType::kLine: return "line";
-    case FleetPathType::kSinusoid: return "sinusoid";
-    case FleetPathType::kTanh: return "tanh";
-    case FleetPathType::kCircle: return "circle";
+    case FleetPathType::kComposite:
+      return "composite";
+    case FleetPathType::kLine:
+      return "line";
+    case FleetPathType::kSinusoid:
+      return "sinusoid";
+    case FleetPathType::kTanh:
+      return "tanh";
+    case FleetPathType::kCircle:
+      return "circle";
   }
   return "";
 }
 
 PathGeometry FleetPath::eval(double s) const {
   switch (type) {
-    case FleetPathType::kComposite: return composite_geometry(composite, s);
+    case FleetPathType::kComposite:
+      return composite_geometry(composite, s);
     case FleetPathType::kLine: {
       const double c = std::cos(theta0_rad), n = std::sin(theta0_rad);
       const double d1[2] = {c, n}, d0[2] = {0.0, 0.0};
@@ -102,7 +108,8 @@ bool FleetPath::IsValid(std::string* error) const {
       if (!(radius_m > 0.0)) return bad("radius " + format_csv_number(radius_m) + " m must be positive");
       if (rate == 0.0) return bad("rate must be nonzero");
       return true;
-    default: return true;  // x' = 1 (or the unit direction): regular for every amplitude and wavenumber
+    default:
+      return true;  // x' = 1 (or the unit direction): regular for every amplitude and wavenumber
   }
 }
 

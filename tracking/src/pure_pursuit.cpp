@@ -13,7 +13,8 @@ constexpr double kAtRest_mps = 1e-9;    // a profile arc ending slower than this
 // Arc length of the next interior stop (an arc of the profile ending at rest) after s, or the path length.
 double next_stop(const ProfileResult& profile, double s, double length) {
   for (const ProfileArc& a : profile.arcs)
-    if (a.kind != ProfileArc::Kind::kTurn && a.v1_mps <= kAtRest_mps && a.s1_m > s + kStopPassed_m) return std::min(a.s1_m, length);
+    if (a.kind != ProfileArc::Kind::kTurn && a.v1_mps <= kAtRest_mps && a.s1_m > s + kStopPassed_m)
+      return std::min(a.s1_m, length);
   return length;
 }
 
@@ -47,11 +48,11 @@ bool nearest(const CompositePath& path, const Pose2& p, double s_prev, double wi
 }  // namespace
 
 bool PurePursuitGains::IsValid(std::string* error) const {
-  const std::pair<const char*, double> all[] = {{"lookahead_time", lookahead_time_s}, {"lookahead_min", lookahead_min_m},
-                                                {"lookahead_max", lookahead_max_m}, {"regulation_radius", regulation_radius_m},
-                                                {"k_progress", k_progress_per_s}, {"rotate_threshold", rotate_threshold_rad},
-                                                {"rotate_release", rotate_release_rad},
-                                                {"k_rotate", k_rotate_per_s}};
+  const std::pair<const char*, double> all[] = {
+      {"lookahead_time", lookahead_time_s},   {"lookahead_min", lookahead_min_m},
+      {"lookahead_max", lookahead_max_m},     {"regulation_radius", regulation_radius_m},
+      {"k_progress", k_progress_per_s},       {"rotate_threshold", rotate_threshold_rad},
+      {"rotate_release", rotate_release_rad}, {"k_rotate", k_rotate_per_s}};
   for (const auto& [name, v] : all) {
     if (!std::isfinite(v) || v < 0.0 || (v == 0.0 && std::string(name) == "lookahead_min")) {
       if (error) {
@@ -101,8 +102,8 @@ Twist PurePursuit::step(const TrackingContext& ctx) {
   // lookahead points sideways and the robot turns on the spot instead of converging.
   const Pose2 near = path.eval(s_near_).pose;
   const double off_path = std::hypot(near.x_m - ctx.estimate.x_m, near.y_m - ctx.estimate.y_m);
-  const double L = std::max(std::clamp(gains_.lookahead_time_s * std::abs(ctx.previous_command.v_mps), gains_.lookahead_min_m,
-                                       gains_.lookahead_max_m),
+  const double L = std::max(std::clamp(gains_.lookahead_time_s * std::abs(ctx.previous_command.v_mps),
+                                       gains_.lookahead_min_m, gains_.lookahead_max_m),
                             2.0 * off_path + gains_.lookahead_min_m);
   PurePursuitInput in;
   in.estimate = ctx.estimate;
@@ -115,8 +116,8 @@ Twist PurePursuit::step(const TrackingContext& ctx) {
     in.lookahead_point = path.eval(s_la).pose;
   } else {  // beyond the end: extend along the last curve's heading so the robot settles on the end point
     const Pose2 end = last_curve_end(path);
-    in.lookahead_point = {end.x_m + (s_la - length) * std::cos(end.theta_rad), end.y_m + (s_la - length) * std::sin(end.theta_rad),
-                          end.theta_rad};
+    in.lookahead_point = {end.x_m + (s_la - length) * std::cos(end.theta_rad),
+                          end.y_m + (s_la - length) * std::sin(end.theta_rad), end.theta_rad};
   }
   const ReferenceState target = ref.at(ctx.t_s);
   in.v_planned_mps = target.v_mps;

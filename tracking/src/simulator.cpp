@@ -18,7 +18,8 @@ struct Drive {  // the drives' true state
 };
 
 // Follows (v_cmd, w_cmd) over dt within the limits: linear ramps, 8-point Gauss-Legendre for the pose.
-void advance(Drive& d, const Twist& cmd, const Limits& l, const DiffDriveGeometry& g, double dt, double* a, double* alpha) {
+void advance(Drive& d, const Twist& cmd, const Limits& l, const DiffDriveGeometry& g, double dt, double* a,
+             double* alpha) {
   *a = std::clamp((cmd.v_mps - d.v) / dt, -l.a_max_mps2, l.a_max_mps2);
   *alpha = std::clamp((cmd.omega_radps - d.omega) / dt, -l.alpha_max_radps2, l.alpha_max_radps2);
   static const double x[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
@@ -49,8 +50,8 @@ void finish_metrics(SimulationResult& r, const PlannedReference& ref, const Simu
 
 }  // namespace
 
-TrackingMetrics tracking_metrics(const std::vector<TrackingSample>& samples, const Pose2& goal, double reference_duration_s,
-                                 const SimulationOptions& o) {
+TrackingMetrics tracking_metrics(const std::vector<TrackingSample>& samples, const Pose2& goal,
+                                 double reference_duration_s, const SimulationOptions& o) {
   TrackingMetrics m;
   double sum = 0.0;
   double settled_since = NAN;
@@ -60,8 +61,10 @@ TrackingMetrics tracking_metrics(const std::vector<TrackingSample>& samples, con
     m.max_lateral_m = std::max(m.max_lateral_m, ey);
     m.max_heading_rad = std::max(m.max_heading_rad, eth);
     const bool ok = ey < o.settle_lateral_m && eth < o.settle_heading_rad;
-    if (!ok) settled_since = NAN;
-    else if (std::isnan(settled_since)) settled_since = s.t_s;
+    if (!ok)
+      settled_since = NAN;
+    else if (std::isnan(settled_since))
+      settled_since = s.t_s;
   }
   m.rms_lateral_m = samples.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(samples.size()));
   m.settling_time_s = settled_since;
@@ -81,16 +84,22 @@ TrackingMetrics tracking_metrics(const std::vector<TrackingSample>& samples, con
   return m;
 }
 
-
 bool SimulationOptions::IsValid(std::string* error) const {
   std::ostringstream os;
-  if (!std::isfinite(sample_time_s) || sample_time_s <= 0.0) os << "sample_time " << sample_time_s << " s must be positive";
-  else if (encoder.counts_per_rev <= 0) os << "counts_per_rev " << encoder.counts_per_rev << " must be positive";
-  else if (!std::isfinite(encoder.noise_std_rad) || encoder.noise_std_rad < 0.0) os << "encoder noise " << encoder.noise_std_rad << " rad must be >= 0";
-  else if (!std::isfinite(start_offset.x_m) || !std::isfinite(start_offset.y_m) || !std::isfinite(start_offset.theta_rad))
-    os << "start_offset (" << start_offset.x_m << ", " << start_offset.y_m << ", " << start_offset.theta_rad << ") must be finite";
-  else if (!std::isfinite(settle_time_s) || settle_time_s < 0.0) os << "settle_time " << settle_time_s << " s must be >= 0";
-  else return true;
+  if (!std::isfinite(sample_time_s) || sample_time_s <= 0.0)
+    os << "sample_time " << sample_time_s << " s must be positive";
+  else if (encoder.counts_per_rev <= 0)
+    os << "counts_per_rev " << encoder.counts_per_rev << " must be positive";
+  else if (!std::isfinite(encoder.noise_std_rad) || encoder.noise_std_rad < 0.0)
+    os << "encoder noise " << encoder.noise_std_rad << " rad must be >= 0";
+  else if (!std::isfinite(start_offset.x_m) || !std::isfinite(start_offset.y_m) ||
+           !std::isfinite(start_offset.theta_rad))
+    os << "start_offset (" << start_offset.x_m << ", " << start_offset.y_m << ", " << start_offset.theta_rad
+       << ") must be finite";
+  else if (!std::isfinite(settle_time_s) || settle_time_s < 0.0)
+    os << "settle_time " << settle_time_s << " s must be >= 0";
+  else
+    return true;
   if (error) *error = os.str();
   return false;
 }
@@ -107,8 +116,8 @@ SimulationResult simulate_tracking(const PlannedReference& ref, const DiffDriveG
   const Pose2 s0 = ref.path().start_pose();
   const double c = std::cos(s0.theta_rad), sn = std::sin(s0.theta_rad);
   Drive d;
-  d.pose = {s0.x_m + c * o.start_offset.x_m - sn * o.start_offset.y_m, s0.y_m + sn * o.start_offset.x_m + c * o.start_offset.y_m,
-            s0.theta_rad + o.start_offset.theta_rad};
+  d.pose = {s0.x_m + c * o.start_offset.x_m - sn * o.start_offset.y_m,
+            s0.y_m + sn * o.start_offset.x_m + c * o.start_offset.y_m, s0.theta_rad + o.start_offset.theta_rad};
   std::mt19937_64 rng(o.encoder.seed);
   std::normal_distribution<double> noise(0.0, o.encoder.noise_std_rad > 0 ? o.encoder.noise_std_rad : 1.0);
   const double count = 2.0 * M_PI / o.encoder.counts_per_rev;
@@ -147,7 +156,8 @@ SimulationResult simulate_tracking(const PlannedReference& ref, const DiffDriveG
       break;
     }
     if (beyond(s.command.v_mps, limits.v_max_mps) || beyond(s.command.omega_radps, limits.omega_max_radps) ||
-        beyond((s.command.v_mps - d.v) / T, limits.a_max_mps2) || beyond((s.command.omega_radps - d.omega) / T, limits.alpha_max_radps2)) {
+        beyond((s.command.v_mps - d.v) / T, limits.a_max_mps2) ||
+        beyond((s.command.omega_radps - d.omega) / T, limits.alpha_max_radps2)) {
       ++r.metrics.clipped_commands;
     }
     Twist applied = {std::clamp(s.command.v_mps, -limits.v_max_mps, limits.v_max_mps),

@@ -73,8 +73,8 @@ SyncCommand SynchronizationController::step(const WheelReference& r, double phi_
   for (int i = 0; i < 2; ++i) {
     out.phi_hat_rad[i] = observer_[i].angle();
     out.omega_hat_radps[i] = observer_[i].velocity();
-    out.e_rad[i] = phi[i] - r.phi[i];                      // (7), measured
-    de[i] = out.omega_hat_radps[i] - r.dphi[i];            // from the observer (Assumption 4)
+    out.e_rad[i] = phi[i] - r.phi[i];            // (7), measured
+    de[i] = out.omega_hat_radps[i] - r.dphi[i];  // from the observer (Assumption 4)
   }
   const double eps = r.c[0] * out.e_rad[0] + r.c[1] * out.e_rad[1];  // (10)
   const double deps = r.dc[0] * out.e_rad[0] + r.dc[1] * out.e_rad[1] + r.c[0] * de[0] + r.c[1] * de[1];
@@ -95,7 +95,7 @@ SyncCommand SynchronizationController::step(const WheelReference& r, double phi_
     const double s = phi[i] - pr, ds = out.omega_hat_radps[i] - dpr;  // (16)
     out.phi_r_rad[i] = pr;
     out.tau_Nm[i] = g[i]->inertia_kgm2 * ddpr + g[i]->viscous_Nms * dpr - g[i]->kd_Nms_per_rad * ds -
-                    g[i]->kp_Nm_per_rad * s;  // (15)
+                    g[i]->kp_Nm_per_rad * s;     // (15)
     observer_[i].update(phi[i], out.tau_Nm[i]);  // (19)-(20), the torque held over the sample
   }
   integral_ += options_.sample_time_s * eps;

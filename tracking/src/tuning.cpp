@@ -51,9 +51,12 @@ CostBreakdown tracking_cost(const TrackingProblem& p, const std::string& control
     const SimulationResult r = simulate_tracking(*p.reference, p.robot, p.limits, *ctl, opt);
     ++c.runs;
     std::string why;
-    if (!r.status.ok()) why = r.status.message;
-    else if (r.metrics.clipped_commands > 0) why = std::to_string(r.metrics.clipped_commands) + " clipped commands";
-    else if (!check_trajectory(r.truth(), p.limits, truth_check_options()).ok) why = "the true motion fails the checker";
+    if (!r.status.ok())
+      why = r.status.message;
+    else if (r.metrics.clipped_commands > 0)
+      why = std::to_string(r.metrics.clipped_commands) + " clipped commands";
+    else if (!check_trajectory(r.truth(), p.limits, truth_check_options()).ok)
+      why = "the true motion fails the checker";
     if (!why.empty()) {
       if (c.rejected++ == 0) c.rejection = why;
       continue;

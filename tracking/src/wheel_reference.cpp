@@ -69,7 +69,7 @@ BodyMotion TimeLawMotion::at(double t) const {
   m.heading_change_rad = p.pose.theta_rad - path_.start_pose().theta_rad;
   m.kappa_per_m = p.kappa_per_m;
   m.dkappa_ds_per_m2 = p.dkappa_ds_per_m2;
-  m.omega_radps = p.kappa_per_m * v;                         // omega = kappa v
+  m.omega_radps = p.kappa_per_m * v;                                // omega = kappa v
   m.alpha_radps2 = p.dkappa_ds_per_m2 * v * v + p.kappa_per_m * a;  // alpha = kappa' v^2 + kappa a
   return m;
 }
@@ -124,9 +124,12 @@ TimeLawResult make_time_law(CompositePath path, std::vector<double> c, double du
 
 const char* coupling_form_name(CouplingForm form) {
   switch (form) {
-    case CouplingForm::kAuto: return "auto";
-    case CouplingForm::kCurvature: return "curvature";
-    case CouplingForm::kAngle: return "angle";
+    case CouplingForm::kAuto:
+      return "auto";
+    case CouplingForm::kCurvature:
+      return "curvature";
+    case CouplingForm::kAngle:
+      return "angle";
   }
   return "?";
 }

@@ -50,24 +50,24 @@ Command add_check_command(CLI::App& app);
 /// `--refine [--refine-intervals N] [--refine-hessian exact|lbfgs] [--refine-time-budget S]` of `plan`
 /// (cli/src/plan_refine.hpp): minimum-time refinement of the planned trajectory with Ipopt.
 struct RefineFlags {
-  bool enabled = false;         ///< --refine
-  int intervals = 100;          ///< transcription intervals N, >= 2
+  bool enabled = false;           ///< --refine
+  int intervals = 100;            ///< transcription intervals N, >= 2
   std::string hessian = "exact";  ///< exact or lbfgs
-  double time_budget_s = 10.0;  ///< Ipopt's CPU time budget [s], > 0
+  double time_budget_s = 10.0;    ///< Ipopt's CPU time budget [s], > 0
 };
 
 /// `huygens plan SCENARIO.yaml -o OUTDIR [--dt S] [--transitions clothoid|stop] [limit flags]
 /// [--v-start X --v-end X] [--no-plot]`: docs/cli.md.
 struct PlanCommandOptions {
-  std::string scenario;              ///< scenario file (docs/scenario.md)
-  std::string out_dir;               ///< created only when the files are about to be written
-  double dt_s = 0.01;                ///< regular row spacing [s], > 0
-  std::string transitions;           ///< "clothoid" or "stop"; empty: the scenario's
-  LimitFlags limit_flags;            ///< override the scenario's limits
-  double v_start_mps = 0.0;          ///< speed at the start [m/s], >= 0
-  double v_end_mps = 0.0;            ///< speed at the end [m/s], >= 0
-  bool plot = true;                  ///< write plan.png and plan.svg
-  RefineFlags refine;                ///< --refine and its settings
+  std::string scenario;      ///< scenario file (docs/scenario.md)
+  std::string out_dir;       ///< created only when the files are about to be written
+  double dt_s = 0.01;        ///< regular row spacing [s], > 0
+  std::string transitions;   ///< "clothoid" or "stop"; empty: the scenario's
+  LimitFlags limit_flags;    ///< override the scenario's limits
+  double v_start_mps = 0.0;  ///< speed at the start [m/s], >= 0
+  double v_end_mps = 0.0;    ///< speed at the end [m/s], >= 0
+  bool plot = true;          ///< write plan.png and plan.svg
+  RefineFlags refine;        ///< --refine and its settings
 };
 
 /// Plans the scenario and writes OUTDIR/{trajectory.csv, summary.json, plan.png, plan.svg}, all or none.
@@ -89,15 +89,15 @@ struct TrackingFlags {
 /// What `track` and `compare` both take: `SCENARIO.yaml -o OUTDIR [--sample-time X] [--counts-per-rev N]
 /// [--no-plot]` (docs/cli.md).
 struct TrackingCommandOptions {
-  std::string scenario;     ///< scenario file (docs/scenario.md)
-  std::string out_dir;      ///< created only when the files are about to be written
+  std::string scenario;  ///< scenario file (docs/scenario.md)
+  std::string out_dir;   ///< created only when the files are about to be written
   TrackingFlags flags;
-  bool plot = true;         ///< write the figure (PNG and SVG)
+  bool plot = true;  ///< write the figure (PNG and SVG)
 };
 
 /// `huygens track ... [--controller linear|pure_pursuit|bang_bang]`.
 struct TrackCommandOptions : TrackingCommandOptions {
-  std::string controller;   ///< empty: the scenario's tracking.controller
+  std::string controller;      ///< empty: the scenario's tracking.controller
   bool paper_figures = false;  ///< also write paper_figures.png/.svg: y(x), x(t), y(t), v(t), omega(t), phi(t)
 };
 
@@ -141,11 +141,11 @@ Command add_tune_command(CLI::App& app);
 
 /// `huygens fleet SCENARIO.yaml -o OUTDIR [--delay S] [--duration S] [--no-plot]`: docs/cli.md, docs/fleet.md.
 struct FleetCommandOptions {
-  std::string scenario;                 ///< scenario file with a `fleet:` block (docs/scenario.md)
-  std::string out_dir;                  ///< created only when the files are about to be written
-  std::optional<double> delay_s;        ///< overrides fleet.communication.delay, >= 0
-  std::optional<double> duration_s;     ///< overrides fleet.duration, > 0
-  bool plot = true;                     ///< write fleet.png and fleet.svg
+  std::string scenario;              ///< scenario file with a `fleet:` block (docs/scenario.md)
+  std::string out_dir;               ///< created only when the files are about to be written
+  std::optional<double> delay_s;     ///< overrides fleet.communication.delay, >= 0
+  std::optional<double> duration_s;  ///< overrides fleet.duration, > 0
+  bool plot = true;                  ///< write fleet.png and fleet.svg
 };
 
 /// Simulates the fleet and writes OUTDIR/{robot_<id>.csv..., coordination.csv, summary.json, fleet.png, fleet.svg},

@@ -21,7 +21,7 @@ struct ExcitationFlags {
 /// `huygens simulate-log ROBOT.yaml -o LOG.csv [excitation flags] [--counts-per-rev N] [--jitter S]
 /// [--torque-noise X] [--ticks]`.
 struct SimulateLogCommandOptions {
-  std::string robot;               ///< robot file with `robot.dynamics` (docs/scenario.md)
+  std::string robot;  ///< robot file with `robot.dynamics` (docs/scenario.md)
   std::string out_csv;
   ExcitationFlags excitation;
   double counts_per_rev = 4096.0;  ///< 0: exact angles
@@ -48,19 +48,20 @@ Command add_excite_command(CLI::App& app);
 /// [--motor-constant K] [--max-iterations N] [--time-budget S] [--no-plot]`.
 struct IdentifyCommandOptions {
   std::string log_csv;
-  std::string robot;               ///< geometry (its dynamics, if any, are not used); optional for a SysId .json log
-  std::string reference;           ///< SysId .json log only: a robot file (model: voltage) simulated beside ours
-  double input_delay_s = 0.0;      ///< SysId .json log only: dead time of the voltages for our model [s]
-  double skip_onset_s = 0.0;       ///< SysId .json log only: the fit leaves out this long after each step [s]
+  std::string robot;           ///< geometry (its dynamics, if any, are not used); optional for a SysId .json log
+  std::string reference;       ///< SysId .json log only: a robot file (model: voltage) simulated beside ours
+  double input_delay_s = 0.0;  ///< SysId .json log only: dead time of the voltages for our model [s]
+  double skip_onset_s = 0.0;   ///< SysId .json log only: the fit leaves out this long after each step [s]
   std::string out_dir;
-  std::string model;  ///< --model; empty: wheels for a CSV log, voltage for a SysId log
-  double counts_per_rev = 0.0;     ///< needed for ticks_* columns; sets the encoder resolution q when > 0
+  std::string model;                     ///< --model; empty: wheels for a CSV log, voltage for a SysId log
+  double counts_per_rev = 0.0;           ///< needed for ticks_* columns; sets the encoder resolution q when > 0
   double motor_constant_Nm_per_A = 0.0;  ///< needed for current_* columns
   int max_iterations = 100;
   double time_budget_s = 30.0;
-  double segment_length_s = 0.0;   ///< multiple-shooting segment length [s]; 0: automatic (identification.md, "Segment length"; a SysId log keeps 1 s)
-  bool plot = true;                ///< write identify.png and identify.svg
-  bool progress = false;           ///< a line on `err` before and after the fit (set when stderr is a terminal)
+  double segment_length_s = 0.0;  ///< multiple-shooting segment length [s]; 0: automatic (identification.md, "Segment
+                                  ///< length"; a SysId log keeps 1 s)
+  bool plot = true;               ///< write identify.png and identify.svg
+  bool progress = false;          ///< a line on `err` before and after the fit (set when stderr is a terminal)
 };
 
 /// Identifies the model and writes OUTDIR/{robot.yaml, report.json, identify.png, identify.svg}. Returns 0, 2 on

@@ -22,8 +22,9 @@ Status write_file_atomic(const std::string& path, const std::string& contents);
 
 /// The files of one command's output directory, written all or none. stage() writes each file in full to
 /// a temporary name in the directory (creating the directory on first use, and the subdirectory of a
-/// name such as "linear/tracking.csv"), commit() renames every one onto its name. Destroyed without a successful commit(), it removes its temporaries, and the directory
-/// and the directories it created while they are empty: a failed command leaves nothing behind.
+/// name such as "linear/tracking.csv"), commit() renames every one onto its name. Destroyed without a successful
+/// commit(), it removes its temporaries, and the directory and the directories it created while they are empty: a
+/// failed command leaves nothing behind.
 class OutputDir {
  public:
   explicit OutputDir(std::string dir) : dir_(std::move(dir)) {}
@@ -54,7 +55,7 @@ class OutputDir {
   bool committed_ = false;
   std::vector<std::string> created_;  ///< directories open() and open_subdirectory() created, deepest first
   std::vector<std::pair<std::string, std::string>> staged_;  ///< (temporary, final) paths
-  std::vector<std::string> superseded_;                       ///< names removed on commit()
+  std::vector<std::string> superseded_;                      ///< names removed on commit()
 };
 
 }  // namespace huygens

@@ -23,14 +23,14 @@ inline constexpr const char* kSynchronizationController = "synchronization";
 
 /// The `tracking:` block (docs/scenario.md): which controller, its gains, and the simulation set-up.
 struct TrackingSettings {
-  std::string controller = "linear";   ///< linear | pure_pursuit | bang_bang | synchronization (track only)
-  ControllerGains gains;                ///< tracking.gains.{linear, pure_pursuit, bang_bang}
+  std::string controller = "linear";  ///< linear | pure_pursuit | bang_bang | synchronization (track only)
+  ControllerGains gains;              ///< tracking.gains.{linear, pure_pursuit, bang_bang}
   /// tracking.gains.synchronization (the model's inertia and viscous fields are set from robot.dynamics when the
   /// run is prepared, not here).
   SynchronizationOptions synchronization;
   double initial_wheel_error_rad[2] = {0.0, 0.0};  ///< tracking.initial_wheel_error {left, right}
-  Limits reference_limits;              ///< the reference is planned under these (default: half of `limits`)
-  SimulationOptions simulation;         ///< sample_time, start_offset, encoder, settle_time
+  Limits reference_limits;                         ///< the reference is planned under these (default: half of `limits`)
+  SimulationOptions simulation;                    ///< sample_time, start_offset, encoder, settle_time
 };
 
 /// Controllers `tracking.controller` (and `--controller`) accept.
@@ -61,18 +61,18 @@ struct TimeLawSpec {
 };
 
 struct Scenario {
-  std::string source;          ///< file the scenario was read from (for messages)
-  RobotSpec robot;             ///< `robot:` block
-  Limits limits;               ///< `limits:` block (hard actuator limits)
-  PathSpec path;               ///< `start:`, `path:` and `transitions:` (no segments when `route` is set)
-  std::optional<RouteScenario> route;  ///< `goal`, `map`, `planner`: exclusive with `path`
-  TrackingSettings tracking;   ///< `tracking:` block
+  std::string source;                   ///< file the scenario was read from (for messages)
+  RobotSpec robot;                      ///< `robot:` block
+  Limits limits;                        ///< `limits:` block (hard actuator limits)
+  PathSpec path;                        ///< `start:`, `path:` and `transitions:` (no segments when `route` is set)
+  std::optional<RouteScenario> route;   ///< `goal`, `map`, `planner`: exclusive with `path`
+  TrackingSettings tracking;            ///< `tracking:` block
   std::optional<TimeLawSpec> time_law;  ///< `reference.time_law`
   std::optional<FleetOptions> fleet;    ///< `fleet:` block (huygens fleet; `path` is then optional)
 };
 
 struct ScenarioResult {
-  Status status;     ///< kBadInput with "FILE:LINE:COL: message" on any schema or value error
+  Status status;  ///< kBadInput with "FILE:LINE:COL: message" on any schema or value error
   Scenario scenario;
 };
 

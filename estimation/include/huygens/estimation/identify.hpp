@@ -43,16 +43,16 @@ struct IdentifyOptions {
   int filter_half_window = 8;              ///< equation-error derivative filter, samples each side
   double angle_noise_rad = 0.0;            ///< residual sigma; 0: q / sqrt(12) from the log (1e-3 rad if unknown)
   int max_iterations = 100;
-  double time_budget_s = 30.0;             ///< Ceres max_solver_time_in_seconds
+  double time_budget_s = 30.0;  ///< Ceres max_solver_time_in_seconds
   double identifiable_rel_std = 0.2;
-  bool output_error = true;                ///< false: the equation-error estimate alone
+  bool output_error = true;                    ///< false: the equation-error estimate alone
   std::optional<RobotDynamics> initial_guess;  ///< skips the equation-error guess when given
 
   bool IsValid(std::string* error) const;
 };
 
 struct ParameterEstimate {
-  std::string name;        ///< e.g. "left.inertia_kgm2", "m12_kgm2"
+  std::string name;  ///< e.g. "left.inertia_kgm2", "m12_kgm2"
   double value = 0.0;
   double std = 0.0;        ///< infinity when not estimated (held); cluster-robust (see step 3 above)
   double std_white = 0.0;  ///< the white-residual std sigma^2 (J^T J)^-1 Ceres gives, for comparison
@@ -80,11 +80,11 @@ struct HeldOutFit {
 };
 
 struct IdentifyReport {
-  Status status;                      ///< kNotConverged: `estimate` holds what the solver returned
+  Status status;  ///< kNotConverged: `estimate` holds what the solver returned
   RobotDynamics estimate;
-  RobotDynamics equation_error;       ///< the initial guess (or the given one)
+  RobotDynamics equation_error;  ///< the initial guess (or the given one)
   std::vector<ParameterEstimate> parameters;
-  double residual_sigma_rad = 0.0;    ///< RMS of the weighted residuals times sigma
+  double residual_sigma_rad = 0.0;  ///< RMS of the weighted residuals times sigma
   HeldOutFit held_out;
   SolverSummary solver;
 };

@@ -12,7 +12,8 @@
 namespace huygens {
 
 /// Pose after wheel increments (dphi_left, dphi_right) [rad] from `pose`.
-Pose2 odometry_update(const Pose2& pose, const DiffDriveGeometry& geometry, double dphi_left_rad, double dphi_right_rad);
+Pose2 odometry_update(const Pose2& pose, const DiffDriveGeometry& geometry, double dphi_left_rad,
+                      double dphi_right_rad);
 
 /// Incremental odometry from absolute wheel angles (e.g. encoder readings converted to radians).
 class Odometry {

@@ -27,8 +27,8 @@ struct ExcitationOptions {
   ExcitationKind kind = ExcitationKind::kMultisine;
   double duration_s = 60.0;
   double rate_hz = 100.0;
-  double amplitude_Nm = 0.6;       ///< A
-  double offset_Nm = 0.0;          ///< constant torque added to both wheels
+  double amplitude_Nm = 0.6;  ///< A
+  double offset_Nm = 0.0;     ///< constant torque added to both wheels
   int num_sines = 8;
   double f_min_hz = 0.05, f_max_hz = 2.0;
   double ramp_amplitude_Nm = 0.3;  ///< A_ramp (multisine only; 0 disables)
@@ -52,12 +52,12 @@ CsvTable excitation_to_csv(const Excitation& excitation);
 
 struct SimulateLogOptions {
   ExcitationOptions excitation;
-  double jitter_s = 1e-3;            ///< timestamps k / rate + U(-jitter, jitter); must stay below half the period
-  double counts_per_rev = 4096.0;    ///< encoder; 0 logs exact angles
-  double torque_noise_Nm = 0.01;     ///< sigma of the logged torque's noise
-  double max_step_s = 1e-3;          ///< RK4 step bound of the truth simulation
+  double jitter_s = 1e-3;          ///< timestamps k / rate + U(-jitter, jitter); must stay below half the period
+  double counts_per_rev = 4096.0;  ///< encoder; 0 logs exact angles
+  double torque_noise_Nm = 0.01;   ///< sigma of the logged torque's noise
+  double max_step_s = 1e-3;        ///< RK4 step bound of the truth simulation
   PlantState initial_state{0.0, 0.0, 0.0, 0.0};
-  std::uint64_t seed = 1;            ///< jitter and noise (the excitation has its own seed)
+  std::uint64_t seed = 1;  ///< jitter and noise (the excitation has its own seed)
 
   bool IsValid(std::string* error) const;
 };

@@ -22,9 +22,9 @@ struct SysIdFitOptions {
   double coulomb_width_mps = 0.02;
   int substeps = 4;
   double segment_length_s = 1.0;
-  bool cross_validate = true;                ///< the leave-one-test-out fits (else `tests` is empty)
+  bool cross_validate = true;                   ///< the leave-one-test-out fits (else `tests` is empty)
   std::vector<int> held_out_tests{0, 1, 2, 3};  ///< which tests (SysIdLog::tests indices) to hold out in turn
-  std::optional<VoltageDynamics> reference;  ///< simulated on every test beside ours (with no input delay)
+  std::optional<VoltageDynamics> reference;     ///< simulated on every test beside ours (with no input delay)
   /// Dead time between the logged voltage and the motor [s], >= 0: our model (fit and simulations) sees the
   /// voltage logged input_delay_s earlier. 0: none, as SysId assumes (docs/real_logs.md, "Dead time").
   double input_delay_s = 0.0;
@@ -44,7 +44,7 @@ struct SysIdFitOptions {
 /// One test simulated with the model fitted without it (held out), our all-test fit and the reference.
 struct SysIdTestSimulation {
   std::string test;
-  std::vector<double> t_s;  ///< from the test's start
+  std::vector<double> t_s;                                                  ///< from the test's start
   std::vector<double> speed_logged_left_mps, speed_logged_right_mps;        ///< the controller's (lagged) estimate
   std::vector<double> speed_positions_left_mps, speed_positions_right_mps;  ///< local cubic fit of the positions
   std::vector<double> speed_held_out_left_mps, speed_held_out_right_mps;    ///< simulated, model without this test
@@ -57,8 +57,8 @@ struct SysIdTestSimulation {
 };
 
 struct SysIdFitReport {
-  Status status;                     ///< of the four-test fit (kNotConverged: estimate is the last iterate)
-  IdentifyReport fit;                ///< four tests; parameters in parameter_names(kVoltage) order
+  Status status;       ///< of the four-test fit (kNotConverged: estimate is the last iterate)
+  IdentifyReport fit;  ///< four tests; parameters in parameter_names(kVoltage) order
   std::optional<TrackWidthEstimate> track_width;  ///< angular logs
   std::vector<SysIdTestSimulation> tests;         ///< one per held_out_tests entry (cross_validate), in its order
   /// Lag of the logged speed behind the speed of the positions [s]: the shift that best aligns them on the

@@ -21,22 +21,22 @@ namespace huygens {
 
 /// One SysId test in SI units.
 struct SysIdTest {
-  std::string name;                           ///< "slow-forward", ...
-  std::vector<double> t_s;                    ///< strictly increasing
+  std::string name;         ///< "slow-forward", ...
+  std::vector<double> t_s;  ///< strictly increasing
   std::vector<double> volts_left_V, volts_right_V;
   std::vector<double> position_left_m, position_right_m;
   std::vector<double> speed_left_mps, speed_right_mps;  ///< as logged (filtered by the motor controller)
-  std::vector<double> heading_rad;            ///< REP-103 (counter-clockwise positive): -theta of the file
+  std::vector<double> heading_rad;                      ///< REP-103 (counter-clockwise positive): -theta of the file
 
   std::size_t size() const { return t_s.size(); }
 };
 
 struct SysIdLog {
-  bool angular = false;                 ///< "Drivetrain (Angular)": spin-in-place tests
-  double units_per_rotation_m = 0.0;    ///< metres per wheel rotation
+  bool angular = false;               ///< "Drivetrain (Angular)": spin-in-place tests
+  double units_per_rotation_m = 0.0;  ///< metres per wheel rotation
   /// The smallest non-zero position step of the slow tests [m]: the encoder's resolution as logged.
   double position_resolution_m = 0.0;
-  std::array<SysIdTest, 4> tests;       ///< slow-forward, slow-backward, fast-forward, fast-backward
+  std::array<SysIdTest, 4> tests;  ///< slow-forward, slow-backward, fast-forward, fast-backward
 
   /// r = unitsPerRotation / (2 pi): the radius the voltage model's wheel angles use [m].
   double wheel_radius_m() const;
@@ -70,14 +70,14 @@ std::size_t step_onset(const SysIdTest& test);
 std::vector<double> delayed_volts(const SysIdTest& test, bool right, double delay_s);
 
 /// Track width from the spin-in-place tests (angular files). Per test, the wheel-distance difference
-/// d = (pR - pR0) - (pL - pL0) against the REP-103 heading change psi = heading - heading0 is a line through the origin,
-/// d = w psi (a spin in place turns each wheel by psi w / 2); its least-squares slope is the test's estimate.
+/// d = (pR - pR0) - (pL - pL0) against the REP-103 heading change psi = heading - heading0 is a line through the
+/// origin, d = w psi (a spin in place turns each wheel by psi w / 2); its least-squares slope is the test's estimate.
 struct TrackWidthEstimate {
   Status status;
-  double track_width_m = 0.0;       ///< mean of the four tests
-  double std_m = 0.0;               ///< their spread / sqrt(4): the mean's standard error
+  double track_width_m = 0.0;  ///< mean of the four tests
+  double std_m = 0.0;          ///< their spread / sqrt(4): the mean's standard error
   std::array<double, 4> per_test_m{};
-  double sysid_formula_m = 0.0;     ///< SysId's (sum |dpL| + sum |dpR|) / sum |dtheta| over the four tests
+  double sysid_formula_m = 0.0;  ///< SysId's (sum |dpL| + sum |dpR|) / sum |dtheta| over the four tests
 };
 TrackWidthEstimate track_width_from_spin(const SysIdLog& log);
 

@@ -54,13 +54,13 @@ struct SysIdPipelineStep {
 };
 
 struct SysIdPipelineResult {
-  Status status;             ///< kBadInput (one line): no step, too few samples, a singular regression
+  Status status;  ///< kBadInput (one line): no step, too few samples, a singular regression
   double kS_V = 0.0, kV_Vspm = 0.0, kA_Vs2pm = 0.0;
-  double r_squared = 0.0;    ///< of the acceleration regression
-  double speed_threshold_mps = 0.0;  ///< step 1
-  double step_duration_s = 0.0;      ///< step 4
+  double r_squared = 0.0;                                    ///< of the acceleration regression
+  double speed_threshold_mps = 0.0;                          ///< step 1
+  double step_duration_s = 0.0;                              ///< step 4
   std::size_t quasistatic_samples = 0, dynamic_samples = 0;  ///< rows in the OLS (both sides)
-  std::vector<SysIdPipelineStep> steps;  ///< fast-forward left, right, fast-backward left, right
+  std::vector<SysIdPipelineStep> steps;                      ///< fast-forward left, right, fast-backward left, right
 };
 
 /// SysId's gains from a linear drivetrain log (the same for both sides), with `options`' variants of its window.

@@ -8,8 +8,8 @@
 // Rejected with one line "FILE:ROW:COLUMN: message" (ROW the 1-based line in the file): a missing column, NaN or
 // infinite value, a repeated or decreasing timestamp, fewer data rows than `min_rows`.
 #include <cstddef>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "huygens/model/csv.hpp"
@@ -33,9 +33,9 @@ struct WheelLog {
 };
 
 struct WheelLogReadOptions {
-  double counts_per_rev = 0.0;          ///< required for ticks_* columns; also sets q for phi_* columns when > 0
-  double motor_constant_Nm_per_A = 0.0; ///< required for current_* columns: tau = k_t i
-  std::size_t min_rows = 2;             ///< e.g. the number of parameters to identify
+  double counts_per_rev = 0.0;           ///< required for ticks_* columns; also sets q for phi_* columns when > 0
+  double motor_constant_Nm_per_A = 0.0;  ///< required for current_* columns: tau = k_t i
+  std::size_t min_rows = 2;              ///< e.g. the number of parameters to identify
 };
 
 /// Builds a log from a parsed table; `source` names the file in messages.

@@ -19,11 +19,11 @@ namespace huygens {
 
 /// The observer's model of the wheel and its gains.
 struct WheelObserverOptions {
-  double inertia_kgm2 = 0.5;   ///< H_i (the controller's model value), > 0
-  double viscous_Nms = 0.0;    ///< C_i >= 0 [N m s/rad] (the paper: 0)
-  double mu1_per_s = 20.0;     ///< mu_i,1 > 0 [1/s]
-  double mu2_per_s2 = 500.0;   ///< mu_i,2 > 0 [1/s^2]
-  double sample_time_s = 1e-3; ///< T > 0
+  double inertia_kgm2 = 0.5;    ///< H_i (the controller's model value), > 0
+  double viscous_Nms = 0.0;     ///< C_i >= 0 [N m s/rad] (the paper: 0)
+  double mu1_per_s = 20.0;      ///< mu_i,1 > 0 [1/s]
+  double mu2_per_s2 = 500.0;    ///< mu_i,2 > 0 [1/s^2]
+  double sample_time_s = 1e-3;  ///< T > 0
 
   bool IsValid(std::string* error) const;
 };

@@ -19,8 +19,8 @@
 namespace huygens {
 
 struct CsvTable {
-  std::vector<std::string> columns;        ///< header names, unique
-  std::vector<std::vector<double>> data;   ///< column-major: data[column][row]; every column has rows() values
+  std::vector<std::string> columns;       ///< header names, unique
+  std::vector<std::vector<double>> data;  ///< column-major: data[column][row]; every column has rows() values
 
   /// Index of the column called `name`, or -1 when there is none.
   int column_index(std::string_view name) const;

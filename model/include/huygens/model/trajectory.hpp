@@ -7,11 +7,11 @@ namespace huygens {
 
 struct TrajectorySample {
   double t_s = 0.0;
-  double s_m = 0.0;            ///< arc length travelled
+  double s_m = 0.0;  ///< arc length travelled
   double x_m = 0.0;
   double y_m = 0.0;
-  double theta_rad = 0.0;      ///< unwrapped
-  double kappa_per_m = 0.0;    ///< path curvature (0 during a turn in place, where it is undefined)
+  double theta_rad = 0.0;    ///< unwrapped
+  double kappa_per_m = 0.0;  ///< path curvature (0 during a turn in place, where it is undefined)
   double v_mps = 0.0;
   double a_mps2 = 0.0;
   double omega_radps = 0.0;

@@ -76,16 +76,16 @@ enum class QuantityKind {
 
 /// The worst row or interval of one quantity. For an interval, row and time_s are those of its start.
 struct QuantityWorst {
-  std::string name;   ///< "v", "a", "omega", "alpha", "dv/dt", "domega/dt", "finite values", "time increasing",
-                      ///< "theta consistency", "x consistency", "y consistency", "s consistency", "kappa consistency"
-  std::string unit;   ///< unit of worst_abs and limit ("" for ratios and counts)
+  std::string name;  ///< "v", "a", "omega", "alpha", "dv/dt", "domega/dt", "finite values", "time increasing",
+                     ///< "theta consistency", "x consistency", "y consistency", "s consistency", "kappa consistency"
+  std::string unit;  ///< unit of worst_abs and limit ("" for ratios and counts)
   QuantityKind kind = QuantityKind::kLimit;
   double worst_abs = 0.0;  ///< |value| or residual; dv/dt and domega/dt as ratios |dv| / (a_max h); for
                            ///< "finite values" the count of non-finite values; for "time increasing" the smallest h
   double limit = 0.0;      ///< the nominal limit (1 for ratios) or, for consistency, the tolerance at that interval
   double ratio = 0.0;      ///< worst_abs over everything it is allowed incl. slack; > 1 (or NaN) is a violation
   double time_s = 0.0;
-  std::size_t row = 0;     ///< sample index + CheckOptions::row_base
+  std::size_t row = 0;  ///< sample index + CheckOptions::row_base
   bool violated = false;
 };
 

@@ -65,10 +65,10 @@ struct UnicycleDynamics {
   double wheel_radius_m = 0.15;  ///< r
   double half_track_m = 0.75;    ///< b: half the distance between the wheels
   double m11_kgm2 = 0.0;
-  double m12_kgm2 = 0.0;          ///< may be negative; M positive definite: m11 > |m12|
-  double coriolis_kgm2 = 0.0;     ///< c = r^2 m_c a / (2 b)
-  double d11_Nms = 0.0;           ///< damping of the right wheel
-  double d22_Nms = 0.0;           ///< damping of the left wheel
+  double m12_kgm2 = 0.0;       ///< may be negative; M positive definite: m11 > |m12|
+  double coriolis_kgm2 = 0.0;  ///< c = r^2 m_c a / (2 b)
+  double d11_Nms = 0.0;        ///< damping of the right wheel
+  double d22_Nms = 0.0;        ///< damping of the left wheel
   BodyFriction friction;
   double torque_limit_Nm = std::numeric_limits<double>::infinity();
 

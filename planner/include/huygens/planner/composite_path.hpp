@@ -22,13 +22,13 @@ enum class PieceRole {
 struct PathPiece {
   PieceKind kind = PieceKind::kCurve;
   PieceRole role = PieceRole::kSegment;
-  int segment_index = 0;          ///< index into the requested segments
-  double s0_m = 0.0;              ///< arc length at the start of the piece
-  double length_m = 0.0;          ///< arc length (0 for a turn)
-  double kappa0_per_m = 0.0;      ///< curvature at the start
-  double sigma_per_m2 = 0.0;      ///< d kappa / d s, constant over the piece
-  double turn_angle_rad = 0.0;    ///< kTurn only
-  Pose2 start;                    ///< pose at the start of the piece
+  int segment_index = 0;        ///< index into the requested segments
+  double s0_m = 0.0;            ///< arc length at the start of the piece
+  double length_m = 0.0;        ///< arc length (0 for a turn)
+  double kappa0_per_m = 0.0;    ///< curvature at the start
+  double sigma_per_m2 = 0.0;    ///< d kappa / d s, constant over the piece
+  double turn_angle_rad = 0.0;  ///< kTurn only
+  Pose2 start;                  ///< pose at the start of the piece
 
   double kappa_at(double ds) const { return kappa0_per_m + sigma_per_m2 * ds; }
   double kappa1() const { return kappa_at(length_m); }

@@ -9,7 +9,8 @@
 //              intervals: hard variable bounds (Ipopt's bound_relax_factor 0), and because v, omega are linear on
 //              each interval and a, alpha constant, the four limits then hold at every instant, not only at nodes;
 //              start and goal poses fixed, at rest (v = omega = 0); the walls of the map as obstacles (below);
-//   dynamics   v_{k+1} = v_k + a_k h, omega_{k+1} = omega_k + alpha_k h, theta_{k+1} = theta_k + omega_k h + alpha_k h^2/2
+//   dynamics   v_{k+1} = v_k + a_k h, omega_{k+1} = omega_k + alpha_k h, theta_{k+1} = theta_k + omega_k h + alpha_k
+//   h^2/2
 //              (exact), (x, y)_{k+1} = (x, y)_k + int_0^h v e^{i theta} (unicycle_interval.hpp: composite
 //              Gauss-Legendre, panels chosen so that the proven error bound is <= kPoseQuadratureTol);
 //   clearance  for each interval k and each obstacle (or wall) within `obstacle_reach_m` of the reference
@@ -64,11 +65,11 @@ inline constexpr double kNoGainRel = 1e-6;
 inline constexpr double kGoalTolerance = 1e-6;
 
 struct RefineOptions {
-  int intervals = 100;             ///< N, >= 2
-  bool exact_hessian = true;       ///< exact Hessian of the Lagrangian; false: Ipopt's limited-memory BFGS
-  int max_iterations = 1000;       ///< per Ipopt solve, >= 1
-  double time_budget_s = 10.0;     ///< Ipopt's CPU time budget over all solves [s], > 0
-  double tolerance = 1e-8;         ///< Ipopt tol, > 0
+  int intervals = 100;                  ///< N, >= 2
+  bool exact_hessian = true;            ///< exact Hessian of the Lagrangian; false: Ipopt's limited-memory BFGS
+  int max_iterations = 1000;            ///< per Ipopt solve, >= 1
+  double time_budget_s = 10.0;          ///< Ipopt's CPU time budget over all solves [s], > 0
+  double tolerance = 1e-8;              ///< Ipopt tol, > 0
   double constraint_tolerance = 1e-10;  ///< Ipopt constr_viol_tol [m, rad, m/s], > 0
   /// An obstacle is constrained on an interval when it is nearer than required + this to the reference trajectory
   /// (the warm start, then each solution) at one of the interval's nodes [m], > 0. A solution that comes near an
@@ -83,8 +84,8 @@ struct RefineOptions {
   int clearance_subpoints = 4;
   /// Solves at most this many times, adding the obstacles a solution came near (>= 1).
   int max_rounds = 3;
-  double sample_dt_s = 0.01;       ///< row spacing of the sampled trajectory [s], > 0 (rows also at every node)
-  int print_level = 0;             ///< Ipopt print_level
+  double sample_dt_s = 0.01;  ///< row spacing of the sampled trajectory [s], > 0 (rows also at every node)
+  int print_level = 0;        ///< Ipopt print_level
   /// Ipopt's first barrier parameter, > 0. The warm start is near an optimum, so the barrier starts at 1e-2
   /// instead of Ipopt's 0.1: measured on the 60 seeded random maps, the same results in half the time, and 16-31
   /// instead of 21-83 iterations at N = 100 on the shipped maps (docs/trajectory_optimisation.md).
@@ -101,10 +102,10 @@ struct RefineClearance {
 
 /// The refined motion, continuous: node k at time k h, inputs constant per interval.
 struct RefinedMotion {
-  double h_s = 0.0;                                  ///< interval duration
+  double h_s = 0.0;                                                  ///< interval duration
   std::vector<double> x_m, y_m, theta_rad, v_mps, omega_radps, s_m;  ///< at nodes 0..N
-  std::vector<double> a_mps2, alpha_radps2;          ///< on intervals 0..N-1
-  int panels = 1;                                    ///< Gauss-Legendre panels per interval
+  std::vector<double> a_mps2, alpha_radps2;                          ///< on intervals 0..N-1
+  int panels = 1;                                                    ///< Gauss-Legendre panels per interval
 
   double duration() const { return h_s * static_cast<double>(a_mps2.size()); }
   /// Exact state at time t (clamped to [0, duration]).
@@ -114,23 +115,23 @@ struct RefinedMotion {
 };
 
 struct RefineResult {
-  Status status;                 ///< ok: refined and accepted; otherwise why not (kNotConverged for solver failure,
-                                 ///< budget, a slower or an infeasible result; kBadInput for bad options or inputs)
+  Status status;  ///< ok: refined and accepted; otherwise why not (kNotConverged for solver failure,
+                  ///< budget, a slower or an infeasible result; kBadInput for bad options or inputs)
   /// ok and faster than the warm start by more than kNoGainRel: `trajectory` replaces it. ok and not gained: the
   /// optimum is the warm start's duration (e.g. a straight line, already time-optimal); keep the warm start.
   bool gained = false;
-  RefinedMotion motion;          ///< the rebuilt solution (when Ipopt returned one, accepted or not)
-  Trajectory trajectory;         ///< motion.sample(sample_dt); empty unless gained
+  RefinedMotion motion;   ///< the rebuilt solution (when Ipopt returned one, accepted or not)
+  Trajectory trajectory;  ///< motion.sample(sample_dt); empty unless gained
   double warm_start_duration_s = 0.0;
-  double duration_s = 0.0;       ///< of the refined motion (when one was rebuilt)
-  double time_scale = 1.0;       ///< the c of the rebuild (>= 1)
+  double duration_s = 0.0;  ///< of the refined motion (when one was rebuilt)
+  double time_scale = 1.0;  ///< the c of the rebuild (>= 1)
   double end_position_error_m = 0.0, end_heading_error_rad = 0.0;
-  int iterations = 0;            ///< Ipopt iterations over all rounds
-  int rounds = 0;                ///< over all solves
-  int clearance_subpoints = 1;   ///< the m of the solve that gave this result
-  std::string fallback_reason;   ///< why the m > 1 solve was not kept (then m = 1 gave this result); empty if it was
-  double solve_seconds = 0.0;    ///< wall-clock time in Ipopt (all solves)
-  std::string solver_status;     ///< Ipopt's last return status
+  int iterations = 0;           ///< Ipopt iterations over all rounds
+  int rounds = 0;               ///< over all solves
+  int clearance_subpoints = 1;  ///< the m of the solve that gave this result
+  std::string fallback_reason;  ///< why the m > 1 solve was not kept (then m = 1 gave this result); empty if it was
+  double solve_seconds = 0.0;   ///< wall-clock time in Ipopt (all solves)
+  std::string solver_status;    ///< Ipopt's last return status
   int variables = 0, constraints = 0, clearance_constraints = 0;  ///< of the last round's NLP
   std::optional<ClearanceCheck> clearance;  ///< the certified check of the rebuilt motion (with a map)
 };

@@ -77,11 +77,11 @@ inline double required_distance(const ObstacleMap& map, double footprint_radius_
 }
 
 struct ClearanceCheck {
-  bool ok = true;                 ///< the whole curve keeps at least `required_m` from everything
-  double min_distance_m = 0.0;    ///< smallest distance seen at an evaluated point
-  double min_at = 0.0;            ///< parameter of that point
-  int min_index = kWallsIndex;    ///< what it was measured to
-  double certified_lower_m = 0.0; ///< proven lower bound of the distance over the whole curve
+  bool ok = true;                  ///< the whole curve keeps at least `required_m` from everything
+  double min_distance_m = 0.0;     ///< smallest distance seen at an evaluated point
+  double min_at = 0.0;             ///< parameter of that point
+  int min_index = kWallsIndex;     ///< what it was measured to
+  double certified_lower_m = 0.0;  ///< proven lower bound of the distance over the whole curve
   int evaluations = 0;
 };
 

@@ -21,20 +21,20 @@
 namespace huygens {
 
 struct TransitionInfo {
-  int before_segment = 0;        ///< the transition sits at the junction between segment i-1 and i
+  int before_segment = 0;  ///< the transition sits at the junction between segment i-1 and i
   double kappa_from_per_m = 0.0;
   double kappa_to_per_m = 0.0;
-  double length_m = 0.0;         ///< realised length
-  double desired_length_m = 0.0; ///< length the sizing rule asked for
-  bool shortened = false;        ///< true when a neighbouring segment was too short
+  double length_m = 0.0;          ///< realised length
+  double desired_length_m = 0.0;  ///< length the sizing rule asked for
+  bool shortened = false;         ///< true when a neighbouring segment was too short
 };
 
 struct BuildPathResult {
   Status status;
   CompositePath path;
   std::vector<TransitionInfo> transitions;
-  Pose2 requested_end;       ///< end pose of the exact requested geometry (no transitions)
-  Pose2 realised_end;        ///< end pose of `path`
+  Pose2 requested_end;  ///< end pose of the exact requested geometry (no transitions)
+  Pose2 realised_end;   ///< end pose of `path`
   double end_position_shift_m = 0.0;
   double end_heading_shift_rad = 0.0;
 };

@@ -32,11 +32,11 @@ namespace huygens {
 inline constexpr int kMaxBoundCircles = 100;
 
 struct PathLengthBound {
-  bool skipped = false;     ///< the map has more than kMaxBoundCircles circles: nothing computed
-  bool reachable = false;   ///< false when the start or the goal lies within the required distance of a circle, or
-                            ///< the inflated circles separate them
-  double length_m = 0.0;    ///< the bound (when reachable)
-  int graph_nodes = 0;      ///< tangent-graph size, for the record
+  bool skipped = false;    ///< the map has more than kMaxBoundCircles circles: nothing computed
+  bool reachable = false;  ///< false when the start or the goal lies within the required distance of a circle, or
+                           ///< the inflated circles separate them
+  double length_m = 0.0;   ///< the bound (when reachable)
+  int graph_nodes = 0;     ///< tangent-graph size, for the record
 };
 
 PathLengthBound shortest_path_bound(const ObstacleMap& map, double required_m, const Point2& from, const Point2& to);
@@ -57,8 +57,7 @@ struct CirclePath {
   std::vector<CirclePathNode> nodes;
 };
 
-CirclePath shortest_path_among_circles(const ObstacleMap& map, double required_m, const Point2& from,
-                                       const Point2& to);
+CirclePath shortest_path_among_circles(const ObstacleMap& map, double required_m, const Point2& from, const Point2& to);
 
 double min_rest_to_rest_duration(double length_m, const Limits& limits);
 

@@ -36,15 +36,15 @@ inline constexpr const char* kRoutePlannerNames[] = {"rrt_star", "rrt_connect"};
 
 /// The scenario's `planner:` block plus what the conversion needs (docs/scenario.md).
 struct RoutePlannerOptions {
-  std::string name = "rrt_star";   ///< rrt_star (asymptotically optimal) | rrt_connect
-  int iterations = 3000;           ///< planner iterations (evaluations of its termination condition; RRT*: samples); > 0
-  double time_budget_s = 5.0;      ///< safety cap on the search's wall time [s]; > 0
-  std::uint32_t seed = 1;          ///< seed of the sampler
-  double goal_bias = 0.05;         ///< probability that a sample is the goal; in [0, 1)
+  std::string name = "rrt_star";  ///< rrt_star (asymptotically optimal) | rrt_connect
+  int iterations = 3000;          ///< planner iterations (evaluations of its termination condition; RRT*: samples); > 0
+  double time_budget_s = 5.0;     ///< safety cap on the search's wall time [s]; > 0
+  std::uint32_t seed = 1;         ///< seed of the sampler
+  double goal_bias = 0.05;        ///< probability that a sample is the goal; in [0, 1)
   /// Extra distance the search keeps beyond the required one [m], >= 0: a route that grazes an obstacle at exactly
   /// the required distance cannot be certified by a Lipschitz check, this margin makes it certifiable.
   double planning_margin_m = 0.005;
-  bool fillets = true;             ///< false: every corner is a stop with a turn in place (`transitions: stop`)
+  bool fillets = true;  ///< false: every corner is a stop with a turn in place (`transitions: stop`)
   /// Step 2b: where the exact shortest path among the map's circles (path_length_bound.hpp), as a polyline outside
   /// them, keeps the search's distance from every obstacle and wall and is shorter than the simplified route, it is
   /// the route (`planner.tangent_route`).
@@ -90,13 +90,13 @@ struct RouteResult {
   /// kOk: exact route; kNoSolution: start or goal invalid, or no exact route within the budget (then `approximate`
   /// may hold a route towards the goal); kBadInput: invalid map, limits, options or poses (non-finite).
   Status status;
-  bool approximate = false;        ///< `path` is a route that ends `goal_distance_m` short of the goal
-  double goal_distance_m = 0.0;    ///< distance from the route's end to the goal position [m]
-  std::vector<Point2> raw_route;   ///< OMPL's solution path (before simplification)
-  std::vector<Point2> route;       ///< the simplified polyline, start to end
+  bool approximate = false;       ///< `path` is a route that ends `goal_distance_m` short of the goal
+  double goal_distance_m = 0.0;   ///< distance from the route's end to the goal position [m]
+  std::vector<Point2> raw_route;  ///< OMPL's solution path (before simplification)
+  std::vector<Point2> route;      ///< the simplified polyline, start to end
   std::vector<RouteCorner> corners;
-  CompositePath path;              ///< start pose to goal pose (to the route's end when approximate)
-  ClearanceCheck clearance;        ///< check_curve_clearance of `path` against required_distance()
+  CompositePath path;        ///< start pose to goal pose (to the route's end when approximate)
+  ClearanceCheck clearance;  ///< check_curve_clearance of `path` against required_distance()
   double required_distance_m = 0.0;
   /// No collision-free path from start to goal is shorter than this (path_length_bound.hpp: the map's circles
   /// only); NaN when the inflated circles hold the start or the goal, or separate them, or when the map has more

@@ -36,14 +36,14 @@ struct ProfileOptions {
 
 /// The constraint that shapes one arc of the profile.
 enum class ProfileConstraint {
-  kAccel,        ///< a = +a_max
-  kDecel,        ///< a = -a_max
-  kVelocity,     ///< v = v_max
-  kOmega,        ///< |omega| = omega_max
-  kAlphaAccel,   ///< alpha = +alpha_max (in the sense of the motion: speeding up)
-  kAlphaDecel,   ///< alpha at its limit while slowing down
-  kAlphaBand,    ///< on the alpha-MVC (alpha and a bands touch): a = +-a_max/2
-  kTurn,         ///< turn in place
+  kAccel,       ///< a = +a_max
+  kDecel,       ///< a = -a_max
+  kVelocity,    ///< v = v_max
+  kOmega,       ///< |omega| = omega_max
+  kAlphaAccel,  ///< alpha = +alpha_max (in the sense of the motion: speeding up)
+  kAlphaDecel,  ///< alpha at its limit while slowing down
+  kAlphaBand,   ///< on the alpha-MVC (alpha and a bands touch): a = +-a_max/2
+  kTurn,        ///< turn in place
 };
 const char* profile_constraint_name(ProfileConstraint c);
 
@@ -51,7 +51,7 @@ struct ProfileArc {
   enum class Kind { kLinear, kInverseSquare, kTurn };
   Kind kind = Kind::kLinear;
   ProfileConstraint constraint = ProfileConstraint::kAccel;
-  std::size_t piece = 0;   ///< index into CompositePath::pieces()
+  std::size_t piece = 0;  ///< index into CompositePath::pieces()
   double s0_m = 0.0, s1_m = 0.0;
   double t0_s = 0.0, t1_s = 0.0;
   double v0_mps = 0.0, v1_mps = 0.0;  ///< speed at the ends (0 for a turn)
@@ -67,13 +67,13 @@ struct ProfileArc {
 struct ProfileState {
   double t_s = 0.0, s_m = 0.0, v_mps = 0.0, a_mps2 = 0.0, omega_radps = 0.0, alpha_radps2 = 0.0;
   double kappa_per_m = 0.0;
-  double turned_rad = 0.0;   ///< heading turned in place so far within the current turn (kTurn arcs)
+  double turned_rad = 0.0;  ///< heading turned in place so far within the current turn (kTurn arcs)
   std::size_t arc = 0, piece = 0;
 };
 
 struct ProfileResult {
-  Status status;                  ///< kNoSolution when the start/end speeds cannot be met
-  std::vector<ProfileArc> arcs;   ///< contiguous in time, from t = 0
+  Status status;                 ///< kNoSolution when the start/end speeds cannot be met
+  std::vector<ProfileArc> arcs;  ///< contiguous in time, from t = 0
   double duration_s = 0.0;
   double length_m = 0.0;
 
@@ -83,6 +83,7 @@ struct ProfileResult {
   ProfileState at_arc(std::size_t i, double tau) const;
 };
 
-ProfileResult compute_speed_profile(const CompositePath& path, const Limits& limits, const ProfileOptions& options = {});
+ProfileResult compute_speed_profile(const CompositePath& path, const Limits& limits,
+                                    const ProfileOptions& options = {});
 
 }  // namespace huygens

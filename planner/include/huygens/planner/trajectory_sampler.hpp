@@ -9,11 +9,12 @@
 namespace huygens {
 
 struct SampleOptions {
-  double dt_s = 0.01;            ///< regular row spacing [s], > 0
-  double min_spacing_s = 1e-9;   ///< rows closer than this to the previous one are merged [s]
+  double dt_s = 0.01;           ///< regular row spacing [s], > 0
+  double min_spacing_s = 1e-9;  ///< rows closer than this to the previous one are merged [s]
 };
 
-Trajectory sample_trajectory(const CompositePath& path, const ProfileResult& profile, const SampleOptions& options = {});
+Trajectory sample_trajectory(const CompositePath& path, const ProfileResult& profile,
+                             const SampleOptions& options = {});
 
 /// One row at profile state `st` (exact pose from the path).
 TrajectorySample sample_at(const CompositePath& path, const ProfileState& st);

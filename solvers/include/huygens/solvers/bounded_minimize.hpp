@@ -14,12 +14,12 @@
 namespace huygens::solvers {
 
 struct BoundedMinimizeOptions {
-  std::vector<double> lower, upper;   ///< bounds, one per variable (finite)
-  std::vector<double> x0;             ///< start, inside the bounds
-  std::string algorithm = "sbplx";    ///< "sbplx" or "bobyqa"
-  int max_evaluations = 200;          ///< > 0
-  double time_budget_s = 60.0;        ///< a safety cap, > 0
-  double xtol_rel = 1e-4;             ///< stop when a step changes every variable by less than this (relative)
+  std::vector<double> lower, upper;  ///< bounds, one per variable (finite)
+  std::vector<double> x0;            ///< start, inside the bounds
+  std::string algorithm = "sbplx";   ///< "sbplx" or "bobyqa"
+  int max_evaluations = 200;         ///< > 0
+  double time_budget_s = 60.0;       ///< a safety cap, > 0
+  double xtol_rel = 1e-4;            ///< stop when a step changes every variable by less than this (relative)
   /// Called after every evaluation with (evaluations so far, best value so far); may be empty.
   std::function<void(int, double)> progress;
 
@@ -27,14 +27,14 @@ struct BoundedMinimizeOptions {
 };
 
 struct BoundedMinimizeResult {
-  Status status;                 ///< kBadInput for bad options; kNotConverged when NLopt failed outright
-  std::vector<double> x;         ///< best point found
-  double value = 0.0;            ///< objective there
+  Status status;          ///< kBadInput for bad options; kNotConverged when NLopt failed outright
+  std::vector<double> x;  ///< best point found
+  double value = 0.0;     ///< objective there
   int evaluations = 0;
   double seconds = 0.0;
   bool hit_time_budget = false;
   bool hit_evaluation_budget = false;
-  std::string termination;       ///< NLopt's reason, in words
+  std::string termination;  ///< NLopt's reason, in words
 };
 
 /// Minimises f over the box. f must be deterministic; it may return large values to reject points.

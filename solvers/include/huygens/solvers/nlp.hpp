@@ -55,12 +55,12 @@ enum class HessianMode {
 };
 
 struct NlpOptions {
-  int max_iterations = 3000;       ///< Ipopt max_iter, >= 0
-  double max_cpu_time_s = 1e6;     ///< Ipopt max_cpu_time [s], > 0: the budget of one solve
-  double tolerance = 1e-8;         ///< Ipopt tol (scaled KKT error), > 0
+  int max_iterations = 3000;           ///< Ipopt max_iter, >= 0
+  double max_cpu_time_s = 1e6;         ///< Ipopt max_cpu_time [s], > 0: the budget of one solve
+  double tolerance = 1e-8;             ///< Ipopt tol (scaled KKT error), > 0
   double constraint_tolerance = 1e-9;  ///< Ipopt constr_viol_tol (absolute), > 0
   HessianMode hessian = HessianMode::kExact;
-  int print_level = 0;             ///< Ipopt print_level, 0 (quiet) .. 12
+  int print_level = 0;  ///< Ipopt print_level, 0 (quiet) .. 12
   /// Keep the iterates inside the bounds as given (Ipopt bound_relax_factor 0): hard bounds stay hard.
   bool exact_bounds = true;
   /// Ipopt mu_init, the first barrier parameter, > 0 (Ipopt's default 0.1). A start near an optimum (a warm start)
@@ -71,17 +71,17 @@ struct NlpOptions {
 };
 
 struct NlpResult {
-  Status status;               ///< ok on convergence; kNotConverged on a budget or failure; kNoSolution when
-                               ///< Ipopt detected local infeasibility; kBadInput for bad options or problem data
-  bool acceptable = false;     ///< converged only to Ipopt's "acceptable" level (status still ok)
+  Status status;            ///< ok on convergence; kNotConverged on a budget or failure; kNoSolution when
+                            ///< Ipopt detected local infeasibility; kBadInput for bad options or problem data
+  bool acceptable = false;  ///< converged only to Ipopt's "acceptable" level (status still ok)
   bool hit_iteration_limit = false;
   bool hit_time_limit = false;
-  std::vector<double> x;       ///< the last iterate (the solution when ok)
+  std::vector<double> x;            ///< the last iterate (the solution when ok)
   std::vector<double> multipliers;  ///< lambda, one per constraint
   double objective = 0.0;
   int iterations = 0;
-  double seconds = 0.0;        ///< wall-clock time of the solve
-  std::string ipopt_status;    ///< Ipopt's return status, in words ("Solve_Succeeded", ...)
+  double seconds = 0.0;      ///< wall-clock time of the solve
+  std::string ipopt_status;  ///< Ipopt's return status, in words ("Solve_Succeeded", ...)
 };
 
 /// Solves the problem with Ipopt (MUMPS linear solver). Deterministic: same problem, same options, same result.
@@ -91,10 +91,10 @@ NlpResult solve_nlp(const NlpProblem& problem, const NlpOptions& options = {});
 /// |exact - fd| / max(1, |fd|).
 struct DerivativeCheck {
   double gradient_error = 0.0;
-  double jacobian_error = 0.0;   ///< over every entry, in the structure or not (an entry missing from the
-                                 ///< structure counts with exact = 0)
-  double hessian_error = 0.0;    ///< Hessian of the Lagrangian at (sigma_f, lambda), against differences of the
-                                 ///< exact gradient and Jacobian; 0 when the problem has none
+  double jacobian_error = 0.0;  ///< over every entry, in the structure or not (an entry missing from the
+                                ///< structure counts with exact = 0)
+  double hessian_error = 0.0;   ///< Hessian of the Lagrangian at (sigma_f, lambda), against differences of the
+                                ///< exact gradient and Jacobian; 0 when the problem has none
   int worst_jacobian_row = -1, worst_jacobian_col = -1;
 };
 

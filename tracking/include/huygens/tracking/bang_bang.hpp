@@ -73,16 +73,17 @@
 namespace huygens {
 
 struct BangBangGains {
-  double cx_fraction = 0.2;      ///< largest C_x, as a fraction of the largest value the bounds (10) allow, in (0, 1]
-  double cx_min_fraction = 0.05; ///< smallest C_x (the slowest landing accepted), same units, <= cx_fraction
-  double v_floor_mps = 0.02;    ///< speed used in the bounds (10) when the target is slower
-  double v_rest_mps = 1e-6;     ///< target slower than this: at rest or turning in place
-  double landing_layer_m = 0.005; ///< within this lateral error the cubic's offset is linearised
-  double settle_samples = 3.0;    ///< near zero error the sampled laws approach with time constant settle_samples T
-  double park_enter_m = 0.004;    ///< target at rest: park on its point when farther than this ...
-  double park_leave_m = 0.002;    ///< ... until nearer than this (hysteresis)
+  double cx_fraction = 0.2;        ///< largest C_x, as a fraction of the largest value the bounds (10) allow, in (0, 1]
+  double cx_min_fraction = 0.05;   ///< smallest C_x (the slowest landing accepted), same units, <= cx_fraction
+  double v_floor_mps = 0.02;       ///< speed used in the bounds (10) when the target is slower
+  double v_rest_mps = 1e-6;        ///< target slower than this: at rest or turning in place
+  double landing_layer_m = 0.005;  ///< within this lateral error the cubic's offset is linearised
+  double settle_samples = 3.0;     ///< near zero error the sampled laws approach with time constant settle_samples T
+  double park_enter_m = 0.004;     ///< target at rest: park on its point when farther than this ...
+  double park_leave_m = 0.002;     ///< ... until nearer than this (hysteresis)
   double park_drive_bearing_rad = 0.1;  ///< while parking, drive only when the point is within this bearing
-  double park_reach_m = 0.3;  ///< parking off the target's heading line: the approach meets it at most this far from the robot's foot
+  double park_reach_m =
+      0.3;  ///< parking off the target's heading line: the approach meets it at most this far from the robot's foot
 
   bool IsValid(std::string* error) const;
 };
@@ -117,7 +118,8 @@ class BandedPose {
  public:
   void reset() { started_ = false; }
   /// measured: the odometry pose (heading unwrapped); now: the robot's twist now; returns the estimate.
-  const Pose2& update(const Pose2& measured, const Twist& now, double dt_s, double heading_band_rad, double position_band_m);
+  const Pose2& update(const Pose2& measured, const Twist& now, double dt_s, double heading_band_rad,
+                      double position_band_m);
 
  private:
   bool started_ = false;

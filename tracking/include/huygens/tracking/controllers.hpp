@@ -51,6 +51,7 @@ struct GainVector {
 /// The tunable gains of `controller` (empty for an unknown name).
 GainVector tunable_gains(const std::string& controller, const ControllerGains& gains);
 /// `gains` with `controller`'s tunable gains replaced by `values` (in tunable_gains' order).
-ControllerGains with_tuned_values(const std::string& controller, ControllerGains gains, const std::vector<double>& values);
+ControllerGains with_tuned_values(const std::string& controller, ControllerGains gains,
+                                  const std::vector<double>& values);
 
 }  // namespace huygens

@@ -28,30 +28,30 @@ namespace huygens {
 
 struct FleetRobotSpec {
   FleetPath path;
-  Pose2 start;          ///< true pose at t = 0 (at rest)
-  double s0 = 0.0;      ///< the target's path parameter at t = 0
+  Pose2 start;      ///< true pose at t = 0 (at rest)
+  double s0 = 0.0;  ///< the target's path parameter at t = 0
 };
 
 struct FleetOptions {
-  std::vector<FleetRobotSpec> robots;            ///< robot i has id i + 1; robot 1 (index 0) is the leader
-  std::vector<std::pair<int, int>> edges;        ///< undirected, 0-based; must connect the robots
-  UnicycleDynamics plant = default_plant();      ///< every robot's true dynamics (friction included)
-  Limits limits{3.0, 3.0, 2.0, 6.0};             ///< v_max and omega_max bound the kinematic commands
+  std::vector<FleetRobotSpec> robots;        ///< robot i has id i + 1; robot 1 (index 0) is the leader
+  std::vector<std::pair<int, int>> edges;    ///< undirected, 0-based; must connect the robots
+  UnicycleDynamics plant = default_plant();  ///< every robot's true dynamics (friction included)
+  Limits limits{3.0, 3.0, 2.0, 6.0};         ///< v_max and omega_max bound the kinematic commands
   PathFollowingGains path_following;
   CoordinationGains coordination;
   LeaderSpeed leader;
   FormationSchedule formation;
-  double position_noise_std_m = 0.0;             ///< std of the Gaussian noise on measured x and y
+  double position_noise_std_m = 0.0;  ///< std of the Gaussian noise on measured x and y
   std::uint64_t noise_seed = 1;
   ChannelOptions channel;
-  bool predict_neighbours = false;               ///< use s_j + s_j' (t - stamp) for a received message
+  bool predict_neighbours = false;  ///< use s_j + s_j' (t - stamp) for a received message
   double duration_s = 60.0;
-  double sample_time_s = 0.01;                   ///< controller and channel period T
-  double max_step_s = 2e-3;                      ///< RK4 step bound of the plant
-  double divergence_position_m = 50.0;           ///< distance robot-target beyond which the run diverged
-  double divergence_coordination = 50.0;         ///< |s_i - s_j - (d_i - d_j)| beyond which it diverged
-  double metrics_from_s = 0.0;                   ///< RMS errors are over [metrics_from_s, end]
-  int record_every = 1;                          ///< keep every k-th sample (>= 1); 0: keep none (benchmarks)
+  double sample_time_s = 0.01;            ///< controller and channel period T
+  double max_step_s = 2e-3;               ///< RK4 step bound of the plant
+  double divergence_position_m = 50.0;    ///< distance robot-target beyond which the run diverged
+  double divergence_coordination = 50.0;  ///< |s_i - s_j - (d_i - d_j)| beyond which it diverged
+  double metrics_from_s = 0.0;            ///< RMS errors are over [metrics_from_s, end]
+  int record_every = 1;                   ///< keep every k-th sample (>= 1); 0: keep none (benchmarks)
 
   /// Table 1's robot (m11 = 0.37955, m12 = -0.01455) with model/'s damping, no friction and a 20 N m torque limit.
   static UnicycleDynamics default_plant();
@@ -61,7 +61,7 @@ struct FleetOptions {
 /// One recorded sample of one robot. e_x, e_y, e_theta are the paper's (4): R^T(psi)(eta - eta_d(s)).
 struct FleetSample {
   double t_s = 0.0;
-  Pose2 truth;                       ///< theta unwrapped
+  Pose2 truth;                                         ///< theta unwrapped
   double x_d_m = 0.0, y_d_m = 0.0, theta_d_rad = 0.0;  ///< target (theta_d unwrapped)
   double e_x_m = 0.0, e_y_m = 0.0, e_theta_rad = 0.0;
   double v_mps = 0.0, omega_radps = 0.0, w_left_radps = 0.0, w_right_radps = 0.0;
@@ -78,15 +78,15 @@ struct FleetRobotMetrics {
 };
 
 struct FleetEdgeMetrics {
-  int i = 0, j = 0;                    ///< 0-based
-  double final_error = 0.0;            ///< s_i - s_j - (d_i - d_j) at the end
+  int i = 0, j = 0;                             ///< 0-based
+  double final_error = 0.0;                     ///< s_i - s_j - (d_i - d_j) at the end
   double rms_error = 0.0, max_abs_error = 0.0;  ///< over [metrics_from_s, end]
 };
 
 struct FleetResult {
-  Status status;                       ///< kBadInput (nothing run) or kNotConverged when diverged
+  Status status;  ///< kBadInput (nothing run) or kNotConverged when diverged
   bool diverged = false;
-  double end_time_s = 0.0;             ///< last simulated time
+  double end_time_s = 0.0;                        ///< last simulated time
   std::vector<std::vector<FleetSample>> samples;  ///< per robot, the recorded samples
   std::vector<std::vector<double>> edge_s_diff;   ///< per recorded sample, per edge: s_i - s_j
   std::vector<std::vector<double>> edge_d_diff;   ///< per recorded sample, per edge: d_i - d_j

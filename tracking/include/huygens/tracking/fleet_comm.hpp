@@ -18,13 +18,13 @@ struct FleetMessage {
   double stamp_s = 0.0;  ///< sender's clock when sent (clocks are synchronised, as (15)-(17) of the paper require)
   double s = 0.0;        ///< path parameter s_j
   bool has_s_dot = false;
-  double s_dot = 0.0;    ///< s_j' (when has_s_dot)
+  double s_dot = 0.0;  ///< s_j' (when has_s_dot)
 };
 
 struct ChannelOptions {
-  double delay_s = 0.0;        ///< tau >= 0: a message sent at t is delivered at t + tau
-  double packet_loss = 0.0;    ///< probability in [0, 1) that one message to one neighbour is lost
-  std::uint64_t seed = 1;      ///< of the losses
+  double delay_s = 0.0;      ///< tau >= 0: a message sent at t is delivered at t + tau
+  double packet_loss = 0.0;  ///< probability in [0, 1) that one message to one neighbour is lost
+  std::uint64_t seed = 1;    ///< of the losses
 };
 
 /// The simulated network over a CommGraph: one FIFO queue per directed edge.
@@ -45,9 +45,9 @@ class MessageChannel {
  private:
   const CommGraph& graph_;
   ChannelOptions options_;
-  std::vector<int> reverse_;                   ///< slot of edge (i -> j) in j's list, per slot of i's list
+  std::vector<int> reverse_;                     ///< slot of edge (i -> j) in j's list, per slot of i's list
   std::vector<std::deque<FleetMessage>> queue_;  ///< per receiving slot
-  std::vector<FleetMessage> latest_;           ///< per receiving slot
+  std::vector<FleetMessage> latest_;             ///< per receiving slot
   std::mt19937_64 rng_;
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
   long long lost_ = 0;

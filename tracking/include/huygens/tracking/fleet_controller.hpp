@@ -26,9 +26,9 @@
 namespace huygens {
 
 struct PathFollowingGains {
-  double k1_per_s = 1.0;     ///< along-path error gain
-  double k2_per_m2 = 0.5;    ///< lateral error gain [1/m^2]
-  double k3_per_s = 2.0;     ///< heading error gain
+  double k1_per_s = 1.0;        ///< along-path error gain
+  double k2_per_m2 = 0.5;       ///< lateral error gain [1/m^2]
+  double k3_per_s = 2.0;        ///< heading error gain
   double k_wheel_per_s = 10.0;  ///< wheel-speed error rate k_w
 
   bool IsValid(std::string* error) const;
@@ -49,9 +49,9 @@ struct RobotMeasurement {
 
 struct PathFollowingCommand {
   double tau_left_Nm = 0.0, tau_right_Nm = 0.0;
-  double v_cmd_mps = 0.0, omega_cmd_radps = 0.0;  ///< v_c, w_c after the clamps
+  double v_cmd_mps = 0.0, omega_cmd_radps = 0.0;     ///< v_c, w_c after the clamps
   double x_e_m = 0.0, y_e_m = 0.0, psi_e_rad = 0.0;  ///< Kanayama errors of the measured pose (target minus robot)
-  bool clamped = false;                            ///< some clamp acted
+  bool clamped = false;                              ///< some clamp acted
 };
 
 /// The law above. `model` supplies r, b, M, C, D (its friction is ignored); `limits` v_max and omega_max;

@@ -16,9 +16,9 @@
 namespace huygens {
 
 struct CoordinationGains {
-  double k_xi_per_s = 1.0;    ///< k_xi > 0
-  double k_cc_per_s2 = 0.5;   ///< k_cc > 0
-  double gamma = 0.5;         ///< adaptive gain Gamma > 0 of (19) [1/(m s) per unit of w^2]
+  double k_xi_per_s = 1.0;   ///< k_xi > 0
+  double k_cc_per_s2 = 0.5;  ///< k_cc > 0
+  double gamma = 0.5;        ///< adaptive gain Gamma > 0 of (19) [1/(m s) per unit of w^2]
 
   bool IsValid(std::string* error) const;
 };
@@ -65,8 +65,8 @@ struct CoordinationState {
 /// What robot i computes from its own state and what its neighbours sent.
 struct CoordinationRates {
   double s_dot = 0.0, s_ddot = 0.0, xi_dot = 0.0, theta_hat_dot = 0.0;
-  double v_L_hat = 0.0;         ///< w(t) theta^_i
-  double disagreement = 0.0;    ///< sum_j (s~_i - s~_j) [units of s]
+  double v_L_hat = 0.0;       ///< w(t) theta^_i
+  double disagreement = 0.0;  ///< sum_j (s~_i - s~_j) [units of s]
 };
 
 /// The laws above for one robot: `neighbour_s_tilde_sum` = sum_j s~_j over its neighbours (as received),

@@ -1,7 +1,8 @@
 #pragma once
 // The communication graph of a fleet: undirected, robots 0..n-1 (robot ids 1..n outside the library), stored as
 // sorted adjacency lists (compressed rows), so that one coordination step costs O(n + edges), never O(n^2).
-// Its Laplacian L (eq. (10) of the coordination paper) is applied through the lists: (L s)_i = sum_{j in N_i}(s_i - s_j).
+// Its Laplacian L (eq. (10) of the coordination paper) is applied through the lists: (L s)_i = sum_{j in N_i}(s_i -
+// s_j).
 #include <cstdint>
 #include <string>
 #include <utility>

@@ -24,24 +24,24 @@ const char* to_string(FleetPathType type);
 /// What the path-following law needs of the path at one s.
 struct PathGeometry {
   double x_m = 0.0, y_m = 0.0;
-  double psi_rad = 0.0;       ///< tangent heading atan2(y', x')
-  double sigma = 1.0;         ///< |eta_d'(s)| [m per unit of s]
-  double dsigma = 0.0;        ///< d sigma / ds
-  double dpsi = 0.0;          ///< d psi_d / ds [rad per unit of s]
-  double ddpsi = 0.0;         ///< d^2 psi_d / ds^2
+  double psi_rad = 0.0;  ///< tangent heading atan2(y', x')
+  double sigma = 1.0;    ///< |eta_d'(s)| [m per unit of s]
+  double dsigma = 0.0;   ///< d sigma / ds
+  double dpsi = 0.0;     ///< d psi_d / ds [rad per unit of s]
+  double ddpsi = 0.0;    ///< d^2 psi_d / ds^2
 };
 
 struct FleetPath {
   FleetPathType type = FleetPathType::kLine;
-  CompositePath composite;      ///< kComposite
+  CompositePath composite;        ///< kComposite
   double x0_m = 0.0, y0_m = 0.0;  ///< line, sinusoid, tanh: the point at s = 0 (sinusoid, tanh: without the wave)
-  double theta0_rad = 0.0;      ///< line: direction
-  double amplitude_m = 0.0;     ///< sinusoid, tanh: A
-  double wavenumber = 0.0;      ///< sinusoid, tanh: k [rad per unit of s]
-  double phase_rad = 0.0;       ///< sinusoid, circle: phi
+  double theta0_rad = 0.0;        ///< line: direction
+  double amplitude_m = 0.0;       ///< sinusoid, tanh: A
+  double wavenumber = 0.0;        ///< sinusoid, tanh: k [rad per unit of s]
+  double phase_rad = 0.0;         ///< sinusoid, circle: phi
   double cx_m = 0.0, cy_m = 0.0;  ///< circle: centre
-  double radius_m = 0.0;        ///< circle: R > 0
-  double rate = 0.0;            ///< circle: rho [rad per unit of s], nonzero
+  double radius_m = 0.0;          ///< circle: R > 0
+  double rate = 0.0;              ///< circle: rho [rad per unit of s], nonzero
 
   /// The geometry at s (any real s).
   PathGeometry eval(double s) const;

@@ -12,9 +12,9 @@
 namespace huygens {
 
 struct LinearGains {
-  double k_x_per_s = 1.0;      ///< K_x [1/s]
-  double k_y_per_ms = 4.0;     ///< K_y [rad/(m s)]
-  double k_phi_per_s = 2.0;    ///< K_phi [1/s]
+  double k_x_per_s = 1.0;    ///< K_x [1/s]
+  double k_y_per_ms = 4.0;   ///< K_y [rad/(m s)]
+  double k_phi_per_s = 2.0;  ///< K_phi [1/s]
 
   bool IsValid(std::string* error) const;
 };

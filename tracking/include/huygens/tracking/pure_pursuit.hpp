@@ -21,7 +21,7 @@ struct PurePursuitGains {
   double lookahead_time_s = 1.5;
   double lookahead_min_m = 0.05;
   double lookahead_max_m = 0.6;
-  double regulation_radius_m = 0.3;   ///< r_min
+  double regulation_radius_m = 0.3;  ///< r_min
   double k_progress_per_s = 1.0;
   double rotate_threshold_rad = 0.8;
   double rotate_release_rad = 0.05;
@@ -34,10 +34,10 @@ struct PurePursuitInput {
   Pose2 estimate;
   Pose2 lookahead_point;
   double lookahead_m = 0.0;
-  double v_planned_mps = 0.0;     ///< the time-based target's speed
-  double lag_m = 0.0;             ///< s_target(t) - s_nearest
-  double remaining_m = 0.0;       ///< distance to the path's end or the next stop
-  bool rotating = false;          ///< rotating in place since the last step
+  double v_planned_mps = 0.0;  ///< the time-based target's speed
+  double lag_m = 0.0;          ///< s_target(t) - s_nearest
+  double remaining_m = 0.0;    ///< distance to the path's end or the next stop
+  bool rotating = false;       ///< rotating in place since the last step
 };
 
 struct PurePursuitOutput {

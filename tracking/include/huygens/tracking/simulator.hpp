@@ -28,21 +28,21 @@
 namespace huygens {
 
 struct EncoderOptions {
-  int counts_per_rev = 4096;    ///< resolution; angles are quantised down to whole counts
-  double noise_std_rad = 0.0;   ///< Gaussian noise added to each reading [rad]
+  int counts_per_rev = 4096;   ///< resolution; angles are quantised down to whole counts
+  double noise_std_rad = 0.0;  ///< Gaussian noise added to each reading [rad]
   std::uint64_t seed = 1;
 };
 
 struct SimulationOptions {
-  double sample_time_s = 0.02;           ///< T_s, > 0
-  Pose2 start_offset;                    ///< robot's start pose in the frame of the reference's start pose
+  double sample_time_s = 0.02;  ///< T_s, > 0
+  Pose2 start_offset;           ///< robot's start pose in the frame of the reference's start pose
   EncoderOptions encoder;
-  double settle_time_s = 5.0;            ///< simulated time after the reference ends
-  double divergence_distance_m = 1.0;    ///< a position error beyond this ends the run as diverged
-  double settle_lateral_m = 0.01;        ///< settling: |e_y| below this ...
-  double settle_heading_rad = 0.05;      ///< ... and |e_theta| below this for the rest of the run
-  double goal_position_m = 0.02;         ///< completion: within this of the end pose ...
-  double goal_heading_rad = 0.05;        ///< ... and this of its heading, after the reference ended
+  double settle_time_s = 5.0;          ///< simulated time after the reference ends
+  double divergence_distance_m = 1.0;  ///< a position error beyond this ends the run as diverged
+  double settle_lateral_m = 0.01;      ///< settling: |e_y| below this ...
+  double settle_heading_rad = 0.05;    ///< ... and |e_theta| below this for the rest of the run
+  double goal_position_m = 0.02;       ///< completion: within this of the end pose ...
+  double goal_heading_rad = 0.05;      ///< ... and this of its heading, after the reference ended
 
   bool IsValid(std::string* error) const;
 };
@@ -62,25 +62,25 @@ struct TrackingSample {
 
 struct TrackingMetrics {
   double rms_lateral_m = 0.0, max_lateral_m = 0.0, max_heading_rad = 0.0;
-  double settling_time_s = 0.0;   ///< NaN when the errors never settle
-  double completion_time_s = 0.0; ///< NaN when the goal is not reached
+  double settling_time_s = 0.0;    ///< NaN when the errors never settle
+  double completion_time_s = 0.0;  ///< NaN when the goal is not reached
   TrackingErrors final_errors;
   double final_position_error_m = 0.0;
   int clipped_commands = 0;
 };
 
 struct SimulationResult {
-  Status status;                 ///< kNotConverged when the run diverged (with where and when)
+  Status status;  ///< kNotConverged when the run diverged (with where and when)
   std::vector<TrackingSample> samples;
   TrackingMetrics metrics;
-  Trajectory truth() const;      ///< the true motion as a Trajectory (for the checker)
+  Trajectory truth() const;  ///< the true motion as a Trajectory (for the checker)
 };
 
 /// The metrics of a run's samples (their errors and true poses) against a reference that ends at `goal` after
 /// `reference_duration_s`, with the settling and goal thresholds of `options`; clipped_commands is left 0.
 /// simulate_tracking uses it; public for other closed loops (the CLI's synchronization runs).
-TrackingMetrics tracking_metrics(const std::vector<TrackingSample>& samples, const Pose2& goal, double reference_duration_s,
-                                 const SimulationOptions& options);
+TrackingMetrics tracking_metrics(const std::vector<TrackingSample>& samples, const Pose2& goal,
+                                 double reference_duration_s, const SimulationOptions& options);
 
 SimulationResult simulate_tracking(const PlannedReference& reference, const DiffDriveGeometry& geometry,
                                    const Limits& actuator_limits, KinematicController& controller,

@@ -38,21 +38,21 @@ enum class BetaForm {
 
 /// Gains and model values of one wheel (defaults: the paper's, left wheel).
 struct SyncWheelGains {
-  double kp_Nm_per_rad = 1000.0;   ///< K_p,i > 0
-  double kd_Nms_per_rad = 100.0;   ///< K_d,i > 0
-  double beta_per_s = 500.0;       ///< beta_i >= 0 (0: no synchronization, plain computed torque)
-  double mu1_per_s = 20.0;         ///< observer mu_i,1 > 0
-  double mu2_per_s2 = 500.0;       ///< observer mu_i,2 > 0
-  double inertia_kgm2 = 0.50;      ///< model H_i > 0
-  double viscous_Nms = 0.0;        ///< model C_i >= 0 (the paper: 0)
+  double kp_Nm_per_rad = 1000.0;  ///< K_p,i > 0
+  double kd_Nms_per_rad = 100.0;  ///< K_d,i > 0
+  double beta_per_s = 500.0;      ///< beta_i >= 0 (0: no synchronization, plain computed torque)
+  double mu1_per_s = 20.0;        ///< observer mu_i,1 > 0
+  double mu2_per_s2 = 500.0;      ///< observer mu_i,2 > 0
+  double inertia_kgm2 = 0.50;     ///< model H_i > 0
+  double viscous_Nms = 0.0;       ///< model C_i >= 0 (the paper: 0)
 };
 
 struct SynchronizationOptions {
-  SyncWheelGains left;                                                ///< wheel 1
+  SyncWheelGains left;                                                 ///< wheel 1
   SyncWheelGains right{1000.0, 100.0, 500.0, 20.0, 500.0, 0.52, 0.0};  ///< wheel 2
   BetaForm beta_form = BetaForm::kCouplingWeighted;
   CouplingForm coupling = CouplingForm::kAuto;  ///< scaling of c_i (wheel_reference.hpp)
-  double sample_time_s = 1e-3;  ///< T > 0, T (beta_1 + beta_2) < 2
+  double sample_time_s = 1e-3;                  ///< T > 0, T (beta_1 + beta_2) < 2
 
   bool IsValid(std::string* error) const;
 };
@@ -60,10 +60,10 @@ struct SynchronizationOptions {
 /// What one control step computed (index 0 = left, 1 = right).
 struct SyncCommand {
   double tau_Nm[2] = {0.0, 0.0};
-  double e_rad[2] = {0.0, 0.0};           ///< measured phi - phi_d
-  double eps_rad = 0.0;                   ///< eq. (10)
-  double phi_r_rad[2] = {0.0, 0.0};       ///< nominal reference (17)
-  double phi_hat_rad[2] = {0.0, 0.0};     ///< observer estimates used by this step
+  double e_rad[2] = {0.0, 0.0};        ///< measured phi - phi_d
+  double eps_rad = 0.0;                ///< eq. (10)
+  double phi_r_rad[2] = {0.0, 0.0};    ///< nominal reference (17)
+  double phi_hat_rad[2] = {0.0, 0.0};  ///< observer estimates used by this step
   double omega_hat_radps[2] = {0.0, 0.0};
 };
 

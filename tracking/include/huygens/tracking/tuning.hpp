@@ -28,9 +28,9 @@ struct TrackingProblem {
 };
 
 struct CostBreakdown {
-  double cost = 0.0;     ///< mean J, or kRejectedCost
+  double cost = 0.0;  ///< mean J, or kRejectedCost
   int runs = 0, rejected = 0;
-  std::string rejection; ///< why the first rejected run was rejected
+  std::string rejection;  ///< why the first rejected run was rejected
 };
 
 CostBreakdown tracking_cost(const TrackingProblem& problem, const std::string& controller, const ControllerGains& gains,
@@ -38,7 +38,7 @@ CostBreakdown tracking_cost(const TrackingProblem& problem, const std::string& c
 
 struct TuneOptions {
   std::string controller = "linear";
-  std::vector<Pose2> offsets;        ///< the tuning set
+  std::vector<Pose2> offsets;  ///< the tuning set
   int max_evaluations = 150;
   double time_budget_s = 120.0;
   std::function<void(int, double)> progress;  ///< (evaluations, best cost) after each evaluation
@@ -47,7 +47,7 @@ struct TuneOptions {
 struct TuneReport {
   Status status;
   GainVector initial, best;
-  ControllerGains gains;             ///< the input gains with the best values
+  ControllerGains gains;  ///< the input gains with the best values
   double initial_cost = 0.0, best_cost = 0.0;
   int evaluations = 0;
   double seconds = 0.0;

@@ -18,7 +18,8 @@
 // d = (1 - kappa R, 1 + kappa R) (e along d is a displacement along the path: eps = 0 there); (11) is one scaling of
 // that cross component. CouplingForm::kAngle uses the scaling that is defined everywhere:
 //   psi = atan2(1 + kappa R, 1 - kappa R) in (-pi/4, 3pi/4),  c = sqrt(2) (sin psi, -cos psi),
-//   psi' = R kappa' / (1 + kappa^2 R^2),  psi'' = R kappa'' / (1 + kappa^2 R^2) - 2 R^3 kappa kappa'^2 / (1 + kappa^2 R^2)^2,
+//   psi' = R kappa' / (1 + kappa^2 R^2),  psi'' = R kappa'' / (1 + kappa^2 R^2) - 2 R^3 kappa kappa'^2 / (1 + kappa^2
+//   R^2)^2,
 // c1^2 + c2^2 = 2 on every reference, c = (1, -1) on a straight line (as (11)), c = sqrt(2) (1, 0) where the left
 // wheel stands still, and on a turn in place (d = (-1, 1), the limit kappa -> +-inf) psi = 3pi/4, c = (1, 1)
 // counter-clockwise, psi = -pi/4, c = (-1, -1) clockwise. It differs from (11) by the positive factor
@@ -62,7 +63,7 @@ struct BodyMotion {
   Pose2 pose;                       ///< theta unwrapped
   double heading_change_rad = 0.0;  ///< theta - theta(0)
   bool turning_in_place = false;
-  double turn_sign = 0.0;           ///< while turning in place: +1 counter-clockwise, -1 clockwise
+  double turn_sign = 0.0;  ///< while turning in place: +1 counter-clockwise, -1 clockwise
 };
 
 /// A reference motion: one of the two sources below.

@@ -18,14 +18,14 @@
 namespace huygens {
 
 struct WheelSimOptions {
-  WheelDynamics plant;                  ///< the true wheels (default: the paper's H, no friction, no torque limit)
-  int plant_substeps = 4;               ///< RK4 steps per sample, >= 1
-  double coulomb_width_radps = 0.01;    ///< tanh smoothing of the plant's sgn (0: exact sgn)
-  int counts_per_rev = 0;               ///< encoder resolution; 0: exact angles
+  WheelDynamics plant;                       ///< the true wheels (default: the paper's H, no friction, no torque limit)
+  int plant_substeps = 4;                    ///< RK4 steps per sample, >= 1
+  double coulomb_width_radps = 0.01;         ///< tanh smoothing of the plant's sgn (0: exact sgn)
+  int counts_per_rev = 0;                    ///< encoder resolution; 0: exact angles
   double initial_error_rad[2] = {0.0, 0.0};  ///< e(0) = phi(0) - phi_d(0), left and right
-  double settle_time_s = 0.0;           ///< simulated time after the reference ends
-  double threshold_rad = 0.01;          ///< |e_i|, |eps| bound for the settling times
-  double divergence_rad = 100.0;        ///< |e_i| beyond this ends the run as diverged
+  double settle_time_s = 0.0;                ///< simulated time after the reference ends
+  double threshold_rad = 0.01;               ///< |e_i|, |eps| bound for the settling times
+  double divergence_rad = 100.0;             ///< |e_i| beyond this ends the run as diverged
 
   bool IsValid(std::string* error) const;
 };
@@ -35,14 +35,14 @@ struct WheelSimSample {
   double t_s = 0.0;
   double phi_true_rad[2] = {0, 0}, phi_meas_rad[2] = {0, 0}, phi_hat_rad[2] = {0, 0};
   double omega_true_radps[2] = {0, 0}, omega_hat_radps[2] = {0, 0};
-  double phi_ref_rad[2] = {0, 0};       ///< phi_d
-  double phi_nominal_rad[2] = {0, 0};   ///< phi_r of (17)
+  double phi_ref_rad[2] = {0, 0};      ///< phi_d
+  double phi_nominal_rad[2] = {0, 0};  ///< phi_r of (17)
   double tau_Nm[2] = {0, 0};
-  double e_rad[2] = {0, 0};             ///< measured phi - phi_d (what the controller sees)
+  double e_rad[2] = {0, 0};  ///< measured phi - phi_d (what the controller sees)
   double eps_rad = 0.0;
-  double kappa_ref_per_m = 0.0;         ///< the reference's curvature (the c_i of this sample come from it)
+  double kappa_ref_per_m = 0.0;  ///< the reference's curvature (the c_i of this sample come from it)
   Pose2 pose, ref_pose;
-  TrackingErrors errors;                ///< of the true pose against the reference pose (reference.hpp)
+  TrackingErrors errors;  ///< of the true pose against the reference pose (reference.hpp)
 };
 
 struct WheelSimMetrics {
@@ -52,15 +52,15 @@ struct WheelSimMetrics {
   double eps_settle_s = 0.0;            ///< same for |eps|
   double max_abs_e_after_2s_rad = 0.0;  ///< max |e_i| over t >= 2 s
   double max_abs_eps_rad = 0.0, max_abs_eps_after_1s_rad = 0.0;
-  double max_velocity_error_radps = 0.0;          ///< max |phi^'_i - phi_i'| over the run
+  double max_velocity_error_radps = 0.0;  ///< max |phi^'_i - phi_i'| over the run
   double max_velocity_error_after_1s_radps = 0.0;
   double max_cross_track_m = 0.0, rms_cross_track_m = 0.0, max_heading_rad = 0.0;
   TrackingErrors final_errors;
-  int clamped_torques = 0;              ///< samples where a torque hit the plant's limit
+  int clamped_torques = 0;  ///< samples where a torque hit the plant's limit
 };
 
 struct WheelSimResult {
-  Status status;                        ///< kNotConverged when |e_i| passed divergence_rad (with when)
+  Status status;                                     ///< kNotConverged when |e_i| passed divergence_rad (with when)
   CouplingForm coupling = CouplingForm::kCurvature;  ///< the form the run used (kAuto resolved for the path)
   std::vector<WheelSimSample> samples;
   WheelSimMetrics metrics;
