@@ -26,6 +26,8 @@ add_subdirectory(solvers)
 add_subdirectory(planner)
 add_subdirectory(estimation)
 add_subdirectory(tracking)
+add_subdirectory(scenario)
+add_subdirectory(plot)
 add_subdirectory(cli)
 
 if(HUYGENS_BUILD_TESTS)

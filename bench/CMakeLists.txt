@@ -1,7 +1,7 @@
 # Google Benchmark programs: one executable per bench/*.cpp (bench_<name>), linked with every huygens library
 # (huygens::planner among them).
 set(HUYGENS_BENCH_LIBS)
-foreach(lib model solvers planner tracking estimation cli)
+foreach(lib model solvers planner tracking estimation scenario plot cli)
   if(TARGET huygens::${lib})
     list(APPEND HUYGENS_BENCH_LIBS huygens::${lib})
   endif()

@@ -13,7 +13,7 @@
 
 #include <string>
 
-#include "huygens/cli/scenario.hpp"
+#include "huygens/scenario/scenario.hpp"
 #include "huygens/planner/min_time_refine.hpp"
 #include "huygens/planner/path_builder.hpp"
 #include "huygens/planner/route_planner.hpp"

@@ -16,7 +16,7 @@
 #include <random>
 #include <string>
 
-#include "huygens/cli/scenario.hpp"
+#include "huygens/scenario/scenario.hpp"
 #include "huygens/planner/path_length_bound.hpp"
 #include "huygens/planner/route_planner.hpp"
 #include "huygens/planner/speed_profile.hpp"

@@ -4,7 +4,7 @@
 
 #include <cstdlib>
 
-#include "huygens/cli/scenario.hpp"
+#include "huygens/scenario/scenario.hpp"
 #include "huygens/planner/path_builder.hpp"
 #include "huygens/tracking/tuning.hpp"
 

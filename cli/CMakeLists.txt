@@ -1,11 +1,15 @@
-# cli/: the `huygens` executable. Everything but main.cpp (scenario parser, atomic output writer, one
-# cmd_*.cpp per subcommand) is the static library huygens::cli, so tests call the commands directly.
-file(GLOB HUYGENS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-list(REMOVE_ITEM HUYGENS_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
+# cli/: the `huygens` executable. Everything but main.cpp is the static library huygens::cli, so tests call the
+# commands directly. By concern: commands/ (one cmd_NAME.cpp per subcommand and the shared flags), run/ (what a
+# command does between parsing and writing), report/ (the files it writes: JSON, CSV, Markdown), figures/ (its
+# figures, drawn with huygens::plot). The scenario schema is huygens::scenario (scenario/).
+file(GLOB HUYGENS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/run/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/figures/*.cpp)
 
 huygens_library(cli_core SOURCES ${HUYGENS_CLI_SOURCES}
-                PUBLIC_DEPS huygens::model huygens::planner huygens::tracking
-                PRIVATE_DEPS huygens::estimation yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::PLPLOT)
+                PUBLIC_DEPS huygens::model huygens::planner huygens::tracking huygens::scenario
+                PRIVATE_DEPS huygens::estimation huygens::plot CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_include_directories(huygens_cli_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # "run/track_run.hpp", ...
 add_library(huygens::cli ALIAS huygens_cli_core)
 
 add_executable(huygens src/main.cpp)

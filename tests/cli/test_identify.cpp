@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "huygens/cli/scenario.hpp"
+#include "huygens/scenario/scenario.hpp"
 #include "huygens/model/csv.hpp"
 #include "run_huygens.hpp"
 #include "support/temp_dir.hpp"

@@ -9,7 +9,7 @@
 #include <string>
 #include <utility>
 
-#include "huygens/cli/scenario.hpp"
+#include "huygens/scenario/scenario.hpp"
 #include "run_huygens.hpp"
 #include "support/temp_dir.hpp"
 

@@ -10,7 +10,7 @@
 #include <memory>
 #include <string>
 
-#include "huygens/cli/scenario.hpp"
+#include "huygens/scenario/scenario.hpp"
 #include "huygens/model/csv.hpp"
 #include "huygens/model/trajectory_check.hpp"
 #include "run_huygens.hpp"

@@ -9,7 +9,7 @@
 #include <memory>
 #include <string>
 
-#include "huygens/cli/scenario.hpp"
+#include "huygens/scenario/scenario.hpp"
 #include "huygens/model/csv.hpp"
 #include "run_huygens.hpp"
 #include "support/random_maps.hpp"

@@ -6,7 +6,7 @@
 #include <initializer_list>
 #include <string>
 
-#include "huygens/cli/scenario.hpp"
+#include "huygens/scenario/scenario.hpp"
 
 namespace huygens {
 namespace {

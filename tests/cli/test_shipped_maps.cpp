@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "huygens/cli/scenario.hpp"
+#include "huygens/scenario/scenario.hpp"
 #include "huygens/planner/obstacle_map.hpp"
 
 namespace huygens {

@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-#include "huygens/cli/scenario.hpp"
+#include "huygens/scenario/scenario.hpp"
 #include "huygens/model/csv.hpp"
 #include "huygens/model/trajectory_check.hpp"
 #include "run_huygens.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// The subcommands of `huygens`. Each lives in its own cli/src/cmd_NAME.cpp with two functions:
+// The subcommands of `huygens`. Each lives in its own cli/commands/cmd_NAME.cpp with two functions:
 //   run_NAME(options, out, err) -> exit code: the command itself, callable from tests without a process;
 //   add_NAME_command(app)       -> Command:   declares the subcommand and its flags on the CLI11 app.
 // main.cpp lists the add_*_command functions and runs the one the user chose. A later subcommand
@@ -26,7 +26,7 @@ struct Command {
 };
 
 /// `--v-max X --a-max X --omega-max X --alpha-max X`: each given flag overrides the scenario's limit of
-/// the same name (cli/src/limit_flags.hpp declares and applies them).
+/// the same name (cli/commands/limit_flags.hpp declares and applies them).
 struct LimitFlags {
   std::optional<double> v_max_mps;
   std::optional<double> a_max_mps2;
@@ -48,7 +48,7 @@ int run_check(const CheckCommandOptions& options, std::ostream& out, std::ostrea
 Command add_check_command(CLI::App& app);
 
 /// `--refine [--refine-intervals N] [--refine-hessian exact|lbfgs] [--refine-time-budget S]` of `plan`
-/// (cli/src/plan_refine.hpp): minimum-time refinement of the planned trajectory with Ipopt.
+/// (cli/run/plan_refine.hpp): minimum-time refinement of the planned trajectory with Ipopt.
 struct RefineFlags {
   bool enabled = false;           ///< --refine
   int intervals = 100;            ///< transcription intervals N, >= 2
@@ -79,7 +79,7 @@ Command add_plan_command(CLI::App& app);
 
 /// `--sample-time X --counts-per-rev N --gains FILE...` of `track`, `compare` and `tune`: each given flag
 /// overrides the scenario's `tracking.sample_time` / `tracking.encoder.counts_per_rev` / `tracking.gains`
-/// (gains files, cli/src/gains_file.hpp, read in order: each gain a file gives replaces the one before).
+/// (gains files, huygens/scenario/gains_file.hpp, read in order: each gain a file gives replaces the one before).
 struct TrackingFlags {
   std::optional<double> sample_time_s;   ///< > 0
   std::optional<double> counts_per_rev;  ///< a whole number >= 1 (read as a number so that 1.5 gets a clear message)

@@ -1,0 +1,83 @@
+// comparison.md and comparison.csv of `huygens compare`: one row per controller, the same quantities
+// (docs/tracking.md defines them), in mm / deg / s in the Markdown table and in SI units at full
+// precision in the CSV file. A value that is not finite (never settled, never completed) is "—" in the
+// table and "nan" in the CSV file.
+#include <filesystem>
+#include <sstream>
+#include <string>
+
+#include "figures/plot_tracking.hpp"
+
+namespace huygens {
+namespace {
+
+/// One column: its Markdown header, its CSV name, the value in SI units and the factor to the table's unit.
+struct Column {
+  const char* header;
+  const char* csv_name;
+  double (*value)(const TrackingMetrics&);
+  double table_scale;
+  const char* table_format;
+};
+
+const Column kColumns[] = {
+    {"RMS lateral [mm]", "rms_lateral_m", [](const TrackingMetrics& m) { return m.rms_lateral_m; }, kMm, "%.2f"},
+    {"max lateral [mm]", "max_lateral_m", [](const TrackingMetrics& m) { return m.max_lateral_m; }, kMm, "%.2f"},
+    {"max heading [deg]", "max_heading_rad", [](const TrackingMetrics& m) { return m.max_heading_rad; }, kDeg, "%.2f"},
+    {"settling time [s]", "settling_time_s", [](const TrackingMetrics& m) { return m.settling_time_s; }, 1.0, "%.2f"},
+    {"completion time [s]", "completion_time_s", [](const TrackingMetrics& m) { return m.completion_time_s; }, 1.0,
+     "%.2f"},
+    {"final lateral [mm]", "final_lateral_m", [](const TrackingMetrics& m) { return m.final_errors.e_y_m; }, kMm,
+     "%.2f"},
+    {"final distance [mm]", "final_distance_m", [](const TrackingMetrics& m) { return m.final_position_error_m; }, kMm,
+     "%.2f"},
+};
+
+}  // namespace
+
+std::string comparison_markdown(const TrackSetup& setup, const std::vector<ControllerRun>& runs) {
+  const TrackingSettings& t = setup.scenario.tracking;
+  const Pose2& offset = t.simulation.start_offset;
+  std::ostringstream md;
+  const Limits& r = t.reference_limits;
+  const auto g = [](double x) { return plot::number_text("%.4g", x); };
+  md << "# huygens compare: " << std::filesystem::path(setup.scenario_file).filename().string() << "\n\n"
+     << "Reference: " << g(setup.reference->path().length()) << " m in " << g(setup.reference->duration())
+     << " s under v " << g(r.v_max_mps) << " m/s, a " << g(r.a_max_mps2) << " m/s², ω " << g(r.omega_max_radps)
+     << " rad/s, α " << g(r.alpha_max_radps2) << " rad/s²; sample time " << g(t.simulation.sample_time_s)
+     << " s, encoders " << t.simulation.encoder.counts_per_rev << " counts/rev, start offset (" << g(kMm * offset.x_m)
+     << " mm, " << g(kMm * offset.y_m) << " mm, " << g(kDeg * offset.theta_rad)
+     << "°). Definitions: docs/tracking.md.\n\n";
+  md << "| controller | status |";
+  for (const Column& c : kColumns) md << " " << c.header << " |";
+  md << " clipped |\n|---|---|";
+  for (std::size_t i = 0; i <= std::size(kColumns); ++i) md << "---:|";
+  md << "\n";
+  for (const ControllerRun& run : runs) {
+    md << "| " << run.controller << " | " << run.status_name() << " |";
+    for (const Column& c : kColumns)
+      md << " " << value_text(c.table_format, c.table_scale * c.value(run.result.metrics)) << " |";
+    md << " " << run.result.metrics.clipped_commands << " |\n";
+  }
+  const char* gap = "\n";  // a blank line before the list of messages
+  for (const ControllerRun& run : runs) {
+    if (run.message().empty()) continue;
+    md << gap << "- " << run.message() << "\n";
+    gap = "";
+  }
+  return md.str();
+}
+
+std::string comparison_csv(const std::vector<ControllerRun>& runs) {
+  std::string csv = "controller,status";
+  for (const Column& c : kColumns) csv += std::string(",") + c.csv_name;
+  csv += ",clipped_commands\n";
+  for (const ControllerRun& run : runs) {
+    csv += run.controller + "," + run.status_name();
+    for (const Column& c : kColumns) csv += "," + format_csv_number(c.value(run.result.metrics));
+    csv += "," + std::to_string(run.result.metrics.clipped_commands) + "\n";
+  }
+  return csv;
+}
+
+}  // namespace huygens

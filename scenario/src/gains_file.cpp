@@ -1,0 +1,55 @@
+// gains.yaml, read and written (gains_file.hpp).
+#include "huygens/scenario/gains_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "huygens/scenario/controller_names.hpp"
+#include "huygens/model/csv.hpp"
+#include "scenario_tracking.hpp"
+#include "yaml_schema.hpp"
+
+namespace huygens {
+
+Status load_gains_file(const std::string& path, ControllerGains* gains) {
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Status::BadInput(path + ": cannot open: " + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) return Status::BadInput(path + ": cannot read: " + std::strerror(errno));
+  ControllerGains read = *gains;
+  try {
+    const YAML::Node root = YAML::Load(text.str());
+    if (!root.IsMap()) {
+      schema::fail(root,
+                   "a gains file is a map with keys linear, pure_pursuit, bang_bang; got " + schema::kind_of(root));
+    }
+    read_gains_block(root, "gains", root, &read);
+  } catch (const schema::SchemaError& e) {
+    return Status::BadInput(schema::location(path, e.mark) + e.message);
+  } catch (const YAML::Exception& e) {
+    return Status::BadInput(schema::location(path, e.mark) + "invalid YAML: " + e.msg);
+  }
+  *gains = read;
+  return Status::Ok();
+}
+
+std::string gains_file_text(const std::string& controller, const ControllerGains& gains, const std::string& header) {
+  TrackingSettings settings;
+  settings.gains = gains;
+  std::ostringstream os;
+  std::istringstream lines(header);
+  for (std::string line; std::getline(lines, line);) os << "# " << line << "\n";
+  os << controller << ":\n";
+  for (const auto& [key, value] : controller_gains(controller, settings)) {
+    os << "  " << key << ": " << format_csv_number(value) << "\n";
+  }
+  return os.str();
+}
+
+}  // namespace huygens
