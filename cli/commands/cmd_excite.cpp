@@ -18,8 +18,10 @@ int run_excite(const ExciteCommandOptions& options, std::ostream& out, std::ostr
     err << status.message << "\n";
     return status.exit_code();
   }
-  out << "excite: " << to_string(excitation.kind) << ", " << e.t_s.size() << " rows over " << excitation.duration_s
-      << " s at " << excitation.rate_hz << " Hz, seed " << excitation.seed << "; wrote " << options.out_csv << "\n";
+  // With -o - the CSV is on standard output: the summary goes to stderr, so that the output stays a CSV.
+  std::ostream& said = options.out_csv == kStdoutPath ? err : out;
+  said << "excite: " << to_string(excitation.kind) << ", " << e.t_s.size() << " rows over " << excitation.duration_s
+       << " s at " << excitation.rate_hz << " Hz, seed " << excitation.seed << "; wrote " << options.out_csv << "\n";
   return 0;
 }
 
@@ -28,7 +30,7 @@ Command add_excite_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("excite",
                                      "Write an excitation torque sequence t,tau_left,tau_right to play on a "
                                      "robot for identification");
-  sub->add_option("-o,--out", o->out_csv, "output CSV file")->required();
+  sub->add_option("-o,--out", o->out_csv, "output CSV file ('-': standard output)")->required();
   add_excitation_flags(sub, &o->excitation);
   return {sub, [o] { return run_excite(*o, std::cout, std::cerr); }};
 }

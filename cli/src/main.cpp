@@ -9,6 +9,7 @@
 
 #include "huygens/cli/commands.hpp"
 #include "huygens/cli/identify_commands.hpp"
+#include "huygens/cli/output.hpp"
 
 namespace {
 
@@ -43,6 +44,7 @@ extern "C" const char* __lsan_default_options() { return "print_suppressions=0";
 #endif
 
 int main(int argc, char** argv) {
+  huygens::install_output_cleanup_on_signals();  // Ctrl-C / SIGTERM: no temporary or empty output folder left
   CLI::App app{"huygens: plan, check and track time-optimal trajectories of differential-drive robots"};
   app.set_version_flag("--version", std::string("huygens ") + HUYGENS_VERSION);
   app.require_subcommand(1);

@@ -1,5 +1,10 @@
 // The atomic output writer: a file is complete or absent, never half-written, and no temporary is left.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <thread>
 
 #include <filesystem>
 #include <fstream>
@@ -132,6 +137,79 @@ TEST(OutputDir, KeepsADirectoryThatExisted) {
   { OutputDir(dir.path().string()).stage("a.csv", "a\n"); }
   EXPECT_EQ(entries(dir.path()), 1u);
   EXPECT_EQ(dir.read("old.txt"), "keep");
+}
+
+// Issue 23: a device, FIFO or symlink given as the output must not be replaced by a rename.
+TEST(Output, WritesThroughADeviceAndReportsItsErrors) {
+  EXPECT_TRUE(write_file_atomic("/dev/null", "x\n").ok());
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  if (fs::exists("/dev/full")) {
+    const Status s = write_file_atomic("/dev/full", std::string(1 << 16, 'x'));
+    EXPECT_EQ(s.code, StatusCode::kBadInput);
+    EXPECT_EQ(s.message, "/dev/full: cannot write: No space left on device");
+    EXPECT_TRUE(fs::is_character_file("/dev/full"));  // still the device, not a CSV
+  }
+}
+
+TEST(Output, WritesThroughAFifo) {
+  const testing::TempDir dir("test_output");
+  const std::string fifo = dir.file("pipe");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::string received;
+  std::thread reader([&] {
+    std::ifstream in(fifo);
+    received.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  });
+  const Status s = write_file_atomic(fifo, "t,tau\n0,1\n");
+  reader.join();
+  EXPECT_TRUE(s.ok()) << s.message;
+  EXPECT_EQ(received, "t,tau\n0,1\n");
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  EXPECT_EQ(entries(dir.path()), 1u);
+}
+
+TEST(Output, ReplacesTheTargetOfASymlinkAndKeepsTheLink) {
+  const testing::TempDir dir("test_output");
+  dir.write("real.csv", "old\n");
+  fs::create_symlink(dir.file("real.csv"), dir.file("link.csv"));
+  ASSERT_TRUE(write_file_atomic(dir.file("link.csv"), "new\n").ok());
+  EXPECT_TRUE(fs::is_symlink(dir.file("link.csv")));
+  EXPECT_EQ(dir.read("real.csv"), "new\n");
+  fs::create_symlink(dir.file("absent.csv"), dir.file("dangling.csv"));
+  ASSERT_TRUE(write_file_atomic(dir.file("dangling.csv"), "made\n").ok());
+  EXPECT_TRUE(fs::is_symlink(dir.file("dangling.csv")));
+  EXPECT_EQ(dir.read("absent.csv"), "made\n");
+  EXPECT_EQ(entries(dir.path()), 4u);  // no temporaries
+}
+
+TEST(Output, DashIsStandardOutputAndADirectoryIsAnError) {
+  ::testing::internal::CaptureStdout();
+  const Status s = write_file_atomic("-", "a,b\n1,2\n");
+  EXPECT_EQ(::testing::internal::GetCapturedStdout(), "a,b\n1,2\n");
+  EXPECT_TRUE(s.ok()) << s.message;
+  const testing::TempDir dir("test_output");
+  const Status d = write_file_atomic(dir.path().string(), "x");
+  EXPECT_EQ(d.message, dir.path().string() + ": cannot write: is a directory");
+  EXPECT_TRUE(fs::is_directory(dir.path()));
+}
+
+// Ctrl-C or SIGTERM while a command writes: the temporaries and the folders it created are removed, exit 128 + signal.
+TEST(OutputDeathTest, SignalsRemoveTemporariesAndCreatedFolders) {
+  const testing::TempDir dir("test_output");
+  for (int sig : {SIGTERM, SIGINT}) {
+    EXPECT_EXIT(
+        {
+          install_output_cleanup_on_signals();
+          OutputDir out(dir.file("new/run"));
+          if (!out.stage("linear/tracking.csv", "a\n").ok()) std::_Exit(1);
+          if (!write_file_atomic(dir.file("other.csv"), "b\n").ok()) std::_Exit(1);  // committed: stays
+          std::raise(sig);
+          std::_Exit(2);
+        },
+        ::testing::ExitedWithCode(128 + sig), "");
+    EXPECT_FALSE(fs::exists(dir.file("new"))) << "signal " << sig;
+    EXPECT_EQ(entries(dir.path()), 1u);  // other.csv only: no .tmp.PID left
+  }
 }
 
 }  // namespace

@@ -15,10 +15,26 @@ namespace huygens {
 /// kBadInput naming the path and the system's reason otherwise.
 Status ensure_directory(const std::string& path);
 
-/// Writes `contents` to `path.tmp.<pid>` in the same directory, flushes it, and renames it to `path`.
-/// On any failure the temporary file is removed, `path` is left as it was, and the status (kBadInput)
-/// says "PATH: cannot write: REASON".
+/// Writes one output file, as the target asks for:
+///  - `path` is "-": `contents` go to standard output (the caller prints its own messages to stderr then);
+///  - `path` does not exist or is a regular file: `contents` are written to `path.tmp.<pid>` in the same directory,
+///    synced, and renamed to `path` (never half-written);
+///  - `path` is a symbolic link to a regular file (or a dangling link): the same, onto the link's target, so that the
+///    link stays a link;
+///  - `path` (or what it links to) exists and is not a regular file (a device such as /dev/null or /dev/full, a FIFO,
+///    /dev/stdout): `contents` are written through to it and every write error is reported;
+///  - a directory: an error.
+/// On any failure the temporary file is removed, the target is left as it was, and the status (kBadInput) says
+/// "PATH: cannot write: REASON".
 Status write_file_atomic(const std::string& path, const std::string& contents);
+
+/// The name under which `write_file_atomic` writes to standard output.
+inline constexpr const char* kStdoutPath = "-";
+
+/// Installs handlers for SIGINT, SIGTERM and SIGHUP that remove every temporary file the writers above have staged
+/// and every directory an OutputDir created (while empty), then end the process with 128 + the signal's number
+/// (130 for Ctrl-C, 143 for SIGTERM). Call once from main().
+void install_output_cleanup_on_signals();
 
 /// The files of one command's output directory, written all or none. stage() writes each file in full to
 /// a temporary name in the directory (creating the directory on first use, and the subdirectory of a
