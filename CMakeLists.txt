@@ -29,6 +29,7 @@ add_subdirectory(tracking)
 add_subdirectory(scenario)
 add_subdirectory(plot)
 add_subdirectory(cli)
+add_subdirectory(nodes)
 
 if(HUYGENS_BUILD_TESTS)
   enable_testing()

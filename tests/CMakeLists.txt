@@ -44,3 +44,4 @@ if(TARGET test_cli)
   target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)  # test_plan reads summary.json
   add_dependencies(test_cli huygens)
 endif()
+add_subdirectory(nodes)  # huygens::nodes (DDS), when built

@@ -1,0 +1,39 @@
+# nodes/: huygens over DDS, wire-compatible with ROS 2 (docs/ros2.md). The IDL of the ROS 2 messages (idl/), compiled
+# by Cyclone's idlc at build time into C types (library huygens_nodes_idl, C, no huygens warnings: generated code),
+# and a C++ layer over Cyclone's C API (library huygens::nodes). Cyclone is PRIVATE: its headers and the generated C
+# types stay in nodes/src, so users of huygens::nodes never compile them.
+# Optional: HUYGENS_WITH_DDS is ON when Cyclone DDS (cyclonedds-dev) and idlc (cyclonedds-tools) are found.
+find_package(CycloneDDS QUIET CONFIG)
+find_program(HUYGENS_IDLC idlc)
+if(CycloneDDS_FOUND AND HUYGENS_IDLC)
+  set(huygens_dds_default ON)
+else()
+  set(huygens_dds_default OFF)
+endif()
+option(HUYGENS_WITH_DDS "Build huygens::nodes (Cyclone DDS, ROS 2 wire-compatible messages)" ${huygens_dds_default})
+if(NOT HUYGENS_WITH_DDS)
+  message(STATUS "huygens: huygens::nodes not built (Cyclone DDS: apt-get install cyclonedds-dev cyclonedds-tools)")
+  return()
+endif()
+huygens_require(CycloneDDS_FOUND "Cyclone DDS" cyclonedds-dev)
+huygens_require(HUYGENS_IDLC "Cyclone DDS idlc" cyclonedds-tools)
+message(STATUS "huygens: Cyclone DDS ${CycloneDDS_VERSION} (huygens::nodes)")
+enable_language(C)
+
+# One .idl per message, under idl/PKG/msg/NAME.idl; the generated headers keep that layout (PKG/msg/NAME.h).
+file(GLOB_RECURSE HUYGENS_NODES_IDL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/idl/*.idl)
+idlc_generate(TARGET huygens_nodes_idl_gen FILES ${HUYGENS_NODES_IDL} BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/idl
+              INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/idl DEFAULT_EXTENSIBILITY final)
+add_library(huygens_nodes_idl STATIC)
+target_link_libraries(huygens_nodes_idl PRIVATE huygens_nodes_idl_gen PUBLIC CycloneDDS::ddsc)
+target_include_directories(huygens_nodes_idl PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+
+# The shipped configuration, embedded in the library (participant.hpp: shipped_cyclone_config).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/config/cyclonedds.xml)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/config/cyclonedds.xml HUYGENS_NODES_CYCLONE_XML)
+configure_file(src/shipped_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/shipped_config.cpp @ONLY)
+
+file(GLOB HUYGENS_NODES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+huygens_library(nodes SOURCES ${HUYGENS_NODES_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/shipped_config.cpp
+                PUBLIC_DEPS huygens::model PRIVATE_DEPS huygens_nodes_idl)
+target_include_directories(huygens_nodes PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
