@@ -1,7 +1,7 @@
 # Google Benchmark programs: one executable per bench/*.cpp (bench_<name>), linked with every huygens library
 # (huygens::planner among them).
 set(HUYGENS_BENCH_LIBS)
-foreach(lib model solvers planner tracking estimation scenario plot cli)
+foreach(lib model solvers planner tracking estimation scenario plot cli nodes)
   if(TARGET huygens::${lib})
     list(APPEND HUYGENS_BENCH_LIBS huygens::${lib})
   endif()
@@ -11,6 +11,9 @@ file(GLOB HUYGENS_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 foreach(source ${HUYGENS_BENCH_SOURCES})
   get_filename_component(stem ${source} NAME_WE)
   string(REGEX REPLACE "^bench_" "" stem ${stem})  # bench/bench_profile.cpp -> bench_profile, not bench_bench_profile
+  if(stem STREQUAL "dds" AND NOT TARGET huygens::nodes)
+    continue()  # huygens::nodes (HUYGENS_WITH_DDS) is not built
+  endif()
   add_executable(bench_${stem} ${source})
   target_link_libraries(bench_${stem} PRIVATE ${HUYGENS_BENCH_LIBS} benchmark::benchmark)
   # The seeded random paths and grid references of the tests (tests/support/*.hpp, header-only).

@@ -90,23 +90,25 @@ TEST_F(Malformed, WrongTypesFromAnotherProcessNeverReachTheReader) {
   EXPECT_TRUE(ChildProcess::gone(pid));
 }
 
-// In one process: a publisher of Odometry on the Twist topic does not match the Twist reader (or is refused).
+// In one process: a publisher of Odometry on the Twist topic, in the reader's participant or another one, is created
+// and does not match the Twist reader.
 TEST_F(Malformed, AnotherTypeOnTheTopicInOneProcessDoesNotMatch) {
   Subscription<msg::Twist> cmd;
   ASSERT_TRUE(cmd.Open(participant_, "/robot1/cmd_vel").ok());
   Participant other;
   ASSERT_TRUE(other.Open(huygens::testing::test_participant_options()).ok());
-  Publisher<msg::Odometry> wrong;
-  const Status s = wrong.Open(other, "/robot1/cmd_vel");
-  std::printf("Odometry publisher on the Twist topic: %s\n", s.ok() ? "created" : s.message.c_str());
-  if (s.ok()) {
+  for (const Participant* p : {&participant_, &other}) {
+    SCOPED_TRACE(p == &participant_ ? "same participant" : "another participant");
+    Publisher<msg::Odometry> wrong;
+    const Status s = wrong.Open(*p, "/robot1/cmd_vel");
+    ASSERT_TRUE(s.ok()) << s.message;
     ASSERT_TRUE(wrong.Publish(huygens::testing::sample<msg::Odometry>(1)).ok());
     EXPECT_FALSE(cmd.WaitForPublications(1, Deadline::after(kExposure_s)));
     EXPECT_EQ(wrong.matched_subscriptions(), 0);
+    msg::Twist twist;
+    EXPECT_FALSE(cmd.Wait(Deadline::after(kExposure_s)));
+    EXPECT_FALSE(cmd.Take(&twist));
   }
-  msg::Twist twist;
-  EXPECT_FALSE(cmd.Wait(Deadline::after(kExposure_s)));
-  EXPECT_FALSE(cmd.Take(&twist));
 }
 
 }  // namespace
