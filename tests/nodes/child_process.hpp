@@ -25,15 +25,17 @@ class ChildProcess {
   /// Starts argv[0] with the arguments argv; false when fork fails (exec failures show as exit status 127).
   bool Start(const std::vector<std::string>& argv) {
     Stop();
+    // Everything the child needs is made before fork: in a process with other threads (Cyclone's), the child may
+    // only make async-signal-safe calls until it execs (no allocation).
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
     const pid_t parent = ::getpid();
     const pid_t pid = ::fork();
     if (pid < 0) return false;
     if (pid == 0) {
       ::prctl(PR_SET_PDEATHSIG, SIGKILL);
       if (::getppid() != parent) ::_exit(126);  // the parent died before prctl
-      std::vector<char*> args;
-      for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-      args.push_back(nullptr);
       ::execv(args[0], args.data());
       ::_exit(127);
     }

@@ -131,7 +131,8 @@ TEST_F(TwoProcesses, PeerStopsByItselfAtItsLifetime) {
   ASSERT_TRUE(peer_.WaitExit(kDdsTimeout_s, &status));
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
   ChildProcess bad;
-  ASSERT_TRUE(bad.Start({huygens::testing::peer_executable(), "no-such-mode", "1", "1"}));
+  ASSERT_TRUE(bad.Start(
+      {huygens::testing::peer_executable(), "no-such-mode", std::to_string(huygens::testing::test_domain_id()), "1"}));
   ASSERT_TRUE(bad.WaitExit(kDdsTimeout_s, &status));
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << status;
 }

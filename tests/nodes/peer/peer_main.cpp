@@ -84,6 +84,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string mode = argv[1];
+  if (mode != "echo" && mode != "mirror" && mode != "alive") {
+    std::fprintf(stderr, "peer: unknown mode '%s'\n", mode.c_str());
+    return 2;
+  }
   const int domain = std::atoi(argv[2]);
   const double lifetime_s = std::atof(argv[3]);
   std::signal(SIGTERM, on_signal);
@@ -98,7 +102,5 @@ int main(int argc, char** argv) {
   }
   if (mode == "echo") return testing::run_echo(p, until) < 0 ? 3 : 0;
   if (mode == "mirror") return run_mirror(p, until);
-  if (mode == "alive") return run_alive(p, until);
-  std::fprintf(stderr, "peer: unknown mode '%s'\n", mode.c_str());
-  return 2;
+  return run_alive(p, until);
 }
