@@ -31,9 +31,12 @@ class MetadataParser {
 
   /// parent[key], which must be there; `path` names the parent in messages.
   YAML::Node child(const YAML::Node& parent, const char* key, const std::string& path) const {
+    const std::string missing = "missing key '" + join(path, key) + "'" +
+                                (version_ ? " (bag version " + std::to_string(version_) + ")" : "");
+    if (parent.IsNull()) fail(parent, missing);
     if (!parent.IsMap()) fail(parent, "'" + path + "' must be a map");
     YAML::Node node = parent[key];
-    if (!node) fail(parent, "missing key '" + join(path, key) + "' (bag version " + std::to_string(version_) + ")");
+    if (!node) fail(parent, missing);
     return node;
   }
 
@@ -89,7 +92,7 @@ class MetadataParser {
     const YAML::Node b = root[kRoot];
     const std::string p = kRoot;
     BagMetadata m;
-    version_ = 1;  // until known
+    version_ = 0;  // until known
     m.version = value<int>(b, "version", p);
     if (m.version < 1 || m.version > kNewestReadBagVersion)
       fail(b["version"],
@@ -148,7 +151,7 @@ class MetadataParser {
   }
 
   std::string source_;
-  int version_ = 1;
+  int version_ = 0;  ///< the bag's version, once read
 };
 
 YAML::Node nanoseconds_node(const char* field, std::int64_t ns) {

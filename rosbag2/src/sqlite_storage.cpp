@@ -222,6 +222,7 @@ class SqliteWriterImpl : public SqliteWriter {
   Status create(const std::string& ros_distro) {
     if (std::filesystem::exists(db_.path())) return Status::BadInput(db_.path() + ": already exists");
     Status s = db_.open(SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+    if (s.ok()) s = db_.execute("BEGIN TRANSACTION;");  // one transaction, DDL included: one sync, at COMMIT
     for (const char* sql : kCreateTables)
       if (s.ok()) s = db_.execute(sql);
     Statement schema;
@@ -231,7 +232,6 @@ class SqliteWriterImpl : public SqliteWriter {
       sqlite3_bind_text(schema.get(), 2, ros_distro.c_str(), -1, SQLITE_TRANSIENT);
       s = db_.done(schema.get(), "writing table schema");
     }
-    if (s.ok()) s = db_.execute("BEGIN TRANSACTION;");
     if (s.ok())
       s = db_.prepare(
           "INSERT INTO topics (name, type, serialization_format, offered_qos_profiles, type_description_hash) "
@@ -256,7 +256,11 @@ class SqliteWriterImpl : public SqliteWriter {
     sqlite3_stmt* q = insert_message_.get();
     sqlite3_bind_int64(q, 1, receive_time_ns);
     sqlite3_bind_int64(q, 2, topic_id);
-    sqlite3_bind_blob64(q, 3, data, size, SQLITE_STATIC);
+    if (size == 0) {
+      sqlite3_bind_zeroblob(q, 3, 0);  // an empty blob, not NULL (the column is NOT NULL)
+    } else {
+      sqlite3_bind_blob64(q, 3, data, size, SQLITE_STATIC);
+    }
     return db_.done(q, "writing table messages");
   }
 

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <string>
@@ -109,6 +110,12 @@ std::string field_differences(const Message& a, const Message& b) {
     if (l != r) out += l + "  vs  " + r + "\n";
   }
   return out;
+}
+
+/// The contents of the file at `path` ("" when it cannot be read).
+inline std::string file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 /// A message as read, with its topic's name and type copied out.

@@ -2,9 +2,6 @@
 // exactly, sqlite3 and mcap identical, our encoder giving back ROS 2's bytes, metadata.yaml read and re-emitted.
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "huygens/rosbag2/cdr.hpp"
 #include "rosbag2/rosbag2_testing.hpp"
@@ -49,13 +46,6 @@ std::vector<std::uint8_t> reencoded(const ReadMessage& m) {
   if (m.type == tm::Arrays::kTypeName) return encode_cdr(decoded<tm::Arrays>(m));
   ADD_FAILURE() << "no decoder for " << m.type;
   return {};
-}
-
-std::string file_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 TEST(SharedBags, TalkerHoldsTheTenHelloWorldStringsAtTheirTimestamps) {
@@ -225,7 +215,7 @@ TEST(SharedBags, MetadataOfEveryVersionIsReadAndVersion7IsReemittedByteForByte) 
     EXPECT_EQ(m.files[0].message_count, 7u);
     EXPECT_EQ(m.files[0].duration_ns, 151137181);
     EXPECT_TRUE(m.custom_data.empty());  // custom_data: ~
-    EXPECT_EQ(metadata_yaml(m), file_text(metadata_path(dir)));
+    EXPECT_EQ(metadata_yaml(m), testing::file_text(metadata_path(dir)));
   }
 }
 
