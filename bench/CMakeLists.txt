@@ -1,7 +1,7 @@
 # Google Benchmark programs: one executable per bench/*.cpp (bench_<name>), linked with every huygens library
 # (huygens::planner among them).
 set(HUYGENS_BENCH_LIBS)
-foreach(lib model solvers planner tracking estimation scenario plot cli)
+foreach(lib model solvers planner tracking estimation rosbag2 scenario plot cli)
   if(TARGET huygens::${lib})
     list(APPEND HUYGENS_BENCH_LIBS huygens::${lib})
   endif()
@@ -18,3 +18,6 @@ foreach(source ${HUYGENS_BENCH_SOURCES})
   target_compile_definitions(bench_${stem} PRIVATE HUYGENS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   huygens_target_options(bench_${stem})
 endforeach()
+if(TARGET bench_rosbag2)
+  target_link_libraries(bench_rosbag2 PRIVATE PkgConfig::ZSTD PkgConfig::LZ4)  # tests/rosbag2's MCAP builder
+endif()

@@ -12,7 +12,7 @@ HUYGENS_PACKAGES=(
   coinor-libipopt-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev googletest libbenchmark-dev
   libplplot-dev plplot-driver-cairo
-  libfastcdr-dev libsqlite3-dev libzstd-dev liblz4-dev
+  libfastcdr-dev libsqlite3-dev libzstd-dev liblz4-dev zlib1g-dev
 )
 
 # Installs only the packages that are not installed yet (nothing, and no apt-get, on a second run).

@@ -1,28 +1,22 @@
-// CRC-32 (crc32.hpp), one byte at a time through a 256-entry table.
+// CRC-32 (crc32.hpp) with zlib's crc32(), which computes the same CRC several bytes at a time.
 #include "huygens/rosbag2/crc32.hpp"
 
-#include <array>
+#include <zlib.h>
+
+#include <algorithm>
+#include <limits>
 
 namespace huygens::rosbag2 {
-namespace {
-
-std::array<std::uint32_t, 256> make_table() {
-  std::array<std::uint32_t, 256> t{};
-  for (std::uint32_t i = 0; i < 256; ++i) {
-    std::uint32_t c = i;
-    for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-    t[i] = c;
-  }
-  return t;
-}
-
-}  // namespace
 
 std::uint32_t crc32(const std::uint8_t* data, std::size_t size, std::uint32_t crc) {
-  static const std::array<std::uint32_t, 256> table = make_table();
-  std::uint32_t c = crc ^ 0xFFFFFFFFu;
-  for (std::size_t i = 0; i < size; ++i) c = table[(c ^ data[i]) & 0xFFu] ^ (c >> 8);
-  return c ^ 0xFFFFFFFFu;
+  uLong c = crc;
+  constexpr std::size_t kMaxBlock = std::numeric_limits<uInt>::max();  // zlib takes uInt lengths
+  for (std::size_t done = 0; done < size;) {
+    const std::size_t n = std::min(size - done, kMaxBlock);
+    c = ::crc32(c, data + done, static_cast<uInt>(n));
+    done += n;
+  }
+  return static_cast<std::uint32_t>(c);
 }
 
 }  // namespace huygens::rosbag2

@@ -31,8 +31,8 @@ class MetadataParser {
 
   /// parent[key], which must be there; `path` names the parent in messages.
   YAML::Node child(const YAML::Node& parent, const char* key, const std::string& path) const {
-    const std::string missing = "missing key '" + join(path, key) + "'" +
-                                (version_ ? " (bag version " + std::to_string(version_) + ")" : "");
+    const std::string missing =
+        "missing key '" + join(path, key) + "'" + (version_ ? " (bag version " + std::to_string(version_) + ")" : "");
     if (parent.IsNull()) fail(parent, missing);
     if (!parent.IsMap()) fail(parent, "'" + path + "' must be a map");
     YAML::Node node = parent[key];

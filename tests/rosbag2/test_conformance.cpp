@@ -2,7 +2,6 @@
 // exactly, sqlite3 and mcap identical, our encoder giving back ROS 2's bytes, metadata.yaml read and re-emitted.
 #include <gtest/gtest.h>
 
-
 #include "huygens/rosbag2/cdr.hpp"
 #include "rosbag2/rosbag2_testing.hpp"
 

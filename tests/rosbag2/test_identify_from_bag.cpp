@@ -65,7 +65,8 @@ TEST(IdentifyFromBag, AJointStateBagIdentifiesExactlyAsTheCsvOfTheSameRun) {
   EXPECT_EQ(from_bag.tau_left_Nm, from_csv.tau_left_Nm);
   EXPECT_EQ(from_bag.tau_right_Nm, from_csv.tau_right_Nm);
   EXPECT_EQ(from_bag.angle_resolution_rad, from_csv.angle_resolution_rad);
-  const IdentifyReport csv = identify(from_csv, options_for(run.robot)), bag = identify(from_bag, options_for(run.robot));
+  const IdentifyReport csv = identify(from_csv, options_for(run.robot)),
+                       bag = identify(from_bag, options_for(run.robot));
   ASSERT_TRUE(csv.status.ok()) << csv.status.message;
   ASSERT_TRUE(bag.status.ok()) << bag.status.message;
   ASSERT_EQ(bag.parameters.size(), 6u);
@@ -87,8 +88,10 @@ TEST(IdentifyFromBag, OffTheNanosecondGridTheEstimatesAgreeFarWithinTheirStd) {
   csv_and_bag(run, tmp, &from_csv, &from_bag);
   EXPECT_EQ(from_csv.t_s, run.log.t_s);  // the CSV's shortest round-trip numbers are exact
   EXPECT_NE(from_bag.t_s, from_csv.t_s);
-  for (std::size_t k = 0; k < from_bag.size(); ++k) ASSERT_LE(std::abs(from_bag.t_s[k] - from_csv.t_s[k]), 0.5e-9 + 1e-14);
-  const IdentifyReport csv = identify(from_csv, options_for(run.robot)), bag = identify(from_bag, options_for(run.robot));
+  for (std::size_t k = 0; k < from_bag.size(); ++k)
+    ASSERT_LE(std::abs(from_bag.t_s[k] - from_csv.t_s[k]), 0.5e-9 + 1e-14);
+  const IdentifyReport csv = identify(from_csv, options_for(run.robot)),
+                       bag = identify(from_bag, options_for(run.robot));
   ASSERT_TRUE(csv.status.ok() && bag.status.ok());
   for (std::size_t i = 0; i < bag.parameters.size(); ++i) {
     const ParameterEstimate &b = bag.parameters[i], &c = csv.parameters[i];

@@ -35,8 +35,9 @@ void expect_same_log(const WheelLog& a, const WheelLog& b) {
 
 /// Writes JointStates given as they are (bad ones included) with BagWriter, received in the order given: message k
 /// at its stamp + `delay_ns`, or at 1 ms + k us when `delay_ns` < 0.
-std::string write_states(const testing::TempDir& tmp, const std::string& name, const std::vector<msg::JointState>& states,
-                         std::int64_t delay_ns = -1, const char* type = msg::JointState::kTypeName) {
+std::string write_states(const testing::TempDir& tmp, const std::string& name,
+                         const std::vector<msg::JointState>& states, std::int64_t delay_ns = -1,
+                         const char* type = msg::JointState::kTypeName) {
   const std::string dir = tmp.file(name);
   BagWriter w;
   EXPECT_TRUE(w.open(dir).ok());
@@ -50,8 +51,8 @@ std::string write_states(const testing::TempDir& tmp, const std::string& name, c
   return dir;
 }
 
-msg::JointState state(std::int32_t sec, std::uint32_t nanosec, std::vector<std::string> names, std::vector<double> position,
-                      std::vector<double> effort) {
+msg::JointState state(std::int32_t sec, std::uint32_t nanosec, std::vector<std::string> names,
+                      std::vector<double> position, std::vector<double> effort) {
   msg::JointState js;
   js.header.stamp = {sec, nanosec};
   js.name = std::move(names);
@@ -104,7 +105,8 @@ TEST(JointStateLog, StampOrReceiveTimeTorqueOrCurrent) {
   testing::TempDir tmp("rosbag2_js_options");
   std::vector<msg::JointState> states;
   for (int k = 0; k < 5; ++k)
-    states.push_back(state(100, static_cast<std::uint32_t>(k * 10000000), {"l", "r"}, {0.1 * k, -0.1 * k}, {1.0, -2.0}));
+    states.push_back(
+        state(100, static_cast<std::uint32_t>(k * 10000000), {"l", "r"}, {0.1 * k, -0.1 * k}, {1.0, -2.0}));
   const std::string dir = write_states(tmp, "bag", states, 2500);  // received 2.5 us after the stamp
   JointStateReadOptions o;
   WheelLog log;
@@ -132,8 +134,9 @@ TEST(JointStateLog, StampOrReceiveTimeTorqueOrCurrent) {
 TEST(JointStateLog, JointsByNameInAnyOrderOrByTheTwoJointRule) {
   testing::TempDir tmp("rosbag2_js_names");
   // Three joints, the order changing between messages: picked by name.
-  const std::string three = write_states(tmp, "three", {state(1, 0, {"caster", "wl", "wr"}, {9, 1, 2}, {9, 3, 4}),
-                                                        state(2, 0, {"wr", "caster", "wl"}, {20, 9, 10}, {40, 9, 30})});
+  const std::string three = write_states(tmp, "three",
+                                         {state(1, 0, {"caster", "wl", "wr"}, {9, 1, 2}, {9, 3, 4}),
+                                          state(2, 0, {"wr", "caster", "wl"}, {20, 9, 10}, {40, 9, 30})});
   JointStateReadOptions o;
   o.left_joint = "wl";
   o.right_joint = "wr";
@@ -145,25 +148,29 @@ TEST(JointStateLog, JointsByNameInAnyOrderOrByTheTwoJointRule) {
   EXPECT_EQ(log.tau_right_Nm, (std::vector<double>{4, 40}));
   // Without names: exactly two joints, by their names when they say left and right ...
   JointStateLogInfo info;
-  const std::string swapped = write_states(tmp, "swapped", {state(1, 0, {"wheel_right_joint", "wheel_left_joint"}, {2, 1}, {4, 3}),
-                                                            state(2, 0, {"wheel_right_joint", "wheel_left_joint"}, {2, 1}, {4, 3})});
+  const std::string swapped = write_states(tmp, "swapped",
+                                           {state(1, 0, {"wheel_right_joint", "wheel_left_joint"}, {2, 1}, {4, 3}),
+                                            state(2, 0, {"wheel_right_joint", "wheel_left_joint"}, {2, 1}, {4, 3})});
   ASSERT_TRUE(read_joint_state_log(swapped, {}, &log, &info).ok());
   EXPECT_EQ(info.left_joint, "wheel_left_joint");
   EXPECT_EQ(log.phi_left_rad[0], 1);
   EXPECT_EQ(log.tau_right_Nm[0], 4);
   // ... else in the order [left, right].
-  const std::string plain = write_states(tmp, "plain", {state(1, 0, {"a", "b"}, {1, 2}, {3, 4}), state(2, 0, {"a", "b"}, {1, 2}, {3, 4})});
+  const std::string plain =
+      write_states(tmp, "plain", {state(1, 0, {"a", "b"}, {1, 2}, {3, 4}), state(2, 0, {"a", "b"}, {1, 2}, {3, 4})});
   ASSERT_TRUE(read_joint_state_log(plain, {}, &log, &info).ok());
   EXPECT_EQ(info.left_joint, "a");
   EXPECT_EQ(log.phi_right_rad[0], 2);
   const std::string many = write_states(tmp, "many", {state(1, 0, {"a", "b", "c"}, {1, 2, 3}, {4, 5, 6})});
-  EXPECT_NE(read_joint_state_log(many, {}, &log).message.find("give the left and right joint names"), std::string::npos);
+  EXPECT_NE(read_joint_state_log(many, {}, &log).message.find("give the left and right joint names"),
+            std::string::npos);
 }
 
 TEST(JointStateLog, BadMessagesAreRejectedNamingBagTopicIndexAndField) {
   testing::TempDir tmp("rosbag2_js_bad");
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const msg::JointState good0 = state(1, 0, {"l", "r"}, {0, 0}, {0, 0}), good1 = state(1, 10, {"l", "r"}, {0, 0}, {0, 0});
+  const msg::JointState good0 = state(1, 0, {"l", "r"}, {0, 0}, {0, 0}),
+                        good1 = state(1, 10, {"l", "r"}, {0, 0}, {0, 0});
   msg::JointState bad_velocity = state(1, 20, {"l", "r"}, {0, 0}, {0, 0});
   bad_velocity.velocity = {1.0};
   struct Case {
@@ -193,12 +200,14 @@ TEST(JointStateLog, BadMessagesAreRejectedNamingBagTopicIndexAndField) {
   }
   WheelLog log;
   const std::string wrong_type = write_states(tmp, "wrong_type", {good0, good1}, -1, msg::Twist::kTypeName);
-  EXPECT_NE(read_joint_state_log(wrong_type, {}, &log).message.find("has type 'geometry_msgs/msg/Twist', not sensor_msgs/msg/JointState"),
+  EXPECT_NE(read_joint_state_log(wrong_type, {}, &log)
+                .message.find("has type 'geometry_msgs/msg/Twist', not sensor_msgs/msg/JointState"),
             std::string::npos);
   JointStateReadOptions other;
   other.topic = "/wheels";
-  EXPECT_NE(read_joint_state_log(tmp.file("case0"), other, &log).message.find("no topic '/wheels' (topics: '/joint_states')"),
-            std::string::npos);
+  EXPECT_NE(
+      read_joint_state_log(tmp.file("case0"), other, &log).message.find("no topic '/wheels' (topics: '/joint_states')"),
+      std::string::npos);
   other = {};
   other.min_rows = 3;
   const std::string two = write_states(tmp, "two", {good0, good1});
@@ -213,7 +222,8 @@ TEST(JointStateLog, BadMessagesAreRejectedNamingBagTopicIndexAndField) {
   ASSERT_TRUE(w.write("/joint_states", 1, std::vector<std::uint8_t>{0, 1, 0, 0, 1, 2}).ok());
   ASSERT_TRUE(w.close().ok());
   EXPECT_EQ(read_joint_state_log(tmp.file("garbage"), {}, &log)
-                .message.rfind(tmp.file("garbage") + ": /joint_states[0]: sensor_msgs/msg/JointState: field header.stamp.sec", 0),
+                .message.rfind(
+                    tmp.file("garbage") + ": /joint_states[0]: sensor_msgs/msg/JointState: field header.stamp.sec", 0),
             0u);
 }
 

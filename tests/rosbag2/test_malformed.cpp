@@ -20,7 +20,8 @@ namespace fs = std::filesystem;
 std::string copy_of_cdr_test(const testing::TempDir& tmp, const std::string& name) {
   const std::string dir = tmp.file(name);
   fs::copy(testing::shared_bags() + "/sqlite3/cdr_test", dir);
-  for (const auto& e : fs::directory_iterator(dir)) fs::permissions(e.path(), fs::perms::owner_write, fs::perm_options::add);
+  for (const auto& e : fs::directory_iterator(dir))
+    fs::permissions(e.path(), fs::perms::owner_write, fs::perm_options::add);
   return dir;
 }
 
@@ -94,7 +95,8 @@ TEST(MalformedBags, EveryMissingMetadataKeyIsNamed) {
     ++dropped;
   }
   EXPECT_GE(dropped, 20);
-  expect_error(parse_metadata("rosbag2_bagfile_information:\n  version: x\n", "m.yaml", &m), "'x' is not a valid integer");
+  expect_error(parse_metadata("rosbag2_bagfile_information:\n  version: x\n", "m.yaml", &m),
+               "'x' is not a valid integer");
   expect_error(parse_metadata("rosbag2_bagfile_information:\n  version: 10\n", "m.yaml", &m), "bag version 10");
   expect_error(parse_metadata("other: 1\n", "m.yaml", &m), "missing key 'rosbag2_bagfile_information'");
   expect_error(parse_metadata("a: [\n", "m.yaml", &m), "m.yaml:");

@@ -45,7 +45,8 @@ Bytes read_file(const std::string& path) {
 
 /// A bag folder holding `bytes` as its one mcap file (the metadata of example_topics).
 std::string bag_with(const testing::TempDir& tmp, const std::string& name, const Bytes& bytes) {
-  const std::string file = testing::write_mcap_bag(tmp.file(name), example_topics(1), McapBuilder::Compression::kNone, 1);
+  const std::string file =
+      testing::write_mcap_bag(tmp.file(name), example_topics(1), McapBuilder::Compression::kNone, 1);
   write_file(file, bytes);
   return tmp.file(name);
 }
@@ -101,12 +102,13 @@ TEST(Mcap, SkipsUnknownRecordsAndRejectsBrokenReferences) {
   };
   std::vector<testing::ReadMessage> read;
   // Opcodes readers do not know (0x80+ are user records) and index records are skipped.
-  ASSERT_TRUE(testing::read_bag(bag_with(tmp, "skip", file([](McapBuilder& b) {
-                                  b.record(0x80, {1, 2, 3}).schema(1, "std_msgs/msg/String").channel(1, 1, "/s");
-                                  b.record(0x07, {}).message(1, 5, encode_cdr(msg::String{"x"}));
-                                })),
-                                &read)
-                  .ok());
+  ASSERT_TRUE(
+      testing::read_bag(bag_with(tmp, "skip", file([](McapBuilder& b) {
+                                   b.record(0x80, {1, 2, 3}).schema(1, "std_msgs/msg/String").channel(1, 1, "/s");
+                                   b.record(0x07, {}).message(1, 5, encode_cdr(msg::String{"x"}));
+                                 })),
+                        &read)
+          .ok());
   EXPECT_EQ(read.size(), 1u);
   struct Case {
     const char* expect;
@@ -117,8 +119,12 @@ TEST(Mcap, SkipsUnknownRecordsAndRejectsBrokenReferences) {
       {"refers to schema 4", [](McapBuilder& b) { b.channel(1, 4, "/s"); }},
       {"Schema id 0 is reserved", [](McapBuilder& b) { b.schema(0, "x"); }},
       {"redefined", [](McapBuilder& b) { b.schema(1, "a").schema(1, "b"); }},
-      {"Message record too short", [](McapBuilder& b) { b.schema(1, "a").channel(1, 1, "/s").record(0x05, {1, 0, 0}); }},
-      {"compression 'bz2' is not supported", [](McapBuilder& b) {
+      {"Message record too short",
+       [](McapBuilder& b) {
+         b.schema(1, "a").channel(1, 1, "/s").record(0x05, {1, 0, 0});
+       }},
+      {"compression 'bz2' is not supported",
+       [](McapBuilder& b) {
          Bytes c(8 * 3 + 4, 0);
          c.insert(c.end(), {3, 0, 0, 0, 'b', 'z', '2', 0, 0, 0, 0, 0, 0, 0, 0});
          b.record(0x06, c);
@@ -191,7 +197,8 @@ TEST(Mcap, LimitsOnRecordAndChunkSizesHold) {
 }
 
 std::vector<std::string> shared_mcap_files() {
-  return {testing::shared_bags() + "/mcap/cdr_test/cdr_test_0.mcap", testing::shared_bags() + "/mcap/talker/talker.mcap"};
+  return {testing::shared_bags() + "/mcap/cdr_test/cdr_test_0.mcap",
+          testing::shared_bags() + "/mcap/talker/talker.mcap"};
 }
 
 TEST(Mcap, Ros2sFilesTruncatedAtEveryByteAreErrors) {

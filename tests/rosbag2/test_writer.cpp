@@ -91,7 +91,8 @@ TEST(BagWriter, Db3HasRos2sTablesColumnsAndDdl) {
   }
   EXPECT_EQ(sql(ours, "SELECT schema_version, ros_distro FROM schema;"), (Rows{{"4", "jazzy"}}));
   EXPECT_EQ(sql(ours, "SELECT id, name, type, serialization_format, type_description_hash FROM topics;"),
-            (Rows{{"1", "/chatter", "std_msgs/msg/String", "cdr", ""}, {"2", "/cmd_vel", "geometry_msgs/msg/Twist", "cdr", ""}}));
+            (Rows{{"1", "/chatter", "std_msgs/msg/String", "cdr", ""},
+                  {"2", "/cmd_vel", "geometry_msgs/msg/Twist", "cdr", ""}}));
   const Rows meta = sql(ours, "SELECT metadata_version, metadata FROM metadata;");
   ASSERT_EQ(meta.size(), 1u);
   EXPECT_EQ(meta[0][0], "7");

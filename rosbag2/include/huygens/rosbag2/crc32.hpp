@@ -1,6 +1,6 @@
 #pragma once
 // CRC-32 as MCAP (and zlib, PNG, gzip) computes it: ISO-HDLC, reflected polynomial 0xEDB88320, initial value and
-// final xor 0xFFFFFFFF; check value crc32("123456789") = 0xCBF43926.
+// final xor 0xFFFFFFFF; check value crc32("123456789") = 0xCBF43926. zlib's crc32() computes it (src/crc32.cpp).
 #include <cstddef>
 #include <cstdint>
 

@@ -27,11 +27,17 @@ void fields(Io& io, JointState& m) {
   io("effort", m.effort);
 }
 
-template <class Io>
-void fields(Io& io, Vector3& m) {
+// Vector3 and Point have the same members x, y, z.
+template <class Io, class M>
+void xyz_fields(Io& io, M& m) {
   io("x", m.x);
   io("y", m.y);
   io("z", m.z);
+}
+
+template <class Io>
+void fields(Io& io, Vector3& m) {
+  xyz_fields(io, m);
 }
 
 template <class Io>
@@ -42,9 +48,7 @@ void fields(Io& io, Twist& m) {
 
 template <class Io>
 void fields(Io& io, Point& m) {
-  io("x", m.x);
-  io("y", m.y);
-  io("z", m.z);
+  xyz_fields(io, m);
 }
 
 template <class Io>
