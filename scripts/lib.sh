@@ -13,6 +13,7 @@ HUYGENS_PACKAGES=(
   libgtest-dev googletest libbenchmark-dev
   libplplot-dev plplot-driver-cairo
   cyclonedds-dev cyclonedds-tools
+  libfastcdr-dev libsqlite3-dev libzstd-dev liblz4-dev zlib1g-dev
 )
 
 # Installs only the packages that are not installed yet (nothing, and no apt-get, on a second run).
