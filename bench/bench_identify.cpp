@@ -82,8 +82,8 @@ struct Stats {
 /// The true value the fit can reach: for the unicycle, b1 is held at 0 and absorbed (wheel_dynamics.hpp).
 std::vector<double> reachable_truth(const RobotDynamics& d) {
   std::vector<double> t = parameter_values(d);
-  if (d.model == DynamicsModel::kUnicycle) {
-    const UnicycleDynamics& u = d.unicycle;
+  if (const UnicycleDynamics* held = std::get_if<UnicycleDynamics>(&d)) {
+    const UnicycleDynamics& u = *held;
     const double k1 = u.wheel_radius_m * u.wheel_radius_m * u.friction.b1_Nspm / 4.0;
     t[3] += 2 * k1, t[4] += 2 * k1, t[8] -= u.friction.b1_Nspm * u.half_track_m * u.half_track_m, t[6] = 0.0;
   }
@@ -92,7 +92,8 @@ std::vector<double> reachable_truth(const RobotDynamics& d) {
 
 void campaign(const RobotDynamics& truth, double counts, bool output_error, int seeds) {
   const std::vector<double> t = reachable_truth(truth);
-  const std::vector<std::string> names = parameter_names(truth.model);
+  const std::vector<std::string> names = parameter_names(model_of(truth));
+  const bool unicycle = model_of(truth) == DynamicsModel::kUnicycle;
   std::vector<Stats> stats(t.size());
   int converged = 0, crude_converged = 0;
   double time = 0, nrmse = 0;
@@ -108,24 +109,16 @@ void campaign(const RobotDynamics& truth, double counts, bool output_error, int 
     for (std::size_t i = 0; i < t.size(); ++i)
       stats[i].add(r.parameters[i].value, r.parameters[i].std, r.parameters[i].std_white);
     if (output_error) {  // crude initial guess: alternately x2.5 and /2.5 (b1 stays 0)
-      RobotDynamics guess = truth;
       std::vector<double> p = parameter_values(truth);
       for (std::size_t i = 0; i < p.size(); ++i) p[i] *= (i + static_cast<std::size_t>(s)) % 2 ? 2.5 : 0.4;
-      if (truth.model == DynamicsModel::kUnicycle)
-        p[1] = std::copysign(std::min(std::abs(p[1]), 0.9 * p[0]), p[1]), p[6] = 0.0;
-      guess = RobotDynamics{};
-      guess.model = truth.model;
-      if (truth.model == DynamicsModel::kWheels)
-        guess.wheels.left = {p[0], p[1], p[2]}, guess.wheels.right = {p[3], p[4], p[5]};
-      else
-        guess.unicycle = truth.unicycle, guess.unicycle.m11_kgm2 = p[0], guess.unicycle.m12_kgm2 = p[1],
-        guess.unicycle.coriolis_kgm2 = p[2], guess.unicycle.d11_Nms = p[3], guess.unicycle.d22_Nms = p[4],
-        guess.unicycle.friction = {p[5], p[6], p[7], p[8]};
+      if (unicycle) p[1] = std::copysign(std::min(std::abs(p[1]), 0.9 * p[0]), p[1]), p[6] = 0.0;
+      RobotDynamics guess = truth;
+      std::visit([&](auto& m) { param_table(m).assign(p, &m); }, guess);
       o.initial_guess = guess;
       const IdentifyReport c = identify(log, o);
       bool ok = c.status.ok();
       for (std::size_t i = 0; i < t.size(); ++i)
-        if (i != 6 || truth.model == DynamicsModel::kWheels)
+        if (!c.parameters[i].held)
           ok = ok && std::abs(c.parameters[i].value - r.parameters[i].value) <=
                          0.01 * std::abs(t[i]) + 3 * r.parameters[i].std;
       crude_converged += ok;
@@ -134,12 +127,12 @@ void campaign(const RobotDynamics& truth, double counts, bool output_error, int 
   std::printf(
       "\n%s, %g counts/rev, %s, %d seeds: converged %d/%d, crude guess %d/%d, mean solve %.3f s, worst held-out speed "
       "NRMSE %.4f\n",
-      to_string(truth.model), counts, output_error ? "output error" : "equation error alone", seeds, converged, seeds,
-      crude_converged, output_error ? seeds : 0, time / seeds, nrmse);
+      to_string(model_of(truth)), counts, output_error ? "output error" : "equation error alone", seeds, converged,
+      seeds, crude_converged, output_error ? seeds : 0, time / seeds, nrmse);
   std::printf(
       "| parameter | truth | bias %% | spread %% | mean reported std %% | reported/spread | white std/spread |\n"
       "|---|---|---|---|---|---|---|\n");
-  const double scale_m = truth.model == DynamicsModel::kUnicycle ? t[0] : 0.0;  // m12 relative to m11
+  const double scale_m = unicycle ? t[0] : 0.0;  // m12 relative to m11
   for (std::size_t i = 0; i < t.size(); ++i) {
     const double ref = (i == 1 && scale_m > 0) ? scale_m : std::abs(t[i]);
     if (ref == 0.0) continue;
@@ -209,7 +202,7 @@ void segment_rule(int seeds) {
         const double len = automatic_segment_length_s(log, n_fit, log.angle_resolution_rad / std::sqrt(12.0));
         lo = std::min(lo, len), hi = std::max(hi, len), sum += len;
       }
-      std::printf("| %s | %g | %.2f | %.2f | %.2f |\n", to_string(truth.model), counts, lo, sum / seeds, hi);
+      std::printf("| %s | %g | %.2f | %.2f | %.2f |\n", to_string(model_of(truth)), counts, lo, sum / seeds, hi);
     }
 }
 

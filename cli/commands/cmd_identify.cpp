@@ -8,12 +8,13 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <variant>
 
+#include "figures/plot_blocks.hpp"
 #include "huygens/cli/output.hpp"
 #include "huygens/estimation/sysid_fit.hpp"
 #include "huygens/model/csv.hpp"
 #include "run/identify_run.hpp"
-#include "figures/plot_blocks.hpp"
 
 namespace huygens {
 namespace {
@@ -24,8 +25,9 @@ Status bad_flag(const std::string& flag, double x, const std::string& what) {
   return Status::BadInput("identify: " + flag + " " + format_csv_number(x) + " " + what);
 }
 
-/// Flags first, then the robot file, then the log (one line naming row and column on a bad one).
-Status resolve(const IdentifyCommandOptions& c, IdentifyRun* run) {
+/// Flags first, then the robot file, then the log (one line naming row and column on a bad one); the log is read
+/// within `deadline` (--time-budget from the command's start).
+Status resolve(const IdentifyCommandOptions& c, const Deadline& deadline, IdentifyRun* run) {
   run->command = c;
   IdentifyOptions& o = run->options;
   if (!parse_dynamics_model(c.model.empty() ? "wheels" : c.model, &o.model)) {
@@ -45,22 +47,26 @@ Status resolve(const IdentifyCommandOptions& c, IdentifyRun* run) {
     return bad_flag("--segment-length", c.segment_length_s, "s must be >= 0 (0: automatic)");
   }
   o.max_iterations = c.max_iterations;
-  o.time_budget_s = c.time_budget_s;
+  o.deadline = deadline;
   o.segment_length_s = c.segment_length_s;
   const RobotFileResult robot = load_robot_file(c.robot);
   if (!robot.status.ok()) return robot.status;
   run->robot = robot.robot;
   o.geometry = robot.robot;
-  if (o.model == DynamicsModel::kVoltage) {  // volts in: the smoothing and substeps of the SysId logs (sysid_fit.hpp)
-    const SysIdFitOptions sysid;
-    o.coulomb_width_radps = sysid.coulomb_width_mps / o.geometry.wheel_radius_m;
-    o.substeps = sysid.substeps;
-    if (!(o.segment_length_s > 0.0)) o.segment_length_s = sysid.segment_length_s;  // automatic: torque models only
-  }
+  std::visit(overloaded{[&](const VoltageDynamics&) {   // volts in: the smoothing and substeps of the SysId logs
+                          const SysIdFitOptions sysid;  // (sysid_fit.hpp)
+                          o.coulomb_width_radps = sysid.coulomb_width_mps / o.geometry.wheel_radius_m;
+                          o.substeps = sysid.substeps;
+                          if (!(o.segment_length_s > 0.0))  // automatic: torque models only
+                            o.segment_length_s = sysid.segment_length_s;
+                        },
+                        [](const auto&) {}},
+             make_dynamics(o.model));
   WheelLogReadOptions read;
   read.counts_per_rev = c.counts_per_rev;
   read.motor_constant_Nm_per_A = c.motor_constant_Nm_per_A;
   read.min_rows = parameter_names(o.model).size();
+  read.deadline = deadline;
   return read_wheel_log(c.log_csv, read, &run->log);
 }
 
@@ -77,10 +83,16 @@ Status write_outputs(const IdentifyRun& run) {
 void print_summary(const IdentifyRun& run, std::ostream& out) {
   const IdentifyReport& r = run.report;
   const std::string flagged = not_identifiable_keys(r);
-  out << "identify: " << run.command.log_csv << " (" << run.log.size() << " rows), " << to_string(r.estimate.model)
-      << ": " << r.solver.termination << " after " << r.solver.iterations << " iterations, " << r.solver.time_s
-      << " s; held-out speed NRMSE " << r.held_out.nrmse_speed_left << " / " << r.held_out.nrmse_speed_right
-      << (flagged.empty() ? "" : "; not identifiable: " + flagged) << "\n"
+  const bool deadline = r.solver.termination == IdentifyTermination::kDeadline;
+  out << "identify: " << run.command.log_csv << " (" << run.log.size() << " rows), " << to_string(model_of(r.estimate))
+      << ": " << (deadline && r.solver.detail != "DEADLINE" ? "deadline (Ceres " + r.solver.detail + ")" : r.solver.detail)
+      << " after " << r.solver.iterations
+      << " iterations, " << r.solver.time_s << " s; ";
+  if (r.held_out.t_s.empty())
+    out << "no held-out fit";
+  else
+    out << "held-out speed NRMSE " << r.held_out.nrmse_speed_left << " / " << r.held_out.nrmse_speed_right;
+  out << (flagged.empty() ? "" : "; not identifiable: " + flagged) << "\n"
       << "identify: wrote " << run.command.out_dir << "/{" << (r.status.ok() ? "robot.yaml, " : "") << "report.json"
       << (run.command.plot ? ", identify.png, identify.svg}" : "}") << "\n";
 }
@@ -88,6 +100,9 @@ void print_summary(const IdentifyRun& run, std::ostream& out) {
 }  // namespace
 
 int run_identify(const IdentifyCommandOptions& options, std::ostream& out, std::ostream& err) {
+  // The budget counts from here: reading, fitting and the covariance (cancelled only by time; figures and files
+  // are written after it).
+  const Deadline deadline = Deadline::after(options.time_budget_s > 0.0 ? options.time_budget_s : 0.0);
   IdentifyRun run;
   const auto fail = [&](const Status& s) {
     err << s.message << "\n";
@@ -100,7 +115,7 @@ int run_identify(const IdentifyCommandOptions& options, std::ostream& out, std::
     return fail(Status::BadInput("identify: --input-delay is for SysId .json logs only"));
   if (options.skip_onset_s != 0.0) return fail(Status::BadInput("identify: --skip-onset is for SysId .json logs only"));
   if (options.robot.empty()) return fail(Status::BadInput("identify: --robot ROBOT.yaml is required for a CSV log"));
-  if (const Status s = resolve(options, &run); !s.ok()) return fail(s);
+  if (const Status s = resolve(options, deadline, &run); !s.ok()) return fail(s);
   if (options.progress) {
     err << "identify: fitting " << parameter_names(run.options.model).size() << " parameters to " << run.log.size()
         << " rows (" << run.log.t_s.back() - run.log.t_s.front() << " s of log)...\n";
@@ -137,7 +152,10 @@ Command add_identify_command(CLI::App& app) {
   sub->add_option("--counts-per-rev", o->counts_per_rev, "encoder counts per revolution (needed for ticks_* columns)");
   sub->add_option("--motor-constant", o->motor_constant_Nm_per_A, "k_t [N m/A] (needed for current_* columns)");
   sub->add_option("--max-iterations", o->max_iterations, "output-error solver iterations")->capture_default_str();
-  sub->add_option("--time-budget", o->time_budget_s, "output-error solver time limit [s]")->capture_default_str();
+  sub->add_option("--time-budget", o->time_budget_s,
+                  "wall-clock budget of reading, fitting and the covariance [s]; when it expires the report holds "
+                  "what was reached (exit 4)")
+      ->capture_default_str();
   sub->add_option("--input-delay", o->input_delay_s,
                   "SysId log only: dead time between the logged voltage and "
                   "the motor [s], >= 0")

@@ -55,7 +55,7 @@ int run_simulate_log(const SimulateLogCommandOptions& options, std::ostream& out
     err << status.message << "\n";
     return status.exit_code();
   }
-  out << "simulate-log: " << options.robot << " (" << to_string(dynamics.model) << "), "
+  out << "simulate-log: " << options.robot << " (" << to_string(model_of(dynamics)) << "), "
       << to_string(sim.excitation.kind) << ", " << log.size() << " rows over " << log.t_s.back() << " s, "
       << sim.counts_per_rev << " counts/rev, seed " << sim.seed << "; wrote " << options.out_csv << "\n";
   return 0;

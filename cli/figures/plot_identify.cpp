@@ -3,9 +3,8 @@
 // estimates with their standard deviations, the NRMSE and the solver summary as text.
 #include <cmath>
 
-#include "run/identify_run.hpp"
 #include "figures/plot_blocks.hpp"
-#include "huygens/scenario/robot_keys.hpp"
+#include "run/identify_run.hpp"
 
 namespace huygens {
 namespace {
@@ -54,17 +53,13 @@ plot::Panel notes_panel(const IdentifyRun& run) {
   const HeldOutFit& h = r.held_out;
   plot::Panel p;
   p.cell = {kResidualRow + 1, 0, 1, 2};
-  p.title = "estimate (" + std::string(to_string(r.estimate.model)) + ")";
+  p.title = "estimate (" + std::string(to_string(model_of(r.estimate))) + ")";
   std::string line;
-  RobotDynamics d = r.estimate;
-  for (const DynamicsKey& k : dynamics_keys(d.model)) {
-    for (const ParameterEstimate& e : r.parameters) {
-      if (e.name != k.parameter) continue;
-      const std::string value =
-          number_text("%.5g", e.value) + (std::isfinite(e.std) ? " ± " + number_text("%.2g", e.std) : "");
-      line += (line.empty() ? "" : ";  ") + plot::literal(k.key) + " = " + value + " " + k.unit +
-              (e.identifiable ? "" : " (not identifiable)");
-    }
+  for (const ParameterEstimate& e : r.parameters) {
+    const std::string value =
+        number_text("%.5g", e.value) + (std::isfinite(e.std) ? " ± " + number_text("%.2g", e.std) : "");
+    line += (line.empty() ? "" : ";  ") + plot::literal(e.key) + " = " + value + " " + e.unit +
+            (e.identifiable ? "" : " (not identifiable)");
     if (line.size() > 150) p.text_lines.push_back(line), line.clear();
   }
   if (!line.empty()) p.text_lines.push_back(line);
@@ -72,10 +67,10 @@ plot::Panel notes_panel(const IdentifyRun& run) {
       "held-out NRMSE (last " + number_text("%g", 100.0 * run.options.held_out_fraction) + " %): angles " +
       number_text("%.3g", h.nrmse_angle_left) + " / " + number_text("%.3g", h.nrmse_angle_right) + ", speeds " +
       number_text("%.3g", h.nrmse_speed_left) + " / " + number_text("%.3g", h.nrmse_speed_right) + " (left / right)");
-  p.text_lines.push_back("solver: " + r.solver.termination + ", " + std::to_string(r.solver.iterations) +
-                         " iterations, " + number_text("%.3g", r.solver.time_s) + " s, " +
-                         std::to_string(r.solver.num_segments) + " segments; log " +
-                         plot::literal(run.command.log_csv) + ", " + std::to_string(run.log.size()) + " rows");
+  p.text_lines.push_back("solver: " + r.solver.detail + ", " + std::to_string(r.solver.iterations) + " iterations, " +
+                         number_text("%.3g", r.solver.time_s) + " s, " + std::to_string(r.solver.num_segments) +
+                         " segments; log " + plot::literal(run.command.log_csv) + ", " +
+                         std::to_string(run.log.size()) + " rows");
   return p;
 }
 

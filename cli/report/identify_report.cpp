@@ -1,12 +1,14 @@
 // report.json and robot.yaml of `huygens identify` (docs/cli.md). Parameters are keyed by their robot.yaml names
-// (scenario_robot.hpp's table), so the report, the file and docs/scenario.md spell each one the same way.
+// (the model's ParamTable, carried by each ParameterEstimate), so the report, the file and docs/scenario.md spell
+// each one the same way.
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <variant>
 
-#include "run/identify_run.hpp"
-#include "huygens/scenario/robot_keys.hpp"
 #include "report/summary_json.hpp"
+#include "run/identify_run.hpp"
 
 namespace huygens {
 namespace {
@@ -14,26 +16,18 @@ namespace {
 using summary::Json;
 using summary::number;
 
-const ParameterEstimate* find_parameter(const IdentifyReport& report, const std::string& name) {
-  const auto it = std::find_if(report.parameters.begin(), report.parameters.end(),
-                               [&](const ParameterEstimate& p) { return p.name == name; });
-  return it == report.parameters.end() ? nullptr : &*it;
-}
-
 Json parameters_json(const IdentifyReport& report) {
   Json parameters = Json::object();
-  for (const DynamicsKey& k : dynamics_keys(report.estimate.model)) {
-    const ParameterEstimate* p = find_parameter(report, k.parameter);
-    if (!p) continue;
-    const double relative = p->value != 0.0 ? p->std / std::abs(p->value) : std::numeric_limits<double>::infinity();
-    parameters[k.key] = {{"name", p->name},
-                         {"unit", k.unit},
-                         {"estimate", number(p->value)},
-                         {"std", number(p->std)},
-                         {"std_white", number(p->std_white)},
+  for (const ParameterEstimate& p : report.parameters) {
+    const double relative = p.value != 0.0 ? p.std / std::abs(p.value) : std::numeric_limits<double>::infinity();
+    parameters[p.key] = {{"name", p.name},
+                         {"unit", p.unit},
+                         {"estimate", number(p.value)},
+                         {"std", number(p.std)},
+                         {"std_white", number(p.std_white)},
                          {"relative_std", number(relative)},
-                         {"identifiable", p->identifiable},
-                         {"equation_error", number(p->initial)}};
+                         {"identifiable", p.identifiable},
+                         {"equation_error", number(p.initial)}};
   }
   return parameters;
 }
@@ -51,15 +45,14 @@ Json held_out_json(const IdentifyRun& run) {
 }
 
 Json solver_json(const SolverSummary& s) {
-  Json j = {{"iterations", s.iterations},
-            {"time_s", number(s.time_s)},
-            {"termination", s.termination},
-            {"converged", s.converged}};
+  Json j = {{"iterations", s.iterations},          {"time_s", number(s.time_s)},     {"termination", s.detail},
+            {"outcome", to_string(s.termination)}, {"hit_deadline", s.hit_deadline}, {"converged", s.converged()}};
   j["initial_cost"] = number(s.initial_cost);
   j["final_cost"] = number(s.final_cost);
   j["segments"] = s.num_segments;
   j["segment_length_s"] = number(s.segment_length_s);  // the one used (automatic when the option is 0)
   j["covariance_rank_deficient"] = s.covariance_rank_deficient;
+  j["covariance_computed"] = s.covariance_computed;
   return j;
 }
 
@@ -77,7 +70,7 @@ Json used_json(const IdentifyRun& run) {
   j["continuity_weight"] = o.continuity_weight;
   j["filter_half_window"] = o.filter_half_window;
   j["max_iterations"] = o.max_iterations;
-  j["time_budget_s"] = o.time_budget_s;
+  j["time_budget_s"] = run.command.time_budget_s;
   j["identifiable_rel_std"] = o.identifiable_rel_std;
   return j;
 }
@@ -86,23 +79,20 @@ Json used_json(const IdentifyRun& run) {
 
 std::string not_identifiable_keys(const IdentifyReport& report) {
   std::string keys;
-  for (const DynamicsKey& k : dynamics_keys(report.estimate.model)) {
-    const ParameterEstimate* p = find_parameter(report, k.parameter);
-    if (p && !p->identifiable) keys += (keys.empty() ? "" : ", ") + std::string(k.key);
-  }
+  for (const ParameterEstimate& p : report.parameters)
+    if (!p.identifiable) keys += (keys.empty() ? "" : ", ") + p.key;
   return keys;
 }
 
 std::string identify_report_json(const IdentifyRun& run) {
   const IdentifyReport& r = run.report;
   Json j = {{"status", r.status.ok() ? "converged" : "not_converged"}, {"message", r.status.message}};
-  j["model"] = to_string(r.estimate.model);
+  j["model"] = to_string(model_of(r.estimate));
   j["log"] = {{"rows", run.log.size()}, {"duration_s", number(run.log.t_s.back() - run.log.t_s.front())}};
   j["parameters"] = parameters_json(r);
   Json flagged = Json::array();
-  for (const DynamicsKey& k : dynamics_keys(r.estimate.model)) {
-    if (const ParameterEstimate* p = find_parameter(r, k.parameter); p && !p->identifiable) flagged.push_back(k.key);
-  }
+  for (const ParameterEstimate& p : r.parameters)
+    if (!p.identifiable) flagged.push_back(p.key);
   j["not_identifiable"] = flagged;
   j["residual_sigma_rad"] = number(r.residual_sigma_rad);
   j["held_out"] = held_out_json(run);
@@ -114,13 +104,17 @@ std::string identify_report_json(const IdentifyRun& run) {
 std::string identified_robot_yaml(const IdentifyRun& run) {
   RobotSpec robot = run.robot;
   RobotDynamics estimate = run.report.estimate;
-  if (run.robot.dynamics) {  // the torque limit is not identified: keep the input's
-    estimate.wheels.torque_limit_Nm = estimate.unicycle.torque_limit_Nm = estimate.voltage.voltage_limit_V =
-        run.robot.dynamics->torque_limit_Nm();
+  if (run.robot.dynamics) {  // the input limit is not identified: keep the input's, when it is in the same unit
+    std::visit(
+        [](const auto& given, auto& m) {
+          const auto &from = param_table(given).input_limit, &to = param_table(m).input_limit;
+          if (std::string(from.unit) == to.unit) m.*(to.member) = given.*(from.member);
+        },
+        *run.robot.dynamics, estimate);
   }
   robot.dynamics = estimate;
   const std::string flagged = not_identifiable_keys(run.report);
-  return robot_yaml(robot, {"huygens identify " + run.command.log_csv + " --model " + to_string(estimate.model) +
+  return robot_yaml(robot, {"huygens identify " + run.command.log_csv + " --model " + to_string(model_of(estimate)) +
                                 ": estimated dynamics (std and fit quality in report.json)",
                             flagged.empty() ? "every parameter is identifiable from this log (std <= 20 % of value)"
                                             : "not identifiable from this log (std > 20 % of value), written as "

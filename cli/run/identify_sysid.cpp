@@ -5,14 +5,14 @@
 // report.json and the figure, no robot.yaml, exit 4.
 #include <cmath>
 #include <iostream>
+#include <variant>
 
+#include "figures/plot_blocks.hpp"
 #include "huygens/cli/output.hpp"
 #include "huygens/estimation/sysid_fit.hpp"
 #include "huygens/estimation/sysid_pipeline.hpp"
-#include "run/identify_run.hpp"
-#include "figures/plot_blocks.hpp"
-#include "huygens/scenario/robot_keys.hpp"
 #include "report/summary_json.hpp"
+#include "run/identify_run.hpp"
 
 namespace huygens {
 namespace {
@@ -30,7 +30,7 @@ struct SysIdRun {
   std::optional<SysIdPipelineResult> sysid;  ///< SysId's own regression on the log (linear logs)
 };
 
-Status resolve(const IdentifyCommandOptions& c, SysIdRun* run) {
+Status resolve(const IdentifyCommandOptions& c, const Deadline& deadline, SysIdRun* run) {
   run->command = c;
   if (!c.model.empty() && c.model != "voltage")  // a JSON log is always the voltage model
     return Status::BadInput("identify: --model '" + c.model + "': a SysId log identifies the voltage model");
@@ -48,7 +48,7 @@ Status resolve(const IdentifyCommandOptions& c, SysIdRun* run) {
   run->options.skip_onset_s = c.skip_onset_s;
   if (c.segment_length_s > 0.0) run->options.segment_length_s = c.segment_length_s;  // 0: the SysId fit's default
   run->options.max_iterations = c.max_iterations;
-  run->options.time_budget_s = c.time_budget_s;
+  run->options.deadline = deadline;
   if (!c.robot.empty()) {
     const RobotFileResult r = load_robot_file(c.robot);
     if (!r.status.ok()) return r.status;
@@ -57,10 +57,10 @@ Status resolve(const IdentifyCommandOptions& c, SysIdRun* run) {
   if (!c.reference.empty()) {
     const RobotFileResult r = load_robot_file(c.reference);
     if (!r.status.ok()) return r.status;
-    if (!r.robot.dynamics || r.robot.dynamics->model != DynamicsModel::kVoltage)
-      return Status::BadInput(c.reference + ": --reference needs robot.dynamics with model: voltage");
+    const VoltageDynamics* v = r.robot.dynamics ? std::get_if<VoltageDynamics>(&*r.robot.dynamics) : nullptr;
+    if (!v) return Status::BadInput(c.reference + ": --reference needs robot.dynamics with model: voltage");
     run->reference = r.robot;
-    run->options.reference = r.robot.dynamics->voltage;
+    run->options.reference = *v;
   }
   return read_sysid_log(c.log_csv, &run->log);
 }
@@ -103,21 +103,18 @@ std::string report_json(const SysIdRun& run) {
               {"units_per_rotation_m", run.log.units_per_rotation_m},
               {"position_resolution_m", number(run.log.position_resolution_m)}};
   Json params = Json::object();
-  for (const DynamicsKey& k : dynamics_keys(DynamicsModel::kVoltage))
-    for (const ParameterEstimate& p : r.fit.parameters)
-      if (p.name == k.parameter)
-        params[k.key] = {{"name", p.name},
-                         {"unit", k.unit},
-                         {"estimate", number(p.value)},
-                         {"std", number(p.std)},
-                         {"std_white", number(p.std_white)},
-                         {"identifiable", p.identifiable},
-                         {"equation_error", number(p.initial)}};
+  for (const ParameterEstimate& p : r.fit.parameters)
+    params[p.key] = {{"name", p.name},
+                     {"unit", p.unit},
+                     {"estimate", number(p.value)},
+                     {"std", number(p.std)},
+                     {"std_white", number(p.std_white)},
+                     {"identifiable", p.identifiable},
+                     {"equation_error", number(p.initial)}};
   j["parameters"] = params;
   Json flagged = Json::array();
-  for (const DynamicsKey& k : dynamics_keys(DynamicsModel::kVoltage))
-    for (const ParameterEstimate& p : r.fit.parameters)
-      if (p.name == k.parameter && !p.identifiable) flagged.push_back(k.key);
+  for (const ParameterEstimate& p : r.fit.parameters)
+    if (!p.identifiable) flagged.push_back(p.key);
   j["not_identifiable"] = flagged;
   if (r.track_width) {
     const TrackWidthEstimate& t = *r.track_width;
@@ -142,15 +139,13 @@ std::string report_json(const SysIdRun& run) {
   j["held_out_tests"] = tests;
   if (run.reference) {
     Json ref = Json::object();
-    RobotDynamics d = *run.reference->dynamics;
-    for (const DynamicsKey& k : dynamics_keys(DynamicsModel::kVoltage)) ref[k.key] = number(*k.field(&d));
+    const VoltageDynamics& v = *run.options.reference;
+    for (const ParamField<VoltageDynamics>& f : param_table(v).params) ref[f.key] = number(f.get(v));
     j["reference"] = {{"file", run.command.reference}, {"parameters", ref}};
   }
   const SolverSummary& s = r.fit.solver;
-  j["solver"] = {{"iterations", s.iterations},
-                 {"time_s", number(s.time_s)},
-                 {"termination", s.termination},
-                 {"converged", s.converged},
+  j["solver"] = {{"iterations", s.iterations},          {"time_s", number(s.time_s)},     {"termination", s.detail},
+                 {"outcome", to_string(s.termination)}, {"hit_deadline", r.hit_deadline}, {"converged", s.converged()},
                  {"segments", s.num_segments}};
   j["used"] = {{"coulomb_width_mps", run.options.coulomb_width_mps},
                {"substeps", run.options.substeps},
@@ -189,15 +184,15 @@ plot::Figure sysid_figure(const SysIdRun& run) {
   plot::Panel notes;
   notes.cell = {2, 0, 1, 2};
   notes.title = "estimate (voltage model, per side)";
-  for (int side = 0; side < 2; ++side) {  // one line per side
-    std::string line;
-    for (int i = 3 * side; i < 3 * side + 3 && i < static_cast<int>(run.report.fit.parameters.size()); ++i) {
-      const ParameterEstimate& e = run.report.fit.parameters[i];
-      line += (line.empty() ? "" : ";  ") + plot::literal(e.name) + " = " + plot::number_text("%.4g", e.value) + " ± " +
-              plot::number_text("%.2g", e.std);
-    }
-    notes.text_lines.push_back(line);
+  std::string line, side;  // one line per side: the parameters whose names share the prefix before '.'
+  for (const ParameterEstimate& e : run.report.fit.parameters) {
+    const std::string prefix = e.name.substr(0, e.name.find('.'));
+    if (prefix != side && !line.empty()) notes.text_lines.push_back(line), line.clear();
+    side = prefix;
+    line += (line.empty() ? "" : ";  ") + plot::literal(e.name) + " = " + plot::number_text("%.4g", e.value) + " ± " +
+            plot::number_text("%.2g", e.std);
   }
+  if (!line.empty()) notes.text_lines.push_back(line);
   std::string nr = "position NRMSE per test, held out";
   for (const SysIdTestSimulation& s : run.report.tests)
     nr += "  " + s.test + " " + plot::number_text("%.3g", s.nrmse_position_held_out) +
@@ -211,12 +206,13 @@ plot::Figure sysid_figure(const SysIdRun& run) {
 }  // namespace
 
 int run_identify_sysid(const IdentifyCommandOptions& options, std::ostream& out, std::ostream& err) {
+  const Deadline deadline = Deadline::after(options.time_budget_s > 0.0 ? options.time_budget_s : 0.0);
   SysIdRun run;
   const auto fail = [&](const Status& s) {
     err << s.message << "\n";
     return s.exit_code();
   };
-  if (const Status s = resolve(options, &run); !s.ok()) return fail(s);
+  if (const Status s = resolve(options, deadline, &run); !s.ok()) return fail(s);
   if (options.progress) err << "identify: fitting the voltage model to " << options.log_csv << " (5 fits)...\n";
   run.report = identify_sysid(run.log, run.options);
   if (run.report.status.code == StatusCode::kBadInput) return fail(run.report.status);
@@ -241,8 +237,7 @@ int run_identify_sysid(const IdentifyCommandOptions& options, std::ostream& out,
   if (!s.ok()) return fail(s);
   const SolverSummary& solver = run.report.fit.solver;
   out << "identify: " << options.log_csv << " (SysId " << (run.log.angular ? "angular" : "linear")
-      << "), voltage: " << solver.termination << " after " << solver.iterations << " iterations, " << solver.time_s
-      << " s";
+      << "), voltage: " << solver.detail << " after " << solver.iterations << " iterations, " << solver.time_s << " s";
   if (!run.report.tests.empty()) {
     out << "; held-out position NRMSE";
     for (const SysIdTestSimulation& t : run.report.tests) out << " " << t.test << " " << t.nrmse_position_held_out;

@@ -59,7 +59,8 @@ Status prepare_synchronization(const std::string& command, TrackSetup* setup) {
   Scenario& sc = setup->scenario;
   TrackingSettings& t = sc.tracking;
   const std::string what = command + ": ";
-  if (!sc.robot.dynamics || sc.robot.dynamics->model != DynamicsModel::kWheels) {
+  const WheelDynamics* wheels = sc.robot.dynamics ? std::get_if<WheelDynamics>(&*sc.robot.dynamics) : nullptr;
+  if (!wheels) {
     return Status::BadInput(what +
                             "the synchronization controller needs robot.dynamics with model: wheels (the plant and "
                             "the controller's model)");
@@ -73,7 +74,7 @@ Status prepare_synchronization(const std::string& command, TrackSetup* setup) {
   if (t.simulation.encoder.noise_std_rad != 0.0) {
     return Status::BadInput(what + "synchronization: tracking.encoder.noise_std is not supported (quantisation only)");
   }
-  const WheelDynamics& plant = sc.robot.dynamics->wheels;
+  const WheelDynamics& plant = *wheels;
   SynchronizationOptions& o = t.synchronization;
   o.left.inertia_kgm2 = plant.left.inertia_kgm2;
   o.left.viscous_Nms = plant.left.viscous_Nms;
@@ -99,7 +100,7 @@ ControllerRun run_synchronization(const TrackSetup& setup) {
   const Scenario& sc = setup.scenario;
   const TrackingSettings& t = sc.tracking;
   WheelSimOptions options;
-  options.plant = sc.robot.dynamics->wheels;
+  options.plant = std::get<WheelDynamics>(*sc.robot.dynamics);  // prepare_synchronization checked the model
   options.counts_per_rev = t.simulation.encoder.counts_per_rev;
   options.initial_error_rad[0] = t.initial_wheel_error_rad[0];
   options.initial_error_rad[1] = t.initial_wheel_error_rad[1];

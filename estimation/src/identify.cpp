@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <variant>
 
 #include "identify_internal.hpp"
 
@@ -71,11 +72,10 @@ bool IdentifyOptions::IsValid(std::string* error) const {
   if (!(angle_noise_rad >= 0.0)) return bad("angle noise [rad]", angle_noise_rad, "must be >= 0");
   if (substeps < 1) return bad("substeps", substeps, "must be >= 1");
   if (max_iterations < 1) return bad("max iterations", max_iterations, "must be >= 1");
-  if (!(time_budget_s > 0.0)) return bad("time budget [s]", time_budget_s, "must be positive");
   if (initial_guess) {
-    if (initial_guess->model != model) return bad("initial guess model", 0, "differs from the model to identify");
+    if (model_of(*initial_guess) != model) return bad("initial guess model", 0, "differs from the model to identify");
     std::string why;
-    if (!initial_guess->IsValid(&why)) {
+    if (!is_valid(*initial_guess, &why)) {
       if (error) *error = "initial guess: " + why;
       return false;
     }
@@ -83,56 +83,72 @@ bool IdentifyOptions::IsValid(std::string* error) const {
   return true;
 }
 
+const char* to_string(IdentifyTermination termination) {
+  switch (termination) {
+    case IdentifyTermination::kConverged:
+      return "converged";
+    case IdentifyTermination::kEquationErrorOnly:
+      return "equation_error_only";
+    case IdentifyTermination::kNoConvergence:
+      return "no_convergence";
+    case IdentifyTermination::kDeadline:
+      return "deadline";
+    case IdentifyTermination::kFailedEvaluation:
+      return "failed_evaluation";
+  }
+  return "";
+}
+
 namespace {
 
-/// The voltage model as the wheels model per wheel angle (voltage_dynamics.hpp): H = kA r, b = kV r, c = kS.
-RobotDynamics voltage_as_wheels(const RobotDynamics& d) {
-  RobotDynamics w;
-  w.wheels.left = d.voltage.as_wheel_params(d.voltage.left);
-  w.wheels.right = d.voltage.as_wheel_params(d.voltage.right);
-  w.wheels.torque_limit_Nm = d.voltage.voltage_limit_V;
-  return w;
+/// The report's entries of a model's parameters (table order), std infinity until the covariance says otherwise.
+template <typename Model>
+std::vector<ParameterEstimate> estimates(const std::vector<double>& p, const std::vector<double>& p0) {
+  std::vector<ParameterEstimate> out;
+  const std::vector<ParamField<Model>>& fields = param_table<Model>().params;
+  const double none = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < fields.size(); ++i)
+    out.push_back({fields[i].name, fields[i].key, fields[i].unit, p[i], none, none, p0[i], false, fields[i].held});
+  return out;
 }
 
-/// The wheels report of a voltage log back in kA, kV, kS (r the wheel radius).
-void wheels_to_voltage(double r, IdentifyReport* rep) {
-  auto convert = [r](const RobotDynamics& w) {
-    RobotDynamics d;
-    d.model = DynamicsModel::kVoltage;
-    d.voltage.wheel_radius_m = r;
-    d.voltage.left = {w.wheels.left.coulomb_Nm, w.wheels.left.viscous_Nms / r, w.wheels.left.inertia_kgm2 / r};
-    d.voltage.right = {w.wheels.right.coulomb_Nm, w.wheels.right.viscous_Nms / r, w.wheels.right.inertia_kgm2 / r};
-    return d;
-  };
-  rep->estimate = convert(rep->estimate);
-  rep->equation_error = convert(rep->equation_error);
-  const std::vector<std::string> names = parameter_names(DynamicsModel::kVoltage);
-  for (std::size_t i = 0; i < rep->parameters.size(); ++i) {
-    ParameterEstimate& p = rep->parameters[i];
-    const double scale = i % 3 == 2 ? 1.0 : 1.0 / r;  // kS is in V already
-    p.name = names[i];
-    p.value *= scale, p.std *= scale, p.std_white *= scale, p.initial *= scale;
+/// What the status says when the result is not the converged estimate.
+Status outcome_status(const IdentifyReport& rep) {
+  const SolverSummary& s = rep.solver;
+  const std::string after = " after " + std::to_string(s.iterations) + " iterations";
+  switch (s.termination) {
+    case IdentifyTermination::kConverged:
+    case IdentifyTermination::kEquationErrorOnly:
+      return Status::Ok();
+    case IdentifyTermination::kNoConvergence:
+      return Status::NotConverged("identify: the output-error fit stopped with " + s.detail + after +
+                                  "; the estimate is its last iterate");
+    case IdentifyTermination::kFailedEvaluation:
+      return Status::NotConverged("identify: the output-error fit failed (" + s.detail + ")" + after +
+                                  "; the estimate is its initial guess, without std");
+    case IdentifyTermination::kDeadline:
+      break;
   }
+  if (rep.parameters.empty())
+    return Status::NotConverged("identify: the deadline expired during the equation-error guess; nothing estimated");
+  std::string what = s.detail == "DEADLINE" ? "before the output-error fit; the estimate is the initial guess"
+                                            : "during the output-error fit (Ceres: " + s.detail + after +
+                                                  "); the estimate is its last iterate";
+  if (!s.covariance_computed) what += ", without std";
+  if (rep.held_out.t_s.empty()) what += ", without the held-out fit";
+  return Status::NotConverged("identify: the deadline expired " + what);
 }
 
-}  // namespace
-
-IdentifyReport identify(const WheelLog& log, const IdentifyOptions& o) {
-  if (o.model == DynamicsModel::kVoltage) {
-    IdentifyOptions w = o;
-    w.model = DynamicsModel::kWheels;
-    if (o.initial_guess) w.initial_guess = voltage_as_wheels(*o.initial_guess);
-    IdentifyReport rep = identify(log, w);
-    if (rep.status.code != StatusCode::kBadInput) wheels_to_voltage(o.geometry.wheel_radius_m, &rep);
-    return rep;
-  }
+/// identify() of a model the output-error fit integrates (wheels, unicycle).
+template <typename Model>
+IdentifyReport identify_model(const WheelLog& log, const IdentifyOptions& o) {
   IdentifyReport rep;
   std::string why;
   if (!o.IsValid(&why)) return rep.status = Status::BadInput("identify: " + why), rep;
-  const std::vector<std::string> names = parameter_names(o.model);
+  const ParamTable<Model>& table = param_table<Model>();
   const std::size_t n_fit =
       static_cast<std::size_t>(std::floor((1.0 - o.held_out_fraction) * static_cast<double>(log.size())));
-  const std::size_t min_rows = std::max<std::size_t>(names.size(), 2 * o.filter_half_window + 2);
+  const std::size_t min_rows = std::max<std::size_t>(table.params.size(), 2 * o.filter_half_window + 2);
   Status s = validate_wheel_log(log, "log", min_rows);
   if (!s.ok()) return rep.status = s, rep;
   const bool hold_out = o.held_out_fraction > 0.0;  // 0: every row is fitted, no held-out fit
@@ -140,47 +156,101 @@ IdentifyReport identify(const WheelLog& log, const IdentifyOptions& o) {
     return rep.status = Status::BadInput("identify: " + std::to_string(log.size()) +
                                          " rows leave too few to fit and to hold out"),
            rep;
-  const double b1 =
-      o.initial_guess && o.model == DynamicsModel::kUnicycle ? o.initial_guess->unicycle.friction.b1_Nspm : 0.0;
-  rep.equation_error = o.initial_guess ? *o.initial_guess : detail::equation_error_fit(log, n_fit, o, b1);
-  rep.equation_error.model = o.model;
-  if (o.model == DynamicsModel::kUnicycle) {  // geometry from the options, whatever the guess says
-    rep.equation_error.unicycle.wheel_radius_m = o.geometry.wheel_radius_m;
-    rep.equation_error.unicycle.half_track_m = 0.5 * o.geometry.track_width_m;
-  }
-  const std::vector<double> p0 = parameter_values(rep.equation_error);
+  Model none;
+  none.use_geometry(o.geometry);
+  rep.estimate = rep.equation_error = none;                 // nothing estimated yet
+  rep.solver.termination = IdentifyTermination::kDeadline;  // until a step completes
+  rep.solver.detail = "DEADLINE";
+  rep.solver.hit_deadline = true;
+  detail::WheelDerivatives derivatives;
+  const bool derivatives_done = detail::wheel_derivatives(log, n_fit, o.filter_half_window, o.deadline, &derivatives);
+  // The held parameters keep the guess's values (the model's defaults without one: the unicycle's b1 = 0).
+  const Model given = o.initial_guess ? std::get<Model>(*o.initial_guess) : Model{};
+  if (!o.initial_guess && !derivatives_done) return rep.status = outcome_status(rep), rep;
+  Model guess = o.initial_guess ? given : detail::equation_error_fit(log, n_fit, derivatives, o, given);
+  guess.use_geometry(o.geometry);  // geometry from the options, whatever the guess says
+  rep.equation_error = guess;
+  const std::vector<double> p0 = table.values(guess);
   const double q = log.angle_resolution_rad;
   const double sigma = o.angle_noise_rad > 0.0 ? o.angle_noise_rad : q > 0.0 ? q / std::sqrt(12.0) : 1e-3;
 
-  std::vector<double> p = p0, stds(p0.size(), std::numeric_limits<double>::infinity()), white = stds;
-  if (o.output_error) {
+  std::vector<double> p = p0;
+  rep.parameters = estimates<Model>(p, p0);
+  if (o.output_error && derivatives_done) {
     IdentifyOptions shooting = o;
     if (!(o.segment_length_s > 0.0)) shooting.segment_length_s = automatic_segment_length_s(log, n_fit, sigma);
-    const detail::OutputErrorResult oe = detail::output_error_fit(log, n_fit, shooting, p0, sigma);
+    const detail::OutputErrorResult oe = detail::output_error_fit<Model>(log, n_fit, derivatives, shooting, p0, sigma);
     p = oe.p;
     rep.solver = oe.summary;
     rep.solver.segment_length_s = shooting.segment_length_s;
     rep.residual_sigma_rad = std::sqrt(oe.residual_variance) * sigma;
-    if (oe.covariance_ok)
-      for (std::size_t i = 0; i < p.size(); ++i) {
-        stds[i] = std::sqrt(std::max(0.0, oe.covariance[i][i]));
-        white[i] = std::sqrt(std::max(0.0, oe.covariance_white[i][i]));
-      }
-    if (o.model == DynamicsModel::kUnicycle) stds[6] = white[6] = std::numeric_limits<double>::infinity();  // b1 held
-  } else {
-    rep.solver.termination = "EQUATION_ERROR_ONLY";
-    rep.solver.converged = true;
+    rep.parameters = estimates<Model>(p, p0);
+    for (std::size_t i = 0; i < p.size() && oe.covariance_ok; ++i) {
+      ParameterEstimate& e = rep.parameters[i];
+      if (e.held) continue;  // not estimated: std infinity
+      e.std = std::sqrt(std::max(0.0, oe.covariance[i][i]));
+      e.std_white = std::sqrt(std::max(0.0, oe.covariance_white[i][i]));
+    }
+  } else if (!o.output_error) {
+    rep.solver.termination = IdentifyTermination::kEquationErrorOnly;
+    rep.solver.detail = "EQUATION_ERROR_ONLY";
+    rep.solver.hit_deadline = false;
   }
-  rep.estimate = detail::to_dynamics(o.model, p, o.geometry);
-  for (std::size_t i = 0; i < p.size(); ++i)
-    rep.parameters.push_back(
-        {names[i], p[i], stds[i], white[i], p0[i], stds[i] <= o.identifiable_rel_std * std::abs(p[i])});
-  if (hold_out && rep.estimate.IsValid(&why)) rep.held_out = held_out_fit(log, n_fit, rep.estimate, o);
-  if (!rep.solver.converged)
-    rep.status =
-        Status::NotConverged("identify: the output-error fit stopped with " + rep.solver.termination + " after " +
-                             std::to_string(rep.solver.iterations) + " iterations; the estimate is its last iterate");
+  for (ParameterEstimate& e : rep.parameters) e.identifiable = e.std <= o.identifiable_rel_std * std::abs(e.value);
+  const Model estimate = detail::to_model<Model>(p, o.geometry);
+  rep.estimate = estimate;
+  if (hold_out && estimate.IsValid(&why)) {
+    if (o.deadline.expired())
+      rep.solver.hit_deadline = true;
+    else
+      rep.held_out = held_out_fit(log, n_fit, estimate, o);
+  }
+  if (rep.solver.hit_deadline) rep.solver.termination = IdentifyTermination::kDeadline;
+  rep.status = outcome_status(rep);
   return rep;
+}
+
+/// The voltage model, fitted as the wheels model per wheel angle (voltage_dynamics.hpp: H = kA r, b = kV r, c = kS)
+/// and reported back in kA, kV, kS.
+IdentifyReport identify_voltage(const WheelLog& log, const IdentifyOptions& o) {
+  IdentifyOptions w = o;
+  w.model = DynamicsModel::kWheels;
+  if (o.initial_guess) {
+    if (const VoltageDynamics* v = std::get_if<VoltageDynamics>(&*o.initial_guess)) w.initial_guess = v->as_wheels();
+  }
+  IdentifyReport rep = identify_model<WheelDynamics>(log, w);
+  if (rep.status.code == StatusCode::kBadInput) return rep;
+  const double r = o.geometry.wheel_radius_m;
+  rep.estimate = VoltageDynamics::from_wheels(std::get<WheelDynamics>(rep.estimate), r);
+  rep.equation_error = VoltageDynamics::from_wheels(std::get<WheelDynamics>(rep.equation_error), r);
+  // The map is linear and diagonal in table order, so each parameter's scale is its image of the all-ones wheels.
+  WheelDynamics ones;
+  param_table(ones).assign(std::vector<double>(param_table(ones).params.size(), 1.0), &ones);
+  const VoltageDynamics scales = VoltageDynamics::from_wheels(ones, r);
+  const std::vector<ParamField<VoltageDynamics>>& fields = param_table(scales).params;
+  for (std::size_t i = 0; i < rep.parameters.size(); ++i) {
+    ParameterEstimate& p = rep.parameters[i];
+    const double scale = fields[i].get(scales);
+    p.name = fields[i].name, p.key = fields[i].key, p.unit = fields[i].unit;
+    p.value *= scale, p.std *= scale, p.std_white *= scale, p.initial *= scale;
+  }
+  return rep;
+}
+
+IdentifyReport identify_as(const WheelDynamics&, const WheelLog& log, const IdentifyOptions& o) {
+  return identify_model<WheelDynamics>(log, o);
+}
+IdentifyReport identify_as(const UnicycleDynamics&, const WheelLog& log, const IdentifyOptions& o) {
+  return identify_model<UnicycleDynamics>(log, o);
+}
+IdentifyReport identify_as(const VoltageDynamics&, const WheelLog& log, const IdentifyOptions& o) {
+  return identify_voltage(log, o);
+}
+
+}  // namespace
+
+IdentifyReport identify(const WheelLog& log, const IdentifyOptions& o) {
+  return std::visit([&](const auto& model) { return identify_as(model, log, o); }, make_dynamics(o.model));
 }
 
 }  // namespace huygens

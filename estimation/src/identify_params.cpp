@@ -1,69 +1,71 @@
-// Parameter vectors of the two models and the derivative filter of the equation-error step.
+// Parameter vectors of the models (their ParamTables), the fit's layout of them, and the derivative filter of the
+// equation-error step.
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <variant>
 
 #include "identify_internal.hpp"
 
 namespace huygens {
 
 std::vector<std::string> parameter_names(DynamicsModel model) {
-  if (model == DynamicsModel::kVoltage)  // the order of the wheels model they map to (voltage_dynamics.hpp)
-    return {"left.kA_Vs2pm", "left.kV_Vspm", "left.kS_V", "right.kA_Vs2pm", "right.kV_Vspm", "right.kS_V"};
-  if (model == DynamicsModel::kWheels)
-    return {"left.inertia_kgm2",  "left.viscous_Nms",  "left.coulomb_Nm",
-            "right.inertia_kgm2", "right.viscous_Nms", "right.coulomb_Nm"};
-  return {"m11_kgm2", "m12_kgm2", "coriolis_kgm2", "d11_Nms", "d22_Nms", "a1_N", "b1_Nspm", "a2_Nm", "b2_Nms"};
+  std::vector<std::string> names;
+  std::visit(
+      [&](const auto& m) {
+        for (const auto& f : param_table(m).params) names.push_back(f.name);
+      },
+      make_dynamics(model));
+  return names;
 }
 
 std::vector<double> parameter_values(const RobotDynamics& d) {
-  if (d.model == DynamicsModel::kVoltage) {
-    const VoltageDynamics& v = d.voltage;
-    return {v.left.kA_Vs2pm, v.left.kV_Vspm, v.left.kS_V, v.right.kA_Vs2pm, v.right.kV_Vspm, v.right.kS_V};
-  }
-  if (d.model == DynamicsModel::kWheels) {
-    const WheelDynamics& w = d.wheels;
-    return {w.left.inertia_kgm2,  w.left.viscous_Nms,  w.left.coulomb_Nm,
-            w.right.inertia_kgm2, w.right.viscous_Nms, w.right.coulomb_Nm};
-  }
-  const UnicycleDynamics& u = d.unicycle;
-  return {u.m11_kgm2,      u.m12_kgm2,         u.coriolis_kgm2,  u.d11_Nms,        u.d22_Nms,
-          u.friction.a1_N, u.friction.b1_Nspm, u.friction.a2_Nm, u.friction.b2_Nms};
+  return std::visit([](const auto& m) { return param_table(m).values(m); }, d);
 }
 
 namespace detail {
 
-RobotDynamics to_dynamics(DynamicsModel model, const std::vector<double>& p, const DiffDriveGeometry& g) {
-  RobotDynamics d;
-  d.model = model;
-  if (model == DynamicsModel::kWheels) {
-    d.wheels.left = {p[0], p[1], p[2]};
-    d.wheels.right = {p[3], p[4], p[5]};
-    return d;
+std::vector<double> FitLayout::to_z(const std::vector<double>& p) const {
+  std::vector<double> z(lower.size());
+  for (int i = 0; i < np(); ++i)
+    if (z_index[i] >= 0) z[z_index[i]] = p[i];
+  if (diagonal >= 0) {
+    z[z_index[diagonal]] = p[diagonal] + p[off_diagonal];
+    z[z_index[off_diagonal]] = p[diagonal] - p[off_diagonal];
   }
-  UnicycleDynamics& u = d.unicycle;
-  u.wheel_radius_m = g.wheel_radius_m;
-  u.half_track_m = 0.5 * g.track_width_m;
-  u.m11_kgm2 = p[0];
-  u.m12_kgm2 = p[1];
-  u.coriolis_kgm2 = p[2];
-  u.d11_Nms = p[3];
-  u.d22_Nms = p[4];
-  u.friction = {p[5], p[6], p[7], p[8]};
-  return d;
+  return z;
 }
 
-void differentiate(const std::vector<double>& t, const std::vector<double>& phi, int half, std::vector<double>* speed,
-                   std::vector<double>* accel) {
+std::vector<std::vector<double>> FitLayout::jacobian() const {
+  std::vector<std::vector<double>> j(np(), std::vector<double>(nz(), 0.0));
+  for (int i = 0; i < np(); ++i)
+    if (z_index[i] >= 0) j[i][z_index[i]] = 1.0;
+  if (diagonal >= 0) {
+    const int plus = z_index[diagonal], minus = z_index[off_diagonal];
+    j[diagonal][plus] = j[diagonal][minus] = 0.5, j[off_diagonal][plus] = 0.5, j[off_diagonal][minus] = -0.5;
+  }
+  return j;
+}
+
+std::vector<double> FitLayout::clamp(const std::vector<double>& p) const {
+  std::vector<double> z = to_z(p), out(p.size());
+  for (int i = 0; i < nz(); ++i) z[i] = std::max(z[i], lower[i]);
+  to_p(z.data(), p, out.data());
+  return out;
+}
+
+bool differentiate(const std::vector<double>& t, const std::vector<double>& phi, int half, std::vector<double>* speed,
+                   std::vector<double>* accel, const Deadline& deadline) {
   const int n = static_cast<int>(t.size());
   const int w = std::min(half, (n - 1) / 2);
   speed->assign(n, 0.0);
   accel->assign(n, 0.0);
   const int degree = std::min(3, 2 * w);
-  if (degree < 1) return;
+  if (degree < 1) return true;
   Eigen::MatrixXd a(2 * w + 1, degree + 1);
   Eigen::VectorXd y(2 * w + 1);
   for (int k = 0; k < n; ++k) {
+    if (k % kRowsPerDeadlineCheck == 0 && deadline.expired()) return false;
     const int lo = std::clamp(k - w, 0, n - 1 - 2 * w);
     const double scale = t[lo + 2 * w] - t[lo];  // conditioning: fit in tau = (t - t_k) / scale
     for (int j = 0; j <= 2 * w; ++j) {
@@ -76,10 +78,11 @@ void differentiate(const std::vector<double>& t, const std::vector<double>& phi,
     (*speed)[k] = c(1) / scale;
     if (degree >= 2) (*accel)[k] = 2.0 * c(2) / (scale * scale);
   }
+  return true;
 }
 
-void differentiate_runs(const WheelLog& log, std::size_t n, bool right, int half, std::vector<double>* speed,
-                        std::vector<double>* accel) {
+bool differentiate_runs(const WheelLog& log, std::size_t n, bool right, int half, std::vector<double>* speed,
+                        std::vector<double>* accel, const Deadline& deadline) {
   const std::vector<double>& phi = right ? log.phi_right_rad : log.phi_left_rad;
   speed->assign(n, 0.0);
   accel->assign(n, 0.0);
@@ -87,11 +90,19 @@ void differentiate_runs(const WheelLog& log, std::size_t n, bool right, int half
   for (auto [begin, end] : log.runs()) {
     end = std::min(end, n);
     if (end <= begin) continue;
-    differentiate(std::vector<double>(log.t_s.begin() + begin, log.t_s.begin() + end),
-                  std::vector<double>(phi.begin() + begin, phi.begin() + end), half, &s, &a);
+    if (!differentiate(std::vector<double>(log.t_s.begin() + begin, log.t_s.begin() + end),
+                       std::vector<double>(phi.begin() + begin, phi.begin() + end), half, &s, &a, deadline))
+      return false;
     std::copy(s.begin(), s.end(), speed->begin() + begin);
     std::copy(a.begin(), a.end(), accel->begin() + begin);
   }
+  return true;
+}
+
+bool wheel_derivatives(const WheelLog& log, std::size_t n_fit, int half, const Deadline& deadline,
+                       WheelDerivatives* out) {
+  return differentiate_runs(log, n_fit, false, half, &out->speed_left, &out->accel_left, deadline) &&
+         differentiate_runs(log, n_fit, true, half, &out->speed_right, &out->accel_right, deadline);
 }
 
 }  // namespace detail

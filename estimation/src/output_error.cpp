@@ -13,31 +13,29 @@
 namespace huygens::detail {
 namespace {
 
-constexpr double kMinInertia = 1e-6;  // [kg m^2] lower bound of H_i and of M's eigenvalues
+/// Jet width of the cost's automatic derivatives: one pass covers z (8 for the unicycle) and two segment states.
+constexpr int kJetStride = 16;
+/// B's LDLT pivots below this times the largest mean a (near) singular J^T J (cluster_robust_covariance).
+constexpr double kSingularPivotRel = 1e-12;
 
 /// Residuals of one segment: angles at its rows, then (unless last) the continuity defect to the next segment.
+/// Parameter blocks: z (FitLayout), the segment's initial state x0, and (has_next) the next segment's x1.
+template <typename Model>
 struct SegmentCost {
   const WheelLog* log;
-  std::size_t first, count;  // rows [first, first + count); integrates to row first + count when has_next
-  bool has_next, unicycle;
-  double inv_sigma, w_angle, w_speed, width, r, b, b1;
+  const FitLayout* layout;
+  const std::vector<double>* p0;  // the held parameters' values
+  std::size_t first, count;       // rows [first, first + count); integrates to row first + count when has_next
+  bool has_next;
+  double inv_sigma, w_angle, w_speed, width, r, b;
   int substeps;
 
   template <typename T>
-  void physical(const T* z, T* p) const {  // z: optimised vector -> p: physical parameters
-    if (!unicycle) {
-      for (int i = 0; i < 6; ++i) p[i] = z[i];
-      return;
-    }
-    p[0] = 0.5 * (z[0] + z[1]);  // m11 from M's eigenvalues lambda_+- = m11 +- m12
-    p[1] = 0.5 * (z[0] - z[1]);
-    p[2] = z[2], p[3] = z[3], p[4] = z[4], p[5] = z[5], p[6] = T(b1), p[7] = z[6], p[8] = z[7];
-  }
-
-  template <typename T>
-  bool run(const T* z, const T* x0, const T* x1, T* res) const {
-    T p[9];
-    physical(z, p);
+  bool operator()(T const* const* blocks, T* res) const {
+    const T* z = blocks[0];
+    const T* x0 = blocks[1];
+    T p[kMaxParams];
+    layout->to_p(z, *p0, p);
     T x[4] = {x0[0], x0[1], x0[2], x0[3]};
     const std::size_t steps = has_next ? count : count - 1;
     for (std::size_t j = 0; j < count; ++j) {
@@ -46,36 +44,37 @@ struct SegmentCost {
       res[2 * j + 1] = (x[1] - log->phi_right_rad[k]) * inv_sigma;
       if (j >= steps) break;
       const T tau[2] = {T(log->tau_left_Nm[k]), T(log->tau_right_Nm[k])};
-      auto accel = [&](const T* w, T* dw) {
-        if (unicycle)
-          unicycle_accelerations(p, w, tau, r, b, width, dw);
-        else
-          wheel_accelerations(p, w, tau, width, dw);
-      };
+      auto accel = [&](const T* w, T* dw) { FitModel<Model>::accelerations(p, w, tau, r, b, width, dw); };
       const double h = (log->t_s[k + 1] - log->t_s[k]) / substeps;
       for (int i = 0; i < substeps; ++i) rk4_step(accel, x, h);
     }
-    if (has_next)
+    if (has_next) {
+      const T* x1 = blocks[2];
       for (int i = 0; i < 4; ++i) res[2 * count + i] = (x[i] - x1[i]) * (i < 2 ? w_angle : w_speed);
+    }
     using std::isfinite;
     for (int i = 0; i < 4; ++i)
       if (!isfinite(x[i])) return false;  // a trial step that blew the integration up: Ceres rejects it quietly
     return true;
   }
-  template <typename T>
-  bool operator()(const T* z, const T* x0, const T* x1, T* res) const {
-    return run(z, x0, x1, res);
-  }
-  template <typename T>
-  bool operator()(const T* z, const T* x0, T* res) const {
-    return run(z, x0, static_cast<const T*>(nullptr), res);
-  }
+  static constexpr int kMaxParams = 16;  // >= every table's size
 };
 
-std::vector<double> to_z(const std::vector<double>& p, bool unicycle) {
-  if (!unicycle) return p;
-  return {p[0] + p[1], p[0] - p[1], p[2], p[3], p[4], p[5], p[7], p[8]};
-}
+/// Stops the solver at its next iteration once the deadline has expired (or was cancelled), keeping the last
+/// iterate (SOLVER_TERMINATE_SUCCESSFULLY: Ceres returns USER_SUCCESS and updates the parameter blocks).
+class DeadlineCallback final : public ceres::IterationCallback {
+ public:
+  explicit DeadlineCallback(const Deadline& deadline) : deadline_(deadline) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
+    if (!deadline_.expired()) return ceres::SOLVER_CONTINUE;
+    hit = true;
+    return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+  }
+  bool hit = false;
+
+ private:
+  const Deadline& deadline_;
+};
 
 /// Cluster-robust ("sandwich") covariance of z with the multiple-shooting segments as clusters
 /// (docs/identification.md, "Uncertainty"): the residuals of one segment are correlated (the logged torque's noise
@@ -114,7 +113,8 @@ std::vector<double> cluster_robust_covariance(ceres::Problem& problem, const std
   const Eigen::MatrixXd x = ldlt.solve(g);  // B^-1 g_s, one column per cluster
   if (ldlt.info() != Eigen::Success || !x.allFinite()) return {};
   const Eigen::VectorXd d = ldlt.vectorD();
-  if ((d.array() <= 1e-12 * d.cwiseAbs().maxCoeff()).any()) return {};  // (near) singular: not positive definite
+  if ((d.array() <= kSingularPivotRel * d.cwiseAbs().maxCoeff()).any())
+    return {};  // (near) singular: not positive definite
   const Eigen::MatrixXd xz = x.topRows(nz);
   const Eigen::MatrixXd c = xz * xz.transpose() * (static_cast<double>(clusters) / (clusters - 1));
   std::vector<double> out(nz * nz);
@@ -123,17 +123,31 @@ std::vector<double> cluster_robust_covariance(ceres::Problem& problem, const std
   return out;
 }
 
+/// identify.hpp's IdentifyTermination of a Ceres run; `stopped` when the deadline callback or the deadline ended it.
+IdentifyTermination termination_of(const ceres::Solver::Summary& sum, bool stopped) {
+  switch (sum.termination_type) {
+    case ceres::CONVERGENCE:
+      return IdentifyTermination::kConverged;
+    case ceres::NO_CONVERGENCE:
+    case ceres::USER_SUCCESS:  // only DeadlineCallback asks for it
+      return stopped ? IdentifyTermination::kDeadline : IdentifyTermination::kNoConvergence;
+    case ceres::FAILURE:
+    case ceres::USER_FAILURE:
+      return IdentifyTermination::kFailedEvaluation;
+  }
+  return IdentifyTermination::kFailedEvaluation;
+}
+
 }  // namespace
 
-OutputErrorResult output_error_fit(const WheelLog& log, std::size_t n_fit, const IdentifyOptions& o,
-                                   const std::vector<double>& p0, double sigma) {
-  const bool uni = o.model == DynamicsModel::kUnicycle;
-  std::vector<double> z = to_z(p0, uni);
-  const int nz = static_cast<int>(z.size());
+template <typename Model>
+OutputErrorResult output_error_fit(const WheelLog& log, std::size_t n_fit, const WheelDerivatives& d,
+                                   const IdentifyOptions& o, const std::vector<double>& p0, double sigma) {
+  const FitLayout layout = make_fit_layout(param_table<Model>());
+  std::vector<double> z = layout.to_z(p0);
+  const int nz = layout.nz();
   const std::vector<double> t(log.t_s.begin(), log.t_s.begin() + n_fit);
-  std::vector<double> wl, wr, acc;
-  differentiate_runs(log, n_fit, false, o.filter_half_window, &wl, &acc);
-  differentiate_runs(log, n_fit, true, o.filter_half_window, &wr, &acc);
+  const std::vector<double>&wl = d.speed_left, &wr = d.speed_right;
   // Segment boundaries: each run's first row, then rows where t crosses multiples of segment_length_s; a segment
   // that ends at a run's end (or the fitted rows' end) has no continuity defect.
   std::vector<std::size_t> starts;
@@ -167,66 +181,62 @@ OutputErrorResult output_error_fit(const WheelLog& log, std::size_t n_fit, const
   std::vector<ceres::ResidualBlockId> blocks_of_segment(ns);
   for (std::size_t s = 0; s < ns; ++s) {
     const bool next = linked[s];
-    auto* f = new SegmentCost{&log,
-                              starts[s],
-                              ends[s] - starts[s],
-                              next,
-                              uni,
-                              1.0 / sigma,
-                              o.continuity_weight / sigma,
-                              o.continuity_weight * dt_mean / sigma,
-                              o.coulomb_width_radps,
-                              o.geometry.wheel_radius_m,
-                              0.5 * o.geometry.track_width_m,
-                              uni ? p0[6] : 0.0,
-                              o.substeps};
-    const int nres = static_cast<int>(2 * f->count + (next ? 4 : 0));
-    if (next) {
-      ceres::CostFunction* c = uni ? static_cast<ceres::CostFunction*>(
-                                         new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, 8, 4, 4>(f, nres))
-                                   : new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, 6, 4, 4>(f, nres);
-      blocks_of_segment[s] = problem.AddResidualBlock(c, nullptr, z.data(), x0[s].data(), x0[s + 1].data());
-    } else {
-      ceres::CostFunction* c = uni ? static_cast<ceres::CostFunction*>(
-                                         new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, 8, 4>(f, nres))
-                                   : new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, 6, 4>(f, nres);
-      blocks_of_segment[s] = problem.AddResidualBlock(c, nullptr, z.data(), x0[s].data());
-    }
+    auto* c = new ceres::DynamicAutoDiffCostFunction<SegmentCost<Model>, kJetStride>(new SegmentCost<Model>{
+        &log, &layout, &p0, starts[s], ends[s] - starts[s], next, 1.0 / sigma, o.continuity_weight / sigma,
+        o.continuity_weight * dt_mean / sigma, o.coulomb_width_radps, o.geometry.wheel_radius_m,
+        0.5 * o.geometry.track_width_m, o.substeps});
+    c->AddParameterBlock(nz);
+    c->AddParameterBlock(4);
+    if (next) c->AddParameterBlock(4);
+    c->SetNumResiduals(static_cast<int>(2 * (ends[s] - starts[s]) + (next ? 4 : 0)));
+    std::vector<double*> blocks{z.data(), x0[s].data()};
+    if (next) blocks.push_back(x0[s + 1].data());
+    blocks_of_segment[s] = problem.AddResidualBlock(c, nullptr, blocks);
   }
   for (int i = 0; i < nz; ++i) {
-    const bool inertia = uni ? i < 2 : (i % 3 == 0);
-    if (uni && i == 2) continue;  // the Coriolis c is free
-    const double lower = inertia ? kMinInertia : 0.0;
-    z[i] = std::max(z[i], lower);
-    problem.SetParameterLowerBound(z.data(), i, lower);
+    if (!std::isfinite(layout.lower[i])) continue;  // free (the Coriolis c)
+    z[i] = std::max(z[i], layout.lower[i]);
+    problem.SetParameterLowerBound(z.data(), i, layout.lower[i]);
+  }
+
+  OutputErrorResult out;
+  out.summary.num_segments = static_cast<int>(ns);
+  std::vector<double> p = p0;
+  if (o.deadline.expired()) {  // no time left for the fit: the initial guess, as it is
+    out.summary.termination = IdentifyTermination::kDeadline;
+    out.summary.detail = "DEADLINE";
+    out.summary.hit_deadline = true;
+    out.p = p0;
+    return out;
   }
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   so.max_num_iterations = o.max_iterations;
-  so.max_solver_time_in_seconds = o.time_budget_s;
+  so.max_solver_time_in_seconds = std::min(o.deadline.remaining_s(), so.max_solver_time_in_seconds);
   so.function_tolerance = 1e-10;
   so.num_threads = 1;
+  DeadlineCallback on_deadline(o.deadline);
+  so.callbacks.push_back(&on_deadline);
   ceres::Solver::Summary sum;
   ceres::Solve(so, &problem, &sum);
 
-  OutputErrorResult out;
   out.summary.iterations = static_cast<int>(sum.iterations.size()) - 1;
   out.summary.time_s = sum.total_time_in_seconds;
-  out.summary.termination = ceres::TerminationTypeToString(sum.termination_type);
-  out.summary.converged = sum.termination_type == ceres::CONVERGENCE;
+  out.summary.detail = ceres::TerminationTypeToString(sum.termination_type);
+  const bool stopped = on_deadline.hit || (o.deadline.expired() && out.summary.iterations < o.max_iterations);
+  out.summary.termination = termination_of(sum, stopped);
+  out.summary.hit_deadline = out.summary.termination == IdentifyTermination::kDeadline;
   out.summary.initial_cost = sum.initial_cost;
   out.summary.final_cost = sum.final_cost;
-  out.summary.num_segments = static_cast<int>(ns);
   const double dof = std::max(1.0, static_cast<double>(sum.num_residuals - sum.num_effective_parameters));
   out.residual_variance = 2.0 * sum.final_cost / dof;
-  std::vector<double> p = p0;
-  SegmentCost phys{};
-  phys.unicycle = uni;
-  phys.b1 = uni ? p0[6] : 0.0;
-  phys.physical(z.data(), p.data());
+  layout.to_p(z.data(), p0, p.data());
   out.p = p;
+  // No covariance after a failed solve (its point is no minimum) or once the deadline has expired.
+  if (o.deadline.expired()) out.summary.hit_deadline = true;
+  if (out.summary.termination == IdentifyTermination::kFailedEvaluation || out.summary.hit_deadline) return out;
 
-  // Covariance of z, then of the physical parameters (linear map for the unicycle; b1 held: zero).
+  // Covariance of z, then of the physical parameters (dp/dz: FitLayout; held parameters: zero).
   std::vector<double> cz(nz * nz, 0.0);
   ceres::Covariance::Options co;
   co.algorithm_type = ceres::SPARSE_QR;
@@ -240,16 +250,13 @@ OutputErrorResult output_error_fit(const WheelLog& log, std::size_t n_fit, const
     cov = std::make_unique<ceres::Covariance>(co);
     out.covariance_ok = cov->Compute(blocks, &problem) && cov->GetCovarianceBlock(z.data(), z.data(), cz.data());
   }
-  const int np = static_cast<int>(p.size());
-  std::vector<std::vector<double>> jac(np, std::vector<double>(nz, 0.0));  // dp/dz
-  if (uni) {
-    jac[0][0] = jac[0][1] = 0.5, jac[1][0] = 0.5, jac[1][1] = -0.5;
-    const int map[9] = {-1, -1, 2, 3, 4, 5, -1, 6, 7};
-    for (int i = 2; i < 9; ++i)
-      if (map[i] >= 0) jac[i][map[i]] = 1.0;
-  } else {
-    for (int i = 0; i < np; ++i) jac[i][i] = 1.0;
+  if (o.deadline.expired()) {  // no time for the cluster-robust one: no std rather than the white one alone
+    out.covariance_ok = false;
+    out.summary.hit_deadline = true;
+    return out;
   }
+  const int np = static_cast<int>(p.size());
+  const std::vector<std::vector<double>> jac = layout.jacobian();  // dp/dz
   const std::vector<double> cz_robust = cluster_robust_covariance(problem, blocks_of_segment, z, x0);
   const bool robust = !cz_robust.empty();
   auto to_physical = [&](const std::vector<double>& c, double scale) {
@@ -263,7 +270,14 @@ OutputErrorResult output_error_fit(const WheelLog& log, std::size_t n_fit, const
   out.covariance_white = to_physical(cz, out.residual_variance);
   out.covariance = robust ? to_physical(cz_robust, 1.0) : out.covariance_white;
   out.covariance_ok = out.covariance_ok || robust;
+  out.summary.covariance_computed = out.covariance_ok;
   return out;
 }
+
+template OutputErrorResult output_error_fit<WheelDynamics>(const WheelLog&, std::size_t, const WheelDerivatives&,
+                                                           const IdentifyOptions&, const std::vector<double>&, double);
+template OutputErrorResult output_error_fit<UnicycleDynamics>(const WheelLog&, std::size_t, const WheelDerivatives&,
+                                                              const IdentifyOptions&, const std::vector<double>&,
+                                                              double);
 
 }  // namespace huygens::detail

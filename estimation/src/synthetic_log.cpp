@@ -135,7 +135,7 @@ Status simulate_log_from(const RobotDynamics& dynamics, const Excitation& applie
   std::mt19937_64 rng(options.seed ^ 0x9e3779b97f4a7c15ull);
   std::normal_distribution<double> noise(0.0, 1.0);
   const double q = options.counts_per_rev > 0.0 ? kTwoPi / options.counts_per_rev : 0.0;
-  const double limit = dynamics.torque_limit_Nm();
+  const double limit = input_limit(dynamics);  // N m, or V for the voltage model
   *log = WheelLog{};
   log->angle_resolution_rad = q;
   log->t_s = applied.t_s;

@@ -26,16 +26,14 @@ IdentifyOptions options_for(const SysIdLog& log, const SysIdFitOptions& o) {
   i.held_out_fraction = 0.0;  // held-out data are whole tests here
   i.filter_half_window = kFilterHalfWindow;
   i.max_iterations = o.max_iterations;
-  i.time_budget_s = o.time_budget_s;
+  i.deadline = o.deadline;
   return i;
 }
 
 /// Open-loop simulation of test `t` from its first sample; speeds and positions per side [m/s, m].
 bool simulate_test(const VoltageDynamics& v, const SysIdTest& t, double width_mps, int substeps, double delay_s,
                    std::vector<double>* sl, std::vector<double>* sr, std::vector<double>* pl, std::vector<double>* pr) {
-  RobotDynamics d;
-  d.model = DynamicsModel::kVoltage;
-  d.voltage = v;
+  const RobotDynamics d = v;
   const double r = v.wheel_radius_m;
   const PlantState x0{t.position_left_m[0] / r, t.position_right_m[0] / r, t.speed_left_mps[0] / r,
                       t.speed_right_mps[0] / r};
@@ -103,8 +101,8 @@ IdentifyReport fit_tests(const SysIdLog& log, const std::vector<int>& which, con
   double h = 0.0;
   for (auto [begin, end] : w.runs())
     for (std::size_t k = begin + 1; k < end; ++k) h = std::max(h, (w.t_s[k] - w.t_s[k - 1]) / o.substeps);
-  RobotDynamics start = guess.estimate;
-  for (VoltageSide* side : {&start.voltage.left, &start.voltage.right})
+  VoltageDynamics start = std::get<VoltageDynamics>(guess.estimate);
+  for (VoltageSide* side : {&start.left, &start.right})
     side->kA_Vs2pm = std::max(side->kA_Vs2pm, h * side->kS_V / (kStableStiffness * o.coulomb_width_mps));
   IdentifyOptions oe = io;
   oe.initial_guess = start;
@@ -113,6 +111,11 @@ IdentifyReport fit_tests(const SysIdLog& log, const std::vector<int>& which, con
   for (std::size_t i = 0; i < r.parameters.size() && i < guess.parameters.size(); ++i)
     r.parameters[i].initial = guess.parameters[i].value;
   return r;
+}
+
+/// The voltage model `r` estimated, or nullptr when the deadline left it without an estimate.
+const VoltageDynamics* estimated(const IdentifyReport& r) {
+  return r.parameters.empty() ? nullptr : std::get_if<VoltageDynamics>(&r.estimate);
 }
 
 }  // namespace
@@ -151,10 +154,12 @@ SysIdFitReport identify_sysid(const SysIdLog& log, const SysIdFitOptions& o) {
   }
   rep.fit = fit_tests(log, {0, 1, 2, 3}, io, o);
   rep.status = rep.fit.status;
+  rep.hit_deadline = rep.fit.solver.hit_deadline;
   if (log.angular) rep.track_width = track_width_from_spin(log);
   if (rep.status.code == StatusCode::kBadInput) return rep;
   rep.logged_speed_lag_s = logged_speed_lag(log);
   if (!o.cross_validate) return rep;
+  int cut = 0;  // leave-one-test-out fits the deadline stopped
   for (int i : o.held_out_tests) {
     const SysIdTest& t = log.tests[i];
     std::vector<int> others;
@@ -170,27 +175,35 @@ SysIdFitReport identify_sysid(const SysIdLog& log, const SysIdFitOptions& o) {
     std::vector<double> a;
     detail::differentiate(t.t_s, t.position_left_m, kFilterHalfWindow, &s.speed_positions_left_mps, &a);
     detail::differentiate(t.t_s, t.position_right_m, kFilterHalfWindow, &s.speed_positions_right_mps, &a);
-    auto judge = [&](const VoltageDynamics& v, double delay, std::vector<double>* sl, std::vector<double>* sr,
+    auto judge = [&](const VoltageDynamics* v, double delay, std::vector<double>* sl, std::vector<double>* sr,
                      double* np, double* ns) {
       std::vector<double> pl, pr;
-      if (!v.IsValid(nullptr) || !simulate_test(v, t, o.coulomb_width_mps, o.substeps, delay, sl, sr, &pl, &pr)) {
+      if (!v || !v->IsValid(nullptr) ||
+          !simulate_test(*v, t, o.coulomb_width_mps, o.substeps, delay, sl, sr, &pl, &pr)) {
         *np = *ns = std::numeric_limits<double>::infinity();
         return;
       }
       *np = nrmse2(pl, t.position_left_m, pr, t.position_right_m);
       *ns = nrmse2(*sl, s.speed_positions_left_mps, *sr, s.speed_positions_right_mps);
     };
-    judge(h.estimate.voltage, o.input_delay_s, &s.speed_held_out_left_mps, &s.speed_held_out_right_mps,
+    judge(estimated(h), o.input_delay_s, &s.speed_held_out_left_mps, &s.speed_held_out_right_mps,
           &s.nrmse_position_held_out, &s.nrmse_speed_held_out);
     std::vector<double> al, ar;
-    judge(rep.fit.estimate.voltage, o.input_delay_s, &al, &ar, &s.nrmse_position_all, &s.nrmse_speed_all);
+    judge(estimated(rep.fit), o.input_delay_s, &al, &ar, &s.nrmse_position_all, &s.nrmse_speed_all);
     if (o.reference) {
       VoltageDynamics ref = *o.reference;
       ref.wheel_radius_m = log.wheel_radius_m();
-      judge(ref, 0.0, &s.speed_reference_left_mps, &s.speed_reference_right_mps, &s.nrmse_position_reference,
+      judge(&ref, 0.0, &s.speed_reference_left_mps, &s.speed_reference_right_mps, &s.nrmse_position_reference,
             &s.nrmse_speed_reference);
     }
+    if (h.solver.hit_deadline) ++cut;
     rep.tests.push_back(std::move(s));
+  }
+  if (cut > 0 && rep.status.ok()) {
+    rep.hit_deadline = true;
+    rep.status = Status::NotConverged("identify_sysid: the deadline expired during " + std::to_string(cut) +
+                                      " of the " + std::to_string(rep.tests.size()) +
+                                      " leave-one-test-out fits; their held-out NRMSE are infinity");
   }
   return rep;
 }

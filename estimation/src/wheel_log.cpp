@@ -86,7 +86,7 @@ Status wheel_log_from_csv(const CsvTable& table, const std::string& source, cons
 
 Status read_wheel_log(const std::string& path, const WheelLogReadOptions& options, WheelLog* out) {
   CsvTable table;
-  Status s = read_csv(path, &table);
+  Status s = read_csv(path, &table, options.deadline);
   if (!s.ok()) return s;
   return wheel_log_from_csv(table, path, options, out);
 }

@@ -93,16 +93,16 @@ void CsvTable::add_column(std::string name, std::vector<double> values) {
   data.push_back(std::move(values));
 }
 
-Status read_csv(const std::string& path, CsvTable* out) {
+Status read_csv(const std::string& path, CsvTable* out, const Deadline& deadline) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return Status::BadInput(path + ": cannot open file");
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) return Status::BadInput(path + ": read error");
-  return parse_csv(text.str(), path, out);
+  return parse_csv(text.str(), path, out, deadline);
 }
 
-Status parse_csv(const std::string& text, const std::string& source_name, CsvTable* out) {
+Status parse_csv(const std::string& text, const std::string& source_name, CsvTable* out, const Deadline& deadline) {
   std::vector<std::string_view> lines;
   for (std::size_t start = 0; start <= text.size();) {
     std::size_t nl = text.find('\n', start);
@@ -129,6 +129,9 @@ Status parse_csv(const std::string& text, const std::string& source_name, CsvTab
 
   std::string why;
   for (std::size_t i = 1; i < lines.size(); ++i) {
+    if (i % kCsvRowsPerDeadlineCheck == 0 && deadline.expired())
+      return Status::NotConverged(source_name + ": the deadline expired after reading " + std::to_string(i - 1) +
+                                  " of " + std::to_string(lines.size() - 1) + " rows");
     const std::size_t line_number = i + 1;
     if (trim(lines[i]).empty())
       return Status::BadInput(where(source_name, line_number, "") + " blank line before the end of the data");

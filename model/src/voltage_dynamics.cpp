@@ -1,37 +1,34 @@
 #include "huygens/model/voltage_dynamics.hpp"
 
-#include <cmath>
-#include <sstream>
-
 namespace huygens {
-namespace {
 
-bool check(bool ok, const std::string& name, double value, const char* rule, std::string* error) {
-  if (ok) return true;
-  if (error) {
-    std::ostringstream s;
-    s << name << " " << value << " " << rule;
-    *error = s.str();
-  }
-  return false;
+template <>
+const ParamTable<VoltageDynamics>& param_table<VoltageDynamics>() {
+  using B = ParamBound;
+  using V = VoltageDynamics;
+  static const ParamTable<V> table{
+      DynamicsModel::kVoltage,
+      "voltage",
+      {
+          // issue 10, V = kS sgn(v) + kV v + kA a per side
+          {"kA_left", "left.kA_Vs2pm", "V s^2/m", B::kPositive, [](V* v) { return &v->left.kA_Vs2pm; }},
+          {"kV_left", "left.kV_Vspm", "V s/m", B::kPositive, [](V* v) { return &v->left.kV_Vspm; }},
+          {"kS_left", "left.kS_V", "V", B::kNonNegative, [](V* v) { return &v->left.kS_V; }},
+          {"kA_right", "right.kA_Vs2pm", "V s^2/m", B::kPositive, [](V* v) { return &v->right.kA_Vs2pm; }},
+          {"kV_right", "right.kV_Vspm", "V s/m", B::kPositive, [](V* v) { return &v->right.kV_Vspm; }},
+          {"kS_right", "right.kS_V", "V", B::kNonNegative, [](V* v) { return &v->right.kS_V; }},
+      },
+      {"voltage_limit", "V", &V::voltage_limit_V},
+      std::nullopt};
+  return table;
 }
-
-bool side_ok(const char* side, const VoltageSide& s, std::string* e) {
-  const std::string n(side);
-  return check(std::isfinite(s.kS_V) && s.kS_V >= 0.0, n + " kS [V]", s.kS_V, "must be >= 0 and finite", e) &&
-         check(std::isfinite(s.kV_Vspm) && s.kV_Vspm > 0.0, n + " kV [V s/m]", s.kV_Vspm, "must be positive and finite",
-               e) &&
-         check(std::isfinite(s.kA_Vs2pm) && s.kA_Vs2pm > 0.0, n + " kA [V s^2/m]", s.kA_Vs2pm,
-               "must be positive and finite", e);
-}
-
-}  // namespace
 
 bool VoltageDynamics::IsValid(std::string* error) const {
-  return side_ok("left", left, error) && side_ok("right", right, error) &&
-         check(std::isfinite(wheel_radius_m) && wheel_radius_m > 0.0, "wheel radius [m]", wheel_radius_m,
-               "must be positive and finite", error) &&
-         check(voltage_limit_V > 0.0, "voltage limit [V]", voltage_limit_V, "must be positive", error);
+  if (!within_bound(ParamBound::kPositive, wheel_radius_m)) {
+    if (error) *error = detail::param_message("wheel_radius", wheel_radius_m, "m", "must be positive");
+    return false;
+  }
+  return param_table(*this).IsValid(*this, error);
 }
 
 }  // namespace huygens

@@ -1,54 +1,87 @@
 #include "huygens/model/wheel_dynamics.hpp"
 
 #include <cmath>
-#include <sstream>
+#include <utility>
+
+#include "huygens/model/csv.hpp"
 
 namespace huygens {
-namespace {
 
-bool check(bool ok, const char* name, double value, const char* rule, std::string* error) {
-  if (ok) return true;
-  if (error) {
-    std::ostringstream s;
-    s << name << " " << value << " " << rule;
-    *error = s.str();
+const char* bound_text(ParamBound bound) {
+  switch (bound) {
+    case ParamBound::kPositive:
+      return "must be positive";
+    case ParamBound::kNonNegative:
+      return "must be >= 0";
+    case ParamBound::kFinite:
+      return "must be finite";
   }
-  return false;
+  return "";
 }
 
-bool positive(const char* name, double v, std::string* e) {
-  return check(std::isfinite(v) && v > 0.0, name, v, "must be positive and finite", e);
-}
-bool nonnegative(const char* name, double v, std::string* e) {
-  return check(std::isfinite(v) && v >= 0.0, name, v, "must be >= 0 and finite", e);
+bool within_bound(ParamBound bound, double x) {
+  if (!std::isfinite(x)) return false;
+  return bound == ParamBound::kPositive ? x > 0.0 : bound == ParamBound::kNonNegative ? x >= 0.0 : true;
 }
 
-}  // namespace
-
-bool WheelDynamics::IsValid(std::string* error) const {
-  return positive("left inertia [kg m^2]", left.inertia_kgm2, error) &&
-         nonnegative("left viscous friction [N m s]", left.viscous_Nms, error) &&
-         nonnegative("left Coulomb friction [N m]", left.coulomb_Nm, error) &&
-         positive("right inertia [kg m^2]", right.inertia_kgm2, error) &&
-         nonnegative("right viscous friction [N m s]", right.viscous_Nms, error) &&
-         nonnegative("right Coulomb friction [N m]", right.coulomb_Nm, error) &&
-         check(torque_limit_Nm > 0.0, "torque limit [N m]", torque_limit_Nm, "must be positive", error);
+namespace detail {
+std::string param_message(const char* key, double value, const char* unit, const std::string& rule) {
+  return std::string(key) + " " + format_csv_number(value) + " " + unit + " " + rule;
 }
+}  // namespace detail
+
+template <>
+const ParamTable<WheelDynamics>& param_table<WheelDynamics>() {
+  using B = ParamBound;
+  using W = WheelDynamics;
+  static const ParamTable<W> table{
+      DynamicsModel::kWheels,
+      "wheels",
+      {
+          {"H_left", "left.inertia_kgm2", "kg m^2", B::kPositive, [](W* w) { return &w->left.inertia_kgm2; }},
+          {"viscous_left", "left.viscous_Nms", "N m s", B::kNonNegative, [](W* w) { return &w->left.viscous_Nms; }},
+          {"coulomb_left", "left.coulomb_Nm", "N m", B::kNonNegative, [](W* w) { return &w->left.coulomb_Nm; }},
+          {"H_right", "right.inertia_kgm2", "kg m^2", B::kPositive, [](W* w) { return &w->right.inertia_kgm2; }},
+          {"viscous_right", "right.viscous_Nms", "N m s", B::kNonNegative, [](W* w) { return &w->right.viscous_Nms; }},
+          {"coulomb_right", "right.coulomb_Nm", "N m", B::kNonNegative, [](W* w) { return &w->right.coulomb_Nm; }},
+      },
+      {"torque_limit", "N m", &W::torque_limit_Nm},
+      std::nullopt};
+  return table;
+}
+
+template <>
+const ParamTable<UnicycleDynamics>& param_table<UnicycleDynamics>() {
+  using B = ParamBound;
+  using U = UnicycleDynamics;
+  static const ParamTable<U> table{
+      DynamicsModel::kUnicycle,
+      "unicycle",
+      {
+          {"m11", "m11_kgm2", "kg m^2", B::kPositive, [](U* u) { return &u->m11_kgm2; }},
+          {"m12", "m12_kgm2", "kg m^2", B::kFinite, [](U* u) { return &u->m12_kgm2; }},
+          {"c", "coriolis_kgm2", "kg m^2", B::kFinite, [](U* u) { return &u->coriolis_kgm2; }},
+          {"d11", "d11_Nms", "N m s", B::kNonNegative, [](U* u) { return &u->d11_Nms; }},
+          {"d22", "d22_Nms", "N m s", B::kNonNegative, [](U* u) { return &u->d22_Nms; }},
+          {"a1", "a1_N", "N", B::kNonNegative, [](U* u) { return &u->friction.a1_N; }},
+          {"b1", "b1_Nspm", "N s/m", B::kNonNegative, [](U* u) { return &u->friction.b1_Nspm; }, true},
+          {"a2", "a2_Nm", "N m", B::kNonNegative, [](U* u) { return &u->friction.a2_Nm; }},
+          {"b2", "b2_Nms", "N m s", B::kNonNegative, [](U* u) { return &u->friction.b2_Nms; }},
+      },
+      {"torque_limit", "N m", &U::torque_limit_Nm},
+      DefinitePair{0, 1, "M"}};
+  return table;
+}
+
+bool WheelDynamics::IsValid(std::string* error) const { return param_table(*this).IsValid(*this, error); }
 
 bool UnicycleDynamics::IsValid(std::string* error) const {
-  if (!(positive("wheel radius [m]", wheel_radius_m, error) && positive("half track [m]", half_track_m, error) &&
-        positive("m11 [kg m^2]", m11_kgm2, error)))
-    return false;
-  if (!check(std::isfinite(m12_kgm2) && m11_kgm2 > std::abs(m12_kgm2), "m12 [kg m^2]", m12_kgm2,
-             "must satisfy |m12| < m11 (M positive definite)", error))
-    return false;
-  return check(std::isfinite(coriolis_kgm2), "coriolis c [kg m^2]", coriolis_kgm2, "must be finite", error) &&
-         nonnegative("d11 [N m s]", d11_Nms, error) && nonnegative("d22 [N m s]", d22_Nms, error) &&
-         nonnegative("friction a1 [N]", friction.a1_N, error) &&
-         nonnegative("friction b1 [N s/m]", friction.b1_Nspm, error) &&
-         nonnegative("friction a2 [N m]", friction.a2_Nm, error) &&
-         nonnegative("friction b2 [N m s]", friction.b2_Nms, error) &&
-         check(torque_limit_Nm > 0.0, "torque limit [N m]", torque_limit_Nm, "must be positive", error);
+  for (const auto& [name, value] : {std::pair{"wheel_radius", wheel_radius_m}, std::pair{"half_track", half_track_m}})
+    if (!within_bound(ParamBound::kPositive, value)) {
+      if (error) *error = detail::param_message(name, value, "m", "must be positive");
+      return false;
+    }
+  return param_table(*this).IsValid(*this, error);
 }
 
 UnicycleDynamics UnicycleInertia::to_dynamics(double d11_Nms, double d22_Nms, const BodyFriction& friction) const {

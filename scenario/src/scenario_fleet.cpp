@@ -275,14 +275,15 @@ FleetOptions read_fleet(const YAML::Node& root, const Scenario& scenario) {
              kFleet, key_node(root, "fleet"));
   FleetOptions o;
   if (scenario.robot.dynamics) {
-    if (scenario.robot.dynamics->model != DynamicsModel::kUnicycle) {
+    const UnicycleDynamics* unicycle = std::get_if<UnicycleDynamics>(&*scenario.robot.dynamics);
+    if (!unicycle) {
       fail(key_node(root, "robot"),
            "robot.dynamics: huygens fleet needs model unicycle (eq. (1) of the coordination "
            "paper), got " +
-               std::string(to_string(scenario.robot.dynamics->model)));
+               std::string(to_string(model_of(*scenario.robot.dynamics))));
     }
     const double limit = o.plant.torque_limit_Nm;
-    o.plant = scenario.robot.dynamics->unicycle;
+    o.plant = *unicycle;
     if (!std::isfinite(o.plant.torque_limit_Nm)) o.plant.torque_limit_Nm = limit;
   }
   o.limits = scenario.limits;

@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "huygens/scenario/scenario.hpp"
 #include "huygens/model/csv.hpp"
+#include "huygens/scenario/scenario.hpp"
 #include "run_huygens.hpp"
 #include "support/temp_dir.hpp"
 
@@ -107,7 +107,8 @@ TEST_F(IdentifyCli, WheelsRoundTripRecoversTheInertiasAndWritesEveryOutput) {
 
   const RobotFileResult written = load_robot_file(out + "/robot.yaml");  // the estimate, at full precision
   ASSERT_TRUE(written.status.ok()) << written.status.message;
-  EXPECT_EQ(written.robot.dynamics->wheels.left.inertia_kgm2, j["parameters"]["H_left"]["estimate"].get<double>());
+  EXPECT_EQ(std::get<WheelDynamics>(*written.robot.dynamics).left.inertia_kgm2,
+            j["parameters"]["H_left"]["estimate"].get<double>());
 }
 
 TEST_F(IdentifyCli, TheWrittenRobotFileDrivesSimulateLog) {

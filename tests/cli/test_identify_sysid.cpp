@@ -91,8 +91,9 @@ TEST(IdentifySysIdCli, RealLinearLogWritesAVoltageRobotTheSimulatorDrives) {
   EXPECT_NE(r.out.find("identify: SysId's pipeline on this log (both sides): kS 0.12"), std::string::npos) << r.out;
   const RobotFileResult robot = load_robot_file(out + "/robot.yaml");
   ASSERT_TRUE(robot.status.ok()) << robot.status.message;
-  ASSERT_EQ(robot.robot.dynamics->model, DynamicsModel::kVoltage);
-  EXPECT_EQ(robot.robot.dynamics->voltage.left.kV_Vspm, j["parameters"]["kV_left"]["estimate"].get<double>());
+  ASSERT_EQ(model_of(*robot.robot.dynamics), DynamicsModel::kVoltage);
+  EXPECT_EQ(std::get<VoltageDynamics>(*robot.robot.dynamics).left.kV_Vspm,
+            j["parameters"]["kV_left"]["estimate"].get<double>());
   EXPECT_NEAR(robot.robot.wheel_radius_m, 0.4787 / (2 * M_PI), 1e-12);  // from unitsPerRotation
   const RunResult sim = testing::run_huygens(
       dir, "simulate-log " + out + "/robot.yaml --duration 2 --amplitude 6 -o " + dir.file("sim.csv"));

@@ -6,6 +6,11 @@
 #include <cmath>
 #include <initializer_list>
 #include <string>
+#include <type_traits>
+#include <variant>
+#include <vector>
+
+#include "huygens/model/csv.hpp"
 
 #include "huygens/scenario/scenario.hpp"
 
@@ -41,48 +46,46 @@ TEST(RobotFile, ReadsWheelDynamics) {
   const RobotFileResult r = parse_robot_file(kWheels, "good.yaml");
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   ASSERT_TRUE(r.robot.dynamics.has_value());
-  const RobotDynamics& d = *r.robot.dynamics;
-  EXPECT_EQ(d.model, DynamicsModel::kWheels);
-  EXPECT_EQ(d.wheels.left.inertia_kgm2, 0.5);
-  EXPECT_EQ(d.wheels.right.inertia_kgm2, 0.52);
-  EXPECT_EQ(d.wheels.left.viscous_Nms, 0.05);
-  EXPECT_EQ(d.wheels.right.coulomb_Nm, 0.12);
-  EXPECT_TRUE(std::isinf(d.torque_limit_Nm()));
+  EXPECT_EQ(model_of(*r.robot.dynamics), DynamicsModel::kWheels);
+  const WheelDynamics& d = std::get<WheelDynamics>(*r.robot.dynamics);
+  EXPECT_EQ(d.left.inertia_kgm2, 0.5);
+  EXPECT_EQ(d.right.inertia_kgm2, 0.52);
+  EXPECT_EQ(d.left.viscous_Nms, 0.05);
+  EXPECT_EQ(d.right.coulomb_Nm, 0.12);
+  EXPECT_TRUE(std::isinf(d.torque_limit_Nm));
   EXPECT_EQ(r.robot.wheel_radius_m, 0.05);
 }
 
 TEST(RobotFile, ReadsUnicycleDynamicsWithTheBlocksGeometry) {
   const RobotFileResult r = parse_robot_file(unicycle("-0.01455", "    torque_limit: 2\n"), "good.yaml");
   ASSERT_TRUE(r.status.ok()) << r.status.message;
-  const UnicycleDynamics& u = r.robot.dynamics->unicycle;
+  const UnicycleDynamics& u = std::get<UnicycleDynamics>(*r.robot.dynamics);
   EXPECT_EQ(u.m12_kgm2, -0.01455);
   EXPECT_EQ(u.friction.b2_Nms, 0.3);
   EXPECT_EQ(u.wheel_radius_m, 0.15);
   EXPECT_EQ(u.half_track_m, 0.75);  // b is half the track width
-  EXPECT_EQ(r.robot.dynamics->torque_limit_Nm(), 2.0);
+  EXPECT_EQ(u.torque_limit_Nm, 2.0);
 }
 
 TEST(RobotFile, WriterRoundTripsAtFullPrecision) {
   RobotSpec robot;
   robot.wheel_radius_m = 0.1 / 3.0;
-  RobotDynamics d;
-  d.model = DynamicsModel::kUnicycle;
-  d.unicycle = table1_unicycle();
-  d.unicycle.wheel_radius_m = robot.wheel_radius_m;
-  d.unicycle.half_track_m = 0.5 * robot.track_width_m;
-  d.unicycle.m12_kgm2 = -1.0 / 7.0 * 0.1;
+  UnicycleDynamics d = table1_unicycle();
+  d.wheel_radius_m = robot.wheel_radius_m;
+  d.half_track_m = 0.5 * robot.track_width_m;
+  d.m12_kgm2 = -1.0 / 7.0 * 0.1;
   robot.dynamics = d;
   const std::string text = robot_yaml(robot, {"a comment line"});
   const RobotFileResult r = parse_robot_file(text, "written.yaml");
   ASSERT_TRUE(r.status.ok()) << r.status.message << "\n" << text;
   EXPECT_EQ(text.rfind("# a comment line\n", 0), 0u);
   EXPECT_EQ(r.robot.wheel_radius_m, robot.wheel_radius_m);
-  const UnicycleDynamics& u = r.robot.dynamics->unicycle;
-  EXPECT_EQ(u.m11_kgm2, d.unicycle.m11_kgm2);
-  EXPECT_EQ(u.m12_kgm2, d.unicycle.m12_kgm2);
-  EXPECT_EQ(u.coriolis_kgm2, d.unicycle.coriolis_kgm2);
-  EXPECT_EQ(u.friction.a1_N, d.unicycle.friction.a1_N);
-  EXPECT_EQ(u.half_track_m, d.unicycle.half_track_m);
+  const UnicycleDynamics& u = std::get<UnicycleDynamics>(*r.robot.dynamics);
+  EXPECT_EQ(u.m11_kgm2, d.m11_kgm2);
+  EXPECT_EQ(u.m12_kgm2, d.m12_kgm2);
+  EXPECT_EQ(u.coriolis_kgm2, d.coriolis_kgm2);
+  EXPECT_EQ(u.friction.a1_N, d.friction.a1_N);
+  EXPECT_EQ(u.half_track_m, d.half_track_m);
 }
 
 TEST(RobotFile, ScenariosAcceptTheSameBlock) {
@@ -92,7 +95,7 @@ TEST(RobotFile, ScenariosAcceptTheSameBlock) {
                                           "scenario.yaml");
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   ASSERT_TRUE(r.scenario.robot.dynamics.has_value());
-  EXPECT_EQ(r.scenario.robot.dynamics->wheels.right.inertia_kgm2, 0.52);
+  EXPECT_EQ(std::get<WheelDynamics>(*r.scenario.robot.dynamics).right.inertia_kgm2, 0.52);
   const ScenarioResult bad = parse_scenario(
       "robot: {dynamics: {model: wheel}}\nlimits: {v_max: 1, a_max: 1, omega_max: 1, alpha_max: 1}\n"
       "path:\n  - line: {length: 1}\n",
@@ -138,6 +141,97 @@ TEST(RobotFile, RejectsMissingUnknownAndMisplacedKeys) {
       {"torque_limit 0 N m must be positive"});
   expect_bad("robot: {wheel_radius: 0.1}\nlimits: {}\n", {"bad.yaml:2:1:", "unknown key 'limits' in the robot file"});
   expect_bad("robot:\n  dynamics: 3\n", {"robot.dynamics must be a map"});
+}
+
+/// A robot file of `model` whose parameters are `values` (table order), with `limit` as its input limit.
+template <typename Model>
+std::string robot_file(const Model&, const std::vector<std::string>& values, const std::string& limit = "") {
+  const ParamTable<Model>& t = param_table<Model>();
+  std::string yaml =
+      std::string("robot:\n  wheel_radius: 0.05\n  track_width: 0.4\n  dynamics:\n    model: ") + t.name + "\n";
+  for (std::size_t i = 0; i < t.params.size(); ++i)
+    yaml += std::string("    ") + t.params[i].key + ": " + values[i] + "\n";
+  if (!limit.empty()) yaml += std::string("    ") + t.input_limit.key + ": " + limit + "\n";
+  return yaml;
+}
+
+/// Valid, distinct values in table order: 0.1 (i + 1), the definite pair's off-diagonal -0.01.
+template <typename Model>
+std::vector<std::string> distinct_values() {
+  const ParamTable<Model>& t = param_table<Model>();
+  std::vector<std::string> v;
+  for (std::size_t i = 0; i < t.params.size(); ++i) v.push_back(format_csv_number(0.1 * static_cast<double>(i + 1)));
+  if (t.definite) v[t.definite->off_diagonal] = "-0.01";
+  return v;
+}
+
+TEST(RobotFile, EveryKeyOfEveryModelReadsBackIntoItsField) {
+  for_each_dynamics_model([](const auto& model) {
+    using Model = std::decay_t<decltype(model)>;
+    const ParamTable<Model>& t = param_table<Model>();
+    const std::vector<std::string> values = distinct_values<Model>();
+    const RobotFileResult r = parse_robot_file(robot_file(model, values, "7.5"), "good.yaml");
+    ASSERT_TRUE(r.status.ok()) << t.name << ": " << r.status.message;
+    const Model* m = std::get_if<Model>(&*r.robot.dynamics);
+    ASSERT_NE(m, nullptr) << t.name;
+    for (std::size_t i = 0; i < t.params.size(); ++i)
+      EXPECT_EQ(t.params[i].get(*m), std::stod(values[i])) << t.name << " " << t.params[i].key;
+    EXPECT_EQ(m->*(t.input_limit.member), 7.5) << t.name;
+  });
+}
+
+TEST(RobotFile, WriterRoundTripsEveryModelBitForBit) {
+  for_each_dynamics_model([](auto model) {
+    using Model = std::decay_t<decltype(model)>;
+    const ParamTable<Model>& t = param_table<Model>();
+    RobotSpec robot;
+    robot.wheel_radius_m = 0.1 / 3.0;
+    robot.track_width_m = 2.0 / 7.0;
+    model.use_geometry(robot);
+    for (std::size_t i = 0; i < t.params.size(); ++i) t.params[i].set(&model, 1.0 / (3.0 + static_cast<double>(i)));
+    if (t.definite) t.params[t.definite->off_diagonal].set(&model, -0.01 / 3.0);
+    model.*(t.input_limit.member) = 1.0 / 9.0;
+    robot.dynamics = model;
+    const std::string text = robot_yaml(robot);
+    const RobotFileResult r = parse_robot_file(text, "written.yaml");
+    ASSERT_TRUE(r.status.ok()) << r.status.message << "\n" << text;
+    const Model& back = std::get<Model>(*r.robot.dynamics);
+    for (const ParamField<Model>& p : t.params) {
+      EXPECT_EQ(p.get(back), p.get(model)) << t.name << " " << p.key;
+      EXPECT_NE(text.find(std::string(p.key) + ": " + format_csv_number(p.get(model)) + "  # " + p.unit + "\n"),
+                std::string::npos)
+          << text;
+    }
+    EXPECT_EQ(back.*(t.input_limit.member), model.*(t.input_limit.member)) << t.name;
+    EXPECT_EQ(robot_yaml(r.robot), text);  // and the written file reads back into the same text
+  });
+}
+
+TEST(RobotFile, EveryBoundViolationNamesTheKeyAndTheValue) {
+  int checked = 0;
+  for_each_dynamics_model([&](const auto& model) {
+    using Model = std::decay_t<decltype(model)>;
+    const ParamTable<Model>& t = param_table<Model>();
+    for (std::size_t i = 0; i < t.params.size(); ++i) {
+      const ParamField<Model>& p = t.params[i];
+      std::vector<std::string> values = distinct_values<Model>();
+      const bool positive = p.bound == ParamBound::kPositive;
+      if (p.bound == ParamBound::kFinite) {
+        values[i] = ".inf";
+        expect_bad(robot_file(model, values),
+                   {"robot.dynamics: " + std::string(p.key) + " .inf must be a finite number"});
+      } else {
+        values[i] = positive ? "0" : "-0.25";
+        expect_bad(robot_file(model, values), {"bad.yaml:" + std::to_string(6 + i) + ":",
+                                               "robot.dynamics: " + std::string(p.key) + " " + values[i] + " " +
+                                                   p.unit + " " + (positive ? "must be positive" : "must be >= 0")});
+      }
+      ++checked;
+    }
+    expect_bad(robot_file(model, distinct_values<Model>(), "-1"), {"robot.dynamics: " + std::string(t.input_limit.key) +
+                                                                   " -1 " + t.input_limit.unit + " must be positive"});
+  });
+  EXPECT_EQ(checked, 6 + 9 + 6);
 }
 
 }  // namespace

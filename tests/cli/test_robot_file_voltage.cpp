@@ -31,21 +31,22 @@ TEST(RobotFileVoltage, ReadsTheVoltageModelWithTheBlocksWheelRadius) {
   const RobotFileResult r = parse_robot_file(voltage("0.3", "    voltage_limit: 12\n"), "good.yaml");
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   ASSERT_TRUE(r.robot.dynamics.has_value());
-  const RobotDynamics& d = *r.robot.dynamics;
-  EXPECT_EQ(d.model, DynamicsModel::kVoltage);
-  EXPECT_DOUBLE_EQ(d.voltage.left.kA_Vs2pm, 0.3);
-  EXPECT_DOUBLE_EQ(d.voltage.right.kS_V, 0.7);
-  EXPECT_DOUBLE_EQ(d.voltage.wheel_radius_m, 0.0762);
-  EXPECT_DOUBLE_EQ(d.torque_limit_Nm(), 12.0);  // the input limit, in V for this model
+  EXPECT_EQ(model_of(*r.robot.dynamics), DynamicsModel::kVoltage);
+  const VoltageDynamics& d = std::get<VoltageDynamics>(*r.robot.dynamics);
+  EXPECT_DOUBLE_EQ(d.left.kA_Vs2pm, 0.3);
+  EXPECT_DOUBLE_EQ(d.right.kS_V, 0.7);
+  EXPECT_DOUBLE_EQ(d.wheel_radius_m, 0.0762);
+  EXPECT_DOUBLE_EQ(d.voltage_limit_V, 12.0);  // the input limit, in V for this model
+  EXPECT_DOUBLE_EQ(input_limit(*r.robot.dynamics), 12.0);
   // Per wheel angle it is eq. (6) with H = kA r, b = kV r, c = kS (voltage_dynamics.hpp).
-  const WheelParams w = d.voltage.as_wheel_params(d.voltage.left);
+  const WheelParams w = d.as_wheel_params(d.left);
   EXPECT_DOUBLE_EQ(w.inertia_kgm2, 0.3 * 0.0762);
   EXPECT_DOUBLE_EQ(w.viscous_Nms, 2.48 * 0.0762);
   EXPECT_DOUBLE_EQ(w.coulomb_Nm, 0.71);
   const RobotFileResult again = parse_robot_file(robot_yaml(r.robot), "again.yaml");
   ASSERT_TRUE(again.status.ok()) << again.status.message;
-  EXPECT_EQ(again.robot.dynamics->voltage.right.kV_Vspm, 2.5);
-  EXPECT_EQ(again.robot.dynamics->torque_limit_Nm(), 12.0);
+  EXPECT_EQ(std::get<VoltageDynamics>(*again.robot.dynamics).right.kV_Vspm, 2.5);
+  EXPECT_EQ(std::get<VoltageDynamics>(*again.robot.dynamics).voltage_limit_V, 12.0);
 }
 
 TEST(RobotFileVoltage, RejectsBadValuesAndKeys) {

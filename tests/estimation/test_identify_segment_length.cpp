@@ -74,7 +74,7 @@ TEST(SegmentLength, OptionZeroIsAutomaticAndNegativeIsRejected) {
 std::vector<double> inertia_rms_error(const RobotDynamics& truth, double counts, int seeds) {
   const std::vector<double> t = parameter_values(truth);
   const std::vector<std::size_t> idx =
-      truth.model == DynamicsModel::kWheels ? std::vector<std::size_t>{0, 3} : std::vector<std::size_t>{0, 1};
+      model_of(truth) == DynamicsModel::kWheels ? std::vector<std::size_t>{0, 3} : std::vector<std::size_t>{0, 1};
   std::vector<double> se(idx.size(), 0.0);
   for (int s = 1; s <= seeds; ++s) {
     WheelLog log;
@@ -82,7 +82,7 @@ std::vector<double> inertia_rms_error(const RobotDynamics& truth, double counts,
     const IdentifyReport r = identify(log, identify_options(truth));
     EXPECT_TRUE(r.status.ok()) << counts << " seed " << s << ": " << r.status.message;
     for (std::size_t j = 0; j < idx.size(); ++j) {
-      const std::size_t ref = truth.model == DynamicsModel::kUnicycle ? 0 : idx[j];  // m12 relative to m11
+      const std::size_t ref = model_of(truth) == DynamicsModel::kUnicycle ? 0 : idx[j];  // m12 relative to m11
       const double e = (r.parameters[idx[j]].value - t[idx[j]]) / t[ref];
       se[j] += e * e / seeds;
     }
@@ -95,7 +95,7 @@ void expect_coarse_within_factor_two(const RobotDynamics& truth, int seeds) {
   const std::vector<double> fine = inertia_rms_error(truth, 4096, seeds),
                             coarse = inertia_rms_error(truth, 1024, seeds);
   for (std::size_t j = 0; j < fine.size(); ++j) {
-    std::printf("%s inertia %zu: rms error 4096 %.3f %%, 1024 %.3f %% (x%.2f)\n", to_string(truth.model), j,
+    std::printf("%s inertia %zu: rms error 4096 %.3f %%, 1024 %.3f %% (x%.2f)\n", to_string(model_of(truth)), j,
                 100 * fine[j], 100 * coarse[j], coarse[j] / fine[j]);
     EXPECT_LT(coarse[j], 2.0 * fine[j]) << j;
   }

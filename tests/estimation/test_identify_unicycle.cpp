@@ -15,7 +15,7 @@ using testing::unicycle_robot;
 
 void expect_recovered(const IdentifyReport& r) {
   ASSERT_TRUE(r.status.ok()) << r.status.message;
-  const UnicycleDynamics t = table1_unicycle(), &e = r.estimate.unicycle;
+  const UnicycleDynamics t = table1_unicycle(), &e = std::get<UnicycleDynamics>(r.estimate);
   EXPECT_LT(std::abs(e.m11_kgm2 - t.m11_kgm2), 0.01 * t.m11_kgm2);
   EXPECT_LT(std::abs(e.m12_kgm2 - t.m12_kgm2), 0.01 * t.m11_kgm2);
   EXPECT_LT(std::abs(e.coriolis_kgm2 - t.coriolis_kgm2), 0.05 * t.coriolis_kgm2);
@@ -27,8 +27,13 @@ void expect_recovered(const IdentifyReport& r) {
   EXPECT_LT(std::abs(e.d22_Nms - (t.d22_Nms + 2 * k1)), 0.01 * t.d22_Nms);
   const double b2 = t.friction.b2_Nms - t.friction.b1_Nspm * t.half_track_m * t.half_track_m;
   EXPECT_LT(std::abs(e.friction.b2_Nms - b2), 0.1 * b2);
-  EXPECT_FALSE(r.parameters[6].identifiable);  // b1, held
-  for (int i : {0, 1, 2, 3, 4, 5, 7}) EXPECT_TRUE(r.parameters[i].identifiable) << r.parameters[i].name;
+  for (const ParameterEstimate& p : r.parameters) {
+    EXPECT_EQ(p.held, p.key == "b1") << p.key;  // b1 held (param_table), every other one identifiable
+    EXPECT_EQ(p.identifiable, !p.held) << p.key;
+    if (p.held) {
+      EXPECT_TRUE(std::isinf(p.std)) << p.key;
+    }
+  }
   EXPECT_LT(r.held_out.nrmse_speed_left, 0.05);
   EXPECT_LT(r.held_out.nrmse_speed_right, 0.05);
 }
@@ -43,11 +48,10 @@ TEST(IdentifyUnicycle, ConvergesFromACrudeInitialGuess) {
   WheelLog log;
   ASSERT_TRUE(simulate_log(unicycle_robot(), log_options(2), &log).ok());
   IdentifyOptions o = identify_options(unicycle_robot());
-  RobotDynamics guess = unicycle_robot();
-  UnicycleDynamics& g = guess.unicycle;
+  UnicycleDynamics g = table1_unicycle();
   g.m11_kgm2 *= 2.5, g.m12_kgm2 *= 3.0, g.coriolis_kgm2 /= 2.0, g.d11_Nms /= 3.0, g.d22_Nms *= 2.0;
   g.friction = {0.05 * 3.0, 0.0, 0.25 / 2.0, 0.3 * 2.5};
-  o.initial_guess = guess;
+  o.initial_guess = g;
   expect_recovered(identify(log, o));
 }
 
@@ -58,8 +62,10 @@ TEST(IdentifyUnicycle, EquationErrorAloneIsTheInitialGuess) {
   o.output_error = false;
   const IdentifyReport r = identify(log, o);
   ASSERT_TRUE(r.status.ok());
-  EXPECT_EQ(r.solver.termination, "EQUATION_ERROR_ONLY");
-  EXPECT_NEAR(r.estimate.unicycle.m11_kgm2, table1_unicycle().m11_kgm2, 0.05 * table1_unicycle().m11_kgm2);
+  EXPECT_EQ(r.solver.termination, IdentifyTermination::kEquationErrorOnly);
+  EXPECT_EQ(r.solver.detail, "EQUATION_ERROR_ONLY");
+  EXPECT_NEAR(std::get<UnicycleDynamics>(r.estimate).m11_kgm2, table1_unicycle().m11_kgm2,
+              0.05 * table1_unicycle().m11_kgm2);
   for (const ParameterEstimate& p : r.parameters) EXPECT_FALSE(p.identifiable);  // no uncertainty without the fit
 }
 

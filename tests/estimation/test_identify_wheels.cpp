@@ -43,7 +43,8 @@ TEST(IdentifyWheels, RecoversTheSynchronizationRobotOnTwoSeeds) {
     SCOPED_TRACE(seed);
     const IdentifyReport r = identify(log, identify_options(truth));
     expect_recovered(r, truth);
-    EXPECT_TRUE(r.solver.converged);
+    EXPECT_EQ(r.solver.termination, IdentifyTermination::kConverged);
+    EXPECT_FALSE(r.solver.hit_deadline);
     EXPECT_NEAR(r.solver.num_segments, 48.0 / r.solver.segment_length_s, 2.0);  // the automatic length
     EXPECT_GT(r.solver.segment_length_s, 0.8);
     EXPECT_LT(r.solver.segment_length_s, 1.5);
@@ -55,9 +56,9 @@ TEST(IdentifyWheels, ConvergesFromACrudeInitialGuess) {
   WheelLog log;
   ASSERT_TRUE(simulate_log(truth, log_options(3), &log).ok());
   IdentifyOptions o = identify_options(truth);
-  RobotDynamics guess = truth;  // every parameter off by a factor of 2 to 3, both ways
-  guess.wheels.left = {2.0 * 0.50, 0.05 / 3.0, 0.10 * 2.5};
-  guess.wheels.right = {0.52 / 2.5, 0.06 * 3.0, 0.12 / 2.0};
+  WheelDynamics guess = std::get<WheelDynamics>(truth);  // every parameter off by a factor of 2 to 3, both ways
+  guess.left = {2.0 * 0.50, 0.05 / 3.0, 0.10 * 2.5};
+  guess.right = {0.52 / 2.5, 0.06 * 3.0, 0.12 / 2.0};
   o.initial_guess = guess;
   const IdentifyReport r = identify(log, o);
   expect_recovered(r, truth);
@@ -168,10 +169,10 @@ TEST(IdentifyWheels, ReportedStdMatchesTheSpreadOverSeeds) {
     const double spread = std::sqrt((sum2[i] - sum[i] * sum[i] / seeds) / (seeds - 1));
     const double ratio = reported[i] / spread;
     std::printf("%-20s spread %.3g  reported %.3g (x%.2f)  white %.3g (x%.2f)\n",
-                parameter_names(truth.model)[i].c_str(), spread, reported[i], ratio, white[i], white[i] / spread);
-    EXPECT_GT(ratio, 0.5) << parameter_names(truth.model)[i];
-    EXPECT_LT(ratio, 2.0) << parameter_names(truth.model)[i];
-    EXPECT_LT(white[i], reported[i]) << parameter_names(truth.model)[i];
+                parameter_names(model_of(truth))[i].c_str(), spread, reported[i], ratio, white[i], white[i] / spread);
+    EXPECT_GT(ratio, 0.5) << parameter_names(model_of(truth))[i];
+    EXPECT_LT(ratio, 2.0) << parameter_names(model_of(truth))[i];
+    EXPECT_LT(white[i], reported[i]) << parameter_names(model_of(truth))[i];
   }
 }
 

@@ -181,7 +181,7 @@ TEST(SysIdFit, RejectsBadOptionsNamingTheItem) {
   o = {}, o.held_out_tests = {4};
   EXPECT_NE(message(o).find("held-out test 4 must be 0 to 3"), std::string::npos);
   o = {}, o.reference = synthetic_truth(), o.reference->left.kA_Vs2pm = -1.0;
-  EXPECT_NE(message(o).find("reference: left kA"), std::string::npos);
+  EXPECT_NE(message(o).find("reference: kA_left -1 V s^2/m must be positive"), std::string::npos) << message(o);
 }
 
 TEST(SysIdFit, TrackWidthOfASyntheticSpin) {

@@ -45,9 +45,9 @@ TEST(WheelLog, TicksAndCurrentsNeedTheirConstants) {
   EXPECT_DOUBLE_EQ(log.tau_right_Nm[0], 1.0);
   EXPECT_NEAR(log.angle_resolution_rad, 2.0 * M_PI / 4096, 1e-18);
   WheelLog bad;
-  const Status no_counts = parse(text, &bad, {0.0, 0.5, 2});
+  const Status no_counts = parse(text, &bad, {0.0, 0.5, 2, {}});
   EXPECT_NE(no_counts.message.find("--counts-per-rev"), std::string::npos) << no_counts.message;
-  const Status no_kt = parse(text, &bad, {4096, 0.0, 2});
+  const Status no_kt = parse(text, &bad, {4096, 0.0, 2, {}});
   EXPECT_NE(no_kt.message.find("--motor-constant"), std::string::npos) << no_kt.message;
 }
 
@@ -66,8 +66,7 @@ TEST(WheelLog, RejectsEveryBadLogNamingRowAndColumn) {
 }
 
 TEST(WheelLog, CsvRoundTripKeepsEveryBit) {
-  RobotDynamics d;
-  d.wheels = synchronization_wheels();
+  const RobotDynamics d = synchronization_wheels();
   SimulateLogOptions o;
   o.excitation.duration_s = 2.0;
   WheelLog log, back;
@@ -83,8 +82,7 @@ TEST(WheelLog, CsvRoundTripKeepsEveryBit) {
 }
 
 TEST(SyntheticLog, JitterQuantisationNoiseAndZeroCrossings) {
-  RobotDynamics d;
-  d.wheels = synchronization_wheels();
+  const RobotDynamics d = synchronization_wheels();
   SimulateLogOptions o;
   WheelLog log;
   ASSERT_TRUE(simulate_log(d, o, &log).ok());

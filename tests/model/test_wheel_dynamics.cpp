@@ -30,7 +30,7 @@ TEST(WheelDynamics, ValidationNamesTheItemAndValue) {
   WheelDynamics w;
   w.right.coulomb_Nm = -0.1;
   EXPECT_FALSE(w.IsValid(&why));
-  EXPECT_NE(why.find("right Coulomb"), std::string::npos);
+  EXPECT_NE(why.find("coulomb_right -0.1 N m must be >= 0"), std::string::npos) << why;  // the table's key
   w = WheelDynamics{};
   w.left.inertia_kgm2 = 0.0;
   EXPECT_FALSE(w.IsValid(&why));
@@ -46,8 +46,7 @@ TEST(WheelDynamics, CoulombSignExactAndSmoothed) {
 // H w' + b w + c = tau (w > 0): w(t) = w_inf + (w0 - w_inf) e^{-b t / H}, phi(t) = w_inf t + (w0 - w_inf) H/b (1 -
 // e^{-bt/H}).
 TEST(Plant, WheelsMatchTheAnalyticResponseOnJitteredTimestampsAtFourthOrder) {
-  RobotDynamics d;
-  d.wheels = synchronization_wheels();
+  const RobotDynamics d = synchronization_wheels();
   const double tau = 0.5, w0 = 1.0;
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> jitter(-1e-3, 1e-3);
@@ -60,7 +59,7 @@ TEST(Plant, WheelsMatchTheAnalyticResponseOnJitteredTimestampsAtFourthOrder) {
   auto error_with = [&](double step) {
     std::vector<PlantState> x;
     EXPECT_TRUE(simulate_plant(d, t, tl, tr, {0.0, 0.0, w0, w0}, {step, 0.0}, &x).ok());
-    const WheelParams& p = d.wheels.left;
+    const WheelParams& p = std::get<WheelDynamics>(d).left;
     const double w_inf = (tau - p.coulomb_Nm) / p.viscous_Nms, T = p.inertia_kgm2 / p.viscous_Nms;
     double worst = 0.0;
     for (std::size_t k = 0; k < t.size(); ++k) {
@@ -75,15 +74,13 @@ TEST(Plant, WheelsMatchTheAnalyticResponseOnJitteredTimestampsAtFourthOrder) {
 }
 
 TEST(Plant, UnicycleConservesKineticEnergyWithoutDampingOrTorque) {
-  RobotDynamics d;
-  d.model = DynamicsModel::kUnicycle;
-  d.unicycle = UnicycleInertia{}.to_dynamics(0.0, 0.0, {});
+  const RobotDynamics d = UnicycleInertia{}.to_dynamics(0.0, 0.0, {});
   std::vector<double> t, z;
   for (int k = 0; k <= 500; ++k) t.push_back(0.01 * k), z.push_back(0.0);
   std::vector<PlantState> x;
   ASSERT_TRUE(simulate_plant(d, t, z, z, {0.0, 0.0, 3.0, -1.0}, {1e-3, 0.0}, &x).ok());
   auto energy = [&](const PlantState& s) {  // 1/2 nu^T M nu, nu = (w_R, w_L)
-    const UnicycleDynamics& u = d.unicycle;
+    const UnicycleDynamics& u = std::get<UnicycleDynamics>(d);
     return 0.5 * (u.m11_kgm2 * (s[3] * s[3] + s[2] * s[2]) + 2.0 * u.m12_kgm2 * s[2] * s[3]);
   };
   EXPECT_NEAR(energy(x.back()), energy(x.front()), 1e-10 * energy(x.front()));
@@ -91,10 +88,8 @@ TEST(Plant, UnicycleConservesKineticEnergyWithoutDampingOrTorque) {
 }
 
 TEST(Plant, UnicycleFrictionMappingDoesTheSameVirtualWork) {
-  RobotDynamics d;
-  d.model = DynamicsModel::kUnicycle;
-  d.unicycle = UnicycleInertia{}.to_dynamics(0.0, 0.0, {0.05, 0.01, 0.25, 0.3});
-  const UnicycleDynamics& u = d.unicycle;
+  const RobotDynamics d = UnicycleInertia{}.to_dynamics(0.0, 0.0, {0.05, 0.01, 0.25, 0.3});
+  const UnicycleDynamics& u = std::get<UnicycleDynamics>(d);
   const double w[2] = {1.3, 2.1}, tau[2] = {0.0, 0.0};
   double dw[2];
   plant_accelerations(d, w, tau, 0.0, dw);

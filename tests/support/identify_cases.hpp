@@ -10,22 +10,13 @@
 
 namespace huygens::testing {
 
-inline RobotDynamics wheel_robot() {
-  RobotDynamics d;
-  d.wheels = synchronization_wheels();
-  return d;
-}
+inline RobotDynamics wheel_robot() { return synchronization_wheels(); }
 
-inline RobotDynamics unicycle_robot() {
-  RobotDynamics d;
-  d.model = DynamicsModel::kUnicycle;
-  d.unicycle = table1_unicycle();
-  return d;
-}
+inline RobotDynamics unicycle_robot() { return table1_unicycle(); }
 
 inline DiffDriveGeometry geometry_of(const RobotDynamics& d) {
-  if (d.model == DynamicsModel::kWheels) return {0.04, 0.29};
-  return {d.unicycle.wheel_radius_m, 2.0 * d.unicycle.half_track_m};
+  if (const UnicycleDynamics* u = std::get_if<UnicycleDynamics>(&d)) return {u->wheel_radius_m, 2.0 * u->half_track_m};
+  return {0.04, 0.29};
 }
 
 inline SimulateLogOptions log_options(std::uint64_t seed, double counts_per_rev = 4096.0, double duration_s = 60.0) {
@@ -39,7 +30,7 @@ inline SimulateLogOptions log_options(std::uint64_t seed, double counts_per_rev 
 
 inline IdentifyOptions identify_options(const RobotDynamics& d) {
   IdentifyOptions o;
-  o.model = d.model;
+  o.model = model_of(d);
   o.geometry = geometry_of(d);
   return o;
 }

@@ -21,9 +21,7 @@ inline SysIdLog synthetic_linear_log(const VoltageDynamics& truth, double q_m, s
   log.position_resolution_m = q_m;
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> jitter(-5e-4, 5e-4);
-  RobotDynamics d;
-  d.model = DynamicsModel::kVoltage;
-  d.voltage = truth;
+  const RobotDynamics d = truth;
   const double r = truth.wheel_radius_m;
   for (int i = 0; i < 4; ++i) {
     SysIdTest& t = log.tests[i];

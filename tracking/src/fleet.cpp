@@ -22,7 +22,8 @@ struct Body {
 
 /// One RK4 step of the pose kinematics and the wheel dynamics (1) with the torques held.
 void rk4_body(const RobotDynamics& plant, const double tau[2], double h, Body* b) {
-  const double r = plant.unicycle.wheel_radius_m, hb = plant.unicycle.half_track_m;
+  const UnicycleDynamics& u = std::get<UnicycleDynamics>(plant);
+  const double r = u.wheel_radius_m, hb = u.half_track_m;
   auto f = [&](const double* x, double* dx) {
     const double v = 0.5 * r * (x[4] + x[3]), w = (r / (2.0 * hb)) * (x[4] - x[3]);
     dx[0] = v * std::cos(x[2]);
@@ -136,9 +137,7 @@ FleetResult simulate_fleet(const FleetOptions& o) {
   CommGraph graph;
   (void)CommGraph::Make(n, o.edges, &graph);
   const std::vector<int>& nb = graph.neighbours();
-  RobotDynamics plant;
-  plant.model = DynamicsModel::kUnicycle;
-  plant.unicycle = o.plant;
+  const RobotDynamics plant = o.plant;
   UnicycleDynamics model = o.plant;  // the controller's model: no body friction
   model.friction = {};
   const double torque_limit = o.plant.torque_limit_Nm;

@@ -22,11 +22,22 @@
 // angle (H = kA r, b = kV r, c = kS with r = geometry.wheel_radius_m) and reported as kA, kV, kS.
 // 4. Fit quality: the last held_out_fraction of the log is not fitted; from the state there (measured angle,
 //    filtered speed) the estimate is simulated over it; NRMSE = RMS(error) / std(measured) of angles and speeds.
+//
+// Parameters: the model's ParamTable (model/dynamics_params.hpp) gives their order, names, robot-file keys, units,
+// bounds (positive: >= kPositiveFloor in the fit, non-negative: >= 0, finite: free) and which are held; a
+// DefinitePair is optimised as its eigenvalues (the unicycle's M above).
+//
+// Deadline (IdentifyOptions::deadline, model/deadline.hpp): polled between blocks of rows of the derivative filter,
+// before and at every iteration of the output-error fit (Ceres max_solver_time_in_seconds from remaining_s() and an
+// IterationCallback that stops on expiry or cancellation, keeping the last iterate), and before the covariance
+// and the held-out fit, which are skipped once it has expired. The report then says kDeadline and what it holds.
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "huygens/estimation/wheel_log.hpp"
+#include "huygens/model/deadline.hpp"
 #include "huygens/model/diff_drive.hpp"
 #include "huygens/model/plant.hpp"
 
@@ -43,7 +54,8 @@ struct IdentifyOptions {
   int filter_half_window = 8;              ///< equation-error derivative filter, samples each side
   double angle_noise_rad = 0.0;            ///< residual sigma; 0: q / sqrt(12) from the log (1e-3 rad if unknown)
   int max_iterations = 100;
-  double time_budget_s = 30.0;  ///< Ceres max_solver_time_in_seconds
+  /// Wall-clock budget of the whole identification (and cancellation); default: none. See "Deadline" above.
+  Deadline deadline;
   double identifiable_rel_std = 0.2;
   bool output_error = true;                    ///< false: the equation-error estimate alone
   std::optional<RobotDynamics> initial_guess;  ///< skips the equation-error guess when given
@@ -51,38 +63,68 @@ struct IdentifyOptions {
   bool IsValid(std::string* error) const;
 };
 
+/// Lower bound of a positive parameter in the fit [kg m^2] (an inertia H_i, kA r for the voltage model, M's
+/// eigenvalues m11 +- m12): the equation-error guess is clamped to it and the output-error fit bounded by it.
+inline constexpr double kPositiveFloor = 1e-6;
+
 struct ParameterEstimate {
-  std::string name;  ///< e.g. "left.inertia_kgm2", "m12_kgm2"
+  std::string name;  ///< the library's name (ParamTable): "left.inertia_kgm2", "m12_kgm2"
+  std::string key;   ///< its robot.yaml key: "H_left", "m12"
+  std::string unit;  ///< "kg m^2"
   double value = 0.0;
-  double std = 0.0;        ///< infinity when not estimated (held); cluster-robust (see step 3 above)
+  double std = 0.0;        ///< infinity when not estimated (held, no covariance); cluster-robust (step 3 above)
   double std_white = 0.0;  ///< the white-residual std sigma^2 (J^T J)^-1 Ceres gives, for comparison
   double initial = 0.0;    ///< equation-error (or given) initial value
   bool identifiable = false;
+  bool held = false;  ///< held at `initial` (ParamField::held)
 };
 
+/// How identify() ended (as Ceres' TerminationType, for the whole identification).
+enum class IdentifyTermination {
+  kConverged,          ///< the output-error fit converged
+  kEquationErrorOnly,  ///< IdentifyOptions::output_error is false: the equation-error estimate, as asked
+  kNoConvergence,      ///< the fit used max_iterations without converging: the estimate is its last iterate
+  kDeadline,           ///< the deadline expired or was cancelled: the report holds what was reached then
+  kFailedEvaluation,   ///< Ceres FAILURE: the model could not be evaluated (non-finite at the guess, too many
+                       ///< invalid steps); the estimate is the initial guess, no covariance
+};
+
+/// "converged", "equation_error_only", "no_convergence", "deadline", "failed_evaluation".
+const char* to_string(IdentifyTermination termination);
+
 struct SolverSummary {
+  IdentifyTermination termination = IdentifyTermination::kConverged;
+  std::string detail;  ///< Ceres' TerminationType: CONVERGENCE, NO_CONVERGENCE, ... (EQUATION_ERROR_ONLY, DEADLINE)
+  bool hit_deadline = false;         ///< the deadline expired before identify() finished (termination kDeadline)
+  bool covariance_computed = false;  ///< false: every std is infinity (no fit, deadline, failed fit)
   int iterations = 0;
   double time_s = 0.0;
-  std::string termination;  ///< CONVERGENCE, NO_CONVERGENCE, ...
-  bool converged = false;
   double initial_cost = 0.0, final_cost = 0.0;
   int num_segments = 0;
   double segment_length_s = 0.0;  ///< the segment length used (the automatic one when the option is 0)
   bool covariance_rank_deficient = false;
+
+  /// The estimate is usable as it is: the fit converged, or the equation-error estimate was all that was asked.
+  bool converged() const {
+    return termination == IdentifyTermination::kConverged || termination == IdentifyTermination::kEquationErrorOnly;
+  }
 };
 
 struct HeldOutFit {
+  static constexpr double kNotComputed = std::numeric_limits<double>::quiet_NaN();
   std::vector<double> t_s;
   std::vector<double> speed_measured_left, speed_measured_right;  ///< filtered from the angles [rad/s]
   std::vector<double> speed_simulated_left, speed_simulated_right;
-  double nrmse_angle_left = 0.0, nrmse_angle_right = 0.0;
-  double nrmse_speed_left = 0.0, nrmse_speed_right = 0.0;
+  /// NaN when the held-out fit was not run (held_out_fraction 0, no valid estimate, the deadline): t_s is then empty.
+  double nrmse_angle_left = kNotComputed, nrmse_angle_right = kNotComputed;
+  double nrmse_speed_left = kNotComputed, nrmse_speed_right = kNotComputed;
 };
 
 struct IdentifyReport {
-  Status status;  ///< kNotConverged: `estimate` holds what the solver returned
+  Status status;  ///< kNotConverged: `estimate` holds what the solver returned (solver.termination says why)
   RobotDynamics estimate;
   RobotDynamics equation_error;  ///< the initial guess (or the given one)
+  /// In param_table order; empty when the deadline expired before the equation-error guess was complete.
   std::vector<ParameterEstimate> parameters;
   double residual_sigma_rad = 0.0;  ///< RMS of the weighted residuals times sigma
   HeldOutFit held_out;
@@ -107,7 +149,7 @@ inline constexpr double kMinSegmentLength_s = 0.25;
 inline constexpr double kMaxSegmentLength_s = 8.0;
 inline constexpr double kMinSegments = 8.0;  ///< the covariance's clusters (S / (S - 1) correction) need several
 
-/// Number of parameters of a model (6 wheels, 9 unicycle) and their names in report order.
+/// The names of a model's parameters (6 wheels, 9 unicycle, 6 voltage) in report order (its ParamTable's).
 std::vector<std::string> parameter_names(DynamicsModel model);
 /// The parameters of `dynamics` in parameter_names order.
 std::vector<double> parameter_values(const RobotDynamics& dynamics);

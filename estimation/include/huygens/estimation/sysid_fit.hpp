@@ -34,7 +34,8 @@ struct SysIdFitOptions {
   /// spikes): it helps the 2023 logs and breaks the 5409 fits (docs/real_logs.md, "Where we differ, and why").
   double skip_onset_s = 0.0;
   int max_iterations = 100;
-  double time_budget_s = 30.0;
+  /// Wall-clock budget of all the fits together (identify.hpp, "Deadline"); default: none.
+  Deadline deadline;
 
   /// Width > 0, substeps >= 1, delay and skip in [0, 1) s, held-out indices in 0..3, a valid reference; else
   /// names the first bad one.
@@ -57,13 +58,16 @@ struct SysIdTestSimulation {
 };
 
 struct SysIdFitReport {
-  Status status;       ///< of the four-test fit (kNotConverged: estimate is the last iterate)
-  IdentifyReport fit;  ///< four tests; parameters in parameter_names(kVoltage) order
+  /// Of the four-test fit (kNotConverged: estimate is the last iterate); kNotConverged too when the deadline stopped
+  /// a leave-one-test-out fit.
+  Status status;
+  IdentifyReport fit;                             ///< four tests; parameters in parameter_names(kVoltage) order
   std::optional<TrackWidthEstimate> track_width;  ///< angular logs
   std::vector<SysIdTestSimulation> tests;         ///< one per held_out_tests entry (cross_validate), in its order
   /// Lag of the logged speed behind the speed of the positions [s]: the shift that best aligns them on the
   /// fast tests (evidence for kA: docs/real_logs.md).
   double logged_speed_lag_s = 0.0;
+  bool hit_deadline = false;  ///< the deadline stopped the four-test fit or a leave-one-test-out fit
 };
 
 /// Identifies the voltage model of both sides of `log` (geometry: r = unitsPerRotation / 2 pi).

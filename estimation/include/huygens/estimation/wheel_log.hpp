@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "huygens/model/csv.hpp"
+#include "huygens/model/deadline.hpp"
 #include "huygens/model/status.hpp"
 
 namespace huygens {
@@ -36,6 +37,7 @@ struct WheelLogReadOptions {
   double counts_per_rev = 0.0;           ///< required for ticks_* columns; also sets q for phi_* columns when > 0
   double motor_constant_Nm_per_A = 0.0;  ///< required for current_* columns: tau = k_t i
   std::size_t min_rows = 2;              ///< e.g. the number of parameters to identify
+  Deadline deadline;                     ///< polled while parsing (read_csv): kNotConverged once it expired
 };
 
 /// Builds a log from a parsed table; `source` names the file in messages.

@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "huygens/model/deadline.hpp"
 #include "huygens/model/status.hpp"
 #include "huygens/model/trajectory.hpp"
 
@@ -33,10 +34,13 @@ struct CsvTable {
 };
 
 /// Reads and parses the file at `path` (see parse_csv). kBadInput when it cannot be opened or parsed.
-Status read_csv(const std::string& path, CsvTable* out);
+Status read_csv(const std::string& path, CsvTable* out, const Deadline& deadline = Deadline());
 
 /// Parses CSV text; `source_name` stands for the file name in messages. On error *out is left unspecified.
-Status parse_csv(const std::string& text, const std::string& source_name, CsvTable* out);
+/// `deadline` is polled every kCsvRowsPerDeadlineCheck rows: kNotConverged, naming the rows parsed, once it expired.
+Status parse_csv(const std::string& text, const std::string& source_name, CsvTable* out,
+                 const Deadline& deadline = Deadline());
+inline constexpr std::size_t kCsvRowsPerDeadlineCheck = 4096;
 
 /// Shortest decimal form of `value` that std::strtod reads back bit for bit (std::to_chars);
 /// "nan", "inf", "-inf" for the non-finite values.

@@ -19,9 +19,14 @@
 // tanh((w_R + w_L) / (2 width)) and tanh((w_R - w_L) / (2 width))).
 //
 // State order everywhere: x = (phi_L, phi_R, w_L, w_R) [rad, rad/s]; torques (tau_L, tau_R) [N m].
+//
+// Each model's parameters, their robot-file keys, units and bounds are its ParamTable (dynamics_params.hpp).
 #include <cmath>
 #include <limits>
 #include <string>
+
+#include "huygens/model/diff_drive.hpp"
+#include "huygens/model/dynamics_params.hpp"
 
 namespace huygens {
 
@@ -48,8 +53,11 @@ struct WheelDynamics {
   WheelParams right{0.52, 0.0, 0.0};
   double torque_limit_Nm = std::numeric_limits<double>::infinity();  ///< |tau_i| <= limit, applied by simulators
 
-  /// True when H > 0 and every friction >= 0 and finite, limit > 0; otherwise names the first bad one.
+  /// True when H > 0 and every friction >= 0 and finite, limit > 0; otherwise names the first bad one
+  /// (param_table's IsValid).
   bool IsValid(std::string* error) const;
+  /// Per wheel angle, eq. (6) needs no geometry: nothing to set.
+  void use_geometry(const DiffDriveGeometry&) {}
 };
 
 /// The coordination paper's friction on body velocities (Section 6: a1 = 0.05, a2 = 0.25, b1 = 0.01, b2 = 0.3).
@@ -70,10 +78,23 @@ struct UnicycleDynamics {
   double d11_Nms = 0.0;        ///< damping of the right wheel
   double d22_Nms = 0.0;        ///< damping of the left wheel
   BodyFriction friction;
-  double torque_limit_Nm = std::numeric_limits<double>::infinity();
+  double torque_limit_Nm = std::numeric_limits<double>::infinity();  ///< |tau_i| <= limit, applied by simulators
 
+  /// r, b > 0, then param_table's IsValid (bounds, M positive definite, limit > 0); otherwise names the first bad one.
   bool IsValid(std::string* error) const;
+  /// r = the wheel radius, b = half the track width.
+  void use_geometry(const DiffDriveGeometry& g) {
+    wheel_radius_m = g.wheel_radius_m;
+    half_track_m = 0.5 * g.track_width_m;
+  }
 };
+
+/// (H, b, c) left, then right: wheel_accelerations' p (robot.yaml: H_left, viscous_left, coulomb_left, ...).
+template <>
+const ParamTable<WheelDynamics>& param_table<WheelDynamics>();
+/// (m11, m12, c, d11, d22, a1, b1, a2, b2): unicycle_accelerations' p; b1 held (see the note on D above); M definite.
+template <>
+const ParamTable<UnicycleDynamics>& param_table<UnicycleDynamics>();
 
 /// The inertial parameters of the coordination paper's Table 1 (SI) and the formulas below eq. (1).
 struct UnicycleInertia {
