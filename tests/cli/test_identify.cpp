@@ -152,6 +152,24 @@ TEST_F(IdentifyCli, UnicycleFlagsTheRedundantViscousTerm) {
   EXPECT_NE(dir_->read("id_unicycle/robot.yaml").find("# not identifiable from this log"), std::string::npos);
 }
 
+TEST_F(IdentifyCli, TheInputLimitIsCarriedOnlyInItsOwnUnit) {
+  // --robot's torque_limit [N m] goes into a wheels (or unicycle) robot.yaml, not into a voltage one as volts.
+  const std::string robot = dir_->write("limited.yaml",
+                                        "robot:\n  wheel_radius: 0.05\n  track_width: 0.4\n"
+                                        "  dynamics: {model: wheels, H_left: 0.5, H_right: 0.52,\n"
+                                        "    viscous_left: 0.05, viscous_right: 0.06, coulomb_left: 0.1,\n"
+                                        "    coulomb_right: 0.12, torque_limit: 2.5}\n");
+  for (const char* model : {"wheels", "voltage"}) {
+    const std::string out = file(std::string("limited_") + model);
+    const RunResult r =
+        run("identify " + wheels_log() + " --robot " + robot + " --model " + model + " --no-plot -o " + out);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const RobotFileResult written = load_robot_file(out + "/robot.yaml");
+    ASSERT_TRUE(written.status.ok()) << written.status.message;
+    EXPECT_EQ(input_limit(*written.robot.dynamics), std::string(model) == "wheels" ? 2.5 : HUGE_VAL) << model;
+  }
+}
+
 TEST_F(IdentifyCli, BadLogsExitTwoNamingRowAndColumn) {
   wheels_log();
   expect_bad_log("repeated.csv", wheels_lines(40, 5, wheels_line(4)), "5:t:");  // line 4 twice

@@ -76,6 +76,7 @@ TEST_F(IdentifyDeadlineCli, ABudgetSpentAfterTheReadExitsFourWithTheReportOfWhat
   EXPECT_EQ(j["status"], "not_converged");
   EXPECT_EQ(j["solver"]["outcome"], "deadline");
   EXPECT_EQ(j["solver"]["hit_deadline"], true);
+  EXPECT_NE(j["solver"]["termination"], "CONVERGENCE");  // the fit itself was stopped (or never started)
   EXPECT_EQ(j["solver"]["converged"], false);
   EXPECT_EQ(j["solver"]["covariance_computed"], false);
   EXPECT_EQ(j["held_out"]["rows"], 0);

@@ -13,7 +13,8 @@ using testing::identify_options;
 using testing::log_options;
 using testing::unicycle_robot;
 
-void expect_recovered(const IdentifyReport& r) {
+/// `b1` the value the fit holds b1 at (the guess's; 0 without one).
+void expect_recovered(const IdentifyReport& r, double b1 = 0.0) {
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   const UnicycleDynamics t = table1_unicycle(), &e = std::get<UnicycleDynamics>(r.estimate);
   EXPECT_LT(std::abs(e.m11_kgm2 - t.m11_kgm2), 0.01 * t.m11_kgm2);
@@ -27,6 +28,8 @@ void expect_recovered(const IdentifyReport& r) {
   EXPECT_LT(std::abs(e.d22_Nms - (t.d22_Nms + 2 * k1)), 0.01 * t.d22_Nms);
   const double b2 = t.friction.b2_Nms - t.friction.b1_Nspm * t.half_track_m * t.half_track_m;
   EXPECT_LT(std::abs(e.friction.b2_Nms - b2), 0.1 * b2);
+  EXPECT_EQ(e.friction.b1_Nspm, b1);                // held: not a parameter of the fit
+  EXPECT_FALSE(r.solver.covariance_rank_deficient);  // which the redundant direction would make singular
   for (const ParameterEstimate& p : r.parameters) {
     EXPECT_EQ(p.held, p.key == "b1") << p.key;  // b1 held (param_table), every other one identifiable
     EXPECT_EQ(p.identifiable, !p.held) << p.key;
@@ -50,9 +53,9 @@ TEST(IdentifyUnicycle, ConvergesFromACrudeInitialGuess) {
   IdentifyOptions o = identify_options(unicycle_robot());
   UnicycleDynamics g = table1_unicycle();
   g.m11_kgm2 *= 2.5, g.m12_kgm2 *= 3.0, g.coriolis_kgm2 /= 2.0, g.d11_Nms /= 3.0, g.d22_Nms *= 2.0;
-  g.friction = {0.05 * 3.0, 0.0, 0.25 / 2.0, 0.3 * 2.5};
+  g.friction = {0.05 * 3.0, 0.01, 0.25 / 2.0, 0.3 * 2.5};  // b1 at the truth: held there
   o.initial_guess = g;
-  expect_recovered(identify(log, o));
+  expect_recovered(identify(log, o), 0.01);
 }
 
 TEST(IdentifyUnicycle, EquationErrorAloneIsTheInitialGuess) {
