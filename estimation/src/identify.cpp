@@ -131,9 +131,15 @@ Status outcome_status(const IdentifyReport& rep) {
   }
   if (rep.parameters.empty())
     return Status::NotConverged("identify: the deadline expired during the equation-error guess; nothing estimated");
-  std::string what = s.detail == "DEADLINE" ? "before the output-error fit; the estimate is the initial guess"
-                                            : "during the output-error fit (Ceres: " + s.detail + after +
-                                                  "); the estimate is its last iterate";
+  std::string what;
+  if (s.detail == "DEADLINE")
+    what = "before the output-error fit; the estimate is the initial guess";
+  else if (s.detail == "EQUATION_ERROR_ONLY")
+    what = "after the equation-error estimate";
+  else if (s.detail == "CONVERGENCE")
+    what = "after the output-error fit converged" + after + "; the estimate is its result";
+  else
+    what = "during the output-error fit (Ceres: " + s.detail + after + "); the estimate is its last iterate";
   if (!s.covariance_computed) what += ", without std";
   if (rep.held_out.t_s.empty()) what += ", without the held-out fit";
   return Status::NotConverged("identify: the deadline expired " + what);
@@ -172,7 +178,9 @@ IdentifyReport identify_model(const WheelLog& log, const IdentifyOptions& o) {
   rep.equation_error = guess;
   const std::vector<double> p0 = table.values(guess);
   const double q = log.angle_resolution_rad;
-  const double sigma = o.angle_noise_rad > 0.0 ? o.angle_noise_rad : q > 0.0 ? q / std::sqrt(12.0) : 1e-3;
+  const double sigma = o.angle_noise_rad > 0.0 ? o.angle_noise_rad
+                       : q > 0.0               ? q / std::sqrt(12.0)
+                                               : kUnknownAngleNoise_rad;
 
   std::vector<double> p = p0;
   rep.parameters = estimates<Model>(p, p0);

@@ -184,6 +184,22 @@ TEST(SysIdFit, RejectsBadOptionsNamingTheItem) {
   EXPECT_NE(message(o).find("reference: kA_left -1 V s^2/m must be positive"), std::string::npos) << message(o);
 }
 
+TEST(SysIdFit, OneExpiredDeadlineCoversEveryFit) {
+  SysIdFitOptions o;
+  o.deadline = Deadline::after(0.0);
+  const SysIdFitReport r = identify_sysid(synthetic_linear_log(synthetic_truth(), 2e-5, 3), o);
+  EXPECT_EQ(r.status.code, StatusCode::kNotConverged) << r.status.message;
+  EXPECT_TRUE(r.hit_deadline);
+  EXPECT_EQ(r.fit.solver.termination, IdentifyTermination::kDeadline);
+  EXPECT_TRUE(r.fit.parameters.empty());
+  ASSERT_EQ(r.tests.size(), 4u);  // each test still reported, its held-out fit not done
+  for (const SysIdTestSimulation& t : r.tests) {
+    EXPECT_FALSE(t.held_out_converged) << t.test;
+    EXPECT_TRUE(std::isinf(t.nrmse_position_held_out)) << t.test;
+    EXPECT_TRUE(std::isinf(t.nrmse_position_all)) << t.test;
+  }
+}
+
 TEST(SysIdFit, TrackWidthOfASyntheticSpin) {
   SysIdLog log;
   log.angular = true;

@@ -52,7 +52,7 @@ struct IdentifyOptions {
   double continuity_weight = 1.0;          ///< soft continuity weight (see above)
   double held_out_fraction = 0.2;          ///< last part of the log kept for validation
   int filter_half_window = 8;              ///< equation-error derivative filter, samples each side
-  double angle_noise_rad = 0.0;            ///< residual sigma; 0: q / sqrt(12) from the log (1e-3 rad if unknown)
+  double angle_noise_rad = 0.0;  ///< residual sigma; 0: q / sqrt(12) from the log (kUnknownAngleNoise_rad if unknown)
   int max_iterations = 100;
   /// Wall-clock budget of the whole identification (and cancellation); default: none. See "Deadline" above.
   Deadline deadline;
@@ -66,6 +66,8 @@ struct IdentifyOptions {
 /// Lower bound of a positive parameter in the fit [kg m^2] (an inertia H_i, kA r for the voltage model, M's
 /// eigenvalues m11 +- m12): the equation-error guess is clamped to it and the output-error fit bounded by it.
 inline constexpr double kPositiveFloor = 1e-6;
+/// The residual sigma [rad] when neither IdentifyOptions::angle_noise_rad nor the log's resolution gives one.
+inline constexpr double kUnknownAngleNoise_rad = 1e-3;
 
 struct ParameterEstimate {
   std::string name;  ///< the library's name (ParamTable): "left.inertia_kgm2", "m12_kgm2"
