@@ -99,13 +99,21 @@ void BM_WriteJointStateBag(benchmark::State& state) {
 }
 BENCHMARK(BM_WriteJointStateBag)->Unit(benchmark::kMillisecond);
 
+/// The CSV reader's options of these benchmarks: 4096 counts per revolution, no motor constant, at least 2 rows.
+WheelLogReadOptions csv_options() {
+  WheelLogReadOptions o;
+  o.counts_per_rev = 4096.0;
+  o.min_rows = 2;
+  return o;
+}
+
 void BM_ReadWheelLog(benchmark::State& state, const std::string Files::*source) {
   const Files& f = files();
   const bool csv = source == &Files::csv;
   for (auto _ : state) {
     WheelLog log;
     const Status s =
-        csv ? read_wheel_log(f.*source, {4096.0, 0.0, 2}, &log) : rosbag2::read_joint_state_log(f.*source, {}, &log);
+        csv ? read_wheel_log(f.*source, csv_options(), &log) : rosbag2::read_joint_state_log(f.*source, {}, &log);
     if (!s.ok() || log.size() != f.log.size()) state.SkipWithError("read failed");
   }
   count(state, f.log.size(), f.payload_bytes);
@@ -121,7 +129,7 @@ void BM_IdentifyFrom(benchmark::State& state, const std::string Files::*source) 
   for (auto _ : state) {
     WheelLog log;
     if (source == &Files::csv) {
-      read_wheel_log(f.*source, {4096.0, 0.0, 2}, &log);
+      read_wheel_log(f.*source, csv_options(), &log);
     } else {
       rosbag2::JointStateReadOptions r;
       r.counts_per_rev = 4096.0;
