@@ -200,7 +200,7 @@ class Checker {
     increment(kDv, i, p0.v_mps, p1.v_mps, lim_.a_max_mps2);
     increment(kDomega, i, p0.omega_radps, p1.omega_radps, lim_.alpha_max_radps2);
     if (!opt_.check_consistency) return;
-    const double m_xy = std::hypot(lim_.a_max_mps2, lim_.v_max_mps * lim_.omega_max_radps);
+    const double m_xy = lim_.planar_acceleration_bound_mps2();
     residual(kTheta, i, p0.theta_rad, p1.theta_rad, p0.omega_radps, p1.omega_radps, lim_.alpha_max_radps2,
              opt_.consistency_abs_rad);
     residual(kX, i, p0.x_m, p1.x_m, p0.v_mps * std::cos(p0.theta_rad), p1.v_mps * std::cos(p1.theta_rad), m_xy,

@@ -123,8 +123,7 @@ PointDistance point_distance(const ObstacleMap& map, int index, double x, double
 }
 
 MinTimeNlp::MinTimeNlp(MinTimeNlpData data)
-    : data_(std::move(data)),
-      max_acceleration_(std::hypot(data_.limits.a_max_mps2, data_.limits.v_max_mps * data_.limits.omega_max_radps)) {
+    : data_(std::move(data)), max_acceleration_(data_.limits.planar_acceleration_bound_mps2()) {
   convex_.assign(static_cast<std::size_t>(data_.map.obstacle_count() + kWallCount), 1);
   for (std::size_t p = 0; p < data_.map.polygons.size(); ++p) {
     convex_[data_.map.circles.size() + p] = is_convex(data_.map.polygons[p]) ? 1 : 0;

@@ -97,6 +97,13 @@ Status validate_path_spec(const PathSpec& spec) {
   return Status::Ok();
 }
 
+double transition_length_m(double kappa_from_per_m, double kappa_to_per_m, const Limits& limits) {
+  const double jump = std::abs(kappa_to_per_m - kappa_from_per_m);
+  const double kmax = std::max(std::abs(kappa_from_per_m), std::abs(kappa_to_per_m));
+  const double v_star = std::min(limits.v_max_mps, limits.omega_max_radps / kmax);
+  return jump * v_star * v_star / limits.alpha_max_radps2;
+}
+
 BuildPathResult build_path(const PathSpec& spec, const Limits& limits) {
   BuildPathResult result;
   result.status = validate_path_spec(spec);
@@ -124,11 +131,8 @@ BuildPathResult build_path(const PathSpec& spec, const Limits& limits) {
     for (std::size_t j = 1; j < n; ++j) {
       const SegmentGeometry &a = geo[j - 1], &b = geo[j];
       if (a.is_turn || b.is_turn) continue;  // the robot is at rest around a turn in place
-      const double jump = std::abs(b.kappa_start - a.kappa_end);
-      if (jump <= tol::kCurvatureEps) continue;
-      const double kmax = std::max(std::abs(a.kappa_end), std::abs(b.kappa_start));
-      const double v_star = std::min(limits.v_max_mps, limits.omega_max_radps / kmax);
-      length[j] = jump * v_star * v_star / limits.alpha_max_radps2;
+      if (std::abs(b.kappa_start - a.kappa_end) <= tol::kCurvatureEps) continue;
+      length[j] = transition_length_m(a.kappa_end, b.kappa_start, limits);
     }
     // Each shortenable side gives up half of a transition; scale transitions that a segment cannot feed.
     std::vector<double> factor(n, 1.0);

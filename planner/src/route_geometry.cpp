@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "huygens/model/tolerances.hpp"
+#include "huygens/planner/path_builder.hpp"
 
 namespace huygens::route {
 namespace {
@@ -123,8 +124,7 @@ double widest_fillet_curvature(double deflection_rad, const Limits& limits) {
 Fillet make_fillet(double deflection_rad, double kappa_per_m, const Limits& limits) {
   const double turn = std::abs(deflection_rad), sign = deflection_rad > 0 ? 1.0 : -1.0;
   // path_builder's transition rule (path_builder.hpp): |sigma| = alpha_max / v*^2, v* = min(v_max, omega_max/kappa).
-  const double v_star = std::min(limits.v_max_mps, limits.omega_max_radps / kappa_per_m);
-  const double rule_length = kappa_per_m * v_star * v_star / limits.alpha_max_radps2;
+  const double rule_length = transition_length_m(0.0, kappa_per_m, limits);
   Fillet f;
   f.clothoid_length_m = std::min(rule_length, turn / kappa_per_m);  // the two clothoids turn by kappa L <= turn
   f.rule_sized = f.clothoid_length_m == rule_length;

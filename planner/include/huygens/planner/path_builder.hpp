@@ -43,6 +43,11 @@ struct BuildPathResult {
 /// names the first bad one: "segment 3 (arc): radius -0.5 m must be positive".
 Status validate_path_spec(const PathSpec& spec);
 
+/// The sizing rule above: the length of the clothoid from curvature `kappa_from_per_m` to `kappa_to_per_m`,
+/// |kb - ka| v*^2 / alpha_max with v* = min(v_max, omega_max / max(|ka|, |kb|)) [m]. The route's fillets
+/// (route_planner.hpp, step 3) are sized by the same rule, from 0 to the arc's curvature. `limits` must be valid.
+double transition_length_m(double kappa_from_per_m, double kappa_to_per_m, const Limits& limits);
+
 /// Builds the path; `limits` size the transitions (ignored in kStop mode).
 BuildPathResult build_path(const PathSpec& spec, const Limits& limits);
 
