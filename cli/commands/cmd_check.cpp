@@ -6,18 +6,15 @@
 #include <memory>
 #include <string>
 
+#include "commands/limit_flags.hpp"
 #include "huygens/cli/commands.hpp"
-#include "huygens/scenario/scenario.hpp"
+#include "huygens/cli/exit_codes.hpp"
 #include "huygens/model/csv.hpp"
 #include "huygens/model/trajectory_check.hpp"
-#include "commands/limit_flags.hpp"
+#include "huygens/scenario/scenario.hpp"
 
 namespace huygens {
 namespace {
-
-constexpr int kExitOk = 0;
-constexpr int kExitViolation = 1;
-constexpr int kExitBadInput = 2;
 
 /// The limits to check against: the scenario's, then every flag given. Bad input -> message.
 Status resolve_limits(const CheckCommandOptions& o, Limits* limits) {
@@ -41,7 +38,7 @@ int run_check(const CheckCommandOptions& options, std::ostream& out, std::ostrea
   if (status.ok()) status = trajectory_from_csv(table, &trajectory, options.trajectory_csv, &present);
   if (!status.ok()) {
     err << status.message << "\n";
-    return kExitBadInput;
+    return exit_code(ExitCode::kBadInput);  // whatever the kind: the file or the limits cannot be used
   }
 
   CheckOptions check;
@@ -50,7 +47,7 @@ int run_check(const CheckCommandOptions& options, std::ostream& out, std::ostrea
   check.row_base = 2;  // sample 0 is on line 2 of the file, after the header
   const CheckReport report = check_trajectory(trajectory, limits, check);
   out << format_check_report(report, limits);
-  return report.ok ? kExitOk : kExitViolation;
+  return exit_code(report.ok ? ExitCode::kOk : ExitCode::kViolation);
 }
 
 Command add_check_command(CLI::App& app) {

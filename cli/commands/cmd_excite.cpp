@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "commands/excitation_flags.hpp"
+#include "huygens/cli/exit_codes.hpp"
 #include "huygens/cli/output.hpp"
 
 namespace huygens {
@@ -16,7 +17,7 @@ int run_excite(const ExciteCommandOptions& options, std::ostream& out, std::ostr
   if (status.ok()) status = write_file_atomic(options.out_csv, write_csv_string(excitation_to_csv(e)));
   if (!status.ok()) {
     err << status.message << "\n";
-    return status.exit_code();
+    return exit_code(status);
   }
   out << "excite: " << to_string(excitation.kind) << ", " << e.t_s.size() << " rows over " << excitation.duration_s
       << " s at " << excitation.rate_hz << " Hz, seed " << excitation.seed << "; wrote " << options.out_csv << "\n";

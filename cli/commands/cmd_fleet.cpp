@@ -9,6 +9,7 @@
 
 #include "run/fleet_run.hpp"
 #include "huygens/cli/commands.hpp"
+#include "huygens/cli/exit_codes.hpp"
 #include "huygens/cli/output.hpp"
 #include "huygens/model/csv.hpp"
 #include "figures/plot_blocks.hpp"
@@ -20,7 +21,7 @@ constexpr int kExitOk = 0;
 
 int fail(std::ostream& err, const Status& s) {
   err << s.message << "\n";
-  return s.exit_code();
+  return exit_code(s);
 }
 
 }  // namespace
@@ -74,7 +75,7 @@ int run_fleet(const FleetCommandOptions& o, std::ostream& out, std::ostream& err
   out << os.str();
   if (r.diverged) {
     err << "fleet: " << r.status.message << " (files written)\n";
-    return r.status.exit_code();
+    return exit_code(r.status);
   }
   return kExitOk;
 }

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <memory>
 
+#include "huygens/cli/exit_codes.hpp"
 #include "huygens/cli/output.hpp"
 #include "huygens/estimation/sysid_fit.hpp"
 #include "huygens/model/csv.hpp"
@@ -91,7 +92,7 @@ int run_identify(const IdentifyCommandOptions& options, std::ostream& out, std::
   IdentifyRun run;
   const auto fail = [&](const Status& s) {
     err << s.message << "\n";
-    return s.exit_code();
+    return exit_code(s);
   };
   const std::string& path = options.log_csv;
   if (path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0) return run_identify_sysid(options, out, err);

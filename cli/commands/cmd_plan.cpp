@@ -12,6 +12,7 @@
 #include <string>
 
 #include "huygens/cli/commands.hpp"
+#include "huygens/cli/exit_codes.hpp"
 #include "huygens/cli/output.hpp"
 #include "huygens/scenario/scenario.hpp"
 #include "huygens/model/csv.hpp"
@@ -33,7 +34,7 @@ constexpr double kMaxRows = 5e6;
 
 int fail(std::ostream& err, const Status& status) {
   err << status.message << "\n";
-  return status.exit_code();
+  return exit_code(status);
 }
 
 std::string str(double x) { return format_csv_number(x); }

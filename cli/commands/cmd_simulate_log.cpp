@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "commands/excitation_flags.hpp"
+#include "huygens/cli/exit_codes.hpp"
 #include "huygens/cli/output.hpp"
 #include "huygens/scenario/scenario.hpp"
 
@@ -53,7 +54,7 @@ int run_simulate_log(const SimulateLogCommandOptions& options, std::ostream& out
   if (status.ok()) status = write_file_atomic(options.out_csv, write_csv_string(wheel_log_to_csv(log, options.ticks)));
   if (!status.ok()) {
     err << status.message << "\n";
-    return status.exit_code();
+    return exit_code(status);
   }
   out << "simulate-log: " << options.robot << " (" << to_string(dynamics.model) << "), "
       << to_string(sim.excitation.kind) << ", " << log.size() << " rows over " << log.t_s.back() << " s, "

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "huygens/cli/exit_codes.hpp"
 #include "huygens/cli/output.hpp"
 #include "huygens/estimation/sysid_fit.hpp"
 #include "huygens/estimation/sysid_pipeline.hpp"
@@ -214,7 +215,7 @@ int run_identify_sysid(const IdentifyCommandOptions& options, std::ostream& out,
   SysIdRun run;
   const auto fail = [&](const Status& s) {
     err << s.message << "\n";
-    return s.exit_code();
+    return exit_code(s);
   };
   if (const Status s = resolve(options, &run); !s.ok()) return fail(s);
   if (options.progress) err << "identify: fitting the voltage model to " << options.log_csv << " (5 fits)...\n";

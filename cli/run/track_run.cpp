@@ -8,6 +8,7 @@
 #include <ostream>
 #include <utility>
 
+#include "huygens/cli/exit_codes.hpp"
 #include "huygens/scenario/controller_names.hpp"
 #include "huygens/scenario/gains_file.hpp"
 #include "huygens/planner/speed_profile.hpp"
@@ -70,7 +71,7 @@ void add_tracking_flags(CLI::App* sub, TrackingFlags* flags) {
 
 int report_failure(std::ostream& err, const Status& status) {
   err << status.message << "\n";
-  return status.exit_code();
+  return exit_code(status);
 }
 
 Status prepare_tracking(const std::string& command, const std::string& scenario_file, const TrackingFlags& flags,
