@@ -9,11 +9,14 @@
 //    the longer ones, so their mix of segment types differs (and cost depends on it: a lane change is four
 //    clothoids). BM_RandomProfileSplit/N profiles the same 1,000 segments cut into paths of N segments.
 //  * BM_ReferenceSample/{0,1}: sample_trajectory at dt = 0.01 s of the reference case.
+//  * BM_PlanTrajectory/{0,1}: plan_trajectory of the reference case, the whole pipeline as `huygens plan` runs it:
+//    build_path, the profile, the rows at dt = 0.01 s and the checker over them.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <vector>
 
+#include "huygens/planner/plan_trajectory.hpp"
 #include "huygens/planner/trajectory_sampler.hpp"
 #include "profile_cases.hpp"
 
@@ -123,6 +126,23 @@ void BM_ReferenceSample(benchmark::State& state) {
   state.SetLabel(c.name);
 }
 BENCHMARK(BM_ReferenceSample)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+void BM_PlanTrajectory(benchmark::State& state) {
+  const ProfileCase& c = profile_case(static_cast<int>(state.range(0)));
+  const PlanRequest request{c.spec, c.limits};
+  PlanResult r;
+  for (auto _ : state) {
+    r = plan_trajectory(request);
+    benchmark::DoNotOptimize(r.trajectory.samples.data());
+  }
+  if (r.outcome != PlanOutcome::kPlanned) {
+    state.SkipWithError(r.status.message.c_str());
+    return;
+  }
+  state.counters["rows"] = static_cast<double>(r.trajectory.samples.size());
+  if (profile_ok(state, c, r.profile)) set_profile_counters(state, c, r.profile);
+}
+BENCHMARK(BM_PlanTrajectory)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace huygens::bench

@@ -13,12 +13,9 @@
 
 #include <string>
 
-#include "huygens/scenario/scenario.hpp"
 #include "huygens/planner/min_time_refine.hpp"
-#include "huygens/planner/path_builder.hpp"
-#include "huygens/planner/route_planner.hpp"
-#include "huygens/planner/speed_profile.hpp"
-#include "huygens/planner/trajectory_sampler.hpp"
+#include "huygens/planner/plan_trajectory.hpp"
+#include "huygens/scenario/scenario.hpp"
 
 namespace huygens::bench {
 namespace {
@@ -39,18 +36,15 @@ RefineCase load(int index) {
   const ScenarioResult s = load_scenario_file(std::string(HUYGENS_SOURCE_DIR) + "/examples/" + c.name + ".yaml");
   if (!s.status.ok()) return c;
   c.limits = s.scenario.limits;
-  CompositePath path;
+  PlanRequest request{s.scenario.path, c.limits};
   if (s.scenario.route) {
-    const RouteRequest request{s.scenario.route->map, s.scenario.path.start, s.scenario.route->goal,
-                               s.scenario.robot.footprint_radius()};
-    const RouteResult route = plan_route(request, c.limits, s.scenario.route->planner);
-    if (!route.status.ok()) return c;
-    path = route.path;
-    c.clearance = RefineClearance{request.map, request.footprint_radius_m};
-  } else {
-    path = build_path(s.scenario.path, c.limits).path;
+    const RouteRequest route{s.scenario.route->map, s.scenario.path.start, s.scenario.route->goal,
+                             s.scenario.robot.footprint_radius()};
+    request.geometry = RouteSearch{route, s.scenario.route->planner};
+    c.clearance = RefineClearance{route.map, route.footprint_radius_m};
   }
-  c.warm_start = sample_trajectory(path, compute_speed_profile(path, c.limits), {0.01});
+  const PlanResult planned = plan_trajectory(request);
+  if (planned.outcome == PlanOutcome::kPlanned) c.warm_start = planned.trajectory;
   return c;
 }
 
@@ -73,8 +67,8 @@ void BM_Refine(benchmark::State& state) {
   state.counters["rounds"] = r.rounds;
   state.counters["warm_start_s"] = r.warm_start_duration_s;
   state.counters["refined_s"] = r.duration_s;
-  state.counters["gained_share"] = r.gained ? 1.0 - r.duration_s / r.warm_start_duration_s : 0.0;
-  state.counters["ok"] = r.gained ? 1.0 : 0.0;
+  state.counters["gained_share"] = r.gained() ? 1.0 - r.duration_s / r.warm_start_duration_s : 0.0;
+  state.counters["ok"] = r.gained() ? 1.0 : 0.0;
   state.counters["clearance_rows"] = r.clearance_constraints;
   state.counters["m_used"] = r.clearance_subpoints;         // 1 after a fallback from M = 4
   state.counters["ipopt_wall_ms"] = 1e3 * r.solve_seconds;  // of the last iteration: Ipopt alone

@@ -1,34 +1,30 @@
-// `huygens plan`: scenario -> path (clothoid transitions or stops) -> exact time-optimal speed profile ->
-// sampled trajectory -> checker -> trajectory.csv, summary.json, plan.png, plan.svg (docs/cli.md).
-// The checker must pass: a planned trajectory that fails it is an internal error (exit 4) and nothing
-// is written. Every file is staged in OUTDIR and committed together, so a failure leaves nothing behind.
+// `huygens plan`: scenario -> plan_trajectory (planner/plan_trajectory.hpp: path with clothoid transitions or
+// stops, or the route search; exact time-optimal speed profile; sampled trajectory; checker; optionally the
+// refinement) -> trajectory.csv, summary.json, plan.png, plan.svg (docs/cli.md). Parse, call, write.
+// A planned trajectory that fails the checker is an internal error (exit 4) and nothing is written. Every file is
+// staged in OUTDIR and committed together, so a failure leaves nothing behind.
 #include <CLI/CLI.hpp>
 
 #include <cmath>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <sstream>
 #include <string>
 
+#include "commands/limit_flags.hpp"
+#include "figures/plot_blocks.hpp"
 #include "huygens/cli/commands.hpp"
 #include "huygens/cli/exit_codes.hpp"
 #include "huygens/cli/output.hpp"
-#include "huygens/scenario/scenario.hpp"
 #include "huygens/model/csv.hpp"
-#include "huygens/planner/trajectory_sampler.hpp"
-#include "commands/limit_flags.hpp"
+#include "huygens/scenario/scenario.hpp"
 #include "run/plan_refine.hpp"
 #include "run/plan_route.hpp"
 #include "run/plan_run.hpp"
-#include "figures/plot_blocks.hpp"
 
 namespace huygens {
 namespace {
 
-constexpr int kExitOk = 0;
-constexpr int kExitInternal = 4;      // the planner produced a trajectory that fails the checker
-constexpr int kExitNotConverged = 4;  // --refine: the refinement failed; the warm start is written
 /// Most rows a trajectory.csv may have (about 0.5 GB of text): beyond it --dt is too small for the path.
 constexpr double kMaxRows = 5e6;
 
@@ -68,86 +64,95 @@ Status resolve_inputs(const PlanCommandOptions& o, Scenario* scenario, PlanInput
 }
 
 /// Stages every file, then commits them together (OutputDir removes what it staged on failure).
-Status write_outputs(const PlanCommandOptions& o, const PlanRun& run, const PlanRefinement* refinement) {
+Status write_outputs(const PlanCommandOptions& o, const PlanRun& run) {
+  const PlanResult& plan = run.plan;
   OutputDir dir(o.out_dir);
   for (const char* name : {"trajectory.csv", "approximate_trajectory.csv", "warm_start.csv", "plan.png", "plan.svg"})
     dir.supersede(name);  // an earlier run's files that this one does not write (kept only when staged below)
-  Status status = dir.stage(trajectory_file_name(run), write_csv_string(trajectory_to_csv(run.trajectory)));
-  if (status.ok() && refinement) {
-    status = dir.stage("warm_start.csv", write_csv_string(trajectory_to_csv(refinement->warm_start)));
+  Status status = dir.stage(trajectory_file_name(run), write_csv_string(trajectory_to_csv(plan.trajectory)));
+  if (status.ok() && plan.refinement) {
+    status = dir.stage("warm_start.csv", write_csv_string(trajectory_to_csv(plan.refinement->warm_start)));
   }
-  if (status.ok())
-    status = dir.stage("summary.json", refinement ? refined_summary_json(run, *refinement) : plan_summary_json(run));
+  if (status.ok()) status = dir.stage("summary.json", plan_summary_json(run));
   if (status.ok() && o.plot) status = plot::stage_figure(dir, plan_figure(run), "plan");
   return status.ok() ? dir.commit() : status;
 }
 
-void print_summary(const PlanCommandOptions& o, const PlanRun& run, bool refined, std::ostream& out) {
+void print_summary(const PlanCommandOptions& o, const PlanRun& run, std::ostream& out) {
+  const PlanResult& plan = run.plan;
   std::ostringstream os;
   os << "plan: " << o.scenario << ": ";
-  if (run.refined && !run.trajectory.samples.empty()) {  // the rows and peaks below are the refined trajectory's
-    os << "refined " << run.trajectory.samples.back().s_m << " m in " << run.trajectory.duration() << " s (warm start "
-       << run.profile.length_m << " m in " << run.profile.duration_s << " s), ";
+  if (plan.refined() && !plan.trajectory.samples.empty()) {  // the rows and peaks below are the refined trajectory's
+    os << "refined " << plan.trajectory.samples.back().s_m << " m in " << plan.trajectory.duration()
+       << " s (warm start " << plan.profile.length_m << " m in " << plan.profile.duration_s << " s), ";
   } else {
-    os << run.profile.length_m << " m in " << run.profile.duration_s << " s, ";
+    os << plan.profile.length_m << " m in " << plan.profile.duration_s << " s, ";
   }
-  os << run.trajectory.samples.size() << " rows, " << run.built.transitions.size() << " transitions; peak/limit:";
+  os << plan.trajectory.samples.size() << " rows, " << plan.built.transitions.size() << " transitions; peak/limit:";
   for (const char* q : {"v", "a", "omega", "alpha"}) {
-    if (const QuantityWorst* w = run.report.find(q)) os << " " << q << " " << w->worst_abs / w->limit;
+    if (const QuantityWorst* w = plan.report.find(q)) os << " " << q << " " << w->worst_abs / w->limit;
   }
-  if (run.route) os << "\n" << route_summary_line(*run.route);
+  if (plan.route) os << "\n" << route_summary_line(*plan.route);
   os << "\nplan: wrote " << o.out_dir << "/{" << trajectory_file_name(run) << ", "
-     << (refined ? "warm_start.csv, " : "") << "summary.json" << (o.plot ? ", plan.png, plan.svg}" : "}") << "\n";
+     << (plan.refinement ? "warm_start.csv, " : "") << "summary.json" << (o.plot ? ", plan.png, plan.svg}" : "}")
+     << "\n";
   out << os.str();
+}
+
+/// What plan_trajectory is told besides the request: the values used (run.used) and the --refine flags.
+PlanOptions plan_options(const PlanCommandOptions& o, const PlanInputs& used) {
+  PlanOptions options;
+  options.transitions = used.transitions;
+  options.dt_s = used.dt_s;
+  options.max_rows = kMaxRows;
+  if (o.refine.enabled) options.refine = refine_options(o.refine);
+  return options;
+}
+
+/// A plan without a trajectory to write: one line naming the item (the report too for an internal error).
+int fail_plan(const PlanCommandOptions& o, const Scenario& scenario, const PlanRun& run, std::ostream& err) {
+  const PlanResult& plan = run.plan;
+  switch (plan.stage) {
+    case PlanStage::kRoute:
+      return fail(err, {plan.status.code, scenario.source + ": " + plan.status.message});
+    case PlanStage::kPath:
+      return fail(err, {plan.status.code, o.scenario + ": " + plan.status.message});
+    case PlanStage::kProfile:
+      return fail(err, {plan.status.code, "plan: " + plan.status.message});
+    case PlanStage::kSample:  // too many rows: in the flag's words
+      return fail(err, Status::BadInput("plan: --dt " + str(o.dt_s) + " s gives more than " + str(kMaxRows) +
+                                        " rows over " + str(plan.profile.duration_s) + " s"));
+    case PlanStage::kCheck:
+      err << "plan: internal error: the planned trajectory fails the checker; nothing written\n"
+          << format_check_report(plan.report, run.used.limits);
+      return exit_code(plan.status);
+    case PlanStage::kOptions:
+    case PlanStage::kRefine:  // a refinement that fails keeps the planned trajectory: not here
+      break;
+  }
+  return fail(err, plan.status);
 }
 
 }  // namespace
 
 int run_plan(const PlanCommandOptions& options, std::ostream& out, std::ostream& err) {
-  PlanRun run;
-  Scenario scenario;
   if (options.refine.enabled) {
     if (const Status s = validate_refine_flags(options); !s.ok()) return fail(err, s);
   }
+  PlanRun run;
+  Scenario scenario;
   if (const Status s = resolve_inputs(options, &scenario, &run.used); !s.ok()) return fail(err, s);
-  Status route_status;  // a route search without an exact route: its files are written, then this is the exit
-  if (scenario.route) {
-    route_status = plan_route_run(scenario, &run);
-    const bool approximate = route_status.code == StatusCode::kNoSolution && run.route->result.approximate;
-    if (!route_status.ok() && !approximate) return fail(err, route_status);
-  } else {
-    run.built = build_path(scenario.path, run.used.limits);
-    if (!run.built.status.ok()) {
-      return fail(err, Status{run.built.status.code, options.scenario + ": " + run.built.status.message});
-    }
+  run.plan = plan_trajectory(plan_request(scenario, run.used.limits, run.used.speeds), plan_options(options, run.used));
+  const PlanResult& plan = run.plan;
+  if (!plan.has_trajectory()) return fail_plan(options, scenario, run, err);
+  if (const Status s = write_outputs(options, run); !s.ok()) return fail(err, s);
+  print_summary(options, run, out);
+  if (plan.outcome == PlanOutcome::kPlannedApproximateRoute) {  // its files are written, then this is the exit
+    return fail(err, {plan.status.code, scenario.source + ": " + plan.status.message});
   }
-  run.profile = compute_speed_profile(run.built.path, run.used.limits, run.used.speeds);
-  if (!run.profile.status.ok())
-    return fail(err, Status{run.profile.status.code, "plan: " + run.profile.status.message});
-  if (run.profile.duration_s / options.dt_s > kMaxRows) {
-    return fail(err, Status::BadInput("plan: --dt " + str(options.dt_s) + " s gives more than " + str(kMaxRows) +
-                                      " rows over " + str(run.profile.duration_s) + " s"));
-  }
-  run.trajectory = sample_trajectory(run.built.path, run.profile, {options.dt_s});
-  run.report = check_trajectory(run.trajectory, run.used.limits);
-  if (!run.report.ok) {
-    err << "plan: internal error: the planned trajectory fails the checker; nothing written\n"
-        << format_check_report(run.report, run.used.limits);
-    return kExitInternal;
-  }
-  std::optional<PlanRefinement> refinement;  // not of an approximate route: it does not reach the goal
-  if (options.refine.enabled && route_status.ok()) refinement = refine_plan(options.refine, &run);
-  if (const Status s = write_outputs(options, run, refinement ? &*refinement : nullptr); !s.ok()) return fail(err, s);
-  print_summary(options, run, refinement.has_value(), out);
-  if (!route_status.ok()) return fail(err, route_status);
-  if (refinement) {
-    out << refine_summary_line(*refinement) << "\n";
-    if (!refinement->refined && !refinement->no_gain) {
-      err << refinement->reason << "\n";
-      return kExitNotConverged;
-    }
-  }
-  return kExitOk;
+  if (plan.refinement) out << refine_summary_line(*plan.refinement) << "\n";
+  if (plan.outcome == PlanOutcome::kPlannedRefineFellBack) return fail(err, plan.status);
+  return exit_code(ExitCode::kOk);
 }
 
 Command add_plan_command(CLI::App& app) {
@@ -168,7 +173,8 @@ Command add_plan_command(CLI::App& app) {
   sub->add_flag("--refine", o->refine.enabled, "refine into a minimum-time trajectory with Ipopt (docs/cli.md)");
   sub->add_option("--refine-intervals", o->refine.intervals, "transcription intervals, >= 2")->capture_default_str();
   sub->add_option("--refine-hessian", o->refine.hessian, "exact or lbfgs")->capture_default_str();
-  sub->add_option("--refine-time-budget", o->refine.time_budget_s, "Ipopt CPU time budget [s]")->capture_default_str();
+  sub->add_option("--refine-time-budget", o->refine.time_budget_s, "refinement wall-clock time budget [s]")
+      ->capture_default_str();
   return {sub, [o] { return run_plan(*o, std::cout, std::cerr); }};
 }
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "figures/plot_blocks.hpp"
 #include "run/plan_route.hpp"
 #include "run/plan_run.hpp"
-#include "figures/plot_blocks.hpp"
 
 namespace huygens {
 namespace {
@@ -33,25 +33,25 @@ struct TimeQuantity {
 };
 
 plot::Panel time_panel(const PlanRun& run, const TimeQuantity& q, int row, bool bottom) {
-  const double duration = run.profile.duration_s;
+  const double duration = run.plan.profile.duration_s;
   plot::Panel p = plot::time_panel({row, 2, 1, 3}, q.title, q.y_label, duration, bottom);
   p.y_range = plot::Range{-kLimitHeadroom * q.limit, kLimitHeadroom * q.limit};
   plot::Series s{{}, {}, plot::colour::kBlue, q.title, plot::LineStyle::kSolid, 2.0};
   const double step = duration / kTimePoints;
-  for (std::size_t i = 0; i < run.profile.arcs.size(); ++i) {
-    const ProfileArc& arc = run.profile.arcs[i];
+  for (std::size_t i = 0; i < run.plan.profile.arcs.size(); ++i) {
+    const ProfileArc& arc = run.plan.profile.arcs[i];
     if (arc.t1_s <= arc.t0_s) continue;  // an empty arc would draw a spike of zero width
     const int n = std::max(1, static_cast<int>(std::ceil((arc.t1_s - arc.t0_s) / step)));
     for (int k = 0; k <= n; ++k) {  // both ends of every arc: a jump at a switch is drawn vertical
-      const ProfileState st = run.profile.at_arc(i, (arc.t1_s - arc.t0_s) * k / n);
+      const ProfileState st = run.plan.profile.at_arc(i, (arc.t1_s - arc.t0_s) * k / n);
       s.x.push_back(st.t_s);
       s.y.push_back(st.*q.value);
     }
   }
   p.series.push_back(std::move(s));
-  if (run.refined) {  // plan --refine: the refined trajectory's rows beside the warm start's profile
+  if (run.plan.refined()) {  // plan --refine: the refined trajectory's rows beside the warm start's profile
     plot::Series r{{}, {}, plot::colour::kSky, "refined (Ipopt)", plot::LineStyle::kSolid, 2.0};
-    for (const TrajectorySample& sample : run.trajectory.samples) {
+    for (const TrajectorySample& sample : run.plan.trajectory.samples) {
       r.x.push_back(sample.t_s);
       r.y.push_back(sample.*q.row);
     }
@@ -89,45 +89,45 @@ plot::Panel notes_panel(const PlanRun& run, const plot::Cell& cell) {
   std::string peaks = "peak / limit:";
   const std::pair<const char*, const char*> quantities[] = {{"v", "v"}, {"a", "a"}, {"omega", "ω"}, {"alpha", "α"}};
   for (const auto& [name, shown] : quantities) {
-    if (const QuantityWorst* w = run.report.find(name)) {
+    if (const QuantityWorst* w = run.plan.report.find(name)) {
       peaks += std::string(peaks.back() == ':' ? " " : ", ") + shown + " " + fmt("%.4f", w->worst_abs / w->limit);
     }
   }
   std::size_t shortened = 0;
-  for (const TransitionInfo& t : run.built.transitions) shortened += t.shortened ? 1 : 0;
+  for (const TransitionInfo& t : run.plan.built.transitions) shortened += t.shortened ? 1 : 0;
   std::vector<std::pair<double, std::string>> shares;  // largest first
-  for (const auto& [constraint, t] : time_by_constraint(run.profile)) {
+  for (const auto& [constraint, t] : time_by_constraint(run.plan.profile)) {
     if (t > 0.0) shares.emplace_back(t, profile_constraint_name(constraint));
   }
   std::sort(shares.rbegin(), shares.rend());
   std::vector<std::string> time;  // kSharesPerLine to a line
   for (std::size_t i = 0; i < shares.size(); ++i) {
     const std::string item =
-        shares[i].second + " " + fmt("%.1f", 100.0 * shares[i].first / run.profile.duration_s) + " %";
+        shares[i].second + " " + fmt("%.1f", 100.0 * shares[i].first / run.plan.profile.duration_s) + " %";
     if (i % kSharesPerLine != 0) {
       time.back() += ", " + item;
     } else {
       time.push_back((i == 0 ? "time by constraint: " : "    ") + item);
     }
   }
-  const std::string rows = std::to_string(run.trajectory.samples.size()) + " rows";
-  p.text_lines = {run.refined && !run.trajectory.samples.empty()
-                      ? "refined: " + fmt("%.6g", run.trajectory.duration()) + " s, " +
-                            fmt("%.6g", run.trajectory.samples.back().s_m) + " m, " + rows + "; warm start " +
-                            fmt("%.6g", run.profile.duration_s) + " s, " + fmt("%.6g", run.profile.length_m) + " m"
-                      : fmt("%.6g", run.profile.duration_s) + " s, " + fmt("%.6g", run.profile.length_m) + " m, " +
-                            rows + " (every " + fmt("%g", run.used.dt_s) + " s and at switches)",
-                  "limits: v " + fmt("%.4g", l.v_max_mps) + " m/s, a " + fmt("%.4g", l.a_max_mps2) + " m/s², ω " +
-                      fmt("%.4g", l.omega_max_radps) + " rad/s, α " + fmt("%.4g", l.alpha_max_radps2) + " rad/s²",
-                  peaks,
-                  run.route ? route_notes(*run.route)
-                  : run.used.transitions == TransitionMode::kStop
-                      ? std::string("transitions: stop (exact geometry; the profile stops at every curvature jump)")
-                      : std::to_string(run.built.transitions.size()) + " clothoid transitions (" +
-                            std::to_string(shortened) + " shortened), end pose moved " +
-                            fmt("%.3g", 1000.0 * run.built.end_position_shift_m) + " mm, " +
-                            fmt("%.3g", run.built.end_heading_shift_rad) + " rad"};
-  if (run.route) p.text_lines.push_back(route_clearance_note(*run.route));
+  const std::string rows = std::to_string(run.plan.trajectory.samples.size()) + " rows";
+  p.text_lines = {
+      run.plan.refined() && !run.plan.trajectory.samples.empty()
+          ? "refined: " + fmt("%.6g", run.plan.trajectory.duration()) + " s, " +
+                fmt("%.6g", run.plan.trajectory.samples.back().s_m) + " m, " + rows + "; warm start " +
+                fmt("%.6g", run.plan.profile.duration_s) + " s, " + fmt("%.6g", run.plan.profile.length_m) + " m"
+          : fmt("%.6g", run.plan.profile.duration_s) + " s, " + fmt("%.6g", run.plan.profile.length_m) + " m, " + rows +
+                " (every " + fmt("%g", run.used.dt_s) + " s and at switches)",
+      "limits: v " + fmt("%.4g", l.v_max_mps) + " m/s, a " + fmt("%.4g", l.a_max_mps2) + " m/s², ω " +
+          fmt("%.4g", l.omega_max_radps) + " rad/s, α " + fmt("%.4g", l.alpha_max_radps2) + " rad/s²",
+      peaks,
+      run.plan.route ? route_notes(*run.plan.route)
+      : run.used.transitions == TransitionMode::kStop
+          ? std::string("transitions: stop (exact geometry; the profile stops at every curvature jump)")
+          : std::to_string(run.plan.built.transitions.size()) + " clothoid transitions (" + std::to_string(shortened) +
+                " shortened), end pose moved " + fmt("%.3g", 1000.0 * run.plan.built.end_position_shift_m) + " mm, " +
+                fmt("%.3g", run.plan.built.end_heading_shift_rad) + " rad"};
+  if (run.plan.route) p.text_lines.push_back(route_clearance_note(*run.plan.route));
   p.text_lines.insert(p.text_lines.end(), time.begin(), time.end());
   return p;
 }
@@ -139,9 +139,9 @@ plot::Figure plan_figure(const PlanRun& run) {
   f.rows = 4;
   f.cols = 5;
   f.title = "huygens plan: " + plot::literal(std::filesystem::path(run.used.scenario_file).filename().string()) + ", " +
-            fmt("%.4g", run.profile.length_m) + " m in " + fmt("%.4g", run.profile.duration_s) +
+            fmt("%.4g", run.plan.profile.length_m) + " m in " + fmt("%.4g", run.plan.profile.duration_s) +
             " s (transitions: " + transition_mode_name(run.used.transitions) + ")" +
-            (run.refined ? ", refined (Ipopt): " + fmt("%.4g", run.trajectory.duration()) + " s" : "");
+            (run.plan.refined() ? ", refined (Ipopt): " + fmt("%.4g", run.plan.trajectory.duration()) + " s" : "");
   f.panels.push_back(plan_path_panel(run, {0, 0, 3, 2}));
   f.panels.push_back(notes_panel(run, {3, 0, 1, 2}));
   const Limits& l = run.used.limits;

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "figures/plot_blocks.hpp"
 #include "run/plan_route.hpp"
 #include "run/plan_run.hpp"
-#include "figures/plot_blocks.hpp"
 
 namespace huygens {
 namespace {
@@ -40,7 +40,7 @@ std::vector<plot::Label> segment_numbers(const CompositePath& path) {
 
 /// The path as polylines, one per run of pieces of the same role, plus boundaries and turns.
 plot::Panel plan_path_panel(const PlanRun& run, const plot::Cell& cell) {
-  const CompositePath& path = run.built.path;
+  const CompositePath& path = run.plan.built.path;
   plot::Panel p = plot::path_panel(cell);
   plot::Markers boundaries{{}, {}, plot::colour::kBlack, "segment boundary", plot::MarkerShape::kCircle, 0.5};
   plot::Markers turns{{}, {}, plot::colour::kPurple, "turn in place", plot::MarkerShape::kDiamond, 1.4};
@@ -79,10 +79,10 @@ plot::Panel plan_path_panel(const PlanRun& run, const plot::Cell& cell) {
   const Pose2& b = path.end_pose();
   p.arrows = {{a.x_m, a.y_m, a.theta_rad, plot::colour::kGreen, "start pose"},
               {b.x_m, b.y_m, b.theta_rad, plot::colour::kBlack, "end pose"}};
-  if (run.route) add_route_layers(*run.route, &p);
-  if (run.refined) {  // plan --refine: the refined trajectory over the warm start's path
+  if (run.plan.route) add_route_layers(*run.plan.route, &p);
+  if (run.plan.refined()) {  // plan --refine: the refined trajectory over the warm start's path
     plot::Series refined{{}, {}, plot::colour::kSky, "refined (Ipopt)", plot::LineStyle::kSolid, 2.5};
-    for (const TrajectorySample& row : run.trajectory.samples) {
+    for (const TrajectorySample& row : run.plan.trajectory.samples) {
       refined.x.push_back(row.x_m);
       refined.y.push_back(row.y_m);
     }

@@ -1,9 +1,10 @@
 // summary.json of `huygens plan` (docs/cli.md lists every key; conventions in summary_json.hpp).
 #include <cmath>
 
+#include "report/summary_json.hpp"
+#include "run/plan_refine.hpp"
 #include "run/plan_route.hpp"
 #include "run/plan_run.hpp"
-#include "report/summary_json.hpp"
 
 namespace huygens {
 namespace {
@@ -23,9 +24,9 @@ constexpr PeakSpec kPeaks[] = {{"v", "m/s"}, {"a", "m/s^2"}, {"omega", "rad/s"},
 Json peaks_json(const PlanRun& run) {
   Json peaks = Json::object();
   for (const PeakSpec& spec : kPeaks) {
-    const QuantityWorst* worst = run.report.find(spec.name);
+    const QuantityWorst* worst = run.plan.report.find(spec.name);
     if (!worst) continue;
-    const auto& rows = run.trajectory.samples;
+    const auto& rows = run.plan.trajectory.samples;
     const double s = worst->row < rows.size() ? rows[worst->row].s_m : NAN;
     peaks[spec.name] = {{"peak", number(worst->worst_abs)},
                         {"limit", number(worst->limit)},
@@ -87,19 +88,30 @@ std::map<ProfileConstraint, double> time_by_constraint(const ProfileResult& prof
 const char* transition_mode_name(TransitionMode mode) { return mode == TransitionMode::kStop ? "stop" : "clothoid"; }
 
 std::string plan_summary_json(const PlanRun& run) {
-  const bool approximate = run.route && run.route->result.approximate;
-  Json json = {{"status", !run.report.ok ? "violation"
-                          : approximate  ? "approximate"
-                                         : "ok"},
-               {"duration_s", number(run.profile.duration_s)},
-               {"length_m", number(run.profile.length_m)},
-               {"rows", run.trajectory.samples.size()}};
+  const PlanResult& plan = run.plan;
+  const bool approximate = plan.route && plan.route->result.approximate;
+  Json json = {{"status", !plan.report.ok ? "violation"
+                          : approximate   ? "approximate"
+                                          : "ok"},
+               {"outcome", plan_outcome_name(plan.outcome)},
+               {"duration_s", number(plan.profile.duration_s)},
+               {"length_m", number(plan.profile.length_m)},
+               {"rows", plan.trajectory.samples.size()}};
   json["peaks"] = peaks_json(run);
-  json["transitions"] = transitions_json(run.built);
-  json["end_pose"] = end_pose_json(run.built);
-  json["profile"] = profile_json(run.profile);
+  json["transitions"] = transitions_json(plan.built);
+  json["end_pose"] = end_pose_json(plan.built);
+  json["profile"] = profile_json(plan.profile);
   json["used"] = used_json(run.used);
-  if (run.route) json["route"] = route_summary_json(*run.route);
+  if (plan.route) json["route"] = route_summary_json(*plan.route);
+  if (const std::optional<PlanRefinement>& r = plan.refinement) {
+    if (r->refined()) {  // the rows are the refined trajectory's; profile, transitions and end_pose the warm start's
+      json["duration_s"] = number(r->result.duration_s);
+      json["length_m"] = number(r->result.trajectory.samples.back().s_m);
+    } else if (!r->no_gain()) {
+      json["status"] = "not_converged";
+    }
+    json["refine"] = refine_summary_json(*r);
+  }
   return summary::dump(json);
 }
 

@@ -3,9 +3,6 @@
 #include <cmath>
 #include <sstream>
 
-#include "huygens/planner/path_length_bound.hpp"
-#include "report/summary_json.hpp"
-
 namespace huygens {
 namespace {
 
@@ -24,20 +21,24 @@ double gained_share(const PlanRefinement& r) {
   return ws > 0.0 ? (ws - r.result.duration_s) / ws : NAN;
 }
 
-Json refine_json(const PlanRefinement& r) {
+}  // namespace
+
+Json refine_summary_json(const PlanRefinement& r) {
   const RefineResult& res = r.result;
-  Json j = {{"status", r.refined   ? "ok"
-                       : r.no_gain ? "no_gain"
-                                   : "not_converged"},
+  Json j = {{"status", r.refined()   ? "ok"
+                       : r.no_gain() ? "no_gain"
+                                     : "not_converged"},
+            {"termination", refine_termination_name(r.termination)},
             {"reason", r.reason},
             {"intervals", r.options.intervals},
             {"hessian", r.options.exact_hessian ? "exact" : "lbfgs"},
             {"time_budget_s", number(r.options.time_budget_s)},
+            {"hit_deadline", res.hit_deadline},
             {"warm_start_duration_s", number(res.warm_start_duration_s)},
-            {"duration_s", number(r.refined ? res.duration_s : res.warm_start_duration_s)},
+            {"duration_s", number(r.refined() ? res.duration_s : res.warm_start_duration_s)},
             {"refined_duration_s", res.motion.a_mps2.empty() ? Json(nullptr) : number(res.duration_s)},
-            {"time_gained_s", number(r.refined ? res.warm_start_duration_s - res.duration_s : 0.0)},
-            {"time_gained_share", number(r.refined ? gained_share(r) : 0.0)},
+            {"time_gained_s", number(r.refined() ? res.warm_start_duration_s - res.duration_s : 0.0)},
+            {"time_gained_share", number(r.refined() ? gained_share(r) : 0.0)},
             {"duration_lower_bound_s", number(r.duration_lower_bound_s)},
             {"iterations", res.iterations},
             {"rounds", res.rounds},
@@ -62,8 +63,6 @@ Json refine_json(const PlanRefinement& r) {
   return j;
 }
 
-}  // namespace
-
 Status validate_refine_flags(const PlanCommandOptions& o) {
   const RefineFlags& f = o.refine;
   if (o.v_start_mps != 0.0 || o.v_end_mps != 0.0) {
@@ -82,63 +81,24 @@ Status validate_refine_flags(const PlanCommandOptions& o) {
   return Status::Ok();
 }
 
-PlanRefinement refine_plan(const RefineFlags& flags, PlanRun* run) {
-  PlanRefinement out;
-  out.warm_start = run->trajectory;
-  out.options.intervals = flags.intervals;
-  out.options.exact_hessian = flags.hessian == "exact";
-  out.options.time_budget_s = flags.time_budget_s;
-  out.options.sample_dt_s = run->used.dt_s;
-  std::optional<RefineClearance> clearance;  // a route's map: warm start = the route's trajectory, clear of its map
-  if (run->route) {
-    clearance = RefineClearance{run->route->request.map, run->route->request.footprint_radius_m};
-    const double bound = run->route->result.length_lower_bound_m;
-    if (std::isfinite(bound)) out.duration_lower_bound_s = min_rest_to_rest_duration(bound, run->used.limits);
-  }
-  out.result = refine_min_time(run->trajectory, run->used.limits, out.options, clearance);
-  if (!out.result.status.ok()) {
-    out.reason = out.result.status.message;
-    return out;
-  }
-  if (!out.result.gained) {  // not an error: the warm start is already as fast as the transcription can be
-    out.no_gain = true;
-    return out;
-  }
-  CheckReport report = check_trajectory(out.result.trajectory, run->used.limits);
-  if (!report.ok) {
-    out.reason = "refine: the refined trajectory fails the checker: " +
-                 (report.violations.empty() ? std::string("(no detail)") : report.violations.front());
-    return out;
-  }
-  out.refined = true;
-  run->refined = true;
-  run->trajectory = out.result.trajectory;
-  run->report = std::move(report);
-  return out;
-}
-
-std::string refined_summary_json(const PlanRun& run, const PlanRefinement& r) {
-  Json json = Json::parse(plan_summary_json(run));
-  if (r.refined) {
-    json["duration_s"] = number(r.result.duration_s);
-    json["length_m"] = number(r.result.trajectory.samples.back().s_m);
-  } else if (!r.no_gain) {
-    json["status"] = "not_converged";
-  }
-  json["refine"] = refine_json(r);
-  return summary::dump(json);
+RefineOptions refine_options(const RefineFlags& flags) {
+  RefineOptions options;
+  options.intervals = flags.intervals;
+  options.exact_hessian = flags.hessian == "exact";
+  options.time_budget_s = flags.time_budget_s;
+  return options;
 }
 
 std::string refine_summary_line(const PlanRefinement& r) {
   std::ostringstream os;
-  if (r.refined) {
+  if (r.refined()) {
     os << "plan: refined: " << r.result.duration_s << " s against " << r.result.warm_start_duration_s
        << " s for the warm start (" << 100.0 * gained_share(r) << " % shorter), " << r.options.intervals
        << " intervals, " << r.result.iterations << " Ipopt iterations in " << r.result.solve_seconds << " s";
     if (std::isfinite(r.duration_lower_bound_s)) {
       os << "; no rest-to-rest trajectory from start to goal is faster than " << r.duration_lower_bound_s << " s";
     }
-  } else if (r.no_gain) {
+  } else if (r.no_gain()) {
     os << "plan: refinement gained nothing (" << r.result.duration_s << " s against " << r.result.warm_start_duration_s
        << " s): the warm start is written";
   } else {

@@ -36,27 +36,27 @@ Json corners_json(const std::vector<RouteCorner>& corners) {
 
 }  // namespace
 
+PlanRequest plan_request(const Scenario& scenario, const Limits& limits, const ProfileOptions& speeds) {
+  PlanRequest request{scenario.path, limits, speeds};
+  if (scenario.route) {
+    request.geometry =
+        RouteSearch{{scenario.route->map, scenario.path.start, scenario.route->goal, scenario.robot.footprint_radius()},
+                    scenario.route->planner};
+  }
+  return request;
+}
+
 Status plan_route_run(const Scenario& scenario, PlanRun* run) {
-  PlanRoute route;
-  route.request = {scenario.route->map, scenario.path.start, scenario.route->goal, scenario.robot.footprint_radius()};
-  route.options = scenario.route->planner;
-  route.options.fillets = run->used.transitions == TransitionMode::kClothoid;
-  route.result = plan_route(route.request, run->used.limits, route.options);
-  run->built.path = route.result.path;
-  run->built.requested_end = route.request.goal;
-  run->built.realised_end = route.result.path.end_pose();
-  run->built.end_position_shift_m = std::hypot(run->built.realised_end.x_m - route.request.goal.x_m,
-                                               run->built.realised_end.y_m - route.request.goal.y_m);
-  run->built.end_heading_shift_rad =
-      std::remainder(run->built.realised_end.theta_rad - route.request.goal.theta_rad, 2.0 * M_PI);
-  const Status status = route.result.status;
-  run->route = std::move(route);
+  PlanOptions options;
+  options.transitions = run->used.transitions;
+  run->plan = plan_path(plan_request(scenario, run->used.limits), options);
+  const Status& status = run->plan.status;
   if (status.ok()) return status;
   return {status.code, scenario.source + ": " + status.message};
 }
 
 std::string trajectory_file_name(const PlanRun& run) {
-  return run.route && run.route->result.approximate ? "approximate_trajectory.csv" : "trajectory.csv";
+  return run.plan.route && run.plan.route->result.approximate ? "approximate_trajectory.csv" : "trajectory.csv";
 }
 
 std::string route_summary_line(const PlanRoute& route) {
@@ -106,6 +106,7 @@ Json route_summary_json(const PlanRoute& route) {
           {"first_solution_iteration", st.first_solution_iteration >= 0 ? Json(st.first_solution_iteration) : Json()},
           {"tree_vertices", st.tree_vertices},
           {"approximate", r.approximate},
+          {"termination", route_termination_name(r.termination)},
           {"goal_distance_m", number(r.goal_distance_m)},
           {"map",
            {{"bounds",

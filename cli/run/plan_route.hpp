@@ -2,14 +2,19 @@
 // `huygens plan` on a scenario with `goal` and `map`: the route search's part of the command (plan_route.cpp), its
 // block of summary.json and its layers of the path panel (plot_plan_map.cpp). docs/cli.md, "Route search".
 #include "huygens/scenario/scenario.hpp"
-#include "run/plan_run.hpp"
 #include "report/summary_json.hpp"
+#include "run/plan_run.hpp"
 
 namespace huygens {
 
-/// Searches the route of `scenario` under run->used (limits, transitions), and sets run->route and run->built (the
-/// route's path; requested end = the goal). kNoSolution: no exact route (run->route->result.approximate tells
-/// whether there is an approximate one); kNotConverged: the converted path failed its clearance re-check.
+/// What `scenario` asks to plan under `limits`: its route search (goal, map, planner, the robot's footprint) when it
+/// has `goal` and `map`, else its path.
+PlanRequest plan_request(const Scenario& scenario, const Limits& limits, const ProfileOptions& speeds = {});
+
+/// Searches the route of `scenario` under run->used (limits, transitions), and sets run->plan's route and built (the
+/// route's path; requested end = the goal): plan_path (plan_trajectory.hpp). kNoSolution: no exact route
+/// (run->plan.route->result.approximate tells whether there is an approximate one); kNotConverged: the converted
+/// path failed its clearance re-check. The message starts with the scenario file.
 Status plan_route_run(const Scenario& scenario, PlanRun* run);
 
 /// "approximate_trajectory.csv" when the run holds an approximate route (it does not reach the goal), else

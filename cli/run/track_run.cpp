@@ -100,7 +100,7 @@ Status prepare_tracking(const std::string& command, const std::string& scenario_
     route.used.limits = t.reference_limits;
     route.used.transitions = setup->scenario.path.transitions;
     if (Status s = plan_route_run(setup->scenario, &route); !s.ok()) return {s.code, command + ": " + s.message};
-    setup->built = std::move(route.built);
+    setup->built = std::move(route.plan.built);
   } else {
     setup->built = build_path(setup->scenario.path, t.reference_limits);
     if (!setup->built.status.ok())

@@ -34,6 +34,8 @@ constexpr double kTightBudgetShare = 0.5;
 constexpr double kTightBandIntervals = 2.0;
 /// Resolution of the certified clearance check, relative to the duration.
 constexpr double kClearanceResolutionRel = 1e-9;
+/// Smallest CPU-time backstop handed to Ipopt [s] (it needs a positive max_cpu_time; the deadline stops earlier).
+constexpr double kMinCpuBackstopS = 1e-3;
 
 std::string num(double x) {
   std::ostringstream os;
@@ -221,6 +223,24 @@ Status validate_inputs(const Trajectory& warm_start, const Limits& limits, const
 
 }  // namespace
 
+const char* refine_termination_name(RefineTermination termination) {
+  switch (termination) {
+    case RefineTermination::kImproved:
+      return "improved";
+    case RefineTermination::kNoGain:
+      return "no_gain";
+    case RefineTermination::kRejected:
+      return "rejected";
+    case RefineTermination::kFailed:
+      return "failed";
+    case RefineTermination::kDeadline:
+      return "deadline";
+    case RefineTermination::kBadInput:
+      return "bad_input";
+  }
+  return "bad_input";
+}
+
 bool RefineOptions::IsValid(std::string* error) const {
   std::ostringstream os;
   if (intervals < 2) {
@@ -310,25 +330,34 @@ RefineResult finish(RefineResult out, const MinTimeNlpData& data, const Trajecto
   out.end_position_error_m = std::hypot(m.x_m.back() - data.goal.x_m, m.y_m.back() - data.goal.y_m);
   out.end_heading_error_rad = std::abs(m.theta_rad.back() - data.goal.theta_rad);
   if (out.end_position_error_m > kGoalTolerance || out.end_heading_error_rad > kGoalTolerance) {
+    out.termination = RefineTermination::kRejected;
     out.status = Status::NotConverged("refine: the refined trajectory ends " + num(out.end_position_error_m) +
                                       " m and " + num(out.end_heading_error_rad) + " rad from the goal");
     return out;
   }
   if (out.duration_s > T_ws * (1.0 + kNoGainRel)) {
+    out.termination = RefineTermination::kRejected;
     out.status = Status::NotConverged("refine: the refined trajectory (" + num(out.duration_s) +
                                       " s) is slower than the warm start (" + num(T_ws) + " s)");
     return out;
   }
   out.status = Status::Ok();
+  out.termination = RefineTermination::kNoGain;
   if (out.duration_s >= T_ws * (1.0 - kNoGainRel)) return out;  // as fast as the warm start: nothing gained
-  out.gained = true;
+  out.termination = RefineTermination::kImproved;
   out.trajectory = m.sample(options.sample_dt_s);
   return out;
 }
 
-/// One refinement with options.clearance_subpoints sub-intervals (inputs already validated).
+/// The termination of a solve that did not converge.
+RefineTermination unconverged(const solvers::NlpResult& r) {
+  return r.termination == solvers::NlpTermination::kDeadline ? RefineTermination::kDeadline
+                                                             : RefineTermination::kFailed;
+}
+
+/// One refinement with options.clearance_subpoints sub-intervals (inputs already validated), within `deadline`.
 RefineResult refine_once(const Trajectory& warm_start, const Limits& limits, const RefineOptions& options,
-                         const std::optional<RefineClearance>& clearance) {
+                         const std::optional<RefineClearance>& clearance, const Deadline& deadline) {
   RefineResult out;
   out.clearance_subpoints = options.clearance_subpoints;
   const int N = options.intervals;
@@ -345,7 +374,7 @@ RefineResult refine_once(const Trajectory& warm_start, const Limits& limits, con
   nlp.hessian = options.exact_hessian ? solvers::HessianMode::kExact : solvers::HessianMode::kLimitedMemory;
   nlp.print_level = options.print_level;
   nlp.mu_init = options.mu_init;
-  double cpu_left = options.time_budget_s;
+  nlp.deadline = deadline;
 
   for (int round = 1; round <= options.max_rounds; ++round) {
     data.rows.clear();
@@ -354,14 +383,17 @@ RefineResult refine_once(const Trajectory& warm_start, const Limits& limits, con
     out.variables = problem.variable_count();
     out.constraints = problem.constraint_count();
     out.clearance_constraints = static_cast<int>(data.rows.size());
-    nlp.max_cpu_time_s = cpu_left;
+    // The CPU-time backstop of the wall-clock deadline (Ipopt needs a positive one; an expired deadline stops the
+    // solve before it starts).
+    nlp.max_cpu_time_s = std::max(deadline.remaining_s(), kMinCpuBackstopS);
     const solvers::NlpResult r = solvers::solve_nlp(problem, nlp);
     out.rounds = round;
     out.iterations += r.iterations;
     out.solve_seconds += r.seconds;
-    cpu_left -= r.seconds;
     out.solver_status = r.ipopt_status;
+    out.hit_deadline = out.hit_deadline || r.hit_deadline;
     if (!r.status.ok()) {
+      out.termination = unconverged(r);
       out.status = Status::NotConverged("refine: " + r.status.message + " after " + std::to_string(out.iterations) +
                                         " iterations");
       if (!r.x.empty()) out.motion = rebuild(r.x, limits, N, data.start, data.panels, &out.time_scale);
@@ -381,10 +413,14 @@ RefineResult refine_once(const Trajectory& warm_start, const Limits& limits, con
       if (!out.clearance->ok) {
         const std::size_t before = rows.size();
         add_rows(clearance->map, required, options.obstacle_reach_m, data, r.x, &rows);
-        if (rows.size() > before && round < options.max_rounds && cpu_left > 0.0) {
-          data.x0 = r.x;  // solve again from this solution with the obstacles it came near
-          continue;
+        if (rows.size() > before && round < options.max_rounds) {
+          if (!deadline.expired()) {
+            data.x0 = r.x;  // solve again from this solution with the obstacles it came near
+            continue;
+          }
+          out.hit_deadline = true;  // another round was due but the budget is spent
         }
+        out.termination = RefineTermination::kRejected;
         out.status = Status::NotConverged("refine: the refined trajectory comes within " +
                                           num(out.clearance->min_distance_m) + " m of an obstacle (needs " +
                                           num(required) + " m) at t = " + num(out.clearance->min_at) + " s");
@@ -399,28 +435,31 @@ RefineResult refine_once(const Trajectory& warm_start, const Limits& limits, con
 }  // namespace
 
 RefineResult refine_min_time(const Trajectory& warm_start, const Limits& limits, const RefineOptions& options,
-                             const std::optional<RefineClearance>& clearance) {
+                             const std::optional<RefineClearance>& clearance, const Deadline& deadline) {
   if (Status s = validate_inputs(warm_start, limits, options, clearance); !s.ok()) {
     RefineResult out;
-    out.status = s;
+    out.status = s;  // termination kBadInput
     return out;
   }
-  if (!clearance || options.clearance_subpoints == 1) return refine_once(warm_start, limits, options, clearance);
+  const Deadline budget = deadline.within(options.time_budget_s);
+  if (!clearance || options.clearance_subpoints == 1)
+    return refine_once(warm_start, limits, options, clearance, budget);
   // m sub-intervals (smaller margins) first, with half the budget; where it does not converge to something faster than
   // or as fast as the warm start (measured: the interval-to-obstacle assignment of the warm start goes stale as the
   // nodes move along the route, a later round then starts from a point inside an obstacle), the end-node scheme
   // (m = 1) from the warm start with the other half. Both are sound; the result says which one it is.
-  RefineOptions tight = options;
-  tight.time_budget_s = kTightBudgetShare * options.time_budget_s;
-  RefineResult first = refine_once(warm_start, limits, tight, clearance);
+  RefineResult first =
+      refine_once(warm_start, limits, options, clearance, budget.within(kTightBudgetShare * options.time_budget_s));
   if (first.status.ok()) return first;
   RefineOptions plain = options;
   plain.clearance_subpoints = 1;
-  plain.time_budget_s = (1.0 - kTightBudgetShare) * options.time_budget_s;  // a fixed share: CPU time, not wall
-  RefineResult second = refine_once(warm_start, limits, plain, clearance);
+  // At most the other share, and never past the budget's end.
+  RefineResult second = refine_once(warm_start, limits, plain, clearance,
+                                    budget.within((1.0 - kTightBudgetShare) * options.time_budget_s));
   second.iterations += first.iterations;
   second.rounds += first.rounds;
   second.solve_seconds += first.solve_seconds;
+  second.hit_deadline = second.hit_deadline || first.hit_deadline;
   second.fallback_reason = first.status.message;
   return second;
 }

@@ -4,7 +4,8 @@
 // own seed with RNG::setLocalSeed (OMPL's global seed, RNG::setSeed, is never touched, so any number of searches
 // with any seeds run in one process). RRT*'s own goal bias is set to 0 (its RNG is drawn but never decides
 // anything); the goal bias is applied by the sampler instead. The search stops on a count of iterations, so the
-// same seed and iteration count give the same route; the wall-clock cap only stops a search that runs too long.
+// same seed and iteration count give the same route; the wall-clock cap (a Deadline, polled by OMPL's
+// PlannerTerminationCondition) only stops a search that runs too long.
 #include "huygens/planner/route_planner.hpp"
 
 #include <ompl/base/MotionValidator.h>
@@ -142,7 +143,8 @@ struct Search {
   RouteStats stats;
 };
 
-Search search(const RouteRequest& request, const RoutePlannerOptions& options, double threshold) {
+Search search(const RouteRequest& request, const RoutePlannerOptions& options, double threshold,
+              const Deadline& deadline) {
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // OMPL prints nothing: the result says what happened
   const ObstacleMap& map = request.map;
   const Point2 goal{request.goal.x_m, request.goal.y_m};
@@ -176,8 +178,7 @@ Search search(const RouteRequest& request, const RoutePlannerOptions& options, d
   Search out;
   int iteration = 0;
   const Clock::time_point t0 = Clock::now();
-  const Clock::time_point deadline =
-      t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.time_budget_s));
+  const Deadline stop_at = deadline.within(options.time_budget_s);
   pdef->setIntermediateSolutionCallback([&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost) {
     if (out.stats.first_solution_iteration < 0) {
       out.stats.first_solution_iteration = iteration;
@@ -196,7 +197,7 @@ Search search(const RouteRequest& request, const RoutePlannerOptions& options, d
   planner->setup();
   const ob::PlannerTerminationCondition ptc([&] {
     if (iteration >= options.iterations) return true;
-    if (Clock::now() >= deadline) {
+    if (stop_at.expired()) {
       out.stats.time_budget_hit = true;
       return true;
     }
@@ -263,6 +264,26 @@ bool finite(const Pose2& p) { return std::isfinite(p.x_m) && std::isfinite(p.y_m
 
 }  // namespace
 
+const char* route_termination_name(RouteTermination termination) {
+  switch (termination) {
+    case RouteTermination::kExact:
+      return "exact";
+    case RouteTermination::kApproximate:
+      return "approximate";
+    case RouteTermination::kTimeout:
+      return "timeout";
+    case RouteTermination::kInvalidStart:
+      return "invalid_start";
+    case RouteTermination::kInvalidGoal:
+      return "invalid_goal";
+    case RouteTermination::kNotCertified:
+      return "not_certified";
+    case RouteTermination::kBadInput:
+      return "bad_input";
+  }
+  return "bad_input";
+}
+
 bool RoutePlannerOptions::IsValid(std::string* error) const {
   std::string why;
   if (std::find(std::begin(kRoutePlannerNames), std::end(kRoutePlannerNames), name) == std::end(kRoutePlannerNames)) {
@@ -280,8 +301,9 @@ bool RoutePlannerOptions::IsValid(std::string* error) const {
   return why.empty();
 }
 
-RouteResult plan_route(const RouteRequest& request, const Limits& limits, const RoutePlannerOptions& options) {
-  RouteResult result;
+RouteResult plan_route(const RouteRequest& request, const Limits& limits, const RoutePlannerOptions& options,
+                       const Deadline& deadline) {
+  RouteResult result;  // termination kBadInput until the inputs are checked
   const auto fail = [&result](Status s) {
     result.status = std::move(s);
     return result;
@@ -299,10 +321,12 @@ RouteResult plan_route(const RouteRequest& request, const Limits& limits, const 
   const double required = required_distance(map, request.footprint_radius_m);
   result.required_distance_m = required;
   if (Status s = check_endpoint(map, request.start, "start", required, request.footprint_radius_m); !s.ok()) {
+    result.termination = RouteTermination::kInvalidStart;
     result.status = s;
     return result;
   }
   if (Status s = check_endpoint(map, request.goal, "goal", required, request.footprint_radius_m); !s.ok()) {
+    result.termination = RouteTermination::kInvalidGoal;
     result.status = s;
     return result;
   }
@@ -317,14 +341,19 @@ RouteResult plan_route(const RouteRequest& request, const Limits& limits, const 
     found.route = {start};  // already there: only the heading to turn
     found.exact = true;
   } else {
-    found = search(request, options, threshold);
+    found = search(request, options, threshold, deadline);
   }
   result.stats = found.stats;
+  // The caller's deadline may have been the earlier one; without it the budget that stopped the search is ours.
+  const bool callers = deadline.has_budget() || deadline.cancelled();
   if (found.route.empty()) {
+    result.termination = RouteTermination::kTimeout;
     result.status = Status::NoSolution(
         "no route from " + point_text(start) + " to " + point_text(goal) + " within " +
         std::to_string(found.stats.iterations) + " iterations" +
-        (found.stats.time_budget_hit ? " (time budget " + fmt(options.time_budget_s) + " s hit)" : ""));
+        (found.stats.time_budget_hit
+             ? callers ? " (deadline hit)" : " (time budget " + fmt(options.time_budget_s) + " s hit)"
+             : ""));
     return result;
   }
   if (found.exact) {  // OMPL's ends are within kGoalToleranceM of the exact poses: use the exact ones
@@ -369,6 +398,7 @@ RouteResult plan_route(const RouteRequest& request, const Limits& limits, const 
   const Point2 end = result.route.back();
   result.goal_distance_m = std::hypot(goal.x_m - end.x_m, goal.y_m - end.y_m);
   if (!result.clearance.ok) {
+    result.termination = RouteTermination::kNotCertified;
     result.status =
         Status::NotConverged("route: the converted path comes within " + fmt(result.clearance.certified_lower_m) +
                              " m of " + obstacle_text(map, result.clearance.min_index) +
@@ -376,11 +406,14 @@ RouteResult plan_route(const RouteRequest& request, const Limits& limits, const 
     return result;
   }
   if (result.approximate) {
-    result.status = Status::NoSolution("no route to the goal " + point_text(goal) + " within " +
-                                       std::to_string(found.stats.iterations) + " iterations" +
-                                       (found.stats.time_budget_hit ? " (time budget hit)" : "") +
-                                       "; the closest route ends " + fmt(result.goal_distance_m) + " m from it");
+    result.termination = RouteTermination::kApproximate;
+    result.status = Status::NoSolution(
+        "no route to the goal " + point_text(goal) + " within " + std::to_string(found.stats.iterations) +
+        " iterations" + (found.stats.time_budget_hit ? callers ? " (deadline hit)" : " (time budget hit)" : "") +
+        "; the closest route ends " + fmt(result.goal_distance_m) + " m from it");
+    return result;
   }
+  result.termination = RouteTermination::kExact;
   return result;
 }
 

@@ -26,8 +26,8 @@ double to_ipopt_bound(double b) {
 
 class Adapter : public Ipopt::TNLP {
  public:
-  Adapter(const NlpProblem& problem, bool exact_hessian, NlpResult* result)
-      : problem_(problem), exact_hessian_(exact_hessian), result_(result) {
+  Adapter(const NlpProblem& problem, bool exact_hessian, const Deadline& deadline, NlpResult* result)
+      : problem_(problem), exact_hessian_(exact_hessian), deadline_(deadline), result_(result) {
     jac_ = problem.jacobian_structure();
     if (exact_hessian) {
       // Problems may list a Hessian entry many times (one per term: min_time_nlp has one 9 x 9 block per clearance
@@ -127,6 +127,16 @@ class Adapter : public Ipopt::TNLP {
     return true;
   }
 
+  /// Called by Ipopt once per iteration (restoration phase included): false stops the solve (User_Requested_Stop).
+  bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                             Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Index,
+                             const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    if (!deadline_.expired()) return true;
+    stopped_on_deadline_ = true;
+    return false;
+  }
+  bool stopped_on_deadline() const { return stopped_on_deadline_; }
+
   void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number*,
                          const Ipopt::Number*, Ipopt::Index m, const Ipopt::Number*, const Ipopt::Number* lambda,
                          Ipopt::Number obj_value, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
@@ -138,6 +148,8 @@ class Adapter : public Ipopt::TNLP {
  private:
   const NlpProblem& problem_;
   bool exact_hessian_;
+  const Deadline& deadline_;
+  bool stopped_on_deadline_ = false;
   NlpResult* result_;
   std::vector<SparseIndex> jac_;
   std::vector<SparseIndex> hess_terms_;  ///< the problem's Hessian structure, repeats included
@@ -146,8 +158,9 @@ class Adapter : public Ipopt::TNLP {
   std::vector<double> hess_values_;      ///< the problem's values, per term
 };
 
-/// Ipopt's ApplicationReturnStatus, in words, and as the toolkit's Status (model/status.hpp).
-void map_status(Ipopt::ApplicationReturnStatus s, NlpResult* r) {
+/// Ipopt's ApplicationReturnStatus, in words, as a termination and as the toolkit's Status (model/status.hpp).
+/// `on_deadline`: the adapter's callback asked for the stop (User_Requested_Stop) because the deadline expired.
+void map_status(Ipopt::ApplicationReturnStatus s, bool on_deadline, NlpResult* r) {
   using A = Ipopt::ApplicationReturnStatus;
   struct Entry {
     A code;
@@ -179,37 +192,67 @@ void map_status(Ipopt::ApplicationReturnStatus s, NlpResult* r) {
     if (e.code == s) r->ipopt_status = e.name;
   }
   const std::string what = "Ipopt: " + r->ipopt_status;
+  using T = NlpTermination;
   switch (s) {
     case A::Solve_Succeeded:
+      r->termination = T::kSolved;
       r->status = Status::Ok();
       break;
     case A::Solved_To_Acceptable_Level:
+      r->termination = T::kAcceptable;
       r->status = Status::Ok();
-      r->acceptable = true;
       break;
     case A::Infeasible_Problem_Detected:
+      r->termination = T::kInfeasible;
       r->status = Status::NoSolution(what + " (locally infeasible)");
       break;
     case A::Maximum_Iterations_Exceeded:
-      r->hit_iteration_limit = true;
+      r->termination = T::kIterationLimit;
       r->status = Status::NotConverged(what);
       break;
-    case A::Maximum_CpuTime_Exceeded:
-      r->hit_time_limit = true;
+    case A::Maximum_CpuTime_Exceeded:  // the CPU-time backstop of the deadline
+      r->termination = T::kDeadline;
       r->status = Status::NotConverged(what);
+      break;
+    case A::User_Requested_Stop:  // only the deadline's callback asks for a stop
+      r->termination = on_deadline ? T::kDeadline : T::kFailed;
+      r->status = Status::NotConverged(what + (on_deadline ? " (the deadline expired)" : ""));
       break;
     case A::Not_Enough_Degrees_Of_Freedom:
     case A::Invalid_Problem_Definition:
     case A::Invalid_Option:
+      r->termination = T::kInvalid;
       r->status = Status::BadInput(what);
       break;
     default:
+      r->termination = T::kFailed;
       r->status = Status::NotConverged(what);
       break;
   }
+  r->hit_deadline = r->termination == T::kDeadline;
 }
 
 }  // namespace
+
+const char* nlp_termination_name(NlpTermination termination) {
+  switch (termination) {
+    case NlpTermination::kSolved:
+      return "solved";
+    case NlpTermination::kAcceptable:
+      return "acceptable";
+    case NlpTermination::kDeadline:
+      return "deadline";
+    case NlpTermination::kIterationLimit:
+      return "iteration_limit";
+    case NlpTermination::kInfeasible:
+      return "infeasible";
+    case NlpTermination::kFailed:
+      return "failed";
+    case NlpTermination::kInvalid:
+      return "invalid";
+  }
+  return "invalid";
+}
 
 bool NlpOptions::IsValid(std::string* error) const {
   std::ostringstream os;
@@ -241,6 +284,13 @@ NlpResult solve_nlp(const NlpProblem& problem, const NlpOptions& options) {
     r.status = Status::BadInput("solve_nlp: hessian 'exact' asked for a problem without second derivatives");
     return r;
   }
+  if (options.deadline.expired()) {
+    r.termination = NlpTermination::kDeadline;
+    r.hit_deadline = true;
+    r.ipopt_status = "not run";
+    r.status = Status::NotConverged("Ipopt: not run: the deadline had expired");
+    return r;
+  }
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   Ipopt::OptionsList& o = *app->Options();
   o.SetIntegerValue("print_level", options.print_level);
@@ -255,18 +305,23 @@ NlpResult solve_nlp(const NlpProblem& problem, const NlpOptions& options) {
   o.SetNumericValue("mu_init", options.mu_init);
   // Initialize() would read an "ipopt.opt" file from the working directory: the options above are the only ones.
   if (app->Initialize("") != Ipopt::Solve_Succeeded) {
+    r.termination = NlpTermination::kFailed;
     r.status = Status::NotConverged("Ipopt: initialisation failed");
     return r;
   }
-  Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new Adapter(problem, options.hessian == HessianMode::kExact, &r);
+  auto* adapter = new Adapter(problem, options.hessian == HessianMode::kExact, options.deadline, &r);
+  Ipopt::SmartPtr<Ipopt::TNLP> tnlp = adapter;  // owns it
   const auto t0 = std::chrono::steady_clock::now();
   const Ipopt::ApplicationReturnStatus s = app->OptimizeTNLP(tnlp);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); Ipopt::IsValid(stats)) {
     r.iterations = stats->IterationCount();
   }
-  map_status(s, &r);
-  if (r.status.ok() && r.x.empty()) r.status = Status::NotConverged("Ipopt: reported success without a solution");
+  map_status(s, adapter->stopped_on_deadline(), &r);
+  if (r.status.ok() && r.x.empty()) {
+    r.termination = NlpTermination::kFailed;
+    r.status = Status::NotConverged("Ipopt: reported success without a solution");
+  }
   return r;
 }
 

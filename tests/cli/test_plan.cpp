@@ -10,9 +10,9 @@
 #include <memory>
 #include <string>
 
-#include "huygens/scenario/scenario.hpp"
 #include "huygens/model/csv.hpp"
 #include "huygens/model/trajectory_check.hpp"
+#include "huygens/scenario/scenario.hpp"
 #include "run_huygens.hpp"
 #include "support/temp_dir.hpp"
 
@@ -89,6 +89,7 @@ TEST_F(PlanTest, SummaryParsesAndMatchesTheRows) {
     const Trajectory trajectory = read_trajectory(name);
     ASSERT_FALSE(trajectory.empty());
     EXPECT_EQ(summary["status"], "ok");
+    EXPECT_EQ(summary["outcome"], "planned");
     EXPECT_EQ(summary["rows"].get<std::size_t>(), trajectory.samples.size());
     EXPECT_DOUBLE_EQ(trajectory.samples.back().t_s, summary["duration_s"].get<double>());
     for (const char* q : {"v", "a", "omega", "alpha"}) {

@@ -9,8 +9,8 @@
 #include <memory>
 #include <string>
 
-#include "huygens/scenario/scenario.hpp"
 #include "huygens/model/csv.hpp"
+#include "huygens/scenario/scenario.hpp"
 #include "run_huygens.hpp"
 #include "support/random_maps.hpp"
 #include "support/temp_dir.hpp"
@@ -45,8 +45,11 @@ TEST_F(PlanRefineTest, RefinedTrajectoryPassesTheCheckerAndIsFaster) {
   EXPECT_EQ(check_warm.exit_code, 0) << check_warm.out;
   const nlohmann::json s = summary("default");
   EXPECT_EQ(s["status"], "ok");
+  EXPECT_EQ(s["outcome"], "planned");
   const nlohmann::json& refine = s["refine"];
   EXPECT_EQ(refine["status"], "ok");
+  EXPECT_EQ(refine["termination"], "improved");
+  EXPECT_EQ(refine["hit_deadline"], false);
   EXPECT_EQ(refine["intervals"], 100);
   EXPECT_LT(refine["duration_s"].get<double>(), refine["warm_start_duration_s"].get<double>());
   EXPECT_GT(refine["time_gained_s"].get<double>(), 0.0);
@@ -95,16 +98,20 @@ TEST_F(PlanRefineTest, SameInputsGiveByteIdenticalFiles) {
 }
 
 TEST_F(PlanRefineTest, FailedRefinementWritesTheWarmStartAndExitsFour) {
-  // An iteration budget cannot be set from the command line; a CPU budget this small stops Ipopt at once.
+  // An iteration budget cannot be set from the command line; a wall-clock budget this small has expired before
+  // Ipopt starts (or stops it at its first iteration).
   const RunResult r =
       run("plan " + example("default.yaml") + " -o " + out("budget") + " --refine --no-plot --refine-time-budget 1e-9");
   EXPECT_EQ(r.exit_code, 4) << r.out << r.err;
   EXPECT_EQ(testing::line_count(r.err), 1) << r.err;
-  EXPECT_NE(r.err.find("Maximum_CpuTime_Exceeded"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("deadline"), std::string::npos) << r.err;
   EXPECT_EQ(dir_->read("budget/trajectory.csv"), dir_->read("budget/warm_start.csv"));
   const nlohmann::json s = summary("budget");
   EXPECT_EQ(s["status"], "not_converged");
+  EXPECT_EQ(s["outcome"], "planned_refine_fell_back");
   EXPECT_EQ(s["refine"]["status"], "not_converged");
+  EXPECT_EQ(s["refine"]["termination"], "deadline");
+  EXPECT_EQ(s["refine"]["hit_deadline"], true);
   EXPECT_FALSE(s["refine"]["reason"].get<std::string>().empty());
   EXPECT_EQ(s["refine"]["duration_s"].get<double>(), s["refine"]["warm_start_duration_s"].get<double>());
   const RunResult check = run("check " + out("budget") + "/trajectory.csv --scenario " + example("default.yaml"));
@@ -121,11 +128,15 @@ TEST_F(PlanRefineTest, TimeOptimalWarmStartIsKept) {
   const RunResult even = run("plan " + scenario + " -o " + out("line10") + " --refine --no-plot --refine-intervals 10");
   EXPECT_EQ(even.exit_code, 0) << even.out << even.err;
   EXPECT_EQ(summary("line10")["refine"]["status"], "no_gain");
+  EXPECT_EQ(summary("line10")["refine"]["termination"], "no_gain");
   EXPECT_EQ(summary("line10")["status"], "ok");
+  EXPECT_EQ(summary("line10")["outcome"], "planned");
   EXPECT_EQ(dir_->read("line10/trajectory.csv"), dir_->read("line10/warm_start.csv"));
   const RunResult odd = run("plan " + scenario + " -o " + out("line11") + " --refine --no-plot --refine-intervals 11");
   EXPECT_EQ(odd.exit_code, 4) << odd.out << odd.err;
   EXPECT_NE(odd.err.find("slower than the warm start"), std::string::npos) << odd.err;
+  EXPECT_EQ(summary("line11")["refine"]["termination"], "rejected");
+  EXPECT_EQ(summary("line11")["outcome"], "planned_refine_fell_back");
   EXPECT_GT(summary("line11")["refine"]["refined_duration_s"].get<double>(),
             summary("line11")["refine"]["warm_start_duration_s"].get<double>());
   EXPECT_EQ(dir_->read("line11/trajectory.csv"), dir_->read("line11/warm_start.csv"));

@@ -69,8 +69,10 @@ TEST_F(PlanRouteTest, ShippedMapsPassTheCheckerAndEndAtTheGoal) {
     EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
     const nlohmann::json s = summary(name);
     EXPECT_EQ(s["status"], "ok");
+    EXPECT_EQ(s["outcome"], "planned");
     const nlohmann::json& route = s["route"];
     EXPECT_EQ(route["approximate"], false);
+    EXPECT_EQ(route["termination"], "exact");
     EXPECT_EQ(route["time_budget_hit"], false);
     EXPECT_EQ(route["iterations_run"], route["planner"]["iterations"]);
     EXPECT_EQ(route["clearance_check"]["ok"], true);
@@ -127,7 +129,9 @@ TEST_F(PlanRouteTest, NoRouteExitsThreeAndWritesOnlyTheApproximateTrajectory) {
   ASSERT_TRUE(fs::exists(out("walled") + "/approximate_trajectory.csv"));
   const nlohmann::json s = summary("walled");
   EXPECT_EQ(s["status"], "approximate");
+  EXPECT_EQ(s["outcome"], "planned_approximate_route");
   EXPECT_EQ(s["route"]["approximate"], true);
+  EXPECT_EQ(s["route"]["termination"], "approximate");
   EXPECT_TRUE(s["route"]["first_solution_iteration"].is_null());
   EXPECT_NE(r.out.find("no exact solution"), std::string::npos) << r.out;
   const double gap = s["route"]["goal_distance_m"].get<double>();

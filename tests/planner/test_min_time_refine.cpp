@@ -3,15 +3,14 @@
 // clear of obstacles (certified), never slower than the warm start, deterministic.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <sstream>
 
 #include "huygens/planner/min_time_refine.hpp"
-#include "huygens/planner/path_builder.hpp"
-#include "huygens/planner/speed_profile.hpp"
-#include "huygens/planner/trajectory_sampler.hpp"
+#include "huygens/planner/plan_trajectory.hpp"
 #include "support/random_paths.hpp"
 #include "support/trajectory_properties.hpp"
 
@@ -24,11 +23,9 @@ const Limits kLimits{0.5, 0.5, 1.0, 1.0};
 Trajectory warm_start(const std::vector<SegmentSpec>& segments, const Limits& limits) {
   PathSpec spec;
   spec.segments = segments;
-  const BuildPathResult built = build_path(spec, limits);
-  EXPECT_TRUE(built.status.ok()) << built.status.message;
-  const ProfileResult profile = compute_speed_profile(built.path, limits);
-  EXPECT_TRUE(profile.status.ok()) << profile.status.message;
-  return sample_trajectory(built.path, profile, {0.01});
+  const PlanResult planned = plan_trajectory({spec, limits});
+  EXPECT_EQ(planned.outcome, PlanOutcome::kPlanned) << planned.status.message;
+  return planned.trajectory;
 }
 
 SegmentSpec line(double l) {
@@ -154,6 +151,7 @@ TEST(MinTimeNlp, DerivativesMatchFiniteDifferences) {
 
 void expect_valid_refinement(const RefineResult& r, const Limits& limits) {
   ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_EQ(r.termination, RefineTermination::kImproved);
   EXPECT_LT(r.duration_s, r.warm_start_duration_s);
   EXPECT_TRUE(testing::TrajectoryWithinLimits(r.trajectory, limits));
   EXPECT_TRUE(testing::KinematicallyConsistent(r.trajectory, limits));
@@ -265,7 +263,32 @@ TEST(RefineMinTime, IterationBudgetIsNotConverged) {
   const RefineResult r = refine_min_time(warm, kLimits, o, corridor_map());
   EXPECT_EQ(r.status.code, StatusCode::kNotConverged);
   EXPECT_NE(r.status.message.find("Maximum_Iterations_Exceeded"), std::string::npos) << r.status.message;
+  EXPECT_EQ(r.termination, RefineTermination::kFailed);
+  EXPECT_FALSE(r.hit_deadline);
   EXPECT_TRUE(r.trajectory.empty());
+}
+
+// The budget is the earlier of time_budget_s and the caller's deadline, in wall time: an expired or cancelled one
+// runs no Ipopt iteration, in the m = 4 solve and in its m = 1 fallback alike, and the result says so.
+TEST(RefineMinTime, AnExpiredOrCancelledDeadlineStopsEverySolve) {
+  const Trajectory warm = warm_start(corridor_path(), kLimits);
+  RefineOptions o;
+  o.intervals = 30;
+  std::atomic<bool> cancel{true};
+  for (const Deadline& deadline : {Deadline::after(0.0), Deadline::after(600.0, &cancel)}) {
+    const RefineResult r = refine_min_time(warm, kLimits, o, corridor_map(), deadline);
+    EXPECT_EQ(r.status.code, StatusCode::kNotConverged);
+    EXPECT_EQ(r.termination, RefineTermination::kDeadline);
+    EXPECT_TRUE(r.hit_deadline);
+    EXPECT_EQ(r.iterations, 0);
+    EXPECT_TRUE(r.fell_back());  // the m = 4 solve was cut, then the m = 1 one
+    EXPECT_EQ(r.clearance_subpoints, 1);
+    EXPECT_NE(r.status.message.find("the deadline had expired"), std::string::npos) << r.status.message;
+    EXPECT_TRUE(r.trajectory.empty());
+  }
+  const RefineResult ok = refine_min_time(warm, kLimits, o, corridor_map(), Deadline::after(600.0));
+  EXPECT_EQ(ok.termination, RefineTermination::kImproved) << ok.status.message;
+  EXPECT_FALSE(ok.hit_deadline);
 }
 
 TEST(RefineMinTime, BadInputsNameTheItem) {
@@ -283,6 +306,7 @@ TEST(RefineMinTime, BadInputsNameTheItem) {
   moving.samples.back().v_mps = 0.1;
   const RefineResult r = refine_min_time(moving, kLimits, o);
   EXPECT_EQ(r.status.code, StatusCode::kBadInput);
+  EXPECT_EQ(r.termination, RefineTermination::kBadInput);
   EXPECT_NE(r.status.message.find("at rest"), std::string::npos) << r.status.message;
   RefineClearance c = corridor_map();
   c.map.circles[0].radius_m = -1;

@@ -7,9 +7,7 @@
 #include <cmath>
 
 #include "huygens/planner/min_time_refine.hpp"
-#include "huygens/planner/route_planner.hpp"
-#include "huygens/planner/speed_profile.hpp"
-#include "huygens/planner/trajectory_sampler.hpp"
+#include "huygens/planner/plan_trajectory.hpp"
 #include "support/random_maps.hpp"
 #include "support/refine_checks.hpp"
 
@@ -25,11 +23,10 @@ Trajectory route_trajectory(const testing::RandomMapCase& c, std::uint32_t seed)
   o.iterations = 1500;
   o.time_budget_s = 60.0;  // a cap only: the runs stop on the iteration count
   o.seed = seed;
-  const RouteResult r = plan_route({c.map, c.start, c.goal, c.footprint_radius_m}, kLimits, o);
-  if (!r.status.ok()) return {};
-  const ProfileResult profile = compute_speed_profile(r.path, kLimits);
-  EXPECT_TRUE(profile.status.ok()) << profile.status.message;
-  return sample_trajectory(r.path, profile, {0.01});
+  const PlanResult r = plan_trajectory({RouteSearch{{c.map, c.start, c.goal, c.footprint_radius_m}, o}, kLimits});
+  if (!r.route->result.status.ok()) return {};
+  EXPECT_EQ(r.outcome, PlanOutcome::kPlanned) << r.status.message;
+  return r.trajectory;
 }
 
 TEST(RefineMinTimeMaps, RefinementsAreValidCollisionFreeAndNeverSlower) {

@@ -9,9 +9,7 @@
 #include <random>
 
 #include "huygens/planner/min_time_refine.hpp"
-#include "huygens/planner/path_builder.hpp"
-#include "huygens/planner/speed_profile.hpp"
-#include "huygens/planner/trajectory_sampler.hpp"
+#include "huygens/planner/plan_trajectory.hpp"
 #include "support/random_paths.hpp"
 #include "support/refine_checks.hpp"
 
@@ -45,12 +43,10 @@ TEST(RefineMinTimeRandom, RefinementsAreValidClearAndFaster) {
   int with_obstacles = 0, not_gained = 0;
   for (int i = 0; i < cases; ++i) {
     const Limits limits = testing::random_limits(rng);
-    PathSpec spec = testing::random_path_spec(rng, 4);
-    const BuildPathResult built = build_path(spec, limits);
-    ASSERT_TRUE(built.status.ok()) << built.status.message;
-    const ProfileResult profile = compute_speed_profile(built.path, limits);
-    ASSERT_TRUE(profile.status.ok()) << profile.status.message;
-    const Trajectory warm = sample_trajectory(built.path, profile, {0.01});
+    const PathSpec spec = testing::random_path_spec(rng, 4);
+    const PlanResult planned = plan_trajectory({spec, limits});
+    ASSERT_EQ(planned.outcome, PlanOutcome::kPlanned) << planned.status.message;
+    const Trajectory& warm = planned.trajectory;
     RefineClearance clearance;
     clearance.footprint_radius_m = 0.1;
     clearance.map = random_map_around(warm, clearance.footprint_radius_m, rng);

@@ -11,6 +11,7 @@
 
 #include "huygens/model/tolerances.hpp"
 #include "huygens/planner/path_builder.hpp"
+#include "huygens/planner/plan_trajectory.hpp"
 #include "huygens/planner/speed_profile.hpp"
 #include "huygens/planner/trajectory_sampler.hpp"
 #include "support/profile_grids.hpp"
@@ -105,15 +106,16 @@ TEST(SpeedProfileProperty, SampledTrajectoriesAreConsistentAndWithinLimits) {
   for (int c = 0; c < testing::random_case_count(200); ++c) {
     const PathSpec spec = testing::random_path_spec(rng, 6);
     const Limits lim = testing::random_limits(rng);
-    const BuildPathResult b = build_path(spec, lim);
-    const ProfileResult p = compute_speed_profile(b.path, lim);
-    const Trajectory t = sample_trajectory(b.path, p, {0.01});
+    const PlanResult planned = plan_trajectory({spec, lim});
+    ASSERT_EQ(planned.outcome, PlanOutcome::kPlanned) << "case " << c << ": " << planned.status.message;
+    const Trajectory& t = planned.trajectory;
+    const CompositePath& path = planned.built.path;
     ASSERT_TRUE(testing::TrajectoryWithinLimits(t, lim)) << "case " << c;
     const auto consistent = testing::KinematicallyConsistent(t, lim);
     ASSERT_TRUE(consistent) << "case " << c;
-    ASSERT_NEAR(t.samples.back().t_s, p.duration_s, 1e-12 * p.duration_s);
-    ASSERT_NEAR(t.samples.back().s_m, b.path.length(), 1e-9);
-    ASSERT_NEAR(t.samples.back().x_m, b.path.end_pose().x_m, 1e-9);
+    ASSERT_NEAR(t.samples.back().t_s, planned.profile.duration_s, 1e-12 * planned.profile.duration_s);
+    ASSERT_NEAR(t.samples.back().s_m, path.length(), 1e-9);
+    ASSERT_NEAR(t.samples.back().x_m, path.end_pose().x_m, 1e-9);
   }
 }
 

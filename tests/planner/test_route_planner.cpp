@@ -5,14 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
 #include "huygens/model/trajectory_check.hpp"
 #include "huygens/planner/path_length_bound.hpp"
+#include "huygens/planner/plan_trajectory.hpp"
 #include "huygens/planner/route_planner.hpp"
-#include "huygens/planner/speed_profile.hpp"
-#include "huygens/planner/trajectory_sampler.hpp"
 #include "support/random_maps.hpp"
 #include "support/trajectory_properties.hpp"
 
@@ -56,11 +56,19 @@ TEST(RoutePlanner, RandomMapsGiveCollisionFreeTrajectoriesWithinLimitsToTheGoal)
   for (int seed = 1; seed <= cases; ++seed) {
     SCOPED_TRACE("map seed " + std::to_string(seed));
     const testing::RandomMapCase c = testing::random_map(static_cast<std::uint64_t>(seed));
-    const RouteResult r = plan(c, fast_options(static_cast<std::uint32_t>(seed)));
+    // The whole pipeline, as `huygens plan` runs it: the route, its exact profile, the rows.
+    const PlanResult planned = plan_trajectory(
+        {RouteSearch{{c.map, c.start, c.goal, c.footprint_radius_m}, fast_options(static_cast<std::uint32_t>(seed))},
+         kLimits});
+    ASSERT_TRUE(planned.route);
+    const RouteResult& r = planned.route->result;
     if (!r.status.ok()) {  // a random map may enclose its start or goal: then it must say so, not fail otherwise
       EXPECT_EQ(r.status.code, StatusCode::kNoSolution) << r.status.message;
+      EXPECT_EQ(planned.outcome, r.approximate ? PlanOutcome::kPlannedApproximateRoute : PlanOutcome::kNoSolution);
       continue;
     }
+    ASSERT_EQ(planned.outcome, PlanOutcome::kPlanned) << planned.status.message;
+    EXPECT_EQ(r.termination, RouteTermination::kExact);
     ++found;
     const double required = c.footprint_radius_m + c.map.clearance_m;
     EXPECT_EQ(r.required_distance_m, required);
@@ -78,9 +86,7 @@ TEST(RoutePlanner, RandomMapsGiveCollisionFreeTrajectoriesWithinLimitsToTheGoal)
     EXPECT_GE(dense_min_clearance(c.map, r.path), required - kDistanceTolM);
     EXPECT_TRUE(r.clearance.ok);
     // The exact profile, sampled as `huygens plan` writes it, passes the checker.
-    const ProfileResult profile = compute_speed_profile(r.path, kLimits);
-    ASSERT_TRUE(profile.status.ok()) << profile.status.message;
-    const Trajectory t = sample_trajectory(r.path, profile, {0.01});
+    const Trajectory& t = planned.trajectory;
     EXPECT_TRUE(testing::TrajectoryWithinLimits(t, kLimits));
     EXPECT_TRUE(testing::KinematicallyConsistent(t, kLimits));
     for (const TrajectorySample& row : t.samples) {
@@ -110,6 +116,7 @@ TEST(RoutePlanner, BlockedMapsHaveNoRoute) {
     ASSERT_EQ(r.status.code, StatusCode::kNoSolution) << r.status.message;
     EXPECT_NE(r.status.message.find("no route"), std::string::npos) << r.status.message;
     EXPECT_EQ(r.stats.iterations, 300);
+    EXPECT_EQ(r.termination, r.approximate ? RouteTermination::kApproximate : RouteTermination::kTimeout);
     if (r.approximate) {  // the approximate route ends short of the wall, and says how far from the goal
       EXPECT_GT(r.goal_distance_m, 0.2);
       EXPECT_NE(r.status.message.find("m from it"), std::string::npos);
@@ -130,9 +137,11 @@ TEST(RoutePlanner, EndpointsOutsideOrInCollisionSayWhy) {
   RouteResult r = plan(c, fast_options(1));
   EXPECT_EQ(r.status.code, StatusCode::kNoSolution);
   EXPECT_NE(r.status.message.find("goal (6, 1) is outside map.bounds"), std::string::npos) << r.status.message;
+  EXPECT_EQ(r.termination, RouteTermination::kInvalidGoal);
   c.goal = {2.5, 3.1, 0};  // 0.1 m from the circle, 0.2 needed
   r = plan(c, fast_options(1));
   EXPECT_EQ(r.status.code, StatusCode::kNoSolution);
+  EXPECT_EQ(r.termination, RouteTermination::kInvalidGoal);
   EXPECT_NE(r.status.message.find("goal (2.5, 3.1) is in collision: 0.1 m from map.obstacles[0] (circle)"),
             std::string::npos)
       << r.status.message;
@@ -141,6 +150,7 @@ TEST(RoutePlanner, EndpointsOutsideOrInCollisionSayWhy) {
   r = plan(c, fast_options(1));
   EXPECT_NE(r.status.message.find("start (0.1, 1) is in collision: 0.1 m from the walls"), std::string::npos)
       << r.status.message;
+  EXPECT_EQ(r.termination, RouteTermination::kInvalidStart);
 }
 
 TEST(RoutePlanner, SameSeedSameRouteManySeedsInOneProcess) {
@@ -321,6 +331,23 @@ TEST(RoutePlanner, TheTimeBudgetStopsTheSearchAndSaysSo) {
   EXPECT_FALSE(plan(c, o).stats.time_budget_hit);
 }
 
+TEST(RoutePlanner, TheCallersDeadlineStopsTheSearchAndSaysSo) {
+  const testing::RandomMapCase c = testing::random_map(4);
+  const RoutePlannerOptions o = fast_options(1);  // 1500 iterations, a 60 s budget: the deadline is the earlier
+  const RouteRequest request{c.map, c.start, c.goal, c.footprint_radius_m};
+  ASSERT_EQ(plan_route(request, kLimits, o).termination, RouteTermination::kExact);  // the map has a route
+  std::atomic<bool> cancel{true};
+  for (const Deadline& deadline : {Deadline::after(0.0), Deadline::after(60.0, &cancel)}) {
+    SCOPED_TRACE(deadline.has_budget() ? "expired" : "cancelled");
+    const RouteResult r = plan_route(request, kLimits, o, deadline);
+    EXPECT_TRUE(r.stats.time_budget_hit);
+    EXPECT_EQ(r.stats.iterations, 0);
+    EXPECT_EQ(r.termination, RouteTermination::kTimeout);
+    EXPECT_EQ(r.status.code, StatusCode::kNoSolution);
+    EXPECT_NE(r.status.message.find("within 0 iterations (deadline hit)"), std::string::npos) << r.status.message;
+  }
+}
+
 TEST(RoutePlanner, StopModeTurnsInPlaceAtEveryCorner) {
   const testing::RandomMapCase c = testing::random_map(2);
   RoutePlannerOptions o = fast_options(3);
@@ -351,6 +378,7 @@ TEST(RoutePlanner, RejectsBadOptions) {
   bad.map.circles.push_back({1, 1, -1});
   const RouteResult r = plan(bad, {});
   EXPECT_EQ(r.status.code, StatusCode::kBadInput);
+  EXPECT_EQ(r.termination, RouteTermination::kBadInput);
   EXPECT_NE(r.status.message.find("radius -1 m must be positive"), std::string::npos) << r.status.message;
 }
 

@@ -2,6 +2,7 @@
 // derivative check.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -115,7 +116,8 @@ TEST(Ipopt, IterationBudgetMapsToNotConverged) {
   o.max_iterations = 2;
   const NlpResult r = solve_nlp(Hs071{}, o);
   EXPECT_EQ(r.status.code, StatusCode::kNotConverged);
-  EXPECT_TRUE(r.hit_iteration_limit);
+  EXPECT_EQ(r.termination, NlpTermination::kIterationLimit);
+  EXPECT_FALSE(r.hit_deadline);
   EXPECT_EQ(r.ipopt_status, "Maximum_Iterations_Exceeded");
   EXPECT_EQ(r.x.size(), 4u);  // the last iterate is returned
 }
@@ -153,6 +155,48 @@ TEST(Ipopt, InfeasibleProblemIsNotOk) {
   EXPECT_FALSE(r.status.ok());
   EXPECT_NE(r.status.code, StatusCode::kOk);
   EXPECT_FALSE(r.status.message.empty());
+  EXPECT_NE(r.termination, NlpTermination::kSolved);
+  EXPECT_NE(r.termination, NlpTermination::kAcceptable);
+}
+
+/// Hs071 that sets a cancellation flag at its `stop_at`-th objective evaluation (a user pressing Ctrl-C mid-solve).
+class Hs071CancelledMidSolve : public Hs071 {
+ public:
+  Hs071CancelledMidSolve(std::atomic<bool>* flag, int stop_at) : flag_(flag), stop_at_(stop_at) {}
+  double objective(const double* x) const override {
+    if (++evaluations_ == stop_at_) flag_->store(true);
+    return Hs071::objective(x);
+  }
+
+ private:
+  std::atomic<bool>* flag_;
+  int stop_at_;
+  mutable int evaluations_ = 0;
+};
+
+// The deadline is honoured inside a solve (the intermediate callback, every iteration), and an expired one runs no
+// solve at all; both say so.
+TEST(Ipopt, TheDeadlineStopsTheSolveAndSaysSo) {
+  const NlpResult full = solve_nlp(Hs071{});
+  ASSERT_EQ(full.termination, NlpTermination::kSolved);
+  EXPECT_FALSE(full.hit_deadline);
+  ASSERT_GT(full.iterations, 3);
+  std::atomic<bool> cancel{false};
+  NlpOptions o;
+  o.deadline = Deadline::after(600.0, &cancel);
+  const NlpResult cut = solve_nlp(Hs071CancelledMidSolve(&cancel, 3), o);
+  EXPECT_EQ(cut.termination, NlpTermination::kDeadline);
+  EXPECT_TRUE(cut.hit_deadline);
+  EXPECT_EQ(cut.status.code, StatusCode::kNotConverged);
+  EXPECT_EQ(cut.ipopt_status, "User_Requested_Stop");
+  EXPECT_LT(cut.iterations, full.iterations);
+  EXPECT_EQ(cut.x.size(), 4u);  // the last iterate is returned
+  o.deadline = Deadline::after(0.0);
+  const NlpResult none = solve_nlp(Hs071{}, o);
+  EXPECT_EQ(none.termination, NlpTermination::kDeadline);
+  EXPECT_TRUE(none.hit_deadline);
+  EXPECT_EQ(none.iterations, 0);
+  EXPECT_TRUE(none.x.empty());
 }
 
 /// Hs071 with every Hessian entry listed twice, its value split 1/4 + 3/4 between the two: solve_nlp sums repeats.
@@ -185,6 +229,7 @@ TEST(Ipopt, BadOptionsAndMissingHessianAreBadInput) {
   NlpOptions o;
   o.tolerance = -1;
   EXPECT_EQ(solve_nlp(Hs071{}, o).status.code, StatusCode::kBadInput);
+  EXPECT_EQ(solve_nlp(Hs071{}, o).termination, NlpTermination::kInvalid);
   o = NlpOptions{};
   o.mu_init = 0.0;
   EXPECT_EQ(solve_nlp(Hs071{}, o).status.code, StatusCode::kBadInput);

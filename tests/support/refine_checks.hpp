@@ -29,7 +29,7 @@ inline RefineOutcome check_refinement(const RefineResult& r, const Limits& limit
     return RefineOutcome::kKept;
   }
   EXPECT_TRUE(r.status.ok()) << label << ": " << r.status.message;
-  if (!r.status.ok() || !r.gained) {
+  if (!r.status.ok() || !r.gained()) {
     EXPECT_TRUE(r.trajectory.empty()) << label;
     return RefineOutcome::kKept;
   }

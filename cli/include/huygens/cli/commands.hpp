@@ -53,7 +53,7 @@ struct RefineFlags {
   bool enabled = false;           ///< --refine
   int intervals = 100;            ///< transcription intervals N, >= 2
   std::string hessian = "exact";  ///< exact or lbfgs
-  double time_budget_s = 10.0;    ///< Ipopt's CPU time budget [s], > 0
+  double time_budget_s = 10.0;    ///< the refinement's wall-clock budget [s], > 0
 };
 
 /// `huygens plan SCENARIO.yaml -o OUTDIR [--dt S] [--transitions clothoid|stop] [limit flags]

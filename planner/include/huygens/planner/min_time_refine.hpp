@@ -36,12 +36,16 @@
 // the pose is re-integrated from the start, the end-pose error reported and bounded, and the clearance of the whole
 // curve certified by check_curve_clearance (Lipschitz constant v_max). The refinement is accepted only when Ipopt
 // converged, the rebuilt motion is clear, reaches the goal and is not slower than the warm start
-// (RefineResult::gained says whether it is faster).
+// (RefineResult::termination says whether it is faster, and if not accepted, why).
+//
+// Budget: RefineOptions::time_budget_s and the caller's Deadline, the earlier of the two, in wall time: each Ipopt
+// solve gets the deadline (solvers/nlp.hpp: an intermediate callback stops it, max_cpu_time is a backstop).
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "huygens/model/deadline.hpp"
 #include "huygens/model/limits.hpp"
 #include "huygens/model/status.hpp"
 #include "huygens/model/trajectory.hpp"
@@ -68,7 +72,7 @@ struct RefineOptions {
   int intervals = 100;                  ///< N, >= 2
   bool exact_hessian = true;            ///< exact Hessian of the Lagrangian; false: Ipopt's limited-memory BFGS
   int max_iterations = 1000;            ///< per Ipopt solve, >= 1
-  double time_budget_s = 10.0;          ///< Ipopt's CPU time budget over all solves [s], > 0
+  double time_budget_s = 10.0;          ///< wall-clock budget over all solves [s], > 0
   double tolerance = 1e-8;              ///< Ipopt tol, > 0
   double constraint_tolerance = 1e-10;  ///< Ipopt constr_viol_tol [m, rad, m/s], > 0
   /// An obstacle is constrained on an interval when it is nearer than required + this to the reference trajectory
@@ -114,12 +118,31 @@ struct RefinedMotion {
   Trajectory sample(double dt_s) const;
 };
 
+/// How a refinement ended. Only kImproved replaces the warm start; every other one keeps it.
+enum class RefineTermination {
+  kImproved,  ///< accepted and faster than the warm start by more than kNoGainRel: `trajectory` replaces it
+  kNoGain,    ///< accepted, as fast as the warm start: its optimum (e.g. a straight line, already time-optimal)
+  kRejected,  ///< Ipopt converged, but the rebuilt motion misses the goal, is slower than the warm start or comes too
+              ///< near an obstacle (plan_trajectory: or fails the trajectory checker)
+  kFailed,    ///< Ipopt stopped without converging: iteration limit, local infeasibility, numerical failure
+  kDeadline,  ///< the budget (time_budget_s or the caller's deadline) expired during the solve that gave the result
+  kBadInput,  ///< bad options, limits, map or warm start
+};
+/// "improved", "no_gain", "rejected", "failed", "deadline", "bad_input".
+const char* refine_termination_name(RefineTermination termination);
+
 struct RefineResult {
   Status status;  ///< ok: refined and accepted; otherwise why not (kNotConverged for solver failure,
                   ///< budget, a slower or an infeasible result; kBadInput for bad options or inputs)
-  /// ok and faster than the warm start by more than kNoGainRel: `trajectory` replaces it. ok and not gained: the
-  /// optimum is the warm start's duration (e.g. a straight line, already time-optimal); keep the warm start.
-  bool gained = false;
+  RefineTermination termination = RefineTermination::kBadInput;
+  /// A solve stopped on the budget (its share of it, or the caller's deadline), or a further round was not started
+  /// for want of time; the result may still be accepted (the m = 1 fallback after a cut m > 1 solve).
+  bool hit_deadline = false;
+  /// kImproved: ok and faster than the warm start by more than kNoGainRel, `trajectory` replaces it. kNoGain: ok and
+  /// not faster: the optimum is the warm start's duration; keep the warm start.
+  bool gained() const { return termination == RefineTermination::kImproved; }
+  /// The m > 1 solve was not kept and the m = 1 solve gave this result (fallback_reason says why).
+  bool fell_back() const { return !fallback_reason.empty(); }
   RefinedMotion motion;   ///< the rebuilt solution (when Ipopt returned one, accepted or not)
   Trajectory trajectory;  ///< motion.sample(sample_dt); empty unless gained
   double warm_start_duration_s = 0.0;
@@ -137,10 +160,11 @@ struct RefineResult {
 };
 
 /// Refines `warm_start` (a trajectory from rest to rest within `limits`, e.g. the composite-path trajectory) into
-/// a minimum-time one between the same end poses. Deterministic: same inputs, same result, bit for bit (unless the
-/// time budget cuts a solve).
+/// a minimum-time one between the same end poses, within the earlier of `deadline` and options.time_budget_s from
+/// now. Deterministic: same inputs, same result, bit for bit (unless the budget cuts a solve).
 RefineResult refine_min_time(const Trajectory& warm_start, const Limits& limits, const RefineOptions& options,
-                             const std::optional<RefineClearance>& clearance = std::nullopt);
+                             const std::optional<RefineClearance>& clearance = std::nullopt,
+                             const Deadline& deadline = {});
 
 /// The NLP of refine_min_time's first round (its start() is the warm start), for derivative checks and benchmarks;
 /// null with *status set on bad input.

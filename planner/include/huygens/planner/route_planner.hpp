@@ -16,13 +16,15 @@
 //     met by turns in place (the robot is at rest there).
 //  4. The whole composite path is re-checked with check_curve_clearance (footprint included, continuous in s).
 // Reproducible: the OMPL sampler is the toolkit's own, seeded with `seed` (OMPL's global RNG is never seeded, so many
-// seeds work in one process); the planner stops after `iterations`; `time_budget_s` is a safety cap only, and the
-// result says whether it was hit (then the output may depend on the machine's speed).
+// seeds work in one process); the planner stops after `iterations`; `time_budget_s` (and the caller's Deadline, the
+// earlier of the two) is a safety cap in wall time only, and the result says whether it was hit (then the output may
+// depend on the machine's speed). How the search ended is RouteResult::termination, after OMPL's PlannerStatus.
 #include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "huygens/model/deadline.hpp"
 #include "huygens/model/limits.hpp"
 #include "huygens/model/pose.hpp"
 #include "huygens/model/status.hpp"
@@ -75,7 +77,8 @@ struct RouteCorner {
 
 struct RouteStats {
   int iterations = 0;                 ///< planner iterations run
-  bool time_budget_hit = false;       ///< the search stopped on time_budget_s, not on iterations
+  bool time_budget_hit = false;       ///< the search stopped on its deadline (time_budget_s or the caller's), not on
+                                      ///< iterations
   int first_solution_iteration = -1;  ///< iteration at which a first exact solution was known (-1: none)
   double first_solution_s = -1.0;     ///< wall time to it [s] (not written to output files: not reproducible)
   double search_s = 0.0;              ///< wall time of the whole search [s] (idem)
@@ -86,10 +89,25 @@ struct RouteStats {
   double route_length_m = 0.0;        ///< length of the route
 };
 
+/// How a route search ended (after OMPL's PlannerStatus). Whether it stopped on its deadline is
+/// RouteStats::time_budget_hit, whatever the termination.
+enum class RouteTermination {
+  kExact,         ///< a route to the goal (status ok)
+  kApproximate,   ///< no route to the goal: `path` ends goal_distance_m short of it (kNoSolution; APPROXIMATE_SOLUTION)
+  kTimeout,       ///< no route at all when the search stopped, on its iterations or its deadline (kNoSolution; TIMEOUT)
+  kInvalidStart,  ///< the start is outside map.bounds or too near an obstacle (kNoSolution; INVALID_START)
+  kInvalidGoal,   ///< the goal likewise (kNoSolution; INVALID_GOAL)
+  kNotCertified,  ///< the converted path failed its clearance re-check (kNotConverged)
+  kBadInput,      ///< invalid map, limits, options or poses (kBadInput)
+};
+/// "exact", "approximate", "timeout", "invalid_start", "invalid_goal", "not_certified", "bad_input".
+const char* route_termination_name(RouteTermination termination);
+
 struct RouteResult {
   /// kOk: exact route; kNoSolution: start or goal invalid, or no exact route within the budget (then `approximate`
   /// may hold a route towards the goal); kBadInput: invalid map, limits, options or poses (non-finite).
   Status status;
+  RouteTermination termination = RouteTermination::kBadInput;
   bool approximate = false;       ///< `path` is a route that ends `goal_distance_m` short of the goal
   double goal_distance_m = 0.0;   ///< distance from the route's end to the goal position [m]
   std::vector<Point2> raw_route;  ///< OMPL's solution path (before simplification)
@@ -105,7 +123,9 @@ struct RouteResult {
   RouteStats stats;
 };
 
-/// Plans the route and converts it; `limits` size the fillets (path_builder's rule).
-RouteResult plan_route(const RouteRequest& request, const Limits& limits, const RoutePlannerOptions& options);
+/// Plans the route and converts it; `limits` size the fillets (path_builder's rule). The search stops at the earlier
+/// of `deadline` and options.time_budget_s from its start.
+RouteResult plan_route(const RouteRequest& request, const Limits& limits, const RoutePlannerOptions& options,
+                       const Deadline& deadline = {});
 
 }  // namespace huygens

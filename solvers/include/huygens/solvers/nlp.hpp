@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "huygens/model/deadline.hpp"
 #include "huygens/model/status.hpp"
 
 namespace huygens::solvers {
@@ -55,8 +56,11 @@ enum class HessianMode {
 };
 
 struct NlpOptions {
-  int max_iterations = 3000;           ///< Ipopt max_iter, >= 0
-  double max_cpu_time_s = 1e6;         ///< Ipopt max_cpu_time [s], > 0: the budget of one solve
+  int max_iterations = 3000;  ///< Ipopt max_iter, >= 0
+  /// The wall-clock budget: Ipopt stops at the first iteration that finds it expired (an intermediate callback;
+  /// termination kDeadline). Already expired: no solve at all. Default: never expires.
+  Deadline deadline;
+  double max_cpu_time_s = 1e6;         ///< Ipopt max_cpu_time [s], > 0: a backstop in CPU time (also kDeadline)
   double tolerance = 1e-8;             ///< Ipopt tol (scaled KKT error), > 0
   double constraint_tolerance = 1e-9;  ///< Ipopt constr_viol_tol (absolute), > 0
   HessianMode hessian = HessianMode::kExact;
@@ -70,12 +74,24 @@ struct NlpOptions {
   bool IsValid(std::string* error) const;
 };
 
+/// How a solve ended: Ipopt's ApplicationReturnStatus, grouped (solve_nlp maps every one of them).
+enum class NlpTermination {
+  kSolved,          ///< Solve_Succeeded: converged to the tolerances
+  kAcceptable,      ///< Solved_To_Acceptable_Level: converged to Ipopt's looser "acceptable" level (status ok)
+  kDeadline,        ///< the deadline expired (User_Requested_Stop from the callback, Maximum_CpuTime_Exceeded)
+  kIterationLimit,  ///< Maximum_Iterations_Exceeded
+  kInfeasible,      ///< Infeasible_Problem_Detected: locally infeasible
+  kFailed,          ///< any other stop: restoration failed, diverging iterates, step too small, errors, ...
+  kInvalid,         ///< the options or the problem were refused (before or by Ipopt)
+};
+/// "solved", "acceptable", "deadline", "iteration_limit", "infeasible", "failed", "invalid".
+const char* nlp_termination_name(NlpTermination termination);
+
 struct NlpResult {
-  Status status;            ///< ok on convergence; kNotConverged on a budget or failure; kNoSolution when
-                            ///< Ipopt detected local infeasibility; kBadInput for bad options or problem data
-  bool acceptable = false;  ///< converged only to Ipopt's "acceptable" level (status still ok)
-  bool hit_iteration_limit = false;
-  bool hit_time_limit = false;
+  Status status;  ///< ok for kSolved and kAcceptable; kNoSolution for kInfeasible; kBadInput for kInvalid;
+                  ///< kNotConverged otherwise
+  NlpTermination termination = NlpTermination::kInvalid;
+  bool hit_deadline = false;        ///< the solve stopped on its deadline (termination kDeadline)
   std::vector<double> x;            ///< the last iterate (the solution when ok)
   std::vector<double> multipliers;  ///< lambda, one per constraint
   double objective = 0.0;
