@@ -293,7 +293,9 @@ TEST(RoutePlanner, TheTangentRouteSurvivesAGrazingCircleAndAStartNearACircle) {
     const RouteResult r = plan_route({m, start, goal, 0.25}, kLimits, o);
     ASSERT_TRUE(r.status.ok()) << r.status.message;
     const double threshold = search_threshold(m, start, goal, 0.25, o);
-    if (near_start) EXPECT_NEAR(threshold, 0.302, 1e-9);
+    if (near_start) {
+      EXPECT_NEAR(threshold, 0.302, 1e-9);
+    }
     expect_tangent_route(r, m, start, goal, threshold);
   }
 }
