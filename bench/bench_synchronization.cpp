@@ -2,6 +2,7 @@
 // target under 1 us. Second case: the step plus the evaluation of the paper's time-law reference and the wheel mapping.
 #include <benchmark/benchmark.h>
 
+#include "huygens/planner/planned_motion.hpp"
 #include "huygens/tracking/synchronization.hpp"
 
 namespace huygens {
@@ -10,7 +11,7 @@ namespace {
 void BM_SynchronizationStep(benchmark::State& state) {
   SynchronizationController ctl{SynchronizationOptions{}};
   ctl.reset(0.2, 0.1);
-  BodyMotion m;
+  MotionState m;
   m.kappa_per_m = -0.5;
   m.v_mps = 0.02;
   m.omega_radps = -0.01;

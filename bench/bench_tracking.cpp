@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "huygens/planner/path_builder.hpp"
+#include "huygens/planner/planned_motion.hpp"
 #include "huygens/tracking/bang_bang.hpp"
 #include "huygens/tracking/linear_tracker.hpp"
 #include "huygens/tracking/pure_pursuit.hpp"
@@ -18,13 +19,13 @@ const Limits kLimits{0.2, 0.2, M_PI / 4, M_PI / 4};
 const DiffDriveGeometry kRobot{0.05, 0.4};
 
 // 2.5 m line, quarter arc r = 0.5 m, 2.5 m line under half the paper's limits (v <= 0.1 m/s): a 60 s run.
-const PlannedReference& reference() {
-  static const PlannedReference ref = [] {
+const PlannedMotion& reference() {
+  static const PlannedMotion ref = [] {
     PathSpec spec;
     spec.segments = {{SegmentType::kLine, 2.5}, {SegmentType::kArc, 0.0, 0.5, M_PI / 2}, {SegmentType::kLine, 2.5}};
     BuildPathResult b = build_path(spec, kLimits.scaled(0.5));
     ProfileResult p = compute_speed_profile(b.path, kLimits.scaled(0.5));
-    return PlannedReference(std::move(b.path), std::move(p));
+    return PlannedMotion(std::move(b.path), std::move(p));
   }();
   return ref;
 }
@@ -37,14 +38,14 @@ std::unique_ptr<KinematicController> make(int which) {
 
 // One controller step (the law, its reference evaluation and the command shaping), along the run.
 void BM_ControllerStep(benchmark::State& state) {
-  const PlannedReference& ref = reference();
+  const PlannedMotion& ref = reference();
   auto ctl = make(static_cast<int>(state.range(0)));
   state.SetLabel(ctl->name());
   TrackingContext ctx{0.0, 0.02, ref.path().start_pose(), {}, &ref, kLimits};
   double t = 0.0;
   for (auto _ : state) {
     ctx.t_s = t;
-    const ReferenceState target = ref.at(t);
+    const MotionState target = ref.at(t);
     ctx.estimate = {target.pose.x_m + 0.01, target.pose.y_m - 0.01, target.pose.theta_rad};
     ctx.previous_command = ctl->step(ctx);
     benchmark::DoNotOptimize(ctx.previous_command);
@@ -59,7 +60,7 @@ BENCHMARK(BM_ControllerStep)->Arg(0)->Arg(1)->Arg(2);
 
 // The reference state alone (exact profile + path evaluation), which every step needs.
 void BM_ReferenceAt(benchmark::State& state) {
-  const PlannedReference& ref = reference();
+  const PlannedMotion& ref = reference();
   double t = 0.0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(ref.at(t));
@@ -70,7 +71,7 @@ BENCHMARK(BM_ReferenceAt);
 
 // A whole closed-loop run of 60 s at 50 Hz (3,000 steps), encoders and odometry included.
 void BM_WholeRun(benchmark::State& state) {
-  const PlannedReference& ref = reference();
+  const PlannedMotion& ref = reference();
   auto ctl = make(static_cast<int>(state.range(0)));
   state.SetLabel(ctl->name());
   SimulationOptions opt;

@@ -4,8 +4,9 @@
 
 #include <cstdlib>
 
-#include "huygens/scenario/scenario.hpp"
 #include "huygens/planner/path_builder.hpp"
+#include "huygens/planner/planned_motion.hpp"
+#include "huygens/scenario/scenario.hpp"
 #include "huygens/tracking/tuning.hpp"
 
 namespace {
@@ -21,7 +22,7 @@ void BM_TunePaperExample(benchmark::State& state) {
   const Scenario& sc = sr.scenario;
   BuildPathResult b = build_path(sc.path, sc.tracking.reference_limits);
   ProfileResult p = compute_speed_profile(b.path, sc.tracking.reference_limits);
-  const PlannedReference ref(std::move(b.path), std::move(p));
+  const PlannedMotion ref(std::move(b.path), std::move(p));
   TrackingProblem problem{&ref, sc.robot, sc.limits, sc.tracking.simulation};
   const char* controller = kControllerNames[state.range(0)];
   state.SetLabel(controller);

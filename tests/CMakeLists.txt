@@ -37,10 +37,15 @@ huygens_test_folder(test_model model huygens::model)
 huygens_test_folder(test_planner planner huygens::planner)
 huygens_test_folder(test_solvers solvers huygens::solvers)
 huygens_test_folder(test_estimation estimation huygens::estimation)
-huygens_test_folder(test_tracking tracking huygens::tracking)
+huygens_test_folder(test_tracking tracking huygens::tracking huygens::planner)
 huygens_test_folder(test_cli cli huygens::cli)
 if(TARGET test_cli)
   target_compile_definitions(test_cli PRIVATE HUYGENS_EXE="$<TARGET_FILE:huygens>")
   target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)  # test_plan reads summary.json
   add_dependencies(test_cli huygens)
 endif()
+
+# The layering rules (tracking/ includes no planner header, model/ nothing above it, no public header a heavy
+# third-party one): a CMake script over the source tree.
+add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DHUYGENS_SOURCE_DIR=${PROJECT_SOURCE_DIR} -P
+                               ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.cmake)

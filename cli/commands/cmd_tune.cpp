@@ -12,9 +12,9 @@
 #include <sstream>
 #include <string>
 
+#include "figures/plot_blocks.hpp"
 #include "huygens/scenario/gains_file.hpp"
 #include "huygens/tracking/tuning.hpp"
-#include "figures/plot_blocks.hpp"
 #include "report/summary_json.hpp"
 #include "run/track_run.hpp"
 
@@ -118,7 +118,7 @@ int run_tune(const TuneCommandOptions& o, std::ostream& out, std::ostream& err) 
     return report_failure(err, s);
   }
   const TrackingSettings& t = setup.scenario.tracking;
-  const TrackingProblem problem{&*setup.reference, setup.scenario.robot, setup.scenario.limits, t.simulation};
+  const TrackingProblem problem{setup.reference.get(), setup.scenario.robot, setup.scenario.limits, t.simulation};
   TuneOptions options;
   options.controller = o.controller;
   options.offsets = seeded_offsets(o.offsets, o.seed);

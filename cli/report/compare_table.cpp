@@ -42,7 +42,7 @@ std::string comparison_markdown(const TrackSetup& setup, const std::vector<Contr
   const Limits& r = t.reference_limits;
   const auto g = [](double x) { return plot::number_text("%.4g", x); };
   md << "# huygens compare: " << std::filesystem::path(setup.scenario_file).filename().string() << "\n\n"
-     << "Reference: " << g(setup.reference->path().length()) << " m in " << g(setup.reference->duration())
+     << "Reference: " << g(setup.reference->path().length_m()) << " m in " << g(setup.reference->duration())
      << " s under v " << g(r.v_max_mps) << " m/s, a " << g(r.a_max_mps2) << " m/s², ω " << g(r.omega_max_radps)
      << " rad/s, α " << g(r.alpha_max_radps2) << " rad/s²; sample time " << g(t.simulation.sample_time_s)
      << " s, encoders " << t.simulation.encoder.counts_per_rev << " counts/rev, start offset (" << g(kMm * offset.x_m)

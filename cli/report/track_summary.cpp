@@ -35,7 +35,8 @@ Json synchronization_json(const TrackSetup& setup, const WheelSimResult& wheels)
   const TrackingSettings& t = setup.scenario.tracking;
   Json law = nullptr;
   if (setup.scenario.time_law) {
-    law = {{"coefficients", setup.scenario.time_law->coefficients}, {"duration_s", number(setup.motion->duration())}};
+    law = {{"coefficients", setup.scenario.time_law->coefficients},
+           {"duration_s", number(setup.reference->duration())}};
   }
   return {
       {"epsilon0_rad", number(m.eps0_rad)},

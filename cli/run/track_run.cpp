@@ -8,9 +8,9 @@
 #include <ostream>
 #include <utility>
 
+#include "huygens/planner/speed_profile.hpp"
 #include "huygens/scenario/controller_names.hpp"
 #include "huygens/scenario/gains_file.hpp"
-#include "huygens/planner/speed_profile.hpp"
 #include "run/plan_route.hpp"
 
 namespace huygens {
@@ -87,10 +87,6 @@ Status prepare_tracking(const std::string& command, const std::string& scenario_
   }
   const bool synchronization = command == "track" && t.controller == kSynchronizationController;
   if (!synchronization) {
-    if (setup->scenario.time_law) {
-      return Status::BadInput(scenario_file + ": reference.time_law needs tracking.controller synchronization (" +
-                              "huygens track only)");
-    }
     if (std::string why; !t.simulation.IsValid(&why)) return Status::BadInput(command + ": tracking: " + why);
   }
 
@@ -105,26 +101,26 @@ Status prepare_tracking(const std::string& command, const std::string& scenario_
     if (!setup->built.status.ok())
       return {setup->built.status.code, scenario_file + ": " + setup->built.status.message};
   }
-  if (synchronization) return prepare_synchronization(command, setup);
-  ProfileResult profile = compute_speed_profile(setup->built.path, t.reference_limits);
-  if (!profile.status.ok()) return {profile.status.code, command + ": reference: " + profile.status.message};
-  if (Status s =
-          check_sample_count(command, profile.duration_s + t.simulation.settle_time_s, t.simulation.sample_time_s);
-      !s.ok()) {
-    return s;
+  if (synchronization) {
+    if (Status s = prepare_synchronization(command, setup); !s.ok()) return s;
   }
-  setup->reference.emplace(setup->built.path, std::move(profile));
-  return Status::Ok();
+  if (const auto& law = setup->scenario.time_law) {
+    TimeLawResult made = make_time_law(setup->built.path, law->coefficients, law->duration_s);
+    if (!made.status.ok()) return Status::BadInput(scenario_file + ": reference.time_law: " + made.status.message);
+    setup->reference = std::move(made.motion);
+  } else {
+    ProfileResult profile = compute_speed_profile(setup->built.path, t.reference_limits);
+    if (!profile.status.ok()) return {profile.status.code, command + ": reference: " + profile.status.message};
+    setup->reference = std::make_shared<PlannedMotion>(setup->built.path, std::move(profile));
+  }
+  return check_sample_count(command, setup->reference->duration() + t.simulation.settle_time_s,
+                            t.simulation.sample_time_s);
 }
 
 Status check_sample_count(const std::string& command, double simulated_s, double sample_time_s) {
   if (simulated_s / sample_time_s <= kMaxSamples) return Status::Ok();
   return Status::BadInput(command + ": sample time " + str(sample_time_s) + " s gives more than " + str(kMaxSamples) +
                           " samples over " + str(simulated_s) + " s");
-}
-
-Pose2 TrackSetup::reference_end_pose() const {
-  return motion ? motion->at(motion->duration()).pose : reference->path().end_pose();
 }
 
 const char* ControllerRun::status_name() const {

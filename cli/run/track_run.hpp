@@ -10,14 +10,15 @@
 
 #include "huygens/cli/commands.hpp"
 #include "huygens/cli/output.hpp"
-#include "huygens/scenario/scenario.hpp"
 #include "huygens/model/csv.hpp"
 #include "huygens/model/trajectory_check.hpp"
 #include "huygens/planner/path_builder.hpp"
+#include "huygens/planner/planned_motion.hpp"
+#include "huygens/plot/plot.hpp"
+#include "huygens/scenario/scenario.hpp"
 #include "huygens/tracking/simulator.hpp"
 #include "huygens/tracking/wheel_reference.hpp"
 #include "huygens/tracking/wheel_simulator.hpp"
-#include "huygens/plot/plot.hpp"
 
 namespace CLI {
 class App;
@@ -39,16 +40,16 @@ int report_failure(std::ostream& err, const Status& status);
 /// The values used and the reference every controller follows.
 struct TrackSetup {
   std::string scenario_file;
-  Scenario scenario;                          ///< tracking.* overridden by the flags
-  BuildPathResult built;                      ///< the path, planned under scenario.tracking.reference_limits
-  std::optional<PlannedReference> reference;  ///< that path with its time-optimal profile (absent with a time law)
-  /// The synchronization controller's reference: reference.time_law on the path, or the planned profile.
-  std::shared_ptr<const MotionReference> motion;
+  Scenario scenario;      ///< tracking.* overridden by the flags
+  BuildPathResult built;  ///< the path, planned under scenario.tracking.reference_limits
+  /// The reference every controller follows: reference.time_law on the path, or its time-optimal profile under the
+  /// reference limits (planner/planned_motion.hpp).
+  std::shared_ptr<const MotionReference> reference;
 
   /// The duration of the reference the run follows [s].
-  double reference_duration() const { return motion ? motion->duration() : reference->duration(); }
+  double reference_duration() const { return reference->duration(); }
   /// Where that reference ends.
-  Pose2 reference_end_pose() const;
+  Pose2 reference_end_pose() const { return reference->end_pose(); }
 };
 
 /// Validates the flags (no file needed), loads the scenario, applies the flags (the gains file over
@@ -80,10 +81,9 @@ ControllerRun run_controller(const TrackSetup& setup, const std::string& control
 
 // track_sync.cpp: the synchronization controller (docs/synchronization.md).
 /// After the path is built: checks robot.dynamics, the gains and the options the torque-level loop does not
-/// have (start_offset, encoder noise), fills the controller's model from robot.dynamics, and builds
-/// setup->motion (and setup->reference when there is no time law). kBadInput with one line.
+/// have (start_offset, encoder noise) and fills the controller's model from robot.dynamics. kBadInput with one line.
 Status prepare_synchronization(const std::string& command, TrackSetup* setup);
-/// simulate_synchronization on setup.motion; the body motion also in run.result, checked against the limits.
+/// simulate_synchronization on setup.reference; the body motion also in run.result, checked against the limits.
 ControllerRun run_synchronization(const TrackSetup& setup);
 /// Appends phi_left_ref, phi_right_ref, e_left, e_right, epsilon, tau_left, tau_right, omega_err_left,
 /// omega_err_right to a synchronization run's tracking table.

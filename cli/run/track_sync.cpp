@@ -5,7 +5,6 @@
 #include <utility>
 
 #include "huygens/estimation/odometry.hpp"
-#include "huygens/planner/speed_profile.hpp"
 #include "run/track_run.hpp"
 
 namespace huygens {
@@ -45,8 +44,8 @@ std::vector<TrackingSample> body_samples(const WheelSimResult& wheels, const Mot
       out.back().alpha_radps2 = (s.omega_radps - out.back().omega_radps) / dt;
     }
     s.command = body_twist(w.omega_hat_radps, g);
-    const BodyMotion m = reference.at(w.t_s);
-    s.target = {w.t_s, m.s_m, w.ref_pose, m.v_mps, m.a_mps2, m.omega_radps, m.alpha_radps2, m.kappa_per_m};
+    s.target = reference.at(w.t_s);
+    s.target.pose = w.ref_pose;
     s.errors = w.errors;
     out.push_back(s);
   }
@@ -82,17 +81,7 @@ Status prepare_synchronization(const std::string& command, TrackSetup* setup) {
   o.sample_time_s = t.simulation.sample_time_s;
   if (std::string why; !o.IsValid(&why)) return Status::BadInput(what + why);
 
-  if (sc.time_law) {
-    TimeLawResult law = make_time_law(setup->built.path, sc.time_law->coefficients, sc.time_law->duration_s);
-    if (!law.status.ok()) return Status::BadInput(setup->scenario_file + ": reference.time_law: " + law.status.message);
-    setup->motion = std::move(law.motion);
-  } else {
-    ProfileResult profile = compute_speed_profile(setup->built.path, t.reference_limits);
-    if (!profile.status.ok()) return {profile.status.code, command + ": reference: " + profile.status.message};
-    setup->reference.emplace(setup->built.path, std::move(profile));
-    setup->motion = std::make_shared<PlannedMotion>(*setup->reference);
-  }
-  return check_sample_count(command, setup->motion->duration() + t.simulation.settle_time_s, o.sample_time_s);
+  return Status::Ok();
 }
 
 ControllerRun run_synchronization(const TrackSetup& setup) {
@@ -110,11 +99,11 @@ ControllerRun run_synchronization(const TrackSetup& setup) {
     run.result.status = Status::BadInput("synchronization: " + why);
     return run;
   }
-  run.wheels = simulate_synchronization(*setup.motion, sc.robot, t.synchronization, options);
+  run.wheels = simulate_synchronization(*setup.reference, sc.robot, t.synchronization, options);
   run.result.status = run.wheels->status;
-  run.result.samples = body_samples(*run.wheels, *setup.motion, sc.robot);
+  run.result.samples = body_samples(*run.wheels, *setup.reference, sc.robot);
   run.result.metrics =
-      tracking_metrics(run.result.samples, setup.reference_end_pose(), setup.motion->duration(), t.simulation);
+      tracking_metrics(run.result.samples, setup.reference_end_pose(), setup.reference->duration(), t.simulation);
   run.result.metrics.clipped_commands = run.wheels->metrics.clamped_torques;
   CheckOptions check;  // the limits only: the torque-level motion is not piecewise-constant in a and alpha
   check.check_consistency = false;

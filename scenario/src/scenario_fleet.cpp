@@ -8,6 +8,7 @@
 #include <string>
 
 #include "huygens/planner/path_builder.hpp"
+#include "huygens/planner/planned_motion.hpp"
 #include "huygens/tracking/fleet_graph.hpp"
 #include "yaml_schema.hpp"
 
@@ -102,7 +103,7 @@ FleetPath read_fleet_path(const YAML::Node& robot, const std::string& ctx, const
     const BuildPathResult built = build_path(spec, scenario.limits);
     if (!built.status.ok()) fail(type_node, c + ": " + built.status.message);
     p.type = FleetPathType::kComposite;
-    p.composite = built.path;
+    p.composite = std::make_shared<CompositeReferencePath>(built.path);
   } else {
     fail(type_node, pctx + ": unknown path type '" + type + "'" +
                         schema::suggestion(type, {"line", "sinusoid", "tanh", "circle", "segments"}, "path types"));

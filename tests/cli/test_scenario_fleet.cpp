@@ -95,7 +95,7 @@ TEST(ScenarioFleet, ParsesEveryKey) {
   EXPECT_EQ(o.robots[3].path.type, FleetPathType::kLine);
   EXPECT_NEAR(o.robots[3].path.theta0_rad, M_PI / 4, 1e-12);
   EXPECT_EQ(o.robots[4].path.type, FleetPathType::kComposite);
-  EXPECT_EQ(o.robots[4].path.composite.start_pose().y_m, 3.0);
+  EXPECT_EQ(o.robots[4].path.composite->start_pose().y_m, 3.0);
   EXPECT_EQ(o.edges.size(), 4u);
   EXPECT_EQ(o.path_following.k1_per_s, 1.5);
   EXPECT_EQ(o.path_following.k2_per_m2, 0.7);

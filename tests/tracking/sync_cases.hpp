@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "huygens/planner/path_builder.hpp"
+#include "huygens/planner/planned_motion.hpp"
 #include "huygens/planner/speed_profile.hpp"
 #include "huygens/tracking/wheel_simulator.hpp"
 
@@ -63,7 +64,7 @@ inline std::shared_ptr<PlannedMotion> planned_motion(const std::vector<SegmentSp
   EXPECT_TRUE(b.status.ok()) << b.status.message;
   ProfileResult p = compute_speed_profile(b.path, limits);
   EXPECT_TRUE(p.status.ok()) << p.status.message;
-  return std::make_shared<PlannedMotion>(PlannedReference(std::move(b.path), std::move(p)));
+  return std::make_shared<PlannedMotion>(std::move(b.path), std::move(p));
 }
 
 /// Line 1 m, CCW arc r = 1 m by 90 deg, lane change 0.4 m over 2 m, CW arc r = 1.5 m by 90 deg, line 1 m.

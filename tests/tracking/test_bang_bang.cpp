@@ -8,6 +8,7 @@
 
 #include "chatter.hpp"
 #include "huygens/planner/path_builder.hpp"
+#include "huygens/planner/planned_motion.hpp"
 #include "huygens/tracking/bang_bang.hpp"
 #include "huygens/tracking/simulator.hpp"
 #include "support/random_paths.hpp"
@@ -18,10 +19,10 @@ namespace {
 const DiffDriveGeometry kRobot{0.05, 0.4};
 const Limits kPaper{0.2, 0.2, M_PI / 4, M_PI / 4};
 
-PlannedReference plan(const PathSpec& spec, const Limits& reference_limits) {
+PlannedMotion plan(const PathSpec& spec, const Limits& reference_limits) {
   BuildPathResult b = build_path(spec, reference_limits);
   ProfileResult p = compute_speed_profile(b.path, reference_limits);
-  return PlannedReference(std::move(b.path), std::move(p));
+  return PlannedMotion(std::move(b.path), std::move(p));
 }
 
 // The 1-D double integrator the law is designed for: de/dt = -r, r ramps linearly to the command.
@@ -101,7 +102,7 @@ double land(const SimulationResult& r) {
 SimulationResult straight_line_run(int counts_per_rev) {
   PathSpec spec;
   spec.segments = {{SegmentType::kLine, 4.0}};
-  const PlannedReference ref = plan(spec, kPaper.scaled(0.5));
+  const PlannedMotion ref = plan(spec, kPaper.scaled(0.5));
   BangBangTracker ctl;
   SimulationOptions opt;
   opt.start_offset = {0.0, -0.05, 0.0};
@@ -155,7 +156,7 @@ TEST(BangBangTracker, ParksSidewaysWithAShallowApproachWhenTurningIsSlow) {
   spec.segments = {{SegmentType::kTurn, 0.0, 0.0, -0.1807}};
   spec.transitions = TransitionMode::kStop;
   const Limits limits{1.358, 1.689, 0.3076, 0.3317};
-  const PlannedReference ref = plan(spec, limits.scaled(0.5));
+  const PlannedMotion ref = plan(spec, limits.scaled(0.5));
   for (double settle_s : {5.0, 15.0}) {
     BangBangTracker ctl;
     SimulationOptions opt;
@@ -241,7 +242,7 @@ ChatterCampaign chatter_campaign(int counts_per_rev) {
   for (int c = 0; c < out.runs; ++c) {
     const PathSpec spec = testing::random_path_spec(rng, 4);
     const Limits limits = testing::random_limits(rng);
-    const PlannedReference ref = plan(spec, limits.scaled(0.5));
+    const PlannedMotion ref = plan(spec, limits.scaled(0.5));
     SimulationOptions opt;
     opt.start_offset = {0.05 * u(rng), 0.05 * u(rng), 0.15 * u(rng)};
     opt.encoder.seed = c;

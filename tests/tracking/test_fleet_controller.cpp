@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "huygens/planner/path_builder.hpp"
+#include "huygens/planner/planned_motion.hpp"
 #include "huygens/tracking/fleet.hpp"
 
 namespace huygens {
@@ -29,7 +30,7 @@ FleetPath composite_path() {
   EXPECT_TRUE(built.status.ok()) << built.status.message;
   FleetPath p;
   p.type = FleetPathType::kComposite;
-  p.composite = built.path;
+  p.composite = std::make_shared<CompositeReferencePath>(built.path);
   return p;
 }
 

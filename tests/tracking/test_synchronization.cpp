@@ -15,7 +15,7 @@ namespace {
 constexpr double kSettled = 0.01;  // |e_i| bound after 2 s [rad] (the issue's)
 
 TEST(Synchronization, EpsilonAtStartMatchesThePaper) {
-  BodyMotion m;
+  MotionState m;
   m.kappa_per_m = -0.5;  // R_c = 2 m clockwise
   const WheelReference r = wheel_reference(m, testing::paper_robot());
   EXPECT_NEAR(r.c[0], 2.0 / 2.145, 1e-15);
@@ -30,7 +30,7 @@ TEST(Synchronization, EpsilonAtStartMatchesThePaper) {
 TEST(Synchronization, PaperTimeLaw) {
   const auto law = testing::paper_circle();
   EXPECT_NEAR(law->duration(), 2.0 * 0.3571 / (3.0 * 0.0119), 1e-9);  // 20.006 s
-  const BodyMotion end = law->at(law->duration());
+  const MotionState end = law->at(law->duration());
   EXPECT_NEAR(end.heading_change_rad, -0.953, 1e-3);
   EXPECT_EQ(end.v_mps, 0.0);
   // The wheel references equal the paper's phi_d1 = p(t)(R_c + R)/R_c, phi_d2 = p(t)(R_c - R)/R_c.
@@ -38,8 +38,8 @@ TEST(Synchronization, PaperTimeLaw) {
   const WheelReference w = wheel_reference(law->at(t), testing::paper_robot());
   EXPECT_NEAR(w.phi[0], p * 2.145 / 2.0, 1e-12);
   EXPECT_NEAR(w.phi[1], p * 1.855 / 2.0, 1e-12);
-  EXPECT_FALSE(make_time_law(law->path(), {0.0, 0.0, 1.0}, 10.0).status.ok());  // s(10) = 100 m > 2 m
-  EXPECT_FALSE(make_time_law(law->path(), {0.0, 0.1, -0.1}, 5.0).status.ok());  // s decreases
+  EXPECT_FALSE(make_time_law(law->composite(), {0.0, 0.0, 1.0}, 10.0).status.ok());  // s(10) = 100 m > 2 m
+  EXPECT_FALSE(make_time_law(law->composite(), {0.0, 0.1, -0.1}, 5.0).status.ok());  // s decreases
 }
 
 // Every derivative of the wheel reference against central differences on the clothoids and lane change.
@@ -66,7 +66,7 @@ TEST(Synchronization, AngleCouplingScalesEquation11AndIsDefinedEverywhere) {
   const DiffDriveGeometry g = testing::paper_robot();
   const double R = 0.5 * g.track_width_m;
   for (double kR : {-0.95, -0.5, -0.0725, 0.0, 0.3, 0.9}) {
-    BodyMotion m;
+    MotionState m;
     m.kappa_per_m = kR / R;
     const WheelReference a = wheel_reference(m, g, CouplingForm::kAngle), c = wheel_reference(m, g);
     const double scale = (1.0 - kR * kR) / std::sqrt(1.0 + kR * kR);
@@ -80,7 +80,7 @@ TEST(Synchronization, AngleCouplingScalesEquation11AndIsDefinedEverywhere) {
   const double h = 1e-5;
   int compared = 0, turning = 0;
   for (double t = 0.05; t < motion->duration(); t += 0.011) {
-    const BodyMotion mb = motion->at(t);
+    const MotionState mb = motion->at(t);
     const WheelReference b = wheel_reference(mb, g, CouplingForm::kAngle);
     EXPECT_NEAR(b.c[0] * b.c[0] + b.c[1] * b.c[1], 2.0, 1e-12) << t;
     if (mb.turning_in_place) {
@@ -88,7 +88,7 @@ TEST(Synchronization, AngleCouplingScalesEquation11AndIsDefinedEverywhere) {
       EXPECT_NEAR(b.c[0], mb.turn_sign, 1e-15) << t;  // (1, 1) counter-clockwise, (-1, -1) clockwise
       EXPECT_NEAR(b.c[1], mb.turn_sign, 1e-15) << t;
     }
-    const BodyMotion ma = motion->at(t - h), mc = motion->at(t + h);
+    const MotionState ma = motion->at(t - h), mc = motion->at(t + h);
     if (ma.turning_in_place != mc.turning_in_place || ma.dkappa_ds_per_m2 != mc.dkappa_ds_per_m2) continue;
     const WheelReference a = wheel_reference(ma, g, CouplingForm::kAngle),
                          c = wheel_reference(mc, g, CouplingForm::kAngle);

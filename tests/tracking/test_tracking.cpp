@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "huygens/planner/path_builder.hpp"
+#include "huygens/planner/planned_motion.hpp"
 #include "huygens/tracking/controllers.hpp"
 #include "huygens/tracking/simulator.hpp"
 #include "support/random_paths.hpp"
@@ -20,12 +21,12 @@ namespace {
 const DiffDriveGeometry kRobot{0.05, 0.4};
 
 // The reference is planned under half the actuator limits (the tracking.reference_limits default).
-PlannedReference plan(const PathSpec& spec, const Limits& reference_limits) {
+PlannedMotion plan(const PathSpec& spec, const Limits& reference_limits) {
   BuildPathResult b = build_path(spec, reference_limits);
   EXPECT_TRUE(b.status.ok()) << b.status.message;
   ProfileResult p = compute_speed_profile(b.path, reference_limits);
   EXPECT_TRUE(p.status.ok()) << p.status.message;
-  return PlannedReference(std::move(b.path), std::move(p));
+  return PlannedMotion(std::move(b.path), std::move(p));
 }
 
 struct Stats {
@@ -69,7 +70,7 @@ void run_random_campaign(const std::string& controller, double final_lateral_bou
   for (int c = 0; c < cases; ++c) {
     const PathSpec spec = testing::random_path_spec(rng, 4);
     const Limits limits = testing::random_limits(rng);
-    const PlannedReference ref = plan(spec, limits.scaled(0.5));
+    const PlannedMotion ref = plan(spec, limits.scaled(0.5));
     SimulationOptions opt;
     opt.start_offset = {0.05 * u(rng), 0.05 * u(rng), 0.15 * u(rng)};
     opt.encoder.seed = c;
@@ -99,7 +100,7 @@ TEST(Tracking, ExactReferenceFromTheStartIsTrackedWithoutError) {
   PathSpec spec;
   spec.segments = {{SegmentType::kLine, 1.0}, {SegmentType::kArc, 0.0, 0.5, 1.0}};
   const Limits limits{0.2, 0.2, M_PI / 4, M_PI / 4};
-  const PlannedReference ref = plan(spec, limits.scaled(0.5));
+  const PlannedMotion ref = plan(spec, limits.scaled(0.5));
   LinearTracker ctl;
   SimulationOptions opt;
   opt.encoder.counts_per_rev = 1 << 24;
@@ -115,7 +116,7 @@ TEST(Tracking, ADivergingControllerIsReportedAsSuch) {
   PathSpec spec;
   spec.segments = {{SegmentType::kLine, 3.0}};
   const Limits limits{0.2, 0.2, M_PI / 4, M_PI / 4};
-  const PlannedReference ref = plan(spec, limits.scaled(0.5));
+  const PlannedMotion ref = plan(spec, limits.scaled(0.5));
   struct Unstable final : KinematicController {
     std::string name() const override { return "unstable"; }
     Twist step(const TrackingContext& c) override {
@@ -131,7 +132,7 @@ TEST(Tracking, ClippedCommandsAreCounted) {
   PathSpec spec;
   spec.segments = {{SegmentType::kLine, 1.0}};
   const Limits limits{0.2, 0.2, M_PI / 4, M_PI / 4};
-  const PlannedReference ref = plan(spec, limits.scaled(0.5));
+  const PlannedMotion ref = plan(spec, limits.scaled(0.5));
   struct Greedy final : KinematicController {
     std::string name() const override { return "greedy"; }
     Twist step(const TrackingContext&) override { return {1.0, 0.0}; }  // ignores every limit

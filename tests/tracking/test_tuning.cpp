@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "huygens/planner/path_builder.hpp"
+#include "huygens/planner/planned_motion.hpp"
 #include "huygens/tracking/tuning.hpp"
 
 namespace huygens {
@@ -12,7 +13,7 @@ namespace {
 
 const Limits kPaper{0.2, 0.2, M_PI / 4, M_PI / 4};
 
-PlannedReference paper_like_reference() {
+PlannedMotion paper_like_reference() {
   PathSpec spec;
   spec.segments = {{SegmentType::kLine, 1.0},
                    {SegmentType::kArc, 0.0, 0.6, M_PI / 2},
@@ -21,11 +22,11 @@ PlannedReference paper_like_reference() {
                    {SegmentType::kLine, 0.8}};
   BuildPathResult b = build_path(spec, kPaper.scaled(0.5));
   ProfileResult p = compute_speed_profile(b.path, kPaper.scaled(0.5));
-  return PlannedReference(std::move(b.path), std::move(p));
+  return PlannedMotion(std::move(b.path), std::move(p));
 }
 
 TEST(Tuning, ImprovesTheCostOnHeldOutOffsets) {
-  const PlannedReference ref = paper_like_reference();
+  const PlannedMotion ref = paper_like_reference();
   TrackingProblem problem{&ref, {0.05, 0.4}, kPaper, {}};
   problem.simulation.settle_time_s = 3.0;
   const std::vector<Pose2> tuning = seeded_offsets(3, 1), held_out = seeded_offsets(5, 2);
@@ -47,7 +48,7 @@ TEST(Tuning, ImprovesTheCostOnHeldOutOffsets) {
 }
 
 TEST(Tuning, RejectsGainsWhoseRunDiverges) {
-  const PlannedReference ref = paper_like_reference();
+  const PlannedMotion ref = paper_like_reference();
   TrackingProblem problem{&ref, {0.05, 0.4}, kPaper, {}};
   ControllerGains g;
   g.linear = {0.0, 0.0, 0.0};  // no feedback at all: a 0.9 m offset is never corrected

@@ -167,7 +167,7 @@ const Pose2& BandedPose::update(const Pose2& measured, const Twist& now, double 
 }
 
 Twist BangBangTracker::step(const TrackingContext& ctx) {
-  const ReferenceState target = ctx.reference->at(ctx.t_s);
+  const MotionState target = ctx.reference->at(ctx.t_s);
   const Limits& l = ctx.limits;
   const double T = ctx.dt_s;
   const Twist& prev = ctx.previous_command;
@@ -180,7 +180,7 @@ Twist BangBangTracker::step(const TrackingContext& ctx) {
   double v_ref = target.v_mps * std::max(0.0, std::cos(e.e_theta_rad)), e_long = e.e_x_m;
   // The command is reached at the end of the sample: feed the target's change over the sample forward
   // (the sampled law works on the rates relative to the target's, which ramp with it).
-  const ReferenceState ahead = ctx.reference->at(ctx.t_s + T);
+  const MotionState ahead = ctx.reference->at(ctx.t_s + T);
   const double dv_ref = (ahead.v_mps - target.v_mps) * std::max(0.0, std::cos(e.e_theta_rad));
   double domega_p = ahead.omega_radps - target.omega_radps;
   if (std::abs(target.v_mps) < gains_.v_rest_mps) {

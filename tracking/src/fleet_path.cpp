@@ -26,11 +26,11 @@ PathGeometry from_derivatives(double x, double y, const double d1[2], const doub
   return g;
 }
 
-PathGeometry composite_geometry(const CompositePath& path, double s) {
+PathGeometry composite_geometry(const ReferencePath& path, double s) {
   PathGeometry g;
-  const double length = path.length();
+  const double length = path.length_m();
   const double clamped = std::fmin(std::fmax(s, 0.0), length);
-  const PathPoint p = path.eval(clamped);
+  const MotionState p = path.at_arc_length(clamped);
   const double beyond = s - clamped;  // straight continuation along the end tangent
   g.x_m = p.pose.x_m + beyond * std::cos(p.pose.theta_rad);
   g.y_m = p.pose.y_m + beyond * std::sin(p.pose.theta_rad);
@@ -63,7 +63,7 @@ const char* to_string(FleetPathType type) {
 PathGeometry FleetPath::eval(double s) const {
   switch (type) {
     case FleetPathType::kComposite:
-      return composite_geometry(composite, s);
+      return composite ? composite_geometry(*composite, s) : PathGeometry{};
     case FleetPathType::kLine: {
       const double c = std::cos(theta0_rad), n = std::sin(theta0_rad);
       const double d1[2] = {c, n}, d0[2] = {0.0, 0.0};
@@ -102,7 +102,7 @@ bool FleetPath::IsValid(std::string* error) const {
   }
   switch (type) {
     case FleetPathType::kComposite:
-      if (composite.empty() || !(composite.length() > 0.0)) return bad("has no length");
+      if (!composite || !(composite->length_m() > 0.0)) return bad("has no length");
       return true;
     case FleetPathType::kCircle:
       if (!(radius_m > 0.0)) return bad("radius " + format_csv_number(radius_m) + " m must be positive");

@@ -20,13 +20,13 @@ bool LinearGains::IsValid(std::string* error) const {
   return true;
 }
 
-Twist linear_law(const TrackingErrors& e, const ReferenceState& target, const LinearGains& g) {
+Twist linear_law(const TrackingErrors& e, const MotionState& target, const LinearGains& g) {
   return {target.v_mps + g.k_x_per_s * e.e_x_m,
           target.omega_radps + g.k_y_per_ms * e.e_y_m + g.k_phi_per_s * e.e_theta_rad};
 }
 
 Twist LinearTracker::step(const TrackingContext& ctx) {
-  const ReferenceState target = ctx.reference->at(ctx.t_s);
+  const MotionState target = ctx.reference->at(ctx.t_s);
   const Twist desired = linear_law(tracking_errors(target.pose, ctx.estimate), target, gains_);
   return shape_command(desired, ctx.previous_command, ctx.limits, ctx.dt_s);
 }

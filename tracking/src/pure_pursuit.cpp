@@ -8,32 +8,15 @@ namespace huygens {
 namespace {
 
 constexpr double kStopPassed_m = 0.02;  // a stop this close behind the nearest point counts as reached
-constexpr double kAtRest_mps = 1e-9;    // a profile arc ending slower than this ends at rest
-
-// Arc length of the next interior stop (an arc of the profile ending at rest) after s, or the path length.
-double next_stop(const ProfileResult& profile, double s, double length) {
-  for (const ProfileArc& a : profile.arcs)
-    if (a.kind != ProfileArc::Kind::kTurn && a.v1_mps <= kAtRest_mps && a.s1_m > s + kStopPassed_m)
-      return std::min(a.s1_m, length);
-  return length;
-}
-
-// Pose at the end of the last curve piece (before any final turn in place).
-Pose2 last_curve_end(const CompositePath& path) {
-  const auto& pieces = path.pieces();
-  for (std::size_t i = pieces.size(); i-- > 0;)
-    if (pieces[i].kind == PieceKind::kCurve) return path.eval_piece(i, pieces[i].length_m).pose;
-  return path.end_pose();
-}
 
 // Arc length of the path point nearest to p, from the previous one: Newton steps along the tangent
 // (s += (p - q) . t), which converge while the robot is closer to the path than its radius of curvature.
 // False when they do not settle inside [s_prev - 5 cm, s_prev + window] (corners, turns in place).
-bool nearest(const CompositePath& path, const Pose2& p, double s_prev, double window, double* s_out) {
-  const double lo = std::max(0.0, s_prev - 0.05), hi = std::min(path.length(), s_prev + window);
+bool nearest(const ReferencePath& path, const Pose2& p, double s_prev, double window, double* s_out) {
+  const double lo = std::max(0.0, s_prev - 0.05), hi = std::min(path.length_m(), s_prev + window);
   double s = std::clamp(s_prev, lo, hi);
   for (int it = 0; it < 6; ++it) {
-    const Pose2 q = path.eval(s).pose;
+    const Pose2 q = path.at_arc_length(s).pose;
     const double step = (p.x_m - q.x_m) * std::cos(q.theta_rad) + (p.y_m - q.y_m) * std::sin(q.theta_rad);
     if (s + step < lo || s + step > hi) return false;
     s += step;
@@ -90,17 +73,17 @@ PurePursuitOutput pure_pursuit_law(const PurePursuitInput& in, const Limits& lim
 }
 
 Twist PurePursuit::step(const TrackingContext& ctx) {
-  const PlannedReference& ref = *ctx.reference;
-  const CompositePath& path = ref.path();
-  const double length = path.length();
+  const MotionReference& ref = *ctx.reference;
+  const ReferencePath& path = ref.path();
+  const double length = path.length_m();
   double s_new = 0.0;
   if (!nearest(path, ctx.estimate, s_near_, gains_.lookahead_max_m, &s_new)) {  // e.g. at a corner: search
-    s_new = ref.project(ctx.estimate, s_near_ - 0.05, s_near_ + gains_.lookahead_max_m + 0.2);
+    s_new = path.project(ctx.estimate, s_near_ - 0.05, s_near_ + gains_.lookahead_max_m + 0.2);
   }
   s_near_ = std::max(s_near_, s_new);
   // Lookahead scaled with speed, but never shorter than the way back to the path: off the path a short
   // lookahead points sideways and the robot turns on the spot instead of converging.
-  const Pose2 near = path.eval(s_near_).pose;
+  const Pose2 near = path.at_arc_length(s_near_).pose;
   const double off_path = std::hypot(near.x_m - ctx.estimate.x_m, near.y_m - ctx.estimate.y_m);
   const double L = std::max(std::clamp(gains_.lookahead_time_s * std::abs(ctx.previous_command.v_mps),
                                        gains_.lookahead_min_m, gains_.lookahead_max_m),
@@ -110,19 +93,19 @@ Twist PurePursuit::step(const TrackingContext& ctx) {
   in.lookahead_m = L;
   // The lookahead never passes a stop (a turn in place or a curvature jump): the robot reaches the stop,
   // then the next stretch's lookahead point makes it rotate in place toward it.
-  const double stop = next_stop(ref.profile(), s_near_, length);
+  const double stop = ref.next_rest_m(s_near_ + kStopPassed_m);
   const double s_la = stop < length ? std::min(s_near_ + L, stop) : s_near_ + L;
   if (s_la <= length) {
-    in.lookahead_point = path.eval(s_la).pose;
+    in.lookahead_point = path.at_arc_length(s_la).pose;
   } else {  // beyond the end: extend along the last curve's heading so the robot settles on the end point
-    const Pose2 end = last_curve_end(path);
+    const Pose2 end = path.travel_end_pose();
     in.lookahead_point = {end.x_m + (s_la - length) * std::cos(end.theta_rad),
                           end.y_m + (s_la - length) * std::sin(end.theta_rad), end.theta_rad};
   }
-  const ReferenceState target = ref.at(ctx.t_s);
+  const MotionState target = ref.at(ctx.t_s);
   in.v_planned_mps = target.v_mps;
   in.lag_m = target.s_m - s_near_;
-  const Pose2 end = path.end_pose();
+  const Pose2 end = ref.end_pose();
   in.remaining_m = stop < length ? stop - s_near_ : std::hypot(end.x_m - ctx.estimate.x_m, end.y_m - ctx.estimate.y_m);
   // At the end point: rotate in place to the goal heading (a path may end with a turn in place).
   if (stop >= length && in.remaining_m < kStopPassed_m) {

@@ -42,9 +42,9 @@ void advance(Drive& d, const Twist& cmd, const Limits& l, const DiffDriveGeometr
 
 bool beyond(double value, double limit) { return std::abs(value) > limit * (1.0 + kClipRel); }
 
-void finish_metrics(SimulationResult& r, const PlannedReference& ref, const SimulationOptions& o) {
+void finish_metrics(SimulationResult& r, const MotionReference& ref, const SimulationOptions& o) {
   const int clipped = r.metrics.clipped_commands;
-  r.metrics = tracking_metrics(r.samples, ref.path().end_pose(), ref.duration(), o);
+  r.metrics = tracking_metrics(r.samples, ref.end_pose(), ref.duration(), o);
   r.metrics.clipped_commands = clipped;
 }
 
@@ -104,7 +104,7 @@ bool SimulationOptions::IsValid(std::string* error) const {
   return false;
 }
 
-SimulationResult simulate_tracking(const PlannedReference& ref, const DiffDriveGeometry& g, const Limits& limits,
+SimulationResult simulate_tracking(const MotionReference& ref, const DiffDriveGeometry& g, const Limits& limits,
                                    KinematicController& controller, const SimulationOptions& o) {
   SimulationResult r;
   std::string why;

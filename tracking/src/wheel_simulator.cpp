@@ -65,7 +65,7 @@ WheelSimResult simulate_synchronization(const MotionReference& reference, const 
   result.samples.reserve(static_cast<std::size_t>(n + 1));
   for (long k = 0; k <= n; ++k) {
     const double t = static_cast<double>(k) * T;
-    const BodyMotion motion = reference.at(t);
+    const MotionState motion = reference.at(t);
     ref = wheel_reference(motion, geometry, form);
     WheelSimSample s;
     s.t_s = t;

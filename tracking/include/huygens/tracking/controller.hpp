@@ -14,11 +14,11 @@ namespace huygens {
 
 struct TrackingContext {
   double t_s = 0.0;
-  double dt_s = 0.02;      ///< sample time
-  Pose2 estimate;          ///< the controller sees only the estimate (odometry)
-  Twist previous_command;  ///< what it commanded one sample ago (the drives track it exactly)
-  const PlannedReference* reference = nullptr;
-  Limits limits;  ///< actuator limits the command must respect
+  double dt_s = 0.02;                          ///< sample time
+  Pose2 estimate;                              ///< the controller sees only the estimate (odometry)
+  Twist previous_command;                      ///< what it commanded one sample ago (the drives track it exactly)
+  const MotionReference* reference = nullptr;  ///< what to follow (never null during a run)
+  Limits limits;                               ///< actuator limits the command must respect
   /// The sensor's resolution, as bands around the estimate (0: exact or unknown; the simulator derives them
   /// from the encoders, simulator.hpp): |true heading - estimate.theta_rad| <= heading_band_rad, and the
   /// distance travelled since the start is known within position_band_m.

@@ -1,7 +1,8 @@
 #pragma once
 // The path of one robot of a fleet (coordinated path following, ../shared/papers/README.md §3): a regular planar
 // curve eta_d(s) = (x_d(s), y_d(s)) in the path parameter s, which need not be arc length (condition C1 of the
-// paper: |d eta_d / ds| >= k1 > 0). Either a composite path of the planner (s = arc length; before 0 and after its
+// paper: |d eta_d / ds| >= k1 > 0). Either a reference path (a composite path of the planner as a ReferencePath,
+// planner/planned_motion.hpp; s = arc length; before 0 and after its
 // end the path continues as the straight line along its end tangent, so a virtual target may run past either end)
 // or one of the parametric curves of the paper's simulations (Section 6):
 //   line      x = x0 + s cos(theta0),          y = y0 + s sin(theta0)
@@ -10,9 +11,10 @@
 //   circle    x = cx + R cos(phi + rho s),     y = cy + R sin(phi + rho s)   (rho signed: > 0 counter-clockwise)
 // The controller needs, at s, the position, the tangent heading psi_d, the speed factor sigma = |eta_d'| (a target
 // moving at s' has speed sigma s') and the derivatives d sigma/ds, d psi_d/ds, d^2 psi_d/ds^2 (docs/fleet.md).
+#include <memory>
 #include <string>
 
-#include "huygens/planner/composite_path.hpp"
+#include "huygens/model/motion_reference.hpp"
 
 namespace huygens {
 
@@ -33,7 +35,7 @@ struct PathGeometry {
 
 struct FleetPath {
   FleetPathType type = FleetPathType::kLine;
-  CompositePath composite;        ///< kComposite
+  std::shared_ptr<const ReferencePath> composite;  ///< kComposite (planner/planned_motion.hpp's adapter)
   double x0_m = 0.0, y0_m = 0.0;  ///< line, sinusoid, tanh: the point at s = 0 (sinusoid, tanh: without the wave)
   double theta0_rad = 0.0;        ///< line: direction
   double amplitude_m = 0.0;       ///< sinusoid, tanh: A

@@ -20,7 +20,7 @@ struct LinearGains {
 };
 
 /// The law (11) itself: desired twist before shaping.
-Twist linear_law(const TrackingErrors& e, const ReferenceState& target, const LinearGains& gains);
+Twist linear_law(const TrackingErrors& e, const MotionState& target, const LinearGains& gains);
 
 class LinearTracker final : public KinematicController {
  public:

@@ -56,7 +56,7 @@ struct TrackingSample {
   double phi_left_rad = 0.0, phi_right_rad = 0.0;
   Pose2 estimate;
   Twist command;
-  ReferenceState target;
+  MotionState target;
   TrackingErrors errors;  ///< of the true pose against the target
 };
 
@@ -82,7 +82,7 @@ struct SimulationResult {
 TrackingMetrics tracking_metrics(const std::vector<TrackingSample>& samples, const Pose2& goal,
                                  double reference_duration_s, const SimulationOptions& options);
 
-SimulationResult simulate_tracking(const PlannedReference& reference, const DiffDriveGeometry& geometry,
+SimulationResult simulate_tracking(const MotionReference& reference, const DiffDriveGeometry& geometry,
                                    const Limits& actuator_limits, KinematicController& controller,
                                    const SimulationOptions& options = {});
 

@@ -21,7 +21,7 @@ inline constexpr double kRejectedCost = 1e6;
 std::vector<Pose2> seeded_offsets(int count, std::uint64_t seed, double position_m = 0.05, double heading_rad = 0.15);
 
 struct TrackingProblem {
-  const PlannedReference* reference = nullptr;
+  const MotionReference* reference = nullptr;
   DiffDriveGeometry robot;
   Limits limits;                 ///< actuator limits
   SimulationOptions simulation;  ///< start_offset is replaced by each offset in turn

@@ -1,7 +1,7 @@
 #pragma once
-// Wheel-level references for the synchronization controller (../shared/papers/README.md §2) from any planned
-// motion along a composite path: either the time-optimal profile (PlannedReference) or a polynomial time law
-// s(t) = sum_k c_k t^k (the paper's circle is driven by s(t) = r_w (0.3571 t^2 - 0.0119 t^3)).
+// Wheel-level references for the synchronization controller (../shared/papers/README.md §2) from any motion
+// reference (model/motion_reference.hpp): the time-optimal profile or a polynomial time law s(t) = sum_k c_k t^k
+// (planner/planned_motion.hpp; the paper's circle is driven by s(t) = r_w (0.3571 t^2 - 0.0119 t^3)).
 //
 // Wheel mapping (eq. (4) of the planned-trajectories paper, R = half the track width, r_w the wheel radius,
 // wheel 1 = left, 2 = right): with Delta theta the heading turned since the start,
@@ -27,14 +27,9 @@
 // order. c jumps (at rest) where a turn in place begins or ends; the impulses of c' there are dropped, like those of
 // kappa''. CouplingForm::kAuto (default) takes (11) when the whole path has |kappa| R <= kMaxCurvatureTrack and no
 // turn in place, kAngle otherwise.
-#include <memory>
-#include <string>
-#include <vector>
-
 #include "huygens/model/diff_drive.hpp"
+#include "huygens/model/motion_reference.hpp"
 #include "huygens/model/pose.hpp"
-#include "huygens/model/status.hpp"
-#include "huygens/planner/composite_path.hpp"
 #include "huygens/tracking/reference.hpp"
 
 namespace huygens {
@@ -53,63 +48,7 @@ enum class CouplingForm {
 const char* coupling_form_name(CouplingForm form);
 
 /// kAuto resolved for `path` (the other forms are returned as they are).
-CouplingForm resolve_coupling_form(CouplingForm form, const CompositePath& path, const DiffDriveGeometry& geometry);
-
-/// Body motion of the reference at one time.
-struct BodyMotion {
-  double t_s = 0.0, s_m = 0.0, v_mps = 0.0, a_mps2 = 0.0;
-  double omega_radps = 0.0, alpha_radps2 = 0.0;
-  double kappa_per_m = 0.0, dkappa_ds_per_m2 = 0.0;
-  Pose2 pose;                       ///< theta unwrapped
-  double heading_change_rad = 0.0;  ///< theta - theta(0)
-  bool turning_in_place = false;
-  double turn_sign = 0.0;  ///< while turning in place: +1 counter-clockwise, -1 clockwise
-};
-
-/// A reference motion: one of the two sources below.
-class MotionReference {
- public:
-  virtual ~MotionReference() = default;
-  virtual BodyMotion at(double t_s) const = 0;
-  virtual double duration() const = 0;
-  virtual const CompositePath& path() const = 0;
-};
-
-/// The planned time-optimal profile along its path.
-class PlannedMotion final : public MotionReference {
- public:
-  explicit PlannedMotion(PlannedReference reference) : ref_(std::move(reference)) {}
-  BodyMotion at(double t_s) const override;
-  double duration() const override { return ref_.duration(); }
-  const CompositePath& path() const override { return ref_.path(); }
-
- private:
-  PlannedReference ref_;
-};
-
-/// A path driven by s(t) = sum_k coefficients[k] t^k on [0, duration], at rest at s(duration) afterwards.
-struct TimeLawResult;
-class TimeLawMotion final : public MotionReference {
- public:
-  BodyMotion at(double t_s) const override;
-  double duration() const override { return duration_s_; }
-  const CompositePath& path() const override { return path_; }
-  const std::vector<double>& coefficients() const { return c_; }
-
- private:
-  friend TimeLawResult make_time_law(CompositePath path, std::vector<double> coefficients, double duration_s);
-  CompositePath path_;
-  std::vector<double> c_;
-  double duration_s_ = 0.0;
-};
-
-struct TimeLawResult {
-  Status status;  ///< kBadInput: turn in place on the path, s(0) != 0, s decreasing, or s(duration) beyond the path
-  std::shared_ptr<TimeLawMotion> motion;
-};
-
-/// duration_s <= 0: the first rest point t > 0 of s (the first positive root of s'), e.g. 20.006 s for the paper's law.
-TimeLawResult make_time_law(CompositePath path, std::vector<double> coefficients, double duration_s = 0.0);
+CouplingForm resolve_coupling_form(CouplingForm form, const ReferencePath& path, const DiffDriveGeometry& geometry);
 
 /// What the controller needs from the reference at one time; index 0 = left (wheel 1), 1 = right (wheel 2).
 struct WheelReference {
@@ -122,7 +61,7 @@ struct WheelReference {
 
 /// The wheel mapping above. kCurvature requires |kappa| R < 1 and no turn in place; kAuto is read as kCurvature
 /// (resolve it for the path first).
-WheelReference wheel_reference(const BodyMotion& m, const DiffDriveGeometry& geometry,
+WheelReference wheel_reference(const MotionState& m, const DiffDriveGeometry& geometry,
                                CouplingForm form = CouplingForm::kCurvature);
 
 /// Synchronization error (10): eps = c1 e1 + c2 e2.
