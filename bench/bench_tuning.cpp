@@ -24,7 +24,7 @@ void BM_TunePaperExample(benchmark::State& state) {
   ProfileResult p = compute_speed_profile(b.path, sc.tracking.reference_limits);
   const PlannedMotion ref(std::move(b.path), std::move(p));
   TrackingProblem problem{&ref, sc.robot, sc.limits, sc.tracking.simulation};
-  const char* controller = kControllerNames[state.range(0)];
+  const std::string controller = controller_names(ControllerLevel::kKinematic)[state.range(0)];
   state.SetLabel(controller);
   TuneOptions o;
   o.controller = controller;

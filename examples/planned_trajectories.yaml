@@ -4,7 +4,7 @@
 # under half of every limit). The paper does not give its path's dimensions; this one combines the four
 # segment types it names (straight lines, circular arcs, quick turns in place, lane changes) in a course
 # of about 11 m, and the robot starts 5 cm to the right of and 5 degrees off the reference.
-robot: {wheel_radius: 0.05, track_width: 0.4}
+robot: {wheel_radius: 0.05, track_width: 0.4, encoder: {counts_per_rev: 4096}}
 limits: {v_max: 0.2, a_max: 0.2, omega_max: 0.7853981633974483, alpha_max: 0.7853981633974483}
 start: {x: 0, y: 0, theta_deg: 0}
 transitions: clothoid
@@ -26,5 +26,4 @@ tracking:
   controller: bang_bang
   sample_time: 0.02
   reference_limits: {v_max: 0.1, a_max: 0.1, omega_max: 0.39269908169872414, alpha_max: 0.39269908169872414}
-  encoder: {counts_per_rev: 4096}
   start_offset: {x: 0.0, y: -0.05, theta_deg: -5}

@@ -9,6 +9,7 @@
 robot:
   wheel_radius: 0.04
   track_width: 0.29
+  encoder: {counts_per_rev: 0}   # 0: exact angles, as in the paper
   dynamics:
     model: wheels
     H_left: 0.50       # kg m^2
@@ -18,7 +19,7 @@ robot:
     coulomb_left: 0.0  # N m
     coulomb_right: 0.0
     # torque_limit omitted: the paper's torques are not clipped (peak about 4141 N m at t = 0)
-limits: {v_max: 0.2, a_max: 0.2, omega_max: 1.0, alpha_max: 1.0}   # the time law ignores them (peak v 0.095 m/s)
+limits: {v_max: 0.2, a_max: 0.2, omega_max: 1.0, alpha_max: 1.0}   # the time law ignores them (peak v 0.143 m/s)
 start: {x: 0, y: 0, theta: 0}
 transitions: stop
 path:
@@ -31,7 +32,6 @@ tracking:
   controller: synchronization
   sample_time: 0.001
   settle_time: 2.0
-  encoder: {counts_per_rev: 0}   # 0: exact angles, as in the paper
   initial_wheel_error: {left: 0.2, right: 0.1}
   gains:
     synchronization:

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "huygens/cli/commands.hpp"
 #include "figures/plot_blocks.hpp"
+#include "huygens/cli/commands.hpp"
 #include "run/track_run.hpp"
 
 namespace huygens {
@@ -38,7 +38,7 @@ int run_compare(const CompareCommandOptions& options, std::ostream& out, std::os
     return report_failure(err, s);
   }
   std::vector<ControllerRun> runs;
-  for (const char* controller : kTrackingControllers) {
+  for (const std::string& controller : kTrackingControllers) {
     runs.push_back(run_controller(setup, controller));
     if (runs.back().result.status.code == StatusCode::kBadInput) {
       return report_failure(err, Status::BadInput("compare: " + runs.back().result.status.message));

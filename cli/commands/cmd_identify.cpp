@@ -9,11 +9,11 @@
 #include <iostream>
 #include <memory>
 
+#include "figures/plot_blocks.hpp"
 #include "huygens/cli/output.hpp"
 #include "huygens/estimation/sysid_fit.hpp"
 #include "huygens/model/csv.hpp"
 #include "run/identify_run.hpp"
-#include "figures/plot_blocks.hpp"
 
 namespace huygens {
 namespace {
@@ -31,9 +31,9 @@ Status resolve(const IdentifyCommandOptions& c, IdentifyRun* run) {
   if (!parse_dynamics_model(c.model.empty() ? "wheels" : c.model, &o.model)) {
     return Status::BadInput("identify: --model '" + c.model + "' must be 'wheels', 'unicycle' or 'voltage'");
   }
-  if (!(c.counts_per_rev >= 0.0 && std::isfinite(c.counts_per_rev))) {
-    return bad_flag("--counts-per-rev", c.counts_per_rev, "must be >= 0");
-  }
+  EncoderSpec flag;
+  flag.counts_per_rev = c.counts_per_rev;
+  if (std::string why; !flag.IsValid(&why)) return Status::BadInput("identify: --counts-per-rev: " + why);
   if (!(c.motor_constant_Nm_per_A >= 0.0 && std::isfinite(c.motor_constant_Nm_per_A))) {
     return bad_flag("--motor-constant", c.motor_constant_Nm_per_A, "N m/A must be >= 0");
   }
@@ -57,8 +57,16 @@ Status resolve(const IdentifyCommandOptions& c, IdentifyRun* run) {
     o.substeps = sysid.substeps;
     if (!(o.segment_length_s > 0.0)) o.segment_length_s = sysid.segment_length_s;  // automatic: torque models only
   }
+  // The residual model's encoder: the robot file's robot.encoder, --counts-per-rev over its resolution.
+  EncoderSpec encoder = robot.robot.encoder.value_or(EncoderSpec{0.0});
+  if (c.counts_per_rev > 0.0) encoder.counts_per_rev = c.counts_per_rev;
+  run->command.counts_per_rev = encoder.counts_per_rev;
+  if (encoder.noise_std_rad > 0.0) {  // quantisation (uniform, q^2 / 12) and the reading noise, independent
+    const double q = encoder.resolution_rad();
+    o.angle_noise_rad = std::sqrt(q * q / 12.0 + encoder.noise_std_rad * encoder.noise_std_rad);
+  }
   WheelLogReadOptions read;
-  read.counts_per_rev = c.counts_per_rev;
+  read.counts_per_rev = encoder.counts_per_rev;
   read.motor_constant_Nm_per_A = c.motor_constant_Nm_per_A;
   read.min_rows = parameter_names(o.model).size();
   return read_wheel_log(c.log_csv, read, &run->log);
@@ -134,7 +142,9 @@ Command add_identify_command(CLI::App& app) {
   sub->add_option("--model", o->model,
                   "wheels (default for a CSV log), unicycle or voltage (inputs in V); a SysId log is always voltage")
       ->capture_default_str();
-  sub->add_option("--counts-per-rev", o->counts_per_rev, "encoder counts per revolution (needed for ticks_* columns)");
+  sub->add_option("--counts-per-rev", o->counts_per_rev,
+                  "encoder counts per revolution (needed for ticks_* columns; overrides the robot file's "
+                  "robot.encoder.counts_per_rev)");
   sub->add_option("--motor-constant", o->motor_constant_Nm_per_A, "k_t [N m/A] (needed for current_* columns)");
   sub->add_option("--max-iterations", o->max_iterations, "output-error solver iterations")->capture_default_str();
   sub->add_option("--time-budget", o->time_budget_s, "output-error solver time limit [s]")->capture_default_str();

@@ -3,6 +3,7 @@
 // (estimation/synthetic_log.hpp); written atomically, columns t,phi_left,phi_right,tau_left,tau_right (or ticks).
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -13,7 +14,7 @@
 namespace huygens {
 namespace {
 
-Status resolve(const SimulateLogCommandOptions& o, RobotDynamics* dynamics, SimulateLogOptions* sim) {
+Status resolve(const SimulateLogCommandOptions& o, RobotSpec* robot, SimulateLogOptions* sim) {
   const auto bad = [](const std::string& flag, double x, const std::string& what) {
     return Status::BadInput("simulate-log: " + flag + " " + format_csv_number(x) + " " + what);
   };
@@ -22,42 +23,52 @@ Status resolve(const SimulateLogCommandOptions& o, RobotDynamics* dynamics, Simu
   if (!(o.jitter_s >= 0.0 && o.jitter_s < half_period_s)) {
     return bad("--jitter", o.jitter_s, "s must be >= 0 and below half the sample period");
   }
-  if (!(o.counts_per_rev >= 0.0 && o.counts_per_rev == std::floor(o.counts_per_rev) && o.counts_per_rev < 1e9)) {
-    return bad("--counts-per-rev", o.counts_per_rev, "must be a whole number >= 0 (0: exact angles)");
+  if (o.counts_per_rev) {
+    EncoderSpec flag;
+    flag.counts_per_rev = *o.counts_per_rev;
+    if (std::string why; !flag.IsValid(&why)) return Status::BadInput("simulate-log: --counts-per-rev: " + why);
   }
-  if (o.ticks && o.counts_per_rev == 0.0) return Status::BadInput("simulate-log: --ticks needs --counts-per-rev > 0");
   if (!(o.torque_noise_Nm >= 0.0 && std::isfinite(o.torque_noise_Nm))) {
     return bad("--torque-noise", o.torque_noise_Nm, "N m must be >= 0");
   }
   sim->jitter_s = o.jitter_s;
-  sim->counts_per_rev = o.counts_per_rev;
   sim->torque_noise_Nm = o.torque_noise_Nm;
   sim->seed = o.excitation.seed;
-  const RobotFileResult robot = load_robot_file(o.robot);
-  if (!robot.status.ok()) return robot.status;
-  if (!robot.robot.dynamics) {
-    return Status::BadInput(o.robot + ": simulate-log needs robot.dynamics (docs/scenario.md)");
-  }
-  *dynamics = *robot.robot.dynamics;
+  const RobotFileResult loaded = load_robot_file(o.robot);
+  if (!loaded.status.ok()) return loaded.status;
+  *robot = loaded.robot;
+  if (!robot->dynamics) return Status::BadInput(o.robot + ": simulate-log needs robot.dynamics (docs/scenario.md)");
+  // The encoder the log is read through: robot.encoder, the flag over its resolution; recorded in --robot-out.
+  sim->encoder = robot->encoder.value_or(EncoderSpec{});
+  if (o.counts_per_rev) sim->encoder.counts_per_rev = *o.counts_per_rev;
+  robot->encoder = sim->encoder;
+  if (o.ticks && sim->encoder.exact()) return Status::BadInput("simulate-log: --ticks needs --counts-per-rev > 0");
   return Status::Ok();
 }
 
 }  // namespace
 
 int run_simulate_log(const SimulateLogCommandOptions& options, std::ostream& out, std::ostream& err) {
-  RobotDynamics dynamics;
+  RobotSpec robot;
   SimulateLogOptions sim;
   WheelLog log;
-  Status status = resolve(options, &dynamics, &sim);
-  if (status.ok()) status = simulate_log(dynamics, sim, &log);
+  Status status = resolve(options, &robot, &sim);
+  if (status.ok()) status = simulate_log(*robot.dynamics, sim, &log);
   if (status.ok()) status = write_file_atomic(options.out_csv, write_csv_string(wheel_log_to_csv(log, options.ticks)));
+  if (status.ok() && !options.robot_out.empty()) {  // both files or neither
+    status = write_file_atomic(options.robot_out, robot_yaml(robot, {"huygens simulate-log " + options.robot +
+                                                                     ": the robot and the encoder that " +
+                                                                     options.out_csv + " was read through"}));
+    if (!status.ok()) std::remove(options.out_csv.c_str());
+  }
   if (!status.ok()) {
     err << status.message << "\n";
     return status.exit_code();
   }
-  out << "simulate-log: " << options.robot << " (" << to_string(dynamics.model) << "), "
+  out << "simulate-log: " << options.robot << " (" << to_string(robot.dynamics->model) << "), "
       << to_string(sim.excitation.kind) << ", " << log.size() << " rows over " << log.t_s.back() << " s, "
-      << sim.counts_per_rev << " counts/rev, seed " << sim.seed << "; wrote " << options.out_csv << "\n";
+      << sim.encoder.counts_per_rev << " counts/rev, seed " << sim.seed << "; wrote " << options.out_csv
+      << (options.robot_out.empty() ? "" : " and " + options.robot_out) << "\n";
   return 0;
 }
 
@@ -69,8 +80,12 @@ Command add_simulate_log_command(CLI::App& app) {
   sub->add_option("robot", o->robot, "robot file with robot.dynamics (docs/scenario.md)")->required();
   sub->add_option("-o,--out", o->out_csv, "output log CSV")->required();
   add_excitation_flags(sub, &o->excitation);
-  sub->add_option("--counts-per-rev", o->counts_per_rev, "encoder counts per wheel revolution; 0: exact angles")
-      ->capture_default_str();
+  sub->add_option_function<double>(
+      "--counts-per-rev", [o](const double& x) { o->counts_per_rev = x; },
+      "encoder counts per wheel revolution (overrides robot.encoder.counts_per_rev, default 4096); 0: exact angles");
+  sub->add_option("--robot-out", o->robot_out,
+                  "also write this robot file: the robot with robot.encoder as the log was read through (what "
+                  "identify --robot should be given)");
   sub->add_option("--jitter", o->jitter_s, "timestamp jitter bound [s]")->capture_default_str();
   sub->add_option("--torque-noise", o->torque_noise_Nm, "sigma of the logged torque's noise [N m]")
       ->capture_default_str();

@@ -10,8 +10,8 @@
 #include <sstream>
 #include <string>
 
-#include "huygens/cli/commands.hpp"
 #include "figures/plot_tracking.hpp"
+#include "huygens/cli/commands.hpp"
 #include "run/track_run.hpp"
 
 namespace huygens {
@@ -84,8 +84,9 @@ Command add_track_command(CLI::App& app) {
       "tracking.csv, summary.json, tracking.png and tracking.svg to OUTDIR";
   CLI::App* sub = add_tracking_subcommand(app, "track", what, "tracking", o.get());
   sub->add_option("--controller", o->controller,
-                  "linear, pure_pursuit, bang_bang or synchronization (the torque-level wheel synchronization "
-                  "controller, docs/synchronization.md; overrides tracking.controller)");
+                  controller_names_text(true) + " (" + kSynchronizationController +
+                      ": the torque-level wheel synchronization controller, docs/synchronization.md; overrides "
+                      "tracking.controller)");
   sub->add_flag("--paper-figures", o->paper_figures,
                 "also write paper_figures.png and paper_figures.svg: y(x), x(t), y(t), v(t), ω(t), φ(t) with the "
                 "reference, as the planned-trajectories paper plots them");

@@ -46,7 +46,7 @@ Status check_options(const TuneCommandOptions& o) {
     return Status::BadInput("tune: --time-budget " + format_csv_number(o.time_budget_s) + " s must be positive");
   }
   if (o.controller.empty()) {
-    return Status::BadInput("tune: --controller is required (linear, pure_pursuit or bang_bang)");
+    return Status::BadInput("tune: --controller is required (" + controller_names_text(false) + ")");
   }
   return Status::Ok();
 }
@@ -85,7 +85,8 @@ std::string report_json(const TuneCommandOptions& o, const TrackSetup& setup, co
       {"evaluations", r.evaluations},
       {"time_budget_s", number(o.time_budget_s)},
       {"seconds", number(r.seconds)},
-      {"hit_time_budget", r.hit_time_budget},
+      {"outcome", to_string(r.outcome)},
+      {"hit_deadline", r.hit_deadline},
       {"termination", r.termination},
       {"initial_cost", number(r.initial_cost)},
       {"best_cost", number(r.best_cost)},
@@ -113,6 +114,7 @@ std::string gains_header(const TuneCommandOptions& o, const TrackSetup& setup, c
 
 int run_tune(const TuneCommandOptions& o, std::ostream& out, std::ostream& err) {
   if (const Status s = check_options(o); !s.ok()) return report_failure(err, s);
+  const Deadline deadline = Deadline::after(o.time_budget_s);  // wall time from here: the set-up and the search
   TrackSetup setup;
   if (const Status s = prepare_tracking("tune", o.scenario, o.flags, o.controller, &setup); !s.ok()) {
     return report_failure(err, s);
@@ -124,7 +126,7 @@ int run_tune(const TuneCommandOptions& o, std::ostream& out, std::ostream& err) 
   options.offsets = seeded_offsets(o.offsets, o.seed);
   options.offsets.push_back(t.simulation.start_offset);
   options.max_evaluations = o.evaluations;
-  options.time_budget_s = o.time_budget_s;
+  options.deadline = deadline;
   if (o.progress) {
     options.progress = [&err, &o](int n, double best) {
       char line[128];
@@ -177,7 +179,7 @@ Command add_tune_command(CLI::App& app) {
       "tune_report.json to OUTDIR");
   sub->add_option("scenario", o->scenario, "scenario YAML (docs/scenario.md)")->required();
   sub->add_option("-o,--out", o->out_dir, "output directory, created when the files are written")->required();
-  sub->add_option("--controller", o->controller, "linear, pure_pursuit or bang_bang")->required();
+  sub->add_option("--controller", o->controller, controller_names_text(false))->required();
   sub->add_option("--evaluations", o->evaluations, "most cost evaluations, >= 1")->capture_default_str();
   sub->add_option("--offsets", o->offsets, "seeded start offsets tuned on, besides the scenario's start_offset, >= 0")
       ->capture_default_str();

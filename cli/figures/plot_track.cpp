@@ -44,7 +44,7 @@ plot::Panel notes_panel(const TrackSetup& setup, const ControllerRun& run, const
                       number_text("%.3g", kMm * m.final_position_error_m) + " mm to the end pose",
                   "clipped commands: " + std::to_string(m.clipped_commands) + "; T#ds#u " +
                       number_text("%g", sim.sample_time_s) + " s, encoders " +
-                      std::to_string(sim.encoder.counts_per_rev) + " counts/rev",
+                      std::to_string(static_cast<long long>(sim.encoder.counts_per_rev)) + " counts/rev",
                   "start offset: " + number_text("%.4g", kMm * sim.start_offset.x_m) + " mm, " +
                       number_text("%.4g", kMm * sim.start_offset.y_m) + " mm, " +
                       number_text("%.4g", kDeg * sim.start_offset.theta_rad) + "°"};

@@ -12,10 +12,9 @@ constexpr double kReferenceWidth = 4.0;  // reference lines are wide and grey, u
 }  // namespace
 
 plot::Rgb controller_colour(const std::string& controller) {
-  if (controller == "linear") return plot::colour::kBlue;
-  if (controller == "pure_pursuit") return plot::colour::kOrange;
-  if (controller == "bang_bang") return plot::colour::kGreen;
-  return plot::colour::kPurple;
+  const ControllerRow* row = find_controller(controller);
+  if (!row) return plot::colour::kPurple;
+  return {row->colour_rgb[0], row->colour_rgb[1], row->colour_rgb[2]};
 }
 
 plot::Series time_series(const std::vector<TrackingSample>& samples, SampleField field, double scale,

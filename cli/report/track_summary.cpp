@@ -15,18 +15,20 @@ Json errors_json(const TrackingErrors& e) {
 
 Json used_json(const TrackSetup& setup, const std::string& controller) {
   const TrackingSettings& t = setup.scenario.tracking;
-  const EncoderOptions& e = t.simulation.encoder;
+  const EncoderSpec& e = t.simulation.encoder;
   Json gains = Json::object();
   for (const auto& [key, value] : controller_gains(controller, t)) gains[key] = number(value);
-  return {
-      {"scenario", setup.scenario_file},
-      {"limits", summary::limits_json(setup.scenario.limits)},
-      {"reference_limits", summary::limits_json(t.reference_limits)},
-      {"sample_time_s", number(t.simulation.sample_time_s)},
-      {"settle_time_s", number(t.simulation.settle_time_s)},
-      {"encoder", {{"counts_per_rev", e.counts_per_rev}, {"noise_std_rad", number(e.noise_std_rad)}, {"seed", e.seed}}},
-      {"start_offset", summary::pose_json(t.simulation.start_offset)},
-      {"gains", gains}};
+  return {{"scenario", setup.scenario_file},
+          {"limits", summary::limits_json(setup.scenario.limits)},
+          {"reference_limits", summary::limits_json(t.reference_limits)},
+          {"sample_time_s", number(t.simulation.sample_time_s)},
+          {"settle_time_s", number(t.simulation.settle_time_s)},
+          {"encoder",
+           {{"counts_per_rev", static_cast<long long>(e.counts_per_rev)},
+            {"noise_std_rad", number(e.noise_std_rad)},
+            {"seed", e.seed}}},
+          {"start_offset", summary::pose_json(t.simulation.start_offset)},
+          {"gains", gains}};
 }
 
 /// The synchronization run's own figures (docs/cli.md), and what it used beyond the common keys.

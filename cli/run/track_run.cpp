@@ -28,9 +28,10 @@ Status check_flags(const std::string& command, const TrackingFlags& flags, const
   if (const auto& t = flags.sample_time_s; t && !(std::isfinite(*t) && *t > 0.0)) {
     return Status::BadInput(command + ": --sample-time " + str(*t) + " s must be positive");
   }
-  if (const auto& n = flags.counts_per_rev; n && !(*n >= 0.0 && *n < 1e9 && *n == std::floor(*n))) {
-    return Status::BadInput(command + ": --counts-per-rev " + str(*n) +
-                            " must be a whole number >= 1 (0: exact angles, synchronization controller only)");
+  if (const auto& n = flags.counts_per_rev) {
+    EncoderSpec encoder;
+    encoder.counts_per_rev = *n;
+    if (std::string why; !encoder.IsValid(&why)) return Status::BadInput(command + ": --counts-per-rev: " + why);
   }
   return controller.empty() ? Status::Ok()
                             : check_controller_name(controller, command + ": --controller", command == "track");
@@ -38,7 +39,7 @@ Status check_flags(const std::string& command, const TrackingFlags& flags, const
 
 void apply_flags(const TrackingFlags& flags, const std::string& controller, TrackingSettings* t) {
   if (flags.sample_time_s) t->simulation.sample_time_s = *flags.sample_time_s;
-  if (flags.counts_per_rev) t->simulation.encoder.counts_per_rev = static_cast<int>(*flags.counts_per_rev);
+  if (flags.counts_per_rev) t->simulation.encoder.counts_per_rev = *flags.counts_per_rev;
   if (!controller.empty()) t->controller = controller;
 }
 
@@ -61,7 +62,7 @@ void add_tracking_flags(CLI::App* sub, TrackingFlags* flags) {
       "controller sample time [s], > 0 (overrides tracking.sample_time)");
   sub->add_option_function<double>(
       "--counts-per-rev", [flags](const double& x) { flags->counts_per_rev = x; },
-      "encoder resolution [counts/rev], a whole number >= 1 (overrides tracking.encoder.counts_per_rev)");
+      "encoder resolution [counts/rev], a whole number >= 0, 0: exact angles (overrides robot.encoder.counts_per_rev)");
   sub->add_option("--gains", flags->gains_files,
                   "gains file, as `huygens tune` writes (each gain it gives overrides tracking.gains); repeatable, "
                   "read in order")

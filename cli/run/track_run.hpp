@@ -81,7 +81,7 @@ ControllerRun run_controller(const TrackSetup& setup, const std::string& control
 
 // track_sync.cpp: the synchronization controller (docs/synchronization.md).
 /// After the path is built: checks robot.dynamics, the gains and the options the torque-level loop does not
-/// have (start_offset, encoder noise) and fills the controller's model from robot.dynamics. kBadInput with one line.
+/// have (start_offset) and fills the controller's model from robot.dynamics. kBadInput with one line.
 Status prepare_synchronization(const std::string& command, TrackSetup* setup);
 /// simulate_synchronization on setup.reference; the body motion also in run.result, checked against the limits.
 ControllerRun run_synchronization(const TrackSetup& setup);

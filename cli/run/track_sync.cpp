@@ -69,9 +69,6 @@ Status prepare_synchronization(const std::string& command, TrackSetup* setup) {
                             "synchronization: tracking.start_offset is not supported (the body starts at the "
                             "reference's start; use tracking.initial_wheel_error)");
   }
-  if (t.simulation.encoder.noise_std_rad != 0.0) {
-    return Status::BadInput(what + "synchronization: tracking.encoder.noise_std is not supported (quantisation only)");
-  }
   const WheelDynamics& plant = sc.robot.dynamics->wheels;
   SynchronizationOptions& o = t.synchronization;
   o.left.inertia_kgm2 = plant.left.inertia_kgm2;
@@ -89,7 +86,7 @@ ControllerRun run_synchronization(const TrackSetup& setup) {
   const TrackingSettings& t = sc.tracking;
   WheelSimOptions options;
   options.plant = sc.robot.dynamics->wheels;
-  options.counts_per_rev = t.simulation.encoder.counts_per_rev;
+  options.encoder = t.simulation.encoder;
   options.initial_error_rad[0] = t.initial_wheel_error_rad[0];
   options.initial_error_rad[1] = t.initial_wheel_error_rad[1];
   options.settle_time_s = t.simulation.settle_time_s;

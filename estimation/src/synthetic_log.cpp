@@ -90,7 +90,10 @@ bool SimulateLogOptions::IsValid(std::string* error) const {
   if (!excitation.IsValid(error)) return false;
   if (!(jitter_s >= 0.0 && jitter_s < 0.5 / excitation.rate_hz))
     return fail(error, "timestamp jitter [s]", jitter_s, "must be >= 0 and below half the sample period");
-  if (!(counts_per_rev >= 0.0)) return fail(error, "counts per rev", counts_per_rev, "must be >= 0");
+  if (std::string why; !encoder.IsValid(&why)) {
+    if (error) *error = "encoder: " + why;
+    return false;
+  }
   if (!(torque_noise_Nm >= 0.0)) return fail(error, "torque noise [N m]", torque_noise_Nm, "must be >= 0");
   if (!(max_step_s > 0.0)) return fail(error, "max step [s]", max_step_s, "must be positive");
   return true;
@@ -134,15 +137,14 @@ Status simulate_log_from(const RobotDynamics& dynamics, const Excitation& applie
   if (!s.ok()) return s;
   std::mt19937_64 rng(options.seed ^ 0x9e3779b97f4a7c15ull);
   std::normal_distribution<double> noise(0.0, 1.0);
-  const double q = options.counts_per_rev > 0.0 ? kTwoPi / options.counts_per_rev : 0.0;
+  Encoder encoder(options.encoder);
   const double limit = dynamics.torque_limit_Nm();
   *log = WheelLog{};
-  log->angle_resolution_rad = q;
+  log->angle_resolution_rad = encoder.resolution_rad();
   log->t_s = applied.t_s;
   for (std::size_t k = 0; k < x.size(); ++k) {
-    auto encoder = [q](double phi) { return q > 0.0 ? std::floor(phi / q) * q : phi; };
-    log->phi_left_rad.push_back(encoder(x[k][0]));
-    log->phi_right_rad.push_back(encoder(x[k][1]));
+    log->phi_left_rad.push_back(encoder.read(x[k][0]));
+    log->phi_right_rad.push_back(encoder.read(x[k][1]));
     log->tau_left_Nm.push_back(std::clamp(applied.tau_left_Nm[k], -limit, limit) +
                                options.torque_noise_Nm * noise(rng));
     log->tau_right_Nm.push_back(std::clamp(applied.tau_right_Nm[k], -limit, limit) +

@@ -5,8 +5,8 @@
 #include <complex>
 #include <limits>
 
-#include "gauss_legendre.hpp"
-#include "huygens/planner/unicycle_interval.hpp"
+#include "huygens/model/gauss_legendre.hpp"
+#include "huygens/model/unicycle_interval.hpp"
 
 namespace huygens::refine_detail {
 namespace {

@@ -110,12 +110,35 @@ const std::vector<DynamicsKey>& dynamics_keys(DynamicsModel model) {
   return model == DynamicsModel::kWheels ? wheels : unicycle;
 }
 
+/// `robot.encoder` {counts_per_rev, noise_std [rad], seed}, checked by EncoderSpec::IsValid (the one rule).
+EncoderSpec read_encoder(const YAML::Node& robot) {
+  EncoderSpec e;
+  const YAML::Node node = robot["encoder"];
+  const std::string ctx = "robot.encoder";
+  check_keys(node, {"counts_per_rev", "noise_std", "seed"}, ctx, key_node(robot, "encoder"));
+  const schema::Number cpr = read_number(node, "counts_per_rev", ctx, "counts", e.counts_per_rev);
+  e.counts_per_rev = cpr.value;
+  const schema::Number noise = read_number(node, "noise_std", ctx, "rad", e.noise_std_rad);
+  e.noise_std_rad = noise.value;
+  if (std::string why; !e.IsValid(&why)) {
+    EncoderSpec counts_only = e;
+    counts_only.noise_std_rad = 0.0;
+    fail(counts_only.IsValid(nullptr) ? noise.node : cpr.node, ctx + ": " + why);
+  }
+  const schema::Number seed = read_number(node, "seed", ctx, "", static_cast<double>(e.seed));
+  schema::require(seed.value >= 0.0 && seed.value == std::floor(seed.value) && seed.value < 9e15, seed, ctx,
+                  "must be a whole number >= 0");
+  e.seed = static_cast<std::uint64_t>(seed.value);
+  return e;
+}
+
 RobotSpec read_robot(const YAML::Node& root) {
   RobotSpec spec;
   const DiffDriveGeometry defaults;
   const YAML::Node robot = root["robot"];
   if (!robot) return spec;
-  check_keys(robot, {"wheel_radius", "track_width", "footprint_radius", "dynamics"}, "robot", key_node(root, "robot"));
+  check_keys(robot, {"wheel_radius", "track_width", "footprint_radius", "dynamics", "encoder"}, "robot",
+             key_node(root, "robot"));
   spec.wheel_radius_m = schema::read_positive(robot, "wheel_radius", "robot", "m", defaults.wheel_radius_m);
   spec.track_width_m = schema::read_positive(robot, "track_width", "robot", "m", defaults.track_width_m);
   if (robot["footprint_radius"]) {
@@ -124,6 +147,7 @@ RobotSpec read_robot(const YAML::Node& root) {
     spec.footprint_radius_m = r.value;
   }
   if (robot["dynamics"]) spec.dynamics = read_dynamics(robot, spec);
+  if (robot["encoder"]) spec.encoder = read_encoder(robot);
   return spec;
 }
 
@@ -134,6 +158,10 @@ std::string robot_yaml(const RobotSpec& robot, const std::vector<std::string>& c
   text += "robot:\n  wheel_radius: " + number(robot.wheel_radius_m) +
           "\n  track_width: " + number(robot.track_width_m) + "\n";
   if (robot.footprint_radius_m) text += "  footprint_radius: " + number(*robot.footprint_radius_m) + "\n";
+  if (const auto& e = robot.encoder) {
+    text += "  encoder: {counts_per_rev: " + number(e->counts_per_rev) + ", noise_std: " + number(e->noise_std_rad) +
+            ", seed: " + std::to_string(e->seed) + "}\n";
+  }
   if (!robot.dynamics) return text;
   RobotDynamics d = *robot.dynamics;
   text += std::string("  dynamics:\n    model: ") + to_string(d.model) + "\n";

@@ -26,26 +26,6 @@ Limits read_reference_limits(const YAML::Node& t, const Limits& limits) {
           schema::read_positive(node, "alpha_max", ctx, "rad/s^2", half.alpha_max_radps2)};
 }
 
-EncoderOptions read_encoder(const YAML::Node& t) {
-  EncoderOptions e;
-  const YAML::Node node = t["encoder"];
-  if (!node) return e;
-  const std::string ctx = "tracking.encoder";
-  check_keys(node, {"counts_per_rev", "noise_std", "seed"}, ctx, key_node(t, "encoder"));
-  const schema::Number cpr = read_number(node, "counts_per_rev", ctx, "counts", e.counts_per_rev);
-  schema::require(cpr.value >= 0.0 && cpr.value == std::floor(cpr.value) && cpr.value < 1e9, cpr, ctx,
-                  "must be a whole number >= 1 (0: exact angles, synchronization controller only)");
-  e.counts_per_rev = static_cast<int>(cpr.value);
-  const schema::Number noise = read_number(node, "noise_std", ctx, "rad", e.noise_std_rad);
-  schema::require(noise.value >= 0.0, noise, ctx, "must be >= 0");
-  e.noise_std_rad = noise.value;
-  const schema::Number seed = read_number(node, "seed", ctx, "", 1.0);
-  schema::require(seed.value >= 0.0 && seed.value == std::floor(seed.value) && seed.value < 9e15, seed, ctx,
-                  "must be a whole number >= 0");
-  e.seed = static_cast<std::uint64_t>(seed.value);
-  return e;
-}
-
 Pose2 read_offset(const YAML::Node& t) {
   const YAML::Node node = t["start_offset"];
   if (!node) return {};
@@ -55,40 +35,42 @@ Pose2 read_offset(const YAML::Node& t) {
           schema::read_angle(node, "theta", ctx, 0.0).value};
 }
 
-// Reads each gain that is present into its field.
-template <typename Gains>
-void read_gains(const YAML::Node& gains, const std::string& prefix, const char* name, const GainFields<Gains>& fields,
-                Gains* out) {
-  const YAML::Node node = gains[name];
+// Reads each gain of `row` that is present in gains[row.name] into its slot, then checks the row's gains.
+void read_gains(const YAML::Node& gains, const std::string& prefix, const ControllerRow& row, ControllerGains* out) {
+  const YAML::Node node = gains[row.name];
   if (!node) return;
-  const std::string ctx = prefix + "." + name;
+  const std::string ctx = prefix + "." + row.name;
+  const std::vector<GainSlot> slots = row.gains(*out);
   schema::Keys keys;
-  for (const auto& f : fields) keys.push_back(f.name);
-  check_keys(node, keys, ctx, key_node(gains, name));
-  for (const auto& f : fields) {
-    const schema::Number n = read_number(node, f.name, ctx, "", out->*(f.field));
+  for (const GainSlot& slot : slots) keys.push_back(slot.name);
+  check_keys(node, keys, ctx, key_node(gains, row.name));
+  for (const GainSlot& slot : slots) {
+    const schema::Number n = read_number(node, slot.name, ctx, "", *slot.value);
     schema::require(n.value >= 0.0, n, ctx, "must be >= 0");
-    out->*(f.field) = n.value;
+    *slot.value = n.value;
   }
   std::string why;
-  if (!out->IsValid(&why)) fail(key_node(gains, name), ctx + ": " + why);
+  if (!row.valid(*out, &why)) fail(key_node(gains, row.name), ctx + ": " + why);
 }
 
 }  // namespace
 
 void read_gains_block(const YAML::Node& gains, const std::string& context, const YAML::Node& owner,
                       ControllerGains* out, SynchronizationOptions* sync) {
-  schema::Keys keys{"linear", "pure_pursuit", "bang_bang"};
-  if (sync) keys.push_back(kSynchronizationController);
+  schema::Keys keys;
+  for (const ControllerRow& row : controller_registry()) {
+    if (row.gains || sync) keys.emplace_back(row.name);
+  }
   check_keys(gains, keys, context, owner);
   if (sync) read_synchronization_gains(gains, context, sync);
-  read_gains(gains, context, "linear", linear_gain_fields(), &out->linear);
-  read_gains(gains, context, "pure_pursuit", pure_pursuit_gain_fields(), &out->pure_pursuit);
-  read_gains(gains, context, "bang_bang", bang_bang_gain_fields(), &out->bang_bang);
+  for (const ControllerRow& row : controller_registry()) {
+    if (row.gains) read_gains(gains, context, row, out);
+  }
 }
 
-TrackingSettings read_tracking(const YAML::Node& root, const Limits& limits) {
+TrackingSettings read_tracking(const YAML::Node& root, const Limits& limits, const RobotSpec& robot) {
   TrackingSettings s;
+  if (robot.encoder) s.simulation.encoder = *robot.encoder;
   s.reference_limits = limits.scaled(0.5);
   const YAML::Node t = root["tracking"];
   if (!t) return s;
@@ -108,10 +90,9 @@ TrackingSettings read_tracking(const YAML::Node& root, const Limits& limits) {
   schema::require(settle.value >= 0.0, settle, ctx, "must be >= 0");
   s.simulation.settle_time_s = settle.value;
   s.reference_limits = read_reference_limits(t, limits);
-  s.simulation.encoder = read_encoder(t);
-  if (s.simulation.encoder.counts_per_rev == 0 && s.controller != kSynchronizationController) {
-    fail(t["encoder"]["counts_per_rev"],
-         "tracking.encoder: counts_per_rev 0 (exact angles) needs tracking.controller synchronization");
+  if (t["encoder"]) {
+    fail(key_node(t, "encoder"),
+         "tracking.encoder has moved to robot.encoder {counts_per_rev, noise_std, seed} (docs/scenario.md)");
   }
   s.simulation.start_offset = read_offset(t);
   if (const YAML::Node gains = t["gains"]) {

@@ -32,6 +32,6 @@ void read_initial_wheel_error(const YAML::Node& tracking, double* out);
 std::optional<TimeLawSpec> read_time_law(const YAML::Node& root);
 
 /// Reads `root["tracking"]` (all keys optional); throws schema::SchemaError on any bad key or value.
-TrackingSettings read_tracking(const YAML::Node& root, const Limits& limits);
+TrackingSettings read_tracking(const YAML::Node& root, const Limits& limits, const RobotSpec& robot);
 
 }  // namespace huygens

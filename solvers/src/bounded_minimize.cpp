@@ -16,10 +16,15 @@ struct Context {
   int evaluations = 0;
   double best = std::numeric_limits<double>::infinity();
   std::vector<double> best_x;
+  bool hit_deadline = false;
 };
 
 double trampoline(const std::vector<double>& x, std::vector<double>& /*grad*/, void* data) {
   auto* c = static_cast<Context*>(data);
+  if (c->options->deadline.expired()) {  // NLopt's C++ wrapper turns this into NLOPT_FORCED_STOP
+    c->hit_deadline = true;
+    throw nlopt::forced_stop();
+  }
   const double v = (*c->f)(x);
   ++c->evaluations;
   if (v < c->best) {
@@ -42,8 +47,6 @@ const char* describe(nlopt::result r) {
       return "step tolerance reached";
     case nlopt::MAXEVAL_REACHED:
       return "evaluation budget reached";
-    case nlopt::MAXTIME_REACHED:
-      return "time budget reached";
     default:
       return "failure";
   }
@@ -58,8 +61,8 @@ bool BoundedMinimizeOptions::IsValid(std::string* error) const {
        << ", " << upper.size() << ")";
   } else if (algorithm != "sbplx" && algorithm != "bobyqa") {
     os << "algorithm '" << algorithm << "' must be 'sbplx' or 'bobyqa'";
-  } else if (max_evaluations <= 0 || !(time_budget_s > 0.0)) {
-    os << "max_evaluations " << max_evaluations << " and time_budget " << time_budget_s << " s must be positive";
+  } else if (max_evaluations <= 0) {
+    os << "max_evaluations " << max_evaluations << " must be positive";
   } else {
     for (std::size_t i = 0; i < x0.size(); ++i) {
       if (!(std::isfinite(lower[i]) && std::isfinite(upper[i]) && lower[i] <= x0[i] && x0[i] <= upper[i])) {
@@ -86,7 +89,6 @@ BoundedMinimizeResult minimize_bounded(const std::function<double(const std::vec
   opt.set_lower_bounds(options.lower);
   opt.set_upper_bounds(options.upper);
   opt.set_maxeval(options.max_evaluations);
-  opt.set_maxtime(options.time_budget_s);
   opt.set_xtol_rel(options.xtol_rel);
   Context c;
   c.f = &f;
@@ -106,7 +108,8 @@ BoundedMinimizeResult minimize_bounded(const std::function<double(const std::vec
   r.x = c.best_x.empty() ? options.x0 : c.best_x;
   r.value = c.best;
   if (r.termination.empty()) r.termination = describe(res);
-  r.hit_time_budget = res == nlopt::MAXTIME_REACHED;
+  r.hit_deadline = c.hit_deadline;
+  if (c.hit_deadline) r.termination = "deadline reached";
   r.hit_evaluation_budget = res == nlopt::MAXEVAL_REACHED;
   if (c.best_x.empty()) r.status = Status::NotConverged("minimisation made no evaluation: " + r.termination);
   return r;

@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "huygens/scenario/scenario.hpp"
 #include "huygens/model/csv.hpp"
+#include "huygens/scenario/scenario.hpp"
 #include "run_huygens.hpp"
 #include "support/temp_dir.hpp"
 
@@ -108,6 +108,32 @@ TEST_F(IdentifyCli, WheelsRoundTripRecoversTheInertiasAndWritesEveryOutput) {
   const RobotFileResult written = load_robot_file(out + "/robot.yaml");  // the estimate, at full precision
   ASSERT_TRUE(written.status.ok()) << written.status.message;
   EXPECT_EQ(written.robot.dynamics->wheels.left.inertia_kgm2, j["parameters"]["H_left"]["estimate"].get<double>());
+}
+
+// One encoder (issue 17): simulate-log --robot-out records the encoder the log was read through, and identify
+// models that encoder (its resolution in report.json) unless --counts-per-rev overrides it.
+TEST_F(IdentifyCli, SimulateLogRecordsTheEncoderThatIdentifyModels) {
+  const std::string robot = file("logged.robot.yaml"), log = file("logged.csv");
+  const RunResult sim = run("simulate-log " + data("sync_wheels.robot.yaml") +
+                            " --duration 5 --counts-per-rev 1024 --robot-out " + robot + " -o " + log);
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  const RobotFileResult written = load_robot_file(robot);
+  ASSERT_TRUE(written.status.ok()) << written.status.message;
+  ASSERT_TRUE(written.robot.encoder.has_value());
+  EXPECT_EQ(written.robot.encoder->counts_per_rev, 1024.0);
+  ASSERT_TRUE(written.robot.dynamics.has_value());  // the rest of the robot file comes along
+  for (const auto& [flags, counts] : {std::pair<std::string, double>{"", 1024.0}, {" --counts-per-rev 4096", 4096.0}}) {
+    const std::string out = file("logged_id" + std::to_string(static_cast<int>(counts)));
+    const RunResult id =
+        run("identify " + log + " --robot " + robot + flags + " --no-plot --max-iterations 3 -o " + out);
+    ASSERT_TRUE(id.exit_code == 0 || id.exit_code == 4) << id.err;
+    const nlohmann::json j = nlohmann::json::parse(dir_->read(fs::path(out).filename().string() + "/report.json"));
+    EXPECT_EQ(j["used"]["counts_per_rev"].get<double>(), counts) << flags;
+    EXPECT_NEAR(j["used"]["angle_resolution_rad"].get<double>(), 2.0 * M_PI / counts, 1e-15) << flags;
+  }
+  const RunResult bad = run("simulate-log " + data("sync_wheels.robot.yaml") + " --counts-per-rev 1.5 -o " + log);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("counts_per_rev 1.5 must be a whole number"), std::string::npos) << bad.err;
 }
 
 TEST_F(IdentifyCli, TheWrittenRobotFileDrivesSimulateLog) {

@@ -72,6 +72,7 @@ TEST(RobotFile, WriterRoundTripsAtFullPrecision) {
   d.unicycle.half_track_m = 0.5 * robot.track_width_m;
   d.unicycle.m12_kgm2 = -1.0 / 7.0 * 0.1;
   robot.dynamics = d;
+  robot.encoder = EncoderSpec{1024.0, 0.1 / 3.0 * 1e-3, 9};
   const std::string text = robot_yaml(robot, {"a comment line"});
   const RobotFileResult r = parse_robot_file(text, "written.yaml");
   ASSERT_TRUE(r.status.ok()) << r.status.message << "\n" << text;
@@ -83,6 +84,10 @@ TEST(RobotFile, WriterRoundTripsAtFullPrecision) {
   EXPECT_EQ(u.coriolis_kgm2, d.unicycle.coriolis_kgm2);
   EXPECT_EQ(u.friction.a1_N, d.unicycle.friction.a1_N);
   EXPECT_EQ(u.half_track_m, d.unicycle.half_track_m);
+  ASSERT_TRUE(r.robot.encoder.has_value()) << text;
+  EXPECT_EQ(r.robot.encoder->counts_per_rev, 1024.0);
+  EXPECT_EQ(r.robot.encoder->noise_std_rad, robot.encoder->noise_std_rad);
+  EXPECT_EQ(r.robot.encoder->seed, 9u);
 }
 
 TEST(RobotFile, ScenariosAcceptTheSameBlock) {

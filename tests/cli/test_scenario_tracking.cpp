@@ -36,13 +36,12 @@ TEST(ScenarioTracking, DefaultsWhenAbsent) {
 }
 
 TEST(ScenarioTracking, ParsesEveryKey) {
-  const std::string yaml = kHead +
+  const std::string yaml = "robot: {encoder: {counts_per_rev: 1024, noise_std: 0.001, seed: 7}}\n" + kHead +
                            "tracking:\n"
                            "  controller: pure_pursuit\n"
                            "  sample_time: 0.01\n"
                            "  settle_time: 3\n"
                            "  reference_limits: {v_max: 0.15}\n"
-                           "  encoder: {counts_per_rev: 1024, noise_std: 0.001, seed: 7}\n"
                            "  start_offset: {x: -0.1, y: 0.05, theta_deg: 10}\n"
                            "  gains:\n"
                            "    linear: {k_x: 2, k_y: 3, k_phi: 4}\n"
@@ -70,7 +69,7 @@ TEST(ScenarioTracking, ParsesEveryKey) {
 }
 
 TEST(ScenarioTracking, AcceptsEveryController) {
-  for (const char* name : kTrackingControllers) {
+  for (const std::string& name : kTrackingControllers) {
     const ScenarioResult r = parse_scenario(kHead + "tracking: {controller: " + name + "}\n", "good.yaml");
     ASSERT_TRUE(r.status.ok()) << r.status.message;
     EXPECT_EQ(r.scenario.tracking.controller, name);
@@ -80,11 +79,26 @@ TEST(ScenarioTracking, AcceptsEveryController) {
 TEST(ScenarioTrackingBadInput, NegativeSampleTime) {
   expect_bad("tracking: {sample_time: -0.02}\n", {"bad.yaml:4:", "sample_time", "-0.02"});
 }
-TEST(ScenarioTrackingBadInput, ZeroEncoderResolution) {
-  expect_bad("tracking:\n  encoder: {counts_per_rev: 0}\n", {"bad.yaml:5:", "counts_per_rev", "0"});
+// The encoder moved to robot.encoder (issue 17): the old key names the new one.
+TEST(ScenarioTrackingBadInput, TrackingEncoderNamesRobotEncoder) {
+  expect_bad("tracking:\n  encoder: {counts_per_rev: 1024}\n", {"bad.yaml:5:", "tracking.encoder", "robot.encoder"});
+}
+// One rule (EncoderSpec::IsValid) for every command: 0 is exact angles, for the kinematic controllers too.
+TEST(ScenarioTracking, ZeroEncoderResolutionIsExactAngles) {
+  const ScenarioResult r = parse_scenario("robot: {encoder: {counts_per_rev: 0}}\n" + kHead, "good.yaml");
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_EQ(r.scenario.tracking.simulation.encoder.counts_per_rev, 0.0);
+  EXPECT_TRUE(r.scenario.tracking.simulation.encoder.exact());
 }
 TEST(ScenarioTrackingBadInput, FractionalEncoderResolution) {
-  expect_bad("tracking:\n  encoder: {counts_per_rev: 10.5}\n", {"bad.yaml:5:", "whole number"});
+  for (const char* bad : {"counts_per_rev: 10.5", "counts_per_rev: -1", "noise_std: -0.1", "seed: 1.5"}) {
+    const ScenarioResult r = parse_scenario(kHead + "robot:\n  encoder: {" + std::string(bad) + "}\n", "bad.yaml");
+    ASSERT_EQ(r.status.code, StatusCode::kBadInput) << bad;
+    EXPECT_NE(r.status.message.find("bad.yaml:5:"), std::string::npos) << r.status.message;
+    EXPECT_NE(r.status.message.find("robot.encoder"), std::string::npos) << r.status.message;
+    EXPECT_NE(r.status.message.find(std::string(bad).substr(0, std::string(bad).find(':'))), std::string::npos)
+        << r.status.message;
+  }
 }
 TEST(ScenarioTrackingBadInput, UnknownController) {
   expect_bad("tracking: {controller: pure_persuit}\n", {"bad.yaml:4:", "pure_persuit", "did you mean 'pure_pursuit'"});

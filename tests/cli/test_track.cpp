@@ -11,9 +11,9 @@
 #include <sstream>
 #include <string>
 
-#include "huygens/scenario/scenario.hpp"
 #include "huygens/model/csv.hpp"
 #include "huygens/model/trajectory_check.hpp"
+#include "huygens/scenario/scenario.hpp"
 #include "run_huygens.hpp"
 #include "support/temp_dir.hpp"
 
@@ -83,7 +83,7 @@ std::unique_ptr<testing::TempDir> TrackTest::dir_;
 TEST_F(TrackTest, TrackingFilesPassTheChecker) {
   const ScenarioResult scenario = load_scenario_file(example("default.yaml"));
   ASSERT_TRUE(scenario.status.ok());
-  for (const char* name : kTrackingControllers) {
+  for (const std::string& name : kTrackingControllers) {
     const std::string dir = tracked(name);
     Trajectory truth;
     TrajectoryCsvColumns present;
@@ -100,7 +100,7 @@ TEST_F(TrackTest, TrackingFilesPassTheChecker) {
 }
 
 TEST_F(TrackTest, TrackingCsvHasEveryColumnByName) {
-  for (const char* name : kTrackingControllers) {
+  for (const std::string& name : kTrackingControllers) {
     const CsvTable t = table(tracked(name));
     for (const char* column : kColumns) EXPECT_GE(t.column_index(column), 0) << name << ": no column " << column;
     EXPECT_EQ(t.rows(), summary(tracked(name))["rows"].get<std::size_t>()) << name;
@@ -110,7 +110,7 @@ TEST_F(TrackTest, TrackingCsvHasEveryColumnByName) {
 }
 
 TEST_F(TrackTest, SummaryHasItsKeysAndNoClippedCommand) {
-  for (const char* name : kTrackingControllers) {
+  for (const std::string& name : kTrackingControllers) {
     const nlohmann::json s = summary(tracked(name));
     EXPECT_EQ(s["status"], "ok") << name;
     EXPECT_EQ(s["controller"], name);
@@ -130,6 +130,27 @@ TEST_F(TrackTest, SummaryHasItsKeysAndNoClippedCommand) {
     EXPECT_EQ(used["reference_limits"]["v_max_mps"].get<double>(), 0.1);  // half of limits
     EXPECT_LE(s["max_lateral_error_m"].get<double>(), 0.06) << name;      // the 5 cm start offset, caught up
   }
+}
+
+// One reference (issue 17): a kinematic controller follows reference.time_law (the synchronization paper's circle,
+// s(t) comes to rest at 1.905 m after 20.006 s) through the same MotionReference, with the example's exact encoders.
+TEST_F(TrackTest, KinematicControllersFollowTheTimeLaw) {
+  const std::string dir = out("circle_linear");
+  const RunResult r =
+      run("track " + example("synchronization_circle.yaml") + " --controller linear --no-plot -o " + dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json s = summary(dir);
+  EXPECT_EQ(s["status"], "ok");
+  EXPECT_NEAR(s["reference_duration_s"].get<double>(), 2.0 * 0.3571 / (3.0 * 0.0119), 1e-6);
+  EXPECT_EQ(s["used"]["encoder"]["counts_per_rev"].get<int>(), 0);
+  EXPECT_LT(s["max_lateral_error_m"].get<double>(), 1e-3);  // it starts on the reference
+  const CsvTable t = table(dir);
+  const std::vector<double>& v_ref = *t.column("v_ref");
+  double peak = 0.0;
+  for (double v : v_ref) peak = std::max(peak, v);
+  const double c2 = 0.014284, c3 = -0.000476;      // the example's s(t) = c2 t^2 + c3 t^3
+  EXPECT_NEAR(peak, c2 * c2 / (-3.0 * c3), 1e-6);  // max s'(t): the time law's speed, not a profile's v_max
+  EXPECT_GT(s["completion_time_s"].get<double>(), 20.0);
 }
 
 TEST_F(TrackTest, TrackWritesItsPlots) {
@@ -154,7 +175,7 @@ TEST_F(TrackTest, CompareWritesOneRowPerController) {
   const std::string dir = compared();
   const std::string md = text(dir + "/comparison.md");
   int rows = 0;
-  for (const char* name : kTrackingControllers) {
+  for (const std::string& name : kTrackingControllers) {
     EXPECT_NE(md.find(std::string("| ") + name + " | ok |"), std::string::npos) << md;
     ++rows;
     EXPECT_TRUE(fs::exists(dir + "/" + name + "/tracking.csv")) << name;
@@ -180,7 +201,7 @@ TEST_F(TrackTest, BadInputExitsTwoWithOneLineAndWritesNothing) {
       dir_->write("zero_ts.yaml", default_with_tracking("tracking: {sample_time: 0}\n"));
   for (const std::string& args :
        {"track " + scenario + " --controller foo", "track " + scenario + " --sample-time -1",
-        "track " + scenario + " --counts-per-rev 0", "track " + scenario + " --counts-per-rev 2.5",
+        "track " + scenario + " --counts-per-rev -1", "track " + scenario + " --counts-per-rev 2.5",
         "track " + zero_sample_time, "compare " + zero_sample_time, "compare " + scenario + " --sample-time 0",
         "track " + out("missing.yaml")}) {
     const RunResult r = run(args + " -o " + out("bad/nested"));

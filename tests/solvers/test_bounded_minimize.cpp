@@ -1,7 +1,10 @@
 // The NLopt adapter: finds bounded minima, respects bounds and budgets, rejects bad options.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <limits>
 
 #include "huygens/solvers/bounded_minimize.hpp"
 
@@ -48,6 +51,33 @@ TEST(BoundedMinimize, StaysInsideTheBoxAndReportsTheEvaluationBudget) {
   EXPECT_NEAR(r.x[0], 1.0, 1e-3);
   EXPECT_LE(r.evaluations, 30);
   EXPECT_EQ(calls, r.evaluations);
+}
+
+// The deadline is polled before every evaluation: cancelled during the 5th, the search makes no 6th and says why.
+TEST(BoundedMinimize, StopsAtTheDeadlineWithTheBestPointSoFar) {
+  std::atomic<bool> cancel{false};
+  BoundedMinimizeOptions o;
+  o.x0 = {-1.2, 1.0};
+  o.lower = {-2.0, -2.0};
+  o.upper = {2.0, 2.0};
+  o.max_evaluations = 5000;
+  o.deadline = Deadline::after(std::numeric_limits<double>::infinity(), &cancel);
+  int calls = 0;
+  double best = std::numeric_limits<double>::infinity();
+  const BoundedMinimizeResult r = minimize_bounded(
+      [&](const std::vector<double>& x) {
+        if (++calls == 5) cancel = true;
+        best = std::min(best, rosenbrock(x));
+        return rosenbrock(x);
+      },
+      o);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_TRUE(r.hit_deadline);
+  EXPECT_FALSE(r.hit_evaluation_budget);
+  EXPECT_EQ(calls, 5);
+  EXPECT_EQ(r.evaluations, 5);
+  EXPECT_EQ(r.value, best);
+  EXPECT_EQ(r.termination, "deadline reached");
 }
 
 TEST(BoundedMinimize, RejectsBadOptionsWithAMessage) {

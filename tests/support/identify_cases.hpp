@@ -33,7 +33,7 @@ inline SimulateLogOptions log_options(std::uint64_t seed, double counts_per_rev 
   o.excitation.duration_s = duration_s;
   o.excitation.seed = seed;
   o.seed = seed + 1000;
-  o.counts_per_rev = counts_per_rev;
+  o.encoder.counts_per_rev = counts_per_rev;
   return o;
 }
 

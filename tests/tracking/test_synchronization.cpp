@@ -230,7 +230,7 @@ TEST(Synchronization, RobustToMismatchFrictionAndQuantisation) {
   WheelSimOptions o = testing::paper_sim();
   o.plant = synchronization_wheels();
   EXPECT_LT(simulate_synchronization(*ref, g, testing::paper_gains(), o).metrics.max_abs_e_after_2s_rad, kSettled);
-  o.counts_per_rev = 1024;
+  o.encoder.counts_per_rev = 1024;
   EXPECT_LT(simulate_synchronization(*ref, g, testing::paper_gains(), o).metrics.max_abs_e_after_2s_rad, kSettled);
 }
 

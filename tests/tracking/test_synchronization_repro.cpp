@@ -120,7 +120,7 @@ TEST(SynchronizationRepro, Figure3AndComparisons) {
   print("plant friction, beta 0", simulate_synchronization(*cw, robot, testing::paper_gains(0.0), friction));
   for (int counts : {4096, 1024}) {
     WheelSimOptions enc = sim;
-    enc.counts_per_rev = counts;
+    enc.encoder.counts_per_rev = counts;
     print(counts == 4096 ? "encoder 4096" : "encoder 1024",
           simulate_synchronization(*cw, robot, testing::paper_gains(), enc));
   }

@@ -2,7 +2,9 @@
 // rejected gains are rejected.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <limits>
 
 #include "huygens/planner/path_builder.hpp"
 #include "huygens/planner/planned_motion.hpp"
@@ -45,6 +47,35 @@ TEST(Tuning, ImprovesTheCostOnHeldOutOffsets) {
     std::printf("%s: tuning cost %.4g -> %.4g, held-out %.4g -> %.4g in %d evaluations\n", controller, r.initial_cost,
                 r.best_cost, before, after, r.evaluations);
   }
+}
+
+// The deadline reaches the search: cancelled after the 3rd evaluation, the tuner stops there and says so, and
+// without it the same search runs on to its own end.
+TEST(Tuning, StopsAtTheDeadlineAndSaysSo) {
+  const PlannedMotion ref = paper_like_reference();
+  TrackingProblem problem{&ref, {0.05, 0.4}, kPaper, {}};
+  problem.simulation.settle_time_s = 1.0;
+  std::atomic<bool> cancel{false};
+  TuneOptions o;
+  o.controller = "linear";
+  o.offsets = seeded_offsets(1, 1);
+  o.max_evaluations = 8;
+  o.deadline = Deadline::after(std::numeric_limits<double>::infinity(), &cancel);
+  o.progress = [&](int evaluations, double) {
+    if (evaluations == 3) cancel = true;
+  };
+  const TuneReport stopped = tune_gains(problem, {}, o);
+  ASSERT_TRUE(stopped.status.ok()) << stopped.status.message;
+  EXPECT_EQ(stopped.outcome, TuneTermination::kDeadline) << to_string(stopped.outcome);
+  EXPECT_TRUE(stopped.hit_deadline);
+  EXPECT_EQ(stopped.evaluations, 3);
+  EXPECT_LE(stopped.best_cost, stopped.initial_cost);  // never worse than the start
+  cancel = false;
+  o.progress = nullptr;
+  const TuneReport full = tune_gains(problem, {}, o);
+  EXPECT_EQ(full.outcome, TuneTermination::kEvaluationBudget) << to_string(full.outcome);
+  EXPECT_FALSE(full.hit_deadline);
+  EXPECT_EQ(full.evaluations, 8);
 }
 
 TEST(Tuning, RejectsGainsWhoseRunDiverges) {

@@ -1,30 +1,10 @@
 #include "huygens/tracking/controllers.hpp"
 
+#include "huygens/tracking/controller_registry.hpp"
+
 #include <algorithm>
 
 namespace huygens {
-namespace {
-
-template <typename Gains>
-void describe(const GainFields<Gains>& fields, const Gains& g, GainVector* out) {
-  for (const auto& f : fields) {
-    if (!f.tunable) continue;
-    out->names.push_back(f.name);
-    out->values.push_back(std::clamp(g.*(f.field), f.lower, f.upper));
-    out->lower.push_back(f.lower);
-    out->upper.push_back(f.upper);
-  }
-}
-
-template <typename Gains>
-void assign(const GainFields<Gains>& fields, const std::vector<double>& values, Gains* g) {
-  std::size_t i = 0;
-  for (const auto& f : fields) {
-    if (f.tunable && i < values.size()) g->*(f.field) = values[i++];
-  }
-}
-
-}  // namespace
 
 const GainFields<LinearGains>& linear_gain_fields() {
   static const GainFields<LinearGains> fields = {{"k_x", &LinearGains::k_x_per_s, true, 0.1, 10.0},
@@ -62,30 +42,33 @@ const GainFields<BangBangGains>& bang_bang_gain_fields() {
 }
 
 std::unique_ptr<KinematicController> make_controller(const std::string& name, const ControllerGains& g) {
-  if (name == "linear") return std::make_unique<LinearTracker>(g.linear);
-  if (name == "pure_pursuit") return std::make_unique<PurePursuit>(g.pure_pursuit);
-  if (name == "bang_bang") return std::make_unique<BangBangTracker>(g.bang_bang);
-  return nullptr;
+  const ControllerRow* row = find_controller(name);
+  return row && row->make ? row->make(g) : nullptr;
 }
 
 GainVector tunable_gains(const std::string& controller, const ControllerGains& g) {
   GainVector v;
-  if (controller == "linear") describe(linear_gain_fields(), g.linear, &v);
-  if (controller == "pure_pursuit") describe(pure_pursuit_gain_fields(), g.pure_pursuit, &v);
-  if (controller == "bang_bang") describe(bang_bang_gain_fields(), g.bang_bang, &v);
+  const ControllerRow* row = find_controller(controller);
+  if (!row || !row->gains) return v;
+  ControllerGains copy = g;
+  for (const GainSlot& slot : row->gains(copy)) {
+    if (!slot.tunable) continue;
+    v.names.push_back(slot.name);
+    v.values.push_back(std::clamp(*slot.value, slot.lower, slot.upper));
+    v.lower.push_back(slot.lower);
+    v.upper.push_back(slot.upper);
+  }
   return v;
 }
 
 ControllerGains with_tuned_values(const std::string& controller, ControllerGains g, const std::vector<double>& values) {
-  if (controller == "linear") assign(linear_gain_fields(), values, &g.linear);
-  if (controller == "pure_pursuit") {
-    assign(pure_pursuit_gain_fields(), values, &g.pure_pursuit);
-    g.pure_pursuit.lookahead_min_m = std::min(g.pure_pursuit.lookahead_min_m, g.pure_pursuit.lookahead_max_m);
+  const ControllerRow* row = find_controller(controller);
+  if (!row || !row->gains) return g;
+  std::size_t i = 0;
+  for (const GainSlot& slot : row->gains(g)) {
+    if (slot.tunable && i < values.size()) *slot.value = values[i++];
   }
-  if (controller == "bang_bang") {
-    assign(bang_bang_gain_fields(), values, &g.bang_bang);
-    g.bang_bang.cx_min_fraction = std::min(g.bang_bang.cx_min_fraction, g.bang_bang.cx_fraction);
-  }
+  if (row->after_tuning) row->after_tuning(&g);
   return g;
 }
 

@@ -8,6 +8,7 @@
 #include "huygens/model/csv.hpp"
 #include "huygens/model/diff_drive.hpp"
 #include "huygens/model/plant.hpp"
+#include "huygens/model/sampling.hpp"
 #include "huygens/tracking/fleet_graph.hpp"
 
 namespace huygens {
@@ -169,8 +170,8 @@ FleetResult simulate_fleet(const FleetOptions& o) {
   std::vector<PathFollowingCommand> cmd(n);
   std::vector<CoordinationRates> rates(n);
   std::vector<PathGeometry> geo(n);
-  const long long steps = static_cast<long long>(std::ceil(o.duration_s / o.sample_time_s - 1e-9));
-  const int substeps = std::max(1, static_cast<int>(std::ceil(o.sample_time_s / o.max_step_s - 1e-9)));
+  const long long steps = sample_count(o.duration_s, o.sample_time_s);
+  const int substeps = std::max(1, static_cast<int>(sample_count(o.sample_time_s, o.max_step_s)));
   const double h = o.sample_time_s / substeps;
 
   for (long long k = 0; k <= steps; ++k) {

@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
+#include <optional>
 #include <sstream>
 
 #include "huygens/estimation/odometry.hpp"
+#include "huygens/model/sampling.hpp"
+#include "huygens/model/tolerances.hpp"
+#include "huygens/model/unicycle_interval.hpp"
+#include "huygens/tracking/closed_loop.hpp"
 
 namespace huygens {
 namespace {
@@ -17,21 +21,14 @@ struct Drive {  // the drives' true state
   double v = 0.0, omega = 0.0, phi_l = 0.0, phi_r = 0.0;
 };
 
-// Follows (v_cmd, w_cmd) over dt within the limits: linear ramps, 8-point Gauss-Legendre for the pose.
-void advance(Drive& d, const Twist& cmd, const Limits& l, const DiffDriveGeometry& g, double dt, double* a,
+// Follows (v_cmd, w_cmd) over dt within the limits: linear ramps (constant a, alpha), the pose by the unicycle
+// interval integration (model/unicycle_interval.hpp) with `panels` panels (its proven bound <= kPoseQuadrature_m).
+void advance(Drive& d, const Twist& cmd, const Limits& l, const DiffDriveGeometry& g, double dt, int panels, double* a,
              double* alpha) {
   *a = std::clamp((cmd.v_mps - d.v) / dt, -l.a_max_mps2, l.a_max_mps2);
   *alpha = std::clamp((cmd.omega_radps - d.omega) / dt, -l.alpha_max_radps2, l.alpha_max_radps2);
-  static const double x[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
-  static const double w[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
   double dx = 0.0, dy = 0.0;
-  for (int i = 0; i < 4; ++i)
-    for (int sg : {-1, 1}) {
-      const double tau = 0.5 * dt * (1.0 + sg * x[i]);
-      const double v = d.v + *a * tau, th = d.pose.theta_rad + d.omega * tau + 0.5 * *alpha * tau * tau;
-      dx += 0.5 * dt * w[i] * v * std::cos(th);
-      dy += 0.5 * dt * w[i] * v * std::sin(th);
-    }
+  unicycle_displacement({d.v, *a, d.pose.theta_rad, d.omega, *alpha}, dt, panels, &dx, &dy);
   const double ds = d.v * dt + 0.5 * *a * dt * dt, dth = d.omega * dt + 0.5 * *alpha * dt * dt;
   d.pose = {d.pose.x_m + dx, d.pose.y_m + dy, d.pose.theta_rad + dth};
   d.phi_l += (ds - 0.5 * g.track_width_m * dth) / g.wheel_radius_m;
@@ -41,6 +38,94 @@ void advance(Drive& d, const Twist& cmd, const Limits& l, const DiffDriveGeometr
 }
 
 bool beyond(double value, double limit) { return std::abs(value) > limit * (1.0 + kClipRel); }
+
+// The kinematic loop for run_closed_loop (closed_loop.hpp). The plant (integrate) is the drives following the
+// applied twist exactly within the limits (advance).
+class KinematicLoop {
+ public:
+  KinematicLoop(const MotionReference& ref, const DiffDriveGeometry& g, const Limits& limits,
+                KinematicController& controller, const SimulationOptions& o, SimulationResult* r)
+      : ref_(ref),
+        g_(g),
+        limits_(limits),
+        controller_(controller),
+        o_(o),
+        r_(r),
+        encoder_(o.encoder),
+        panels_(choose_panels(o.sample_time_s, limits, tol::kPoseQuadrature_m)) {
+    const Pose2 s0 = ref.path().start_pose();
+    const double c = std::cos(s0.theta_rad), sn = std::sin(s0.theta_rad);
+    d_.pose = {s0.x_m + c * o.start_offset.x_m - sn * o.start_offset.y_m,
+               s0.y_m + sn * o.start_offset.x_m + c * o.start_offset.y_m, s0.theta_rad + o.start_offset.theta_rad};
+    odo_.emplace(g, d_.pose, encoder_.read(d_.phi_l), encoder_.read(d_.phi_r));
+    const double count = encoder_.resolution_rad();
+    heading_band_ = g.wheel_radius_m / g.track_width_m * (2.0 * count + 6.0 * o.encoder.noise_std_rad);
+    position_band_ = g.wheel_radius_m * (count + 3.0 * o.encoder.noise_std_rad);
+    controller.reset();
+    r->samples.reserve(static_cast<std::size_t>(sample_count(ref.duration() + o.settle_time_s, o.sample_time_s)) + 1);
+  }
+
+  void sense(long long k, double t) {  // encoders -> odometry; the reference at t
+    s_ = TrackingSample{};
+    s_.t_s = t;
+    s_.truth = d_.pose;
+    s_.v_mps = d_.v;
+    s_.omega_radps = d_.omega;
+    s_.phi_left_rad = d_.phi_l;
+    s_.phi_right_rad = d_.phi_r;
+    s_.estimate = k == 0 ? odo_->pose() : odo_->update(encoder_.read(d_.phi_l), encoder_.read(d_.phi_r));
+    s_.target = ref_.at(t);
+    s_.errors = tracking_errors(s_.target.pose, s_.truth);
+  }
+  void control(double t) {
+    TrackingContext ctx{t, o_.sample_time_s, s_.estimate, previous_, &ref_, limits_, heading_band_, position_band_};
+    s_.command = controller_.step(ctx);
+    error_m_ = std::hypot(s_.target.pose.x_m - s_.truth.x_m, s_.target.pose.y_m - s_.truth.y_m);
+    diverging_ = !std::isfinite(s_.command.v_mps) || !std::isfinite(s_.command.omega_radps) ||
+                 error_m_ > o_.divergence_distance_m;
+  }
+  void actuate() {  // a command the drives cannot follow exactly is clipped, and counted
+    if (diverging_) return;
+    const double T = o_.sample_time_s;
+    if (beyond(s_.command.v_mps, limits_.v_max_mps) || beyond(s_.command.omega_radps, limits_.omega_max_radps) ||
+        beyond((s_.command.v_mps - d_.v) / T, limits_.a_max_mps2) ||
+        beyond((s_.command.omega_radps - d_.omega) / T, limits_.alpha_max_radps2)) {
+      ++r_->metrics.clipped_commands;
+    }
+    applied_ = {std::clamp(s_.command.v_mps, -limits_.v_max_mps, limits_.v_max_mps),
+                std::clamp(s_.command.omega_radps, -limits_.omega_max_radps, limits_.omega_max_radps)};
+  }
+  void record(long long, double) { r_->samples.push_back(s_); }
+  bool diverged(long long, double t) {
+    if (!diverging_) return false;
+    std::ostringstream os;
+    os << controller_.name() << " diverged at t = " << t << " s: position error " << error_m_ << " m";
+    r_->status = Status::NotConverged(os.str());
+    return true;
+  }
+  void integrate(double T) {  // the recorded sample gets the a, alpha applied over [t, t + T]
+    TrackingSample& s = r_->samples.back();
+    advance(d_, applied_, limits_, g_, T, panels_, &s.a_mps2, &s.alpha_radps2);
+    previous_ = {d_.v, d_.omega};
+  }
+
+ private:
+  const MotionReference& ref_;
+  const DiffDriveGeometry& g_;
+  const Limits& limits_;
+  KinematicController& controller_;
+  const SimulationOptions& o_;
+  SimulationResult* r_;
+  Encoder encoder_;
+  int panels_;
+  Drive d_;
+  std::optional<Odometry> odo_;
+  double heading_band_ = 0.0, position_band_ = 0.0;
+  Twist previous_, applied_;
+  TrackingSample s_;
+  double error_m_ = 0.0;
+  bool diverging_ = false;
+};
 
 void finish_metrics(SimulationResult& r, const MotionReference& ref, const SimulationOptions& o) {
   const int clipped = r.metrics.clipped_commands;
@@ -88,10 +173,8 @@ bool SimulationOptions::IsValid(std::string* error) const {
   std::ostringstream os;
   if (!std::isfinite(sample_time_s) || sample_time_s <= 0.0)
     os << "sample_time " << sample_time_s << " s must be positive";
-  else if (encoder.counts_per_rev <= 0)
-    os << "counts_per_rev " << encoder.counts_per_rev << " must be positive";
-  else if (!std::isfinite(encoder.noise_std_rad) || encoder.noise_std_rad < 0.0)
-    os << "encoder noise " << encoder.noise_std_rad << " rad must be >= 0";
+  else if (std::string why; !encoder.IsValid(&why))
+    os << "encoder: " << why;
   else if (!std::isfinite(start_offset.x_m) || !std::isfinite(start_offset.y_m) ||
            !std::isfinite(start_offset.theta_rad))
     os << "start_offset (" << start_offset.x_m << ", " << start_offset.y_m << ", " << start_offset.theta_rad
@@ -112,60 +195,8 @@ SimulationResult simulate_tracking(const MotionReference& ref, const DiffDriveGe
     r.status = Status::BadInput(why);
     return r;
   }
-  const double T = o.sample_time_s;
-  const Pose2 s0 = ref.path().start_pose();
-  const double c = std::cos(s0.theta_rad), sn = std::sin(s0.theta_rad);
-  Drive d;
-  d.pose = {s0.x_m + c * o.start_offset.x_m - sn * o.start_offset.y_m,
-            s0.y_m + sn * o.start_offset.x_m + c * o.start_offset.y_m, s0.theta_rad + o.start_offset.theta_rad};
-  std::mt19937_64 rng(o.encoder.seed);
-  std::normal_distribution<double> noise(0.0, o.encoder.noise_std_rad > 0 ? o.encoder.noise_std_rad : 1.0);
-  const double count = 2.0 * M_PI / o.encoder.counts_per_rev;
-  auto read = [&](double phi) {
-    double m = std::floor(phi / count) * count;
-    if (o.encoder.noise_std_rad > 0) m += noise(rng);
-    return m;
-  };
-  Odometry odo(g, d.pose, read(d.phi_l), read(d.phi_r));
-  const double heading_band = g.wheel_radius_m / g.track_width_m * (2.0 * count + 6.0 * o.encoder.noise_std_rad);
-  const double position_band = g.wheel_radius_m * (count + 3.0 * o.encoder.noise_std_rad);
-  controller.reset();
-  Twist previous;
-  const int steps = static_cast<int>(std::ceil((ref.duration() + o.settle_time_s) / T));
-  r.samples.reserve(steps + 1);
-  for (int k = 0; k <= steps; ++k) {
-    TrackingSample s;
-    s.t_s = k * T;
-    s.truth = d.pose;
-    s.v_mps = d.v;
-    s.omega_radps = d.omega;
-    s.phi_left_rad = d.phi_l;
-    s.phi_right_rad = d.phi_r;
-    s.estimate = k == 0 ? odo.pose() : odo.update(read(d.phi_l), read(d.phi_r));
-    s.target = ref.at(s.t_s);
-    s.errors = tracking_errors(s.target.pose, s.truth);
-    TrackingContext ctx{s.t_s, T, s.estimate, previous, &ref, limits, heading_band, position_band};
-    s.command = controller.step(ctx);
-    if (!std::isfinite(s.command.v_mps) || !std::isfinite(s.command.omega_radps) ||
-        std::hypot(s.target.pose.x_m - s.truth.x_m, s.target.pose.y_m - s.truth.y_m) > o.divergence_distance_m) {
-      std::ostringstream os;
-      os << controller.name() << " diverged at t = " << s.t_s << " s: position error "
-         << std::hypot(s.target.pose.x_m - s.truth.x_m, s.target.pose.y_m - s.truth.y_m) << " m";
-      r.status = Status::NotConverged(os.str());
-      r.samples.push_back(s);
-      break;
-    }
-    if (beyond(s.command.v_mps, limits.v_max_mps) || beyond(s.command.omega_radps, limits.omega_max_radps) ||
-        beyond((s.command.v_mps - d.v) / T, limits.a_max_mps2) ||
-        beyond((s.command.omega_radps - d.omega) / T, limits.alpha_max_radps2)) {
-      ++r.metrics.clipped_commands;
-    }
-    Twist applied = {std::clamp(s.command.v_mps, -limits.v_max_mps, limits.v_max_mps),
-                     std::clamp(s.command.omega_radps, -limits.omega_max_radps, limits.omega_max_radps)};
-    if (k < steps) advance(d, applied, limits, g, T, &s.a_mps2, &s.alpha_radps2);
-    previous = {d.v, d.omega};
-    r.samples.push_back(s);
-  }
+  KinematicLoop loop(ref, g, limits, controller, o, &r);
+  run_closed_loop(loop, sample_count(ref.duration() + o.settle_time_s, o.sample_time_s), o.sample_time_s);
   finish_metrics(r, ref, o);
   return r;
 }

@@ -67,6 +67,20 @@ CostBreakdown tracking_cost(const TrackingProblem& p, const std::string& control
   return c;
 }
 
+const char* to_string(TuneTermination termination) {
+  switch (termination) {
+    case TuneTermination::kConverged:
+      return "converged";
+    case TuneTermination::kEvaluationBudget:
+      return "evaluation_budget";
+    case TuneTermination::kDeadline:
+      return "deadline";
+    case TuneTermination::kFailed:
+      return "failed";
+  }
+  return "?";
+}
+
 TuneReport tune_gains(const TrackingProblem& p, const ControllerGains& start, const TuneOptions& o) {
   TuneReport report;
   report.initial = tunable_gains(o.controller, start);
@@ -84,7 +98,7 @@ TuneReport tune_gains(const TrackingProblem& p, const ControllerGains& start, co
   mo.lower = report.initial.lower;
   mo.upper = report.initial.upper;
   mo.max_evaluations = o.max_evaluations;
-  mo.time_budget_s = o.time_budget_s;
+  mo.deadline = o.deadline;
   mo.progress = o.progress;
   const auto f = [&](const std::vector<double>& x) {
     return tracking_cost(p, o.controller, with_tuned_values(o.controller, start, x), o.offsets).cost;
@@ -93,8 +107,12 @@ TuneReport tune_gains(const TrackingProblem& p, const ControllerGains& start, co
   report.status = m.status;
   report.evaluations = m.evaluations;
   report.seconds = m.seconds;
-  report.hit_time_budget = m.hit_time_budget;
+  report.hit_deadline = m.hit_deadline;
   report.termination = m.termination;
+  report.outcome = !m.status.ok()            ? TuneTermination::kFailed
+                   : m.hit_deadline          ? TuneTermination::kDeadline
+                   : m.hit_evaluation_budget ? TuneTermination::kEvaluationBudget
+                                             : TuneTermination::kConverged;
   // Keep the start when the search found nothing better (never hand back worse gains).
   const bool improved = m.status.ok() && m.value < report.initial_cost;
   report.best = report.initial;

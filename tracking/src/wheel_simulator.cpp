@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "huygens/estimation/odometry.hpp"
+#include "huygens/model/sampling.hpp"
+#include "huygens/tracking/closed_loop.hpp"
 
 namespace huygens {
 
@@ -21,7 +23,10 @@ bool WheelSimOptions::IsValid(std::string* error) const {
   if (!plant.IsValid(error)) return false;
   if (plant_substeps < 1) return fail("plant_substeps", plant_substeps, "must be >= 1");
   if (!(coulomb_width_radps >= 0.0)) return fail("coulomb_width [rad/s]", coulomb_width_radps, "must be >= 0");
-  if (counts_per_rev < 0) return fail("counts_per_rev", counts_per_rev, "must be >= 0");
+  if (std::string why; !encoder.IsValid(&why)) {
+    if (error) *error = "encoder: " + why;
+    return false;
+  }
   for (double e : initial_error_rad)
     if (!std::isfinite(e)) return fail("initial error [rad]", e, "must be finite");
   if (!(settle_time_s >= 0.0)) return fail("settle_time [s]", settle_time_s, "must be >= 0");
@@ -29,6 +34,104 @@ bool WheelSimOptions::IsValid(std::string* error) const {
   if (!(divergence_rad > 0.0)) return fail("divergence [rad]", divergence_rad, "must be > 0");
   return true;
 }
+
+namespace {
+
+// The synchronization controller's loop for run_closed_loop (closed_loop.hpp). The plant (integrate) is the two
+// wheels H_i phi_i'' + b_i phi_i' + c_i sgn(phi_i') = tau_i by plant_substeps RK4 steps, the body pose following the
+// true wheel increments.
+class WheelLoop {
+ public:
+  WheelLoop(const MotionReference& reference, const DiffDriveGeometry& g, const SynchronizationOptions& controller,
+            const WheelSimOptions& o, CouplingForm form, WheelSimResult* result)
+      : reference_(reference),
+        g_(g),
+        o_(o),
+        form_(form),
+        result_(result),
+        controller_(controller),
+        encoder_(o.encoder),
+        p_{o.plant.left.inertia_kgm2,  o.plant.left.viscous_Nms,  o.plant.left.coulomb_Nm,
+           o.plant.right.inertia_kgm2, o.plant.right.viscous_Nms, o.plant.right.coulomb_Nm} {
+    ref_ = wheel_reference(reference.at(0.0), g, form);
+    x_[0] = ref_.phi[0] + o.initial_error_rad[0];
+    x_[1] = ref_.phi[1] + o.initial_error_rad[1];
+    controller_.reset(encoder_.read(x_[0]), encoder_.read(x_[1]));
+    pose_ = reference.path().start_pose();
+    result->samples.reserve(
+        static_cast<std::size_t>(sample_count(reference.duration() + o.settle_time_s, controller.sample_time_s)) + 1);
+  }
+
+  void sense(long long, double t) {  // the encoders; the wheel reference at t
+    ref_ = wheel_reference(reference_.at(t), g_, form_);
+    s_ = WheelSimSample{};
+    s_.t_s = t;
+    for (int i = 0; i < 2; ++i) {
+      s_.phi_true_rad[i] = x_[i];
+      s_.omega_true_radps[i] = x_[2 + i];
+      s_.phi_meas_rad[i] = encoder_.read(x_[i]);
+      s_.phi_ref_rad[i] = ref_.phi[i];
+    }
+  }
+  void control(double) { cmd_ = controller_.step(ref_, s_.phi_meas_rad[0], s_.phi_meas_rad[1]); }
+  void actuate() {  // the torque limit; clamps are counted
+    bool clamped = false;
+    for (int i = 0; i < 2; ++i) {
+      tau_[i] = std::clamp(cmd_.tau_Nm[i], -o_.plant.torque_limit_Nm, o_.plant.torque_limit_Nm);
+      clamped = clamped || tau_[i] != cmd_.tau_Nm[i];
+    }
+    if (clamped) ++result_->metrics.clamped_torques;
+  }
+  void record(long long, double) {
+    for (int i = 0; i < 2; ++i) {
+      s_.phi_hat_rad[i] = cmd_.phi_hat_rad[i];
+      s_.omega_hat_radps[i] = cmd_.omega_hat_radps[i];
+      s_.phi_nominal_rad[i] = cmd_.phi_r_rad[i];
+      s_.tau_Nm[i] = cmd_.tau_Nm[i];
+      s_.e_rad[i] = cmd_.e_rad[i];
+    }
+    s_.eps_rad = cmd_.eps_rad;
+    s_.kappa_ref_per_m = ref_.kappa_per_m;
+    s_.pose = pose_;
+    s_.ref_pose = ref_.pose;
+    s_.errors = tracking_errors(ref_.pose, pose_);
+    result_->samples.push_back(s_);
+  }
+  bool diverged(long long, double t) {
+    if (std::abs(s_.e_rad[0]) < o_.divergence_rad && std::abs(s_.e_rad[1]) < o_.divergence_rad) return false;
+    std::ostringstream m;
+    m << "synchronization: diverged at t = " << t << " s, e = (" << s_.e_rad[0] << ", " << s_.e_rad[1] << ") rad";
+    result_->status = Status::NotConverged(m.str());
+    return true;
+  }
+  void integrate(double T) {
+    const double h = T / o_.plant_substeps;
+    auto accel = [&](const double* w, double* dw) { wheel_accelerations(p_, w, tau_, o_.coulomb_width_radps, dw); };
+    for (int j = 0; j < o_.plant_substeps; ++j) {
+      const double before[2] = {x_[0], x_[1]};
+      rk4_step(accel, x_, h);
+      pose_ = odometry_update(pose_, g_, x_[0] - before[0], x_[1] - before[1]);
+    }
+  }
+
+ private:
+  const MotionReference& reference_;
+  const DiffDriveGeometry& g_;
+  const WheelSimOptions& o_;
+  CouplingForm form_;
+  WheelSimResult* result_;
+  SynchronizationController controller_;
+  Encoder encoder_;
+  double p_[6];
+  WheelReference ref_;
+  double x_[4] = {0.0, 0.0, 0.0, 0.0};
+  double tau_[2] = {0.0, 0.0};
+  Pose2 pose_;
+  SyncCommand cmd_;
+  WheelSimSample s_;
+};
+
+}  // namespace
 
 WheelSimResult simulate_synchronization(const MotionReference& reference, const DiffDriveGeometry& geometry,
                                         const SynchronizationOptions& controller_options, const WheelSimOptions& o) {
@@ -38,15 +141,8 @@ WheelSimResult simulate_synchronization(const MotionReference& reference, const 
     result.status = Status::BadInput(error);
     return result;
   }
-  const double T = controller_options.sample_time_s, h = T / o.plant_substeps;
-  const double end_s = reference.duration() + o.settle_time_s;
-  const long n = static_cast<long>(std::ceil(end_s / T - 1e-9));
-  const double count_rad = o.counts_per_rev > 0 ? 2.0 * M_PI / o.counts_per_rev : 0.0;
-  auto read = [&](double phi) { return count_rad > 0.0 ? std::floor(phi / count_rad) * count_rad : phi; };
-  const double p[6] = {o.plant.left.inertia_kgm2,  o.plant.left.viscous_Nms,  o.plant.left.coulomb_Nm,
-                       o.plant.right.inertia_kgm2, o.plant.right.viscous_Nms, o.plant.right.coulomb_Nm};
-
-  SynchronizationController controller(controller_options);
+  const double T = controller_options.sample_time_s;
+  const long long n = sample_count(reference.duration() + o.settle_time_s, T);
   const CouplingForm form = resolve_coupling_form(controller_options.coupling, reference.path(), geometry);
   result.coupling = form;
   if (form == CouplingForm::kCurvature &&
@@ -58,56 +154,8 @@ WheelSimResult simulate_synchronization(const MotionReference& reference, const 
     result.status = Status::BadInput(m.str());
     return result;
   }
-  WheelReference ref = wheel_reference(reference.at(0.0), geometry, form);
-  double x[4] = {ref.phi[0] + o.initial_error_rad[0], ref.phi[1] + o.initial_error_rad[1], 0.0, 0.0};
-  controller.reset(read(x[0]), read(x[1]));
-  Pose2 pose = reference.path().start_pose();
-  result.samples.reserve(static_cast<std::size_t>(n + 1));
-  for (long k = 0; k <= n; ++k) {
-    const double t = static_cast<double>(k) * T;
-    const MotionState motion = reference.at(t);
-    ref = wheel_reference(motion, geometry, form);
-    WheelSimSample s;
-    s.t_s = t;
-    for (int i = 0; i < 2; ++i) {
-      s.phi_true_rad[i] = x[i];
-      s.omega_true_radps[i] = x[2 + i];
-      s.phi_meas_rad[i] = read(x[i]);
-      s.phi_ref_rad[i] = ref.phi[i];
-    }
-    const SyncCommand cmd = controller.step(ref, s.phi_meas_rad[0], s.phi_meas_rad[1]);
-    double tau[2];
-    bool clamped = false;
-    for (int i = 0; i < 2; ++i) {
-      s.phi_hat_rad[i] = cmd.phi_hat_rad[i];
-      s.omega_hat_radps[i] = cmd.omega_hat_radps[i];
-      s.phi_nominal_rad[i] = cmd.phi_r_rad[i];
-      s.tau_Nm[i] = cmd.tau_Nm[i];
-      s.e_rad[i] = cmd.e_rad[i];
-      tau[i] = std::clamp(cmd.tau_Nm[i], -o.plant.torque_limit_Nm, o.plant.torque_limit_Nm);
-      clamped = clamped || tau[i] != cmd.tau_Nm[i];
-    }
-    s.eps_rad = cmd.eps_rad;
-    s.kappa_ref_per_m = ref.kappa_per_m;
-    s.pose = pose;
-    s.ref_pose = ref.pose;
-    s.errors = tracking_errors(ref.pose, pose);
-    result.samples.push_back(s);
-    if (clamped) ++result.metrics.clamped_torques;
-    if (!(std::abs(s.e_rad[0]) < o.divergence_rad && std::abs(s.e_rad[1]) < o.divergence_rad)) {
-      std::ostringstream m;
-      m << "synchronization: diverged at t = " << t << " s, e = (" << s.e_rad[0] << ", " << s.e_rad[1] << ") rad";
-      result.status = Status::NotConverged(m.str());
-      break;
-    }
-    if (k == n) break;
-    auto accel = [&](const double* w, double* dw) { wheel_accelerations(p, w, tau, o.coulomb_width_radps, dw); };
-    for (int j = 0; j < o.plant_substeps; ++j) {
-      const double before[2] = {x[0], x[1]};
-      rk4_step(accel, x, h);
-      pose = odometry_update(pose, geometry, x[0] - before[0], x[1] - before[1]);
-    }
-  }
+  WheelLoop loop(reference, geometry, controller_options, o, form, &result);
+  run_closed_loop(loop, n, T);
   const int clamped = result.metrics.clamped_torques;
   result.metrics = synchronization_metrics(result.samples, o.threshold_rad);
   result.metrics.clamped_torques = clamped;

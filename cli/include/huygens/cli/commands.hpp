@@ -78,11 +78,11 @@ int run_plan(const PlanCommandOptions& options, std::ostream& out, std::ostream&
 Command add_plan_command(CLI::App& app);
 
 /// `--sample-time X --counts-per-rev N --gains FILE...` of `track`, `compare` and `tune`: each given flag
-/// overrides the scenario's `tracking.sample_time` / `tracking.encoder.counts_per_rev` / `tracking.gains`
+/// overrides the scenario's `tracking.sample_time` / `robot.encoder.counts_per_rev` / `tracking.gains`
 /// (gains files, huygens/scenario/gains_file.hpp, read in order: each gain a file gives replaces the one before).
 struct TrackingFlags {
   std::optional<double> sample_time_s;   ///< > 0
-  std::optional<double> counts_per_rev;  ///< a whole number >= 1 (read as a number so that 1.5 gets a clear message)
+  std::optional<double> counts_per_rev;  ///< EncoderSpec's rule (read as a number so that 1.5 gets a clear message)
   std::vector<std::string> gains_files;  ///< gains.yaml files, as `huygens tune` writes (--gains, repeatable)
 };
 

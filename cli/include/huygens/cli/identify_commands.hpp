@@ -3,6 +3,7 @@
 // identify. Same pattern as commands.hpp: run_NAME(options, out, err) -> exit code, add_NAME_command(app).
 #include <cstdint>
 #include <iosfwd>
+#include <optional>
 #include <string>
 
 #include "huygens/cli/commands.hpp"
@@ -19,15 +20,16 @@ struct ExcitationFlags {
 };
 
 /// `huygens simulate-log ROBOT.yaml -o LOG.csv [excitation flags] [--counts-per-rev N] [--jitter S]
-/// [--torque-noise X] [--ticks]`.
+/// [--torque-noise X] [--ticks] [--robot-out ROBOT_OUT.yaml]`.
 struct SimulateLogCommandOptions {
   std::string robot;  ///< robot file with `robot.dynamics` (docs/scenario.md)
   std::string out_csv;
   ExcitationFlags excitation;
-  double counts_per_rev = 4096.0;  ///< 0: exact angles
-  double jitter_s = 1e-3;          ///< timestamps k / rate + U(-jitter, jitter)
-  double torque_noise_Nm = 0.01;   ///< sigma of the logged torque's noise
-  bool ticks = false;              ///< write ticks_left,ticks_right instead of phi_left,phi_right
+  std::optional<double> counts_per_rev;  ///< overrides robot.encoder.counts_per_rev (default 4096); 0: exact angles
+  std::string robot_out;                 ///< when set: the robot file with robot.encoder as logged
+  double jitter_s = 1e-3;                ///< timestamps k / rate + U(-jitter, jitter)
+  double torque_noise_Nm = 0.01;         ///< sigma of the logged torque's noise
+  bool ticks = false;                    ///< write ticks_left,ticks_right instead of phi_left,phi_right
 };
 
 /// Simulates the robot's dynamics under the excitation and writes the log (atomically). 0 or 2 (bad input).
@@ -53,8 +55,10 @@ struct IdentifyCommandOptions {
   double input_delay_s = 0.0;  ///< SysId .json log only: dead time of the voltages for our model [s]
   double skip_onset_s = 0.0;   ///< SysId .json log only: the fit leaves out this long after each step [s]
   std::string out_dir;
-  std::string model;                     ///< --model; empty: wheels for a CSV log, voltage for a SysId log
-  double counts_per_rev = 0.0;           ///< needed for ticks_* columns; sets the encoder resolution q when > 0
+  std::string model;  ///< --model; empty: wheels for a CSV log, voltage for a SysId log
+  /// > 0: overrides the robot file's robot.encoder.counts_per_rev (0: the robot file's, if any); needed for ticks_*
+  /// columns; sets the encoder resolution q of the residual model. After resolve(): the value used.
+  double counts_per_rev = 0.0;
   double motor_constant_Nm_per_A = 0.0;  ///< needed for current_* columns
   int max_iterations = 100;
   double time_budget_s = 30.0;

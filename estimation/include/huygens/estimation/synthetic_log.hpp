@@ -8,13 +8,14 @@
 //   steps:     offset + piecewise-constant levels uniform in [-A, A], held for a random 0.5..2 s.
 // Log (simulate_log): timestamps k / rate + U(-jitter, +jitter) (t_0 = 0); the plant (plant.hpp) is integrated
 // with the *applied* torque held over each interval, with exact sgn() friction and RK4 steps <= max_step_s; the
-// logged angles are floor(phi / q) q (encoder counts, q = 2 pi / counts_per_rev); the logged torque is the
+// logged angles are the encoder's readings floor(phi / q) q + noise (model/encoder.hpp); the logged torque is the
 // applied one plus N(0, sigma^2) noise (what a current sensor sees). Everything is seeded.
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "huygens/estimation/wheel_log.hpp"
+#include "huygens/model/encoder.hpp"
 #include "huygens/model/plant.hpp"
 
 namespace huygens {
@@ -52,10 +53,10 @@ CsvTable excitation_to_csv(const Excitation& excitation);
 
 struct SimulateLogOptions {
   ExcitationOptions excitation;
-  double jitter_s = 1e-3;          ///< timestamps k / rate + U(-jitter, jitter); must stay below half the period
-  double counts_per_rev = 4096.0;  ///< encoder; 0 logs exact angles
-  double torque_noise_Nm = 0.01;   ///< sigma of the logged torque's noise
-  double max_step_s = 1e-3;        ///< RK4 step bound of the truth simulation
+  double jitter_s = 1e-3;         ///< timestamps k / rate + U(-jitter, jitter); must stay below half the period
+  EncoderSpec encoder;            ///< the logged angles are its readings (model/encoder.hpp; 0 counts: exact)
+  double torque_noise_Nm = 0.01;  ///< sigma of the logged torque's noise
+  double max_step_s = 1e-3;       ///< RK4 step bound of the truth simulation
   PlantState initial_state{0.0, 0.0, 0.0, 0.0};
   std::uint64_t seed = 1;  ///< jitter and noise (the excitation has its own seed)
 

@@ -14,5 +14,11 @@ inline constexpr double kCurvatureEps = 1e-12;
 inline constexpr double kAngleEps = 1e-12;
 /// Angular velocity below which the odometry update is treated as straight [rad/s].
 inline constexpr double kOmegaEps = 1e-12;
+/// A quotient duration / sample time within this many samples above a whole number counts as that number
+/// (sample_count, model/sampling.hpp): the round-off of the division, e.g. 0.14 / 0.02 = 7.000000000000001.
+inline constexpr double kSampleCountEps = 1e-9;
+/// Quadrature error allowed on the true pose over one sample of a closed loop [m] (unicycle_interval.hpp's proven
+/// bound): below the round-off of a position of a metre or more (2.2e-16 m per metre), so the pose is exact to it.
+inline constexpr double kPoseQuadrature_m = 1e-16;
 
 }  // namespace huygens::tol

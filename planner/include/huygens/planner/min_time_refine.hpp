@@ -45,8 +45,8 @@
 #include "huygens/model/limits.hpp"
 #include "huygens/model/status.hpp"
 #include "huygens/model/trajectory.hpp"
+#include "huygens/model/unicycle_interval.hpp"
 #include "huygens/planner/obstacle_map.hpp"
-#include "huygens/planner/unicycle_interval.hpp"
 #include "huygens/solvers/nlp.hpp"
 
 namespace huygens {

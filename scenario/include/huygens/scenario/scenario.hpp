@@ -5,12 +5,14 @@
 #include <vector>
 
 #include "huygens/model/diff_drive.hpp"
+#include "huygens/model/encoder.hpp"
 #include "huygens/model/limits.hpp"
 #include "huygens/model/plant.hpp"
 #include "huygens/model/status.hpp"
 #include "huygens/planner/obstacle_map.hpp"
 #include "huygens/planner/path_spec.hpp"
 #include "huygens/planner/route_planner.hpp"
+#include "huygens/tracking/controller_registry.hpp"
 #include "huygens/tracking/controllers.hpp"
 #include "huygens/tracking/fleet.hpp"
 #include "huygens/tracking/simulator.hpp"
@@ -18,29 +20,30 @@
 
 namespace huygens {
 
-/// The torque-level controller `huygens track` (only) runs: not a kinematic controller of kTrackingControllers.
-inline constexpr const char* kSynchronizationController = "synchronization";
-
 /// The `tracking:` block (docs/scenario.md): which controller, its gains, and the simulation set-up.
 struct TrackingSettings {
-  std::string controller = "linear";  ///< linear | pure_pursuit | bang_bang | synchronization (track only)
+  std::string controller = "linear";  ///< a row of the controller registry (synchronization: track only)
   ControllerGains gains;              ///< tracking.gains.{linear, pure_pursuit, bang_bang}
   /// tracking.gains.synchronization (the model's inertia and viscous fields are set from robot.dynamics when the
   /// run is prepared, not here).
   SynchronizationOptions synchronization;
   double initial_wheel_error_rad[2] = {0.0, 0.0};  ///< tracking.initial_wheel_error {left, right}
   Limits reference_limits;                         ///< the reference is planned under these (default: half of `limits`)
-  SimulationOptions simulation;                    ///< sample_time, start_offset, encoder, settle_time
+  SimulationOptions simulation;  ///< sample_time, start_offset, settle_time; encoder from robot.encoder (or default)
 };
 
-/// Controllers `tracking.controller` (and `--controller`) accept.
-inline constexpr auto& kTrackingControllers = kControllerNames;
+/// The kinematic controllers (`compare` runs each; `tracking.controller` and `--controller` also accept
+/// kSynchronizationController): the kinematic rows of the registry (tracking/controller_registry.hpp).
+inline const std::vector<std::string>& kTrackingControllers = controller_names(ControllerLevel::kKinematic);
 
 /// The `robot:` block (docs/scenario.md): the geometry (a DiffDriveGeometry, so that it passes wherever one is
 /// asked for) and, when `robot.dynamics` is given, the plant (model/plant.hpp) that `simulate-log` drives.
 struct RobotSpec : DiffDriveGeometry {
   std::optional<RobotDynamics> dynamics;
   std::optional<double> footprint_radius_m;  ///< `robot.footprint_radius` [m]; absent: half the track width
+  /// `robot.encoder` {counts_per_rev, noise_std, seed}: the wheel encoders that `track`, `compare`, `tune` simulate,
+  /// `simulate-log` logs through and `identify` models; absent: each command's default (docs/scenario.md).
+  std::optional<EncoderSpec> encoder;
 
   /// The radius of the disc that holds the robot [m]: `footprint_radius`, or half the track width.
   double footprint_radius() const { return footprint_radius_m ? *footprint_radius_m : 0.5 * track_width_m; }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "huygens/model/deadline.hpp"
 #include "huygens/model/status.hpp"
 
 namespace huygens::solvers {
@@ -18,8 +19,10 @@ struct BoundedMinimizeOptions {
   std::vector<double> x0;            ///< start, inside the bounds
   std::string algorithm = "sbplx";   ///< "sbplx" or "bobyqa"
   int max_evaluations = 200;         ///< > 0
-  double time_budget_s = 60.0;       ///< a safety cap, > 0
-  double xtol_rel = 1e-4;            ///< stop when a step changes every variable by less than this (relative)
+  /// Wall-clock budget (model/deadline.hpp), polled before every evaluation: once it has expired (or its cancellation
+  /// flag is set) the search stops with the best point so far, so it overshoots by at most one evaluation.
+  Deadline deadline;
+  double xtol_rel = 1e-4;  ///< stop when a step changes every variable by less than this (relative)
   /// Called after every evaluation with (evaluations so far, best value so far); may be empty.
   std::function<void(int, double)> progress;
 
@@ -32,7 +35,7 @@ struct BoundedMinimizeResult {
   double value = 0.0;     ///< objective there
   int evaluations = 0;
   double seconds = 0.0;
-  bool hit_time_budget = false;
+  bool hit_deadline = false;  ///< stopped because options.deadline expired
   bool hit_evaluation_budget = false;
   std::string termination;  ///< NLopt's reason, in words
 };

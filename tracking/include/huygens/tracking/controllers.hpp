@@ -1,6 +1,6 @@
 #pragma once
-// The kinematic controllers by name, their gains together, and each controller's gains as a bounded
-// vector (what `huygens tune` searches).
+// The kinematic controllers' gains together, each controller's gain table, and its tunable gains as a bounded
+// vector (what `huygens tune` searches); the controllers by name are the registry's rows (controller_registry.hpp).
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,16 +11,13 @@
 
 namespace huygens {
 
-/// Names accepted by make_controller, in the order `compare` runs them.
-inline const char* const kControllerNames[] = {"linear", "pure_pursuit", "bang_bang"};
-
 struct ControllerGains {
   LinearGains linear;
   PurePursuitGains pure_pursuit;
   BangBangGains bang_bang;
 };
 
-/// nullptr for an unknown name.
+/// The kinematic controller `name` of the registry (controller_registry.hpp); nullptr for any other name.
 std::unique_ptr<KinematicController> make_controller(const std::string& name, const ControllerGains& gains);
 
 /// One gain of a controller: its key in the scenario's `tracking.gains.<controller>` block (and in gains files),

@@ -1,14 +1,16 @@
 #pragma once
 // Closed-loop simulation of a kinematic tracker on a differential-drive robot.
 //
-// Each sample T_s: encoders are read (true wheel angles quantised to counts, optional seeded Gaussian
-// noise), odometry (eqs. 5-6) updates the estimate, the controller commands a twist from the estimate,
+// Each sample T_s: encoders are read (model/encoder.hpp: true wheel angles quantised to counts, optional seeded
+// Gaussian noise), odometry (eqs. 5-6) updates the estimate, the controller commands a twist from the estimate,
 // and the drives follow it within the actuator limits: over the sample v and omega ramp linearly from
 // their current values to the command (constant a and alpha), so the true motion never exceeds a limit.
 // A command the drives cannot follow exactly (beyond v_max/omega_max, or a change beyond a_max T_s /
-// alpha_max T_s) is clipped and counted. The pose is integrated over each sample with 8-point
-// Gauss-Legendre quadrature of (v cos theta, v sin theta), theta quadratic in time: exact to round-off
-// for the sample times used (the integrand's phase changes by at most omega_max T_s).
+// alpha_max T_s) is clipped and counted. The pose is integrated over each sample by the unicycle interval
+// integration (model/unicycle_interval.hpp: composite Gauss-Legendre, theta quadratic in time) with the fewest
+// panels whose proven error bound under the actuator limits is <= tol::kPoseQuadrature_m = 1e-16 m per sample
+// (one panel at T_s = 0.02 s and the paper's limits): exact to round-off. A run has sample_count(duration +
+// settle_time, T_s) + 1 samples (model/sampling.hpp).
 //
 // The controller is told the encoders' resolution as bands (TrackingContext::heading_band_rad and
 // position_band_m). Odometry starts from the true pose; its heading is (R/l_A) times the change of the
@@ -17,26 +19,20 @@
 // (-c, c): the heading's in (-2c, 2c) R/l_A, the distance's in (-c, c) R. With encoder noise sigma (four
 // readings enter) each band adds three standard deviations: 3 (2 sigma) R/l_A and 3 sigma R. The position
 // also drifts with the heading error (at most 2c R/l_A per metre travelled), which no band bounds.
-#include <cstdint>
 #include <vector>
 
 #include "huygens/model/diff_drive.hpp"
+#include "huygens/model/encoder.hpp"
 #include "huygens/model/status.hpp"
 #include "huygens/model/trajectory.hpp"
 #include "huygens/tracking/controller.hpp"
 
 namespace huygens {
 
-struct EncoderOptions {
-  int counts_per_rev = 4096;   ///< resolution; angles are quantised down to whole counts
-  double noise_std_rad = 0.0;  ///< Gaussian noise added to each reading [rad]
-  std::uint64_t seed = 1;
-};
-
 struct SimulationOptions {
-  double sample_time_s = 0.02;  ///< T_s, > 0
-  Pose2 start_offset;           ///< robot's start pose in the frame of the reference's start pose
-  EncoderOptions encoder;
+  double sample_time_s = 0.02;         ///< T_s, > 0
+  Pose2 start_offset;                  ///< robot's start pose in the frame of the reference's start pose
+  EncoderSpec encoder;                 ///< the wheel encoders (model/encoder.hpp); 0 counts: exact angles
   double settle_time_s = 5.0;          ///< simulated time after the reference ends
   double divergence_distance_m = 1.0;  ///< a position error beyond this ends the run as diverged
   double settle_lateral_m = 0.01;      ///< settling: |e_y| below this ...

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "huygens/model/deadline.hpp"
 #include "huygens/tracking/controllers.hpp"
 #include "huygens/tracking/simulator.hpp"
 
@@ -40,9 +41,21 @@ struct TuneOptions {
   std::string controller = "linear";
   std::vector<Pose2> offsets;  ///< the tuning set
   int max_evaluations = 150;
-  double time_budget_s = 120.0;
+  /// Wall-clock budget of the search (model/deadline.hpp; default none), passed down to the minimiser, which polls it
+  /// before every cost evaluation (an evaluation runs every offset once).
+  Deadline deadline;
   std::function<void(int, double)> progress;  ///< (evaluations, best cost) after each evaluation
 };
+
+/// Why the search stopped.
+enum class TuneTermination {
+  kConverged,         ///< the minimiser's own criteria (step or value tolerance, or round-off) ended it
+  kEvaluationBudget,  ///< max_evaluations spent
+  kDeadline,          ///< options.deadline expired (or was cancelled)
+  kFailed,            ///< the search itself failed (status not ok): no usable point
+};
+/// "converged", "evaluation_budget", "deadline", "failed" (tune_report.json's `outcome`).
+const char* to_string(TuneTermination termination);
 
 struct TuneReport {
   Status status;
@@ -51,8 +64,9 @@ struct TuneReport {
   double initial_cost = 0.0, best_cost = 0.0;
   int evaluations = 0;
   double seconds = 0.0;
-  bool hit_time_budget = false;
-  std::string termination;
+  TuneTermination outcome = TuneTermination::kFailed;
+  bool hit_deadline = false;  ///< outcome == kDeadline
+  std::string termination;    ///< the minimiser's reason, in words
 };
 
 TuneReport tune_gains(const TrackingProblem& problem, const ControllerGains& start, const TuneOptions& options);

@@ -1,7 +1,8 @@
 #pragma once
 // Torque-level closed loop of the synchronization controller (docs/synchronization.md).
 //
-// Each sample T: the encoders read the true wheel angles quantised down to whole counts (counts_per_rev = 0: exact),
+// Each sample T: the encoders read the true wheel angles (model/encoder.hpp: quantised down to whole counts, 0 counts:
+// exact; optional seeded noise),
 // the controller (synchronization.hpp) computes the torques from those readings and its observers, the torques are
 // clamped to the plant's torque limit (clamps are counted) and held over the sample, and the plant
 // H_i phi_i'' + b_i phi_i' + c_i sgn(phi_i') = tau_i (model/wheel_dynamics.hpp, friction the controller need not know)
@@ -11,6 +12,7 @@
 // phi_d(0) + initial_error (the paper's e(0) = (0.2, 0.1) rad), and the observers at the first readings.
 #include <vector>
 
+#include "huygens/model/encoder.hpp"
 #include "huygens/model/status.hpp"
 #include "huygens/model/wheel_dynamics.hpp"
 #include "huygens/tracking/synchronization.hpp"
@@ -21,7 +23,7 @@ struct WheelSimOptions {
   WheelDynamics plant;                       ///< the true wheels (default: the paper's H, no friction, no torque limit)
   int plant_substeps = 4;                    ///< RK4 steps per sample, >= 1
   double coulomb_width_radps = 0.01;         ///< tanh smoothing of the plant's sgn (0: exact sgn)
-  int counts_per_rev = 0;                    ///< encoder resolution; 0: exact angles
+  EncoderSpec encoder{0.0};                  ///< the wheel encoders (model/encoder.hpp); default exact angles
   double initial_error_rad[2] = {0.0, 0.0};  ///< e(0) = phi(0) - phi_d(0), left and right
   double settle_time_s = 0.0;                ///< simulated time after the reference ends
   double threshold_rad = 0.01;               ///< |e_i|, |eps| bound for the settling times

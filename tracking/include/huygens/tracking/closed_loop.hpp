@@ -1,0 +1,35 @@
+#pragma once
+// The one closed-loop skeleton that the simulators instantiate (the kinematic loop, simulator.hpp; the
+// synchronization controller's wheel loop, wheel_simulator.hpp; the fleet, fleet.hpp). At every sample t_k = k T,
+// k = 0..steps (steps = sample_count(duration, T), model/sampling.hpp), in this order:
+//   sense(k, t)     what the controllers may know at t_k: encoder readings and odometry, the reference, messages;
+//   control(t)      each controller's command from what it sensed;
+//   actuate()       the command as the actuators apply it (their limits; clipping is counted);
+//   record(k, t)    the sample of t_k;
+//   diverged(k, t)  the divergence check: true ends the run after this sample (the loop keeps why);
+//   integrate(T)    the plant over [t_k, t_k + T] with the applied command held (not after the last sample).
+// The plant is the seam: integrate() is the only place the true state moves, so a realistic plant (wheel servo,
+// latency, slip, calibration errors) replaces what a loop does there without touching its controllers, its sensing
+// or its records.
+namespace huygens {
+
+enum class LoopEnd {
+  kCompleted,  ///< every sample ran
+  kDiverged,   ///< diverged() stopped the run
+};
+
+template <typename Loop>
+LoopEnd run_closed_loop(Loop& loop, long long steps, double sample_time_s) {
+  for (long long k = 0; k <= steps; ++k) {
+    const double t = static_cast<double>(k) * sample_time_s;
+    loop.sense(k, t);
+    loop.control(t);
+    loop.actuate();
+    loop.record(k, t);
+    if (loop.diverged(k, t)) return LoopEnd::kDiverged;
+    if (k < steps) loop.integrate(sample_time_s);
+  }
+  return LoopEnd::kCompleted;
+}
+
+}  // namespace huygens
