@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "huygens/model/sampling.hpp"
 #include "huygens/planner/path_builder.hpp"
 #include "huygens/planner/planned_motion.hpp"
 #include "huygens/tracking/bang_bang.hpp"
@@ -81,7 +82,7 @@ void BM_WholeRun(benchmark::State& state) {
     SimulationResult r = simulate_tracking(ref, kRobot, kLimits, *ctl, opt);
     benchmark::DoNotOptimize(r.metrics.rms_lateral_m);
   }
-  state.counters["steps"] = static_cast<double>(std::ceil((ref.duration() + opt.settle_time_s) / opt.sample_time_s));
+  state.counters["steps"] = static_cast<double>(sample_count(ref.duration() + opt.settle_time_s, opt.sample_time_s));
 }
 BENCHMARK(BM_WholeRun)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 

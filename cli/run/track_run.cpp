@@ -19,7 +19,6 @@ namespace {
 /// Most samples a run may have (about 250 MB in memory, 500 MB of tracking.csv): beyond it the sample
 /// time is too small for the reference.
 constexpr double kMaxSamples = 1e6;
-constexpr std::size_t kCsvLineOfFirstRow = 2;  // after the header
 
 std::string str(double x) { return format_csv_number(x); }
 
@@ -151,11 +150,7 @@ ControllerRun run_controller(const TrackSetup& setup, const std::string& control
     return run;
   }
   run.result = simulate_tracking(*setup.reference, sc.robot, sc.limits, *law, sc.tracking.simulation);
-  CheckOptions check;  // tracking.csv has no s and no kappa of the robot's own
-  check.check_arc_length = false;
-  check.check_curvature = false;
-  check.row_base = kCsvLineOfFirstRow;
-  run.report = check_trajectory(run.result.truth(), sc.limits, check);
+  run.report = check_trajectory(run.result.truth(), sc.limits, truth_check_options(kCsvLineOfFirstRow));
   return run;
 }
 

@@ -26,6 +26,9 @@ class App;
 
 namespace huygens {
 
+/// tracking.csv's first data row is line 2 (after the header): the checker's row_base for its messages.
+inline constexpr std::size_t kCsvLineOfFirstRow = 2;
+
 /// Declares subcommand `name` with SCENARIO, -o/--out, --sample-time, --counts-per-rev, --gains and --no-plot
 /// (which skips FIGURE.png and FIGURE.svg), writing into `*options` (which must outlive the parse).
 CLI::App* add_tracking_subcommand(CLI::App& app, const std::string& name, const std::string& description,

@@ -4,56 +4,9 @@
 #include <cmath>
 #include <utility>
 
-#include "huygens/estimation/odometry.hpp"
 #include "run/track_run.hpp"
 
 namespace huygens {
-namespace {
-
-constexpr std::size_t kCsvLineOfFirstRow = 2;  // after the header
-
-/// The body twist of wheel speeds w[0] (left), w[1] (right) [rad/s].
-Twist body_twist(const double* w, const DiffDriveGeometry& g) {
-  return {0.5 * g.wheel_radius_m * (w[0] + w[1]), g.wheel_radius_m * (w[1] - w[0]) / g.track_width_m};
-}
-
-/// The samples of a torque-level run as TrackingSamples: v, omega from the true wheel speeds (a, alpha their
-/// forward differences over the sample, 0 at the last), the estimate by odometry on the measured angles, the
-/// "command" the observers' estimated twist (the controller commands torques, not a twist).
-std::vector<TrackingSample> body_samples(const WheelSimResult& wheels, const MotionReference& reference,
-                                         const DiffDriveGeometry& g) {
-  std::vector<TrackingSample> out;
-  out.reserve(wheels.samples.size());
-  for (const WheelSimSample& w : wheels.samples) {
-    TrackingSample s;
-    s.t_s = w.t_s;
-    s.truth = w.pose;
-    const Twist truth = body_twist(w.omega_true_radps, g);
-    s.v_mps = truth.v_mps;
-    s.omega_radps = truth.omega_radps;
-    s.phi_left_rad = w.phi_true_rad[0];
-    s.phi_right_rad = w.phi_true_rad[1];
-    if (out.empty()) {
-      s.estimate = w.pose;
-    } else {
-      const WheelSimSample& prev = wheels.samples[out.size() - 1];
-      s.estimate = odometry_update(out.back().estimate, g, w.phi_meas_rad[0] - prev.phi_meas_rad[0],
-                                   w.phi_meas_rad[1] - prev.phi_meas_rad[1]);
-      const double dt = w.t_s - prev.t_s;
-      out.back().a_mps2 = (s.v_mps - out.back().v_mps) / dt;
-      out.back().alpha_radps2 = (s.omega_radps - out.back().omega_radps) / dt;
-    }
-    s.command = body_twist(w.omega_hat_radps, g);
-    s.target = reference.at(w.t_s);
-    s.target.pose = w.ref_pose;
-    s.errors = w.errors;
-    out.push_back(s);
-  }
-  return out;
-}
-
-}  // namespace
-
 Status prepare_synchronization(const std::string& command, TrackSetup* setup) {
   Scenario& sc = setup->scenario;
   TrackingSettings& t = sc.tracking;
@@ -97,16 +50,10 @@ ControllerRun run_synchronization(const TrackSetup& setup) {
     return run;
   }
   run.wheels = simulate_synchronization(*setup.reference, sc.robot, t.synchronization, options);
-  run.result.status = run.wheels->status;
-  run.result.samples = body_samples(*run.wheels, *setup.reference, sc.robot);
-  run.result.metrics =
-      tracking_metrics(run.result.samples, setup.reference_end_pose(), setup.reference->duration(), t.simulation);
-  run.result.metrics.clipped_commands = run.wheels->metrics.clamped_torques;
-  CheckOptions check;  // the limits only: the torque-level motion is not piecewise-constant in a and alpha
+  run.result = body_motion(*run.wheels, *setup.reference, sc.robot, t.simulation);
+  // The limits only: the torque-level motion is not piecewise-constant in a and alpha.
+  CheckOptions check = truth_check_options(kCsvLineOfFirstRow);
   check.check_consistency = false;
-  check.check_arc_length = false;
-  check.check_curvature = false;
-  check.row_base = kCsvLineOfFirstRow;
   run.report = check_trajectory(run.result.truth(), sc.limits, check);
   return run;
 }

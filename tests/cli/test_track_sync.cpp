@@ -108,7 +108,6 @@ TEST_F(TrackSyncTest, BadInputExitsTwoWithOneLineAndWritesNothing) {
       variant("coupling", "beta_form: coupling_weighted", "beta_form: coupling_weighted\n      coupling: angel"),
       variant("negative", "k_d: 100", "k_d: -100"),
       variant("decreasing", "[0.0, 0.0, 0.014284, -0.000476]", "[0.0, 0.0, 0.014284, -0.000476]\n    duration: 30"),
-      variant("law_kinematic", "controller: synchronization", "controller: linear"),
       variant("fast_sample", "sample_time: 0.001", "sample_time: 0.01"),
       variant("left_key", "k_p: 1000", "k_p: 1000\n      left: {k_q: 1}"),
   };
@@ -124,9 +123,9 @@ TEST_F(TrackSyncTest, BadInputExitsTwoWithOneLineAndWritesNothing) {
     EXPECT_EQ(testing::line_count(r.err), 1) << file << ": " << r.err;
     EXPECT_FALSE(fs::exists(out("bad"))) << file;
   }
-  // compare runs the kinematic controllers only: a time law is not for them.
-  const RunResult c = run("compare " + example("synchronization_circle.yaml") + " --no-plot -o " + out("bad"));
-  EXPECT_EQ(c.exit_code, 2) << c.err;
+  // Issue 17: the kinematic controllers follow the time law too (one MotionReference), so compare runs on it.
+  const RunResult c = run("compare " + example("synchronization_circle.yaml") + " --no-plot -o " + out("law_compare"));
+  EXPECT_EQ(c.exit_code, 0) << c.err;
   const RunResult f = run("track " + example("default.yaml") + " --controller synchronisation -o " + out("bad"));
   EXPECT_EQ(f.exit_code, 2);
   EXPECT_NE(f.err.find("did you mean 'synchronization'"), std::string::npos) << f.err;

@@ -9,6 +9,7 @@
 #include "huygens/model/diff_drive.hpp"
 #include "huygens/model/plant.hpp"
 #include "huygens/model/sampling.hpp"
+#include "huygens/tracking/closed_loop.hpp"
 #include "huygens/tracking/fleet_graph.hpp"
 
 namespace huygens {
@@ -174,114 +175,122 @@ FleetResult simulate_fleet(const FleetOptions& o) {
   const int substeps = std::max(1, static_cast<int>(sample_count(o.sample_time_s, o.max_step_s)));
   const double h = o.sample_time_s / substeps;
 
-  for (long long k = 0; k <= steps; ++k) {
-    const double t = static_cast<double>(k) * o.sample_time_s;
-    result.end_time_s = t;
-    // (1) send, (2) deliver.
-    for (int i = 0; i < n; ++i) channel.send(i, {i + 1, t, coord[i].s, true, s_dot[i]});
-    channel.deliver(t);
-    for (int i = 0; i < n; ++i) o.formation.offset(i, t, &d[3 * i], &d[3 * i + 1], &d[3 * i + 2]);
-    // (3) coordination and path following of every robot, from what it knows.
-    bool bad = false;
-    std::string why;
-    for (int i = 0; i < n; ++i) {
-      double sum = 0.0;
-      for (int q = graph.offset(i), slot = 0; q < graph.offset(i + 1); ++q, ++slot) {
-        const FleetMessage& m = channel.latest(i, slot);
-        const double s_j = o.predict_neighbours && m.has_s_dot ? m.s + m.s_dot * (t - m.stamp_s) : m.s;
-        sum += s_j - d[3 * nb[q]];  // the schedule d_j(t) is known to every robot
-      }
-      rates[i] = coordination_law(coord[i], t, sum, graph.degree(i), &d[3 * i], i == 0, o.coordination, o.leader);
-      s_dot[i] = rates[i].s_dot;
-      geo[i] = o.robots[i].path.eval(coord[i].s);
-      RobotMeasurement meas;
-      meas.pose = {body[i].x, body[i].y, body[i].psi};
-      if (o.position_noise_std_m > 0.0) {
-        meas.pose.x_m += o.position_noise_std_m * normal(noise_rng[i]);
-        meas.pose.y_m += o.position_noise_std_m * normal(noise_rng[i]);
-      }
-      meas.w_left_radps = body[i].wl;
-      meas.w_right_radps = body[i].wr;
-      cmd[i] = path_following_law(meas, {geo[i], rates[i].s_dot, rates[i].s_ddot}, o.path_following, model, o.limits,
-                                  torque_limit);
-      // True errors (4): R^T(psi)(eta - eta_d).
-      const double dx = body[i].x - geo[i].x_m, dy = body[i].y - geo[i].y_m;
-      const double c = std::cos(body[i].psi), sn = std::sin(body[i].psi);
-      const double ex = c * dx + sn * dy, ey = -sn * dx + c * dy;
-      const double eth = std::remainder(body[i].psi - geo[i].psi_rad, 2.0 * M_PI);
-      const double dist = std::hypot(dx, dy);
-      if (!std::isfinite(dist) || !std::isfinite(coord[i].s) || !std::isfinite(cmd[i].tau_left_Nm)) {
-        bad = true;
-        why = "robot " + std::to_string(i + 1) + ": a state is not finite at t = " + format_csv_number(t) + " s";
-      } else if (dist > o.divergence_position_m && !bad) {
-        bad = true;
-        why = "robot " + std::to_string(i + 1) + " is " + std::to_string(dist) +
-              " m from its target at t = " + format_csv_number(t) + " s (bound " +
-              format_csv_number(o.divergence_position_m) + " m)";
-      }
-      FleetRobotMetrics& rm = result.robots[i];
-      rm.final_position_error_m = dist;
-      rm.final_heading_error_rad = eth;
-      rm.final_theta_hat = coord[i].theta_hat;
-      rm.max_abs_tau_Nm = std::max({rm.max_abs_tau_Nm, std::abs(cmd[i].tau_left_Nm), std::abs(cmd[i].tau_right_Nm)});
-      rm.max_abs_v_cmd_mps = std::max(rm.max_abs_v_cmd_mps, std::abs(cmd[i].v_cmd_mps));
-      rm.max_abs_omega_cmd_radps = std::max(rm.max_abs_omega_cmd_radps, std::abs(cmd[i].omega_cmd_radps));
-      rm.clamped_samples += cmd[i].clamped ? 1 : 0;
-      if (t >= o.metrics_from_s) {
-        pos_rms[i].add(dist);
-        head_rms[i].add(eth);
-      }
-      psi_d_prev[i] = first[i] ? geo[i].psi_rad : unwrap_near(geo[i].psi_rad, psi_d_prev[i]);
-      first[i] = 0;
-      if (o.record_every > 0 && k % o.record_every == 0) {
-        result.samples[i].push_back(make_sample(t, body[i], geo[i], psi_d_prev[i], {ex, ey, eth}, cmd[i], coord[i],
-                                                rates[i], d[3 * i], o.plant));
-      }
-    }
-    // Coordination errors per edge (true values, not the delayed ones a robot sees).
-    const bool record = o.record_every > 0 && k % o.record_every == 0;
-    if (record) {
-      result.edge_s_diff.emplace_back(graph.edges().size());
-      result.edge_d_diff.emplace_back(graph.edges().size());
-    }
-    for (std::size_t e = 0; e < graph.edges().size(); ++e) {
-      const auto [a, b] = graph.edges()[e];
-      const double ds = coord[a].s - coord[b].s, dd = d[3 * a] - d[3 * b], err = ds - dd;
-      if (record) {
-        result.edge_s_diff.back()[e] = ds;
-        result.edge_d_diff.back()[e] = dd;
-      }
-      if (t >= o.metrics_from_s) edge_rms[e].add(err);
-      if (k == steps || bad) result.edges.push_back({a, b, err, 0.0, 0.0});
-      if (!bad && !(std::abs(err) <= o.divergence_coordination)) {
-        bad = true;
-        why = "edge " + std::to_string(a + 1) + "-" + std::to_string(b + 1) + ": coordination error " +
-              format_csv_number(err) + " at t = " + format_csv_number(t) + " s (bound " +
-              format_csv_number(o.divergence_coordination) + ")";
-      }
-    }
-    if (bad) {
-      result.diverged = true;
-      result.status = Status::NotConverged("diverged: " + why);
-      if (result.edges.size() != graph.edges().size()) {
-        result.edges.clear();
+  bool bad = false;
+  std::string why;
+  auto loop = phase_loop(
+      [&](long long, double t) {  // sense: (1) send, (2) deliver; the formation schedule
+        result.end_time_s = t;
+        for (int i = 0; i < n; ++i) channel.send(i, {i + 1, t, coord[i].s, true, s_dot[i]});
+        channel.deliver(t);
+        for (int i = 0; i < n; ++i) o.formation.offset(i, t, &d[3 * i], &d[3 * i + 1], &d[3 * i + 2]);
+      },
+      [&](double t) {  // control: (3) coordination and path following of every robot, from what it knows
+        for (int i = 0; i < n; ++i) {
+          double sum = 0.0;
+          for (int q = graph.offset(i), slot = 0; q < graph.offset(i + 1); ++q, ++slot) {
+            const FleetMessage& m = channel.latest(i, slot);
+            const double s_j = o.predict_neighbours && m.has_s_dot ? m.s + m.s_dot * (t - m.stamp_s) : m.s;
+            sum += s_j - d[3 * nb[q]];  // the schedule d_j(t) is known to every robot
+          }
+          rates[i] = coordination_law(coord[i], t, sum, graph.degree(i), &d[3 * i], i == 0, o.coordination, o.leader);
+          s_dot[i] = rates[i].s_dot;
+          geo[i] = o.robots[i].path.eval(coord[i].s);
+          RobotMeasurement meas;
+          meas.pose = {body[i].x, body[i].y, body[i].psi};
+          if (o.position_noise_std_m > 0.0) {
+            meas.pose.x_m += o.position_noise_std_m * normal(noise_rng[i]);
+            meas.pose.y_m += o.position_noise_std_m * normal(noise_rng[i]);
+          }
+          meas.w_left_radps = body[i].wl;
+          meas.w_right_radps = body[i].wr;
+          cmd[i] = path_following_law(meas, {geo[i], rates[i].s_dot, rates[i].s_ddot}, o.path_following, model,
+                                      o.limits, torque_limit);
+        }
+      },
+      [] {},  // actuate: the path-following law clamps its torques itself (counted in clamped_samples)
+      [&](long long k, double t) {  // record: true errors, metrics, samples; coordination errors per edge
+        for (int i = 0; i < n; ++i) {
+          // True errors (4): R^T(psi)(eta - eta_d).
+          const double dx = body[i].x - geo[i].x_m, dy = body[i].y - geo[i].y_m;
+          const double c = std::cos(body[i].psi), sn = std::sin(body[i].psi);
+          const double ex = c * dx + sn * dy, ey = -sn * dx + c * dy;
+          const double eth = std::remainder(body[i].psi - geo[i].psi_rad, 2.0 * M_PI);
+          const double dist = std::hypot(dx, dy);
+          if (!std::isfinite(dist) || !std::isfinite(coord[i].s) || !std::isfinite(cmd[i].tau_left_Nm)) {
+            bad = true;
+            why = "robot " + std::to_string(i + 1) + ": a state is not finite at t = " + format_csv_number(t) + " s";
+          } else if (dist > o.divergence_position_m && !bad) {
+            bad = true;
+            why = "robot " + std::to_string(i + 1) + " is " + std::to_string(dist) +
+                  " m from its target at t = " + format_csv_number(t) + " s (bound " +
+                  format_csv_number(o.divergence_position_m) + " m)";
+          }
+          FleetRobotMetrics& rm = result.robots[i];
+          rm.final_position_error_m = dist;
+          rm.final_heading_error_rad = eth;
+          rm.final_theta_hat = coord[i].theta_hat;
+          rm.max_abs_tau_Nm =
+              std::max({rm.max_abs_tau_Nm, std::abs(cmd[i].tau_left_Nm), std::abs(cmd[i].tau_right_Nm)});
+          rm.max_abs_v_cmd_mps = std::max(rm.max_abs_v_cmd_mps, std::abs(cmd[i].v_cmd_mps));
+          rm.max_abs_omega_cmd_radps = std::max(rm.max_abs_omega_cmd_radps, std::abs(cmd[i].omega_cmd_radps));
+          rm.clamped_samples += cmd[i].clamped ? 1 : 0;
+          if (t >= o.metrics_from_s) {
+            pos_rms[i].add(dist);
+            head_rms[i].add(eth);
+          }
+          psi_d_prev[i] = first[i] ? geo[i].psi_rad : unwrap_near(geo[i].psi_rad, psi_d_prev[i]);
+          first[i] = 0;
+          if (o.record_every > 0 && k % o.record_every == 0) {
+            result.samples[i].push_back(make_sample(t, body[i], geo[i], psi_d_prev[i], {ex, ey, eth}, cmd[i], coord[i],
+                                                    rates[i], d[3 * i], o.plant));
+          }
+        }
+        // Coordination errors per edge (true values, not the delayed ones a robot sees).
+        const bool record = o.record_every > 0 && k % o.record_every == 0;
+        if (record) {
+          result.edge_s_diff.emplace_back(graph.edges().size());
+          result.edge_d_diff.emplace_back(graph.edges().size());
+        }
         for (std::size_t e = 0; e < graph.edges().size(); ++e) {
           const auto [a, b] = graph.edges()[e];
-          result.edges.push_back({a, b, coord[a].s - coord[b].s - (d[3 * a] - d[3 * b]), 0.0, 0.0});
+          const double ds = coord[a].s - coord[b].s, dd = d[3 * a] - d[3 * b], err = ds - dd;
+          if (record) {
+            result.edge_s_diff.back()[e] = ds;
+            result.edge_d_diff.back()[e] = dd;
+          }
+          if (t >= o.metrics_from_s) edge_rms[e].add(err);
+          if (k == steps || bad) result.edges.push_back({a, b, err, 0.0, 0.0});
+          if (!bad && !(std::abs(err) <= o.divergence_coordination)) {
+            bad = true;
+            why = "edge " + std::to_string(a + 1) + "-" + std::to_string(b + 1) + ": coordination error " +
+                  format_csv_number(err) + " at t = " + format_csv_number(t) + " s (bound " +
+                  format_csv_number(o.divergence_coordination) + ")";
+          }
         }
-      }
-      break;
-    }
-    if (k == steps) break;
-    // (4) plants over the sample with the torques held; coordination states by explicit Euler.
-    for (int i = 0; i < n; ++i) {
-      const double tq[2] = {cmd[i].tau_left_Nm, cmd[i].tau_right_Nm};
-      for (int q = 0; q < substeps; ++q) rk4_body(plant, tq, h, &body[i]);
-      coord[i].s += o.sample_time_s * rates[i].s_dot;
-      coord[i].xi += o.sample_time_s * rates[i].xi_dot;
-      coord[i].theta_hat += o.sample_time_s * rates[i].theta_hat_dot;
-    }
-  }
+      },
+      [&](long long, double) {  // diverged
+        if (!bad) return false;
+        result.diverged = true;
+        result.status = Status::NotConverged("diverged: " + why);
+        if (result.edges.size() != graph.edges().size()) {
+          result.edges.clear();
+          for (std::size_t e = 0; e < graph.edges().size(); ++e) {
+            const auto [a, b] = graph.edges()[e];
+            result.edges.push_back({a, b, coord[a].s - coord[b].s - (d[3 * a] - d[3 * b]), 0.0, 0.0});
+          }
+        }
+        return true;
+      },
+      [&](double T) {  // integrate: (4) plants over the sample with the torques held; coordination by explicit Euler
+        for (int i = 0; i < n; ++i) {
+          const double tq[2] = {cmd[i].tau_left_Nm, cmd[i].tau_right_Nm};
+          for (int q = 0; q < substeps; ++q) rk4_body(plant, tq, h, &body[i]);
+          coord[i].s += T * rates[i].s_dot;
+          coord[i].xi += T * rates[i].xi_dot;
+          coord[i].theta_hat += T * rates[i].theta_hat_dot;
+        }
+      });
+  run_closed_loop(loop, steps, o.sample_time_s);
   for (int i = 0; i < n; ++i) {
     result.robots[i].rms_position_error_m = pos_rms[i].rms();
     result.robots[i].rms_heading_error_rad = head_rms[i].rms();

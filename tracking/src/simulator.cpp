@@ -201,6 +201,14 @@ SimulationResult simulate_tracking(const MotionReference& ref, const DiffDriveGe
   return r;
 }
 
+CheckOptions truth_check_options(std::size_t row_base) {
+  CheckOptions check;
+  check.check_arc_length = false;
+  check.check_curvature = false;
+  check.row_base = row_base;
+  return check;
+}
+
 Trajectory SimulationResult::truth() const {
   Trajectory t;
   for (const TrackingSample& s : samples) {

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <random>
 
-#include "huygens/model/trajectory_check.hpp"
 #include "huygens/solvers/bounded_minimize.hpp"
 
 namespace huygens {
@@ -12,14 +11,6 @@ namespace {
 constexpr double kLateralScale_m = 0.01;
 constexpr double kHeadingScale_rad = 0.05;
 constexpr double kFinalScale_m = 0.01;
-
-// The true motion has no s or kappa columns: the checker verifies the limits and x, y, theta against v, omega.
-CheckOptions truth_check_options() {
-  CheckOptions o;
-  o.check_arc_length = false;
-  o.check_curvature = false;
-  return o;
-}
 
 double run_cost(const SimulationResult& r) {
   // rms(e_y) and the final distance are in the run's metrics; rms(e_theta) is not (the metrics keep its max).

@@ -162,6 +162,42 @@ WheelSimResult simulate_synchronization(const MotionReference& reference, const 
   return result;
 }
 
+SimulationResult body_motion(const WheelSimResult& run, const MotionReference& reference, const DiffDriveGeometry& g,
+                             const SimulationOptions& thresholds) {
+  SimulationResult out;
+  out.status = run.status;
+  std::vector<TrackingSample>& samples = out.samples;
+  samples.reserve(run.samples.size());
+  for (const WheelSimSample& w : run.samples) {
+    TrackingSample s;
+    s.t_s = w.t_s;
+    s.truth = w.pose;
+    const Twist truth = to_twist(g, {w.omega_true_radps[0], w.omega_true_radps[1]});
+    s.v_mps = truth.v_mps;
+    s.omega_radps = truth.omega_radps;
+    s.phi_left_rad = w.phi_true_rad[0];
+    s.phi_right_rad = w.phi_true_rad[1];
+    if (samples.empty()) {
+      s.estimate = w.pose;
+    } else {
+      const WheelSimSample& prev = run.samples[samples.size() - 1];
+      s.estimate = odometry_update(samples.back().estimate, g, w.phi_meas_rad[0] - prev.phi_meas_rad[0],
+                                   w.phi_meas_rad[1] - prev.phi_meas_rad[1]);
+      const double dt = w.t_s - prev.t_s;
+      samples.back().a_mps2 = (s.v_mps - samples.back().v_mps) / dt;
+      samples.back().alpha_radps2 = (s.omega_radps - samples.back().omega_radps) / dt;
+    }
+    s.command = to_twist(g, {w.omega_hat_radps[0], w.omega_hat_radps[1]});
+    s.target = reference.at(w.t_s);
+    s.target.pose = w.ref_pose;
+    s.errors = w.errors;
+    samples.push_back(s);
+  }
+  out.metrics = tracking_metrics(samples, reference.end_pose(), reference.duration(), thresholds);
+  out.metrics.clipped_commands = run.metrics.clamped_torques;
+  return out;
+}
+
 WheelSimMetrics synchronization_metrics(const std::vector<WheelSimSample>& samples, double thr) {
   WheelSimMetrics m;
   if (samples.empty()) return m;

@@ -32,4 +32,26 @@ LoopEnd run_closed_loop(Loop& loop, long long steps, double sample_time_s) {
   return LoopEnd::kCompleted;
 }
 
+/// A Loop made of six callables (for a loop whose state is the locals of one function, as the fleet's).
+template <typename Sense, typename Control, typename Actuate, typename Record, typename Diverged, typename Integrate>
+struct PhaseLoop {
+  Sense sense_phase;
+  Control control_phase;
+  Actuate actuate_phase;
+  Record record_phase;
+  Diverged diverged_phase;
+  Integrate integrate_phase;
+
+  void sense(long long k, double t) { sense_phase(k, t); }
+  void control(double t) { control_phase(t); }
+  void actuate() { actuate_phase(); }
+  void record(long long k, double t) { record_phase(k, t); }
+  bool diverged(long long k, double t) { return diverged_phase(k, t); }
+  void integrate(double T) { integrate_phase(T); }
+};
+template <typename... Phases>
+PhaseLoop<Phases...> phase_loop(Phases... phases) {
+  return {phases...};
+}
+
 }  // namespace huygens

@@ -25,6 +25,7 @@
 #include "huygens/model/encoder.hpp"
 #include "huygens/model/status.hpp"
 #include "huygens/model/trajectory.hpp"
+#include "huygens/model/trajectory_check.hpp"
 #include "huygens/tracking/controller.hpp"
 
 namespace huygens {
@@ -77,6 +78,10 @@ struct SimulationResult {
 /// simulate_tracking uses it; public for other closed loops (the CLI's synchronization runs).
 TrackingMetrics tracking_metrics(const std::vector<TrackingSample>& samples, const Pose2& goal,
                                  double reference_duration_s, const SimulationOptions& options);
+
+/// The checker's options for a run's true motion (SimulationResult::truth()): it has no s or kappa of its own, so the
+/// limits and the consistency of x, y, theta with v, omega are checked (`row_base` as for a file: 2 after a header).
+CheckOptions truth_check_options(std::size_t row_base = 0);
 
 SimulationResult simulate_tracking(const MotionReference& reference, const DiffDriveGeometry& geometry,
                                    const Limits& actuator_limits, KinematicController& controller,

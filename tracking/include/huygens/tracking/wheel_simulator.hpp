@@ -15,6 +15,7 @@
 #include "huygens/model/encoder.hpp"
 #include "huygens/model/status.hpp"
 #include "huygens/model/wheel_dynamics.hpp"
+#include "huygens/tracking/simulator.hpp"
 #include "huygens/tracking/synchronization.hpp"
 
 namespace huygens {
@@ -70,6 +71,15 @@ struct WheelSimResult {
 
 WheelSimResult simulate_synchronization(const MotionReference& reference, const DiffDriveGeometry& geometry,
                                         const SynchronizationOptions& controller, const WheelSimOptions& options = {});
+
+/// The body motion of a torque-level run in the form of the kinematic loop's (simulator.hpp), so that both are
+/// written, checked and compared alike: per sample v, omega from the true wheel speeds (a, alpha their forward
+/// differences over the sample, 0 at the last), the estimate by odometry (eqs. (5)-(6)) on the measured angles from
+/// the true start, the "command" the observers' estimated twist (the controller commands torques, not a twist), the
+/// target the reference's state; status the run's; metrics tracking_metrics against the reference's end with the
+/// thresholds of `thresholds`, clipped_commands the clamped torques.
+SimulationResult body_motion(const WheelSimResult& run, const MotionReference& reference,
+                             const DiffDriveGeometry& geometry, const SimulationOptions& thresholds);
 
 /// Metrics of a run's samples (used by simulate_synchronization; public for logs).
 WheelSimMetrics synchronization_metrics(const std::vector<WheelSimSample>& samples, double threshold_rad);
