@@ -64,30 +64,23 @@ PlannedMotion::PlannedMotion(CompositePath path, ProfileResult profile)
     : path_(std::move(path)), profile_(std::move(profile)) {}
 
 MotionState PlannedMotion::at(double t) const {
-  MotionState m;
-  m.t_s = t;
   const CompositePath& path = composite();
   if (profile_.arcs.empty()) {
+    MotionState m;
+    m.t_s = t;
     m.pose = path.start_pose();
     return m;
   }
   const ProfileState st = profile_.at(t);
-  const TrajectorySample row = sample_at(path, st);
+  MotionState m = from_sample(sample_at(path, st));
+  m.t_s = t;
   const bool moving = t > 0.0 && t < profile_.duration_s;
-  m.s_m = row.s_m;
-  m.pose = {row.x_m, row.y_m, row.theta_rad};
-  m.heading_change_rad = row.theta_rad - path.start_pose().theta_rad;
-  m.kappa_per_m = row.kappa_per_m;
+  if (!moving) m.v_mps = m.a_mps2 = m.omega_radps = m.alpha_radps2 = 0.0;  // at rest before the start and after the end
+  m.heading_change_rad = m.pose.theta_rad - path.start_pose().theta_rad;
   const PathPiece& piece = path.pieces()[st.piece];
   m.turning_in_place = piece.kind == PieceKind::kTurn && moving;
   if (m.turning_in_place) m.turn_sign = piece.turn_angle_rad > 0.0 ? 1.0 : -1.0;
   if (piece.kind == PieceKind::kCurve) m.dkappa_ds_per_m2 = piece.sigma_per_m2;
-  if (moving) {
-    m.v_mps = row.v_mps;
-    m.a_mps2 = row.a_mps2;
-    m.omega_radps = row.omega_radps;
-    m.alpha_radps2 = row.alpha_radps2;
-  }
   return m;
 }
 

@@ -212,16 +212,14 @@ CheckOptions truth_check_options(std::size_t row_base) {
 Trajectory SimulationResult::truth() const {
   Trajectory t;
   for (const TrackingSample& s : samples) {
-    TrajectorySample row;
-    row.t_s = s.t_s;
-    row.x_m = s.truth.x_m;
-    row.y_m = s.truth.y_m;
-    row.theta_rad = s.truth.theta_rad;
-    row.v_mps = s.v_mps;
-    row.a_mps2 = s.a_mps2;
-    row.omega_radps = s.omega_radps;
-    row.alpha_radps2 = s.alpha_radps2;
-    t.samples.push_back(row);
+    MotionState m;  // no s or kappa of the robot's own: 0
+    m.t_s = s.t_s;
+    m.pose = s.truth;
+    m.v_mps = s.v_mps;
+    m.a_mps2 = s.a_mps2;
+    m.omega_radps = s.omega_radps;
+    m.alpha_radps2 = s.alpha_radps2;
+    t.samples.push_back(to_sample(m));
     t.phi_left_rad.push_back(s.phi_left_rad);
     t.phi_right_rad.push_back(s.phi_right_rad);
   }
