@@ -37,7 +37,7 @@ huygens_test_folder(test_model model huygens::model)
 huygens_test_folder(test_planner planner huygens::planner)
 huygens_test_folder(test_solvers solvers huygens::solvers)
 huygens_test_folder(test_estimation estimation huygens::estimation)
-huygens_test_folder(test_tracking tracking huygens::tracking)
+huygens_test_folder(test_tracking tracking huygens::tracking huygens::planner)
 huygens_test_folder(test_rosbag2 rosbag2 huygens::rosbag2 huygens::scenario PkgConfig::SQLITE3 PkgConfig::ZSTD PkgConfig::LZ4 yaml-cpp)
 huygens_test_folder(test_cli cli huygens::cli)
 if(TARGET test_cli)
@@ -46,3 +46,8 @@ if(TARGET test_cli)
   add_dependencies(test_cli huygens)
 endif()
 add_subdirectory(nodes)  # huygens::nodes (DDS), when built
+
+# The layering rules (tracking/ includes no planner header, model/ nothing above it, no public header a heavy
+# third-party one): a CMake script over the source tree.
+add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DHUYGENS_SOURCE_DIR=${PROJECT_SOURCE_DIR} -P
+                               ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.cmake)

@@ -1,17 +1,15 @@
 // The set-up and the runs of `huygens track` and `huygens compare` (track_run.hpp).
 #include "run/track_run.hpp"
 
-#include "run/plan_route.hpp"
-
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <ostream>
 #include <utility>
 
 #include "huygens/cli/exit_codes.hpp"
+#include "huygens/planner/speed_profile.hpp"
 #include "huygens/scenario/controller_names.hpp"
 #include "huygens/scenario/gains_file.hpp"
-#include "huygens/planner/speed_profile.hpp"
 #include "run/plan_route.hpp"
 
 namespace huygens {
@@ -20,7 +18,6 @@ namespace {
 /// Most samples a run may have (about 250 MB in memory, 500 MB of tracking.csv): beyond it the sample
 /// time is too small for the reference.
 constexpr double kMaxSamples = 1e6;
-constexpr std::size_t kCsvLineOfFirstRow = 2;  // after the header
 
 std::string str(double x) { return format_csv_number(x); }
 
@@ -29,9 +26,10 @@ Status check_flags(const std::string& command, const TrackingFlags& flags, const
   if (const auto& t = flags.sample_time_s; t && !(std::isfinite(*t) && *t > 0.0)) {
     return Status::BadInput(command + ": --sample-time " + str(*t) + " s must be positive");
   }
-  if (const auto& n = flags.counts_per_rev; n && !(*n >= 0.0 && *n < 1e9 && *n == std::floor(*n))) {
-    return Status::BadInput(command + ": --counts-per-rev " + str(*n) +
-                            " must be a whole number >= 1 (0: exact angles, synchronization controller only)");
+  if (const auto& n = flags.counts_per_rev) {
+    EncoderSpec encoder;
+    encoder.counts_per_rev = *n;
+    if (std::string why; !encoder.IsValid(&why)) return Status::BadInput(command + ": --counts-per-rev: " + why);
   }
   return controller.empty() ? Status::Ok()
                             : check_controller_name(controller, command + ": --controller", command == "track");
@@ -39,7 +37,7 @@ Status check_flags(const std::string& command, const TrackingFlags& flags, const
 
 void apply_flags(const TrackingFlags& flags, const std::string& controller, TrackingSettings* t) {
   if (flags.sample_time_s) t->simulation.sample_time_s = *flags.sample_time_s;
-  if (flags.counts_per_rev) t->simulation.encoder.counts_per_rev = static_cast<int>(*flags.counts_per_rev);
+  if (flags.counts_per_rev) t->simulation.encoder.counts_per_rev = *flags.counts_per_rev;
   if (!controller.empty()) t->controller = controller;
 }
 
@@ -62,7 +60,7 @@ void add_tracking_flags(CLI::App* sub, TrackingFlags* flags) {
       "controller sample time [s], > 0 (overrides tracking.sample_time)");
   sub->add_option_function<double>(
       "--counts-per-rev", [flags](const double& x) { flags->counts_per_rev = x; },
-      "encoder resolution [counts/rev], a whole number >= 1 (overrides tracking.encoder.counts_per_rev)");
+      "encoder resolution [counts/rev], a whole number >= 0, 0: exact angles (overrides robot.encoder.counts_per_rev)");
   sub->add_option("--gains", flags->gains_files,
                   "gains file, as `huygens tune` writes (each gain it gives overrides tracking.gains); repeatable, "
                   "read in order")
@@ -88,10 +86,6 @@ Status prepare_tracking(const std::string& command, const std::string& scenario_
   }
   const bool synchronization = command == "track" && t.controller == kSynchronizationController;
   if (!synchronization) {
-    if (setup->scenario.time_law) {
-      return Status::BadInput(scenario_file + ": reference.time_law needs tracking.controller synchronization (" +
-                              "huygens track only)");
-    }
     if (std::string why; !t.simulation.IsValid(&why)) return Status::BadInput(command + ": tracking: " + why);
   }
 
@@ -106,26 +100,26 @@ Status prepare_tracking(const std::string& command, const std::string& scenario_
     if (!setup->built.status.ok())
       return {setup->built.status.code, scenario_file + ": " + setup->built.status.message};
   }
-  if (synchronization) return prepare_synchronization(command, setup);
-  ProfileResult profile = compute_speed_profile(setup->built.path, t.reference_limits);
-  if (!profile.status.ok()) return {profile.status.code, command + ": reference: " + profile.status.message};
-  if (Status s =
-          check_sample_count(command, profile.duration_s + t.simulation.settle_time_s, t.simulation.sample_time_s);
-      !s.ok()) {
-    return s;
+  if (synchronization) {
+    if (Status s = prepare_synchronization(command, setup); !s.ok()) return s;
   }
-  setup->reference.emplace(setup->built.path, std::move(profile));
-  return Status::Ok();
+  if (const auto& law = setup->scenario.time_law) {
+    TimeLawResult made = make_time_law(setup->built.path, law->coefficients, law->duration_s);
+    if (!made.status.ok()) return Status::BadInput(scenario_file + ": reference.time_law: " + made.status.message);
+    setup->reference = std::move(made.motion);
+  } else {
+    ProfileResult profile = compute_speed_profile(setup->built.path, t.reference_limits);
+    if (!profile.status.ok()) return {profile.status.code, command + ": reference: " + profile.status.message};
+    setup->reference = std::make_shared<PlannedMotion>(setup->built.path, std::move(profile));
+  }
+  return check_sample_count(command, setup->reference->duration() + t.simulation.settle_time_s,
+                            t.simulation.sample_time_s);
 }
 
 Status check_sample_count(const std::string& command, double simulated_s, double sample_time_s) {
   if (simulated_s / sample_time_s <= kMaxSamples) return Status::Ok();
   return Status::BadInput(command + ": sample time " + str(sample_time_s) + " s gives more than " + str(kMaxSamples) +
                           " samples over " + str(simulated_s) + " s");
-}
-
-Pose2 TrackSetup::reference_end_pose() const {
-  return motion ? motion->at(motion->duration()).pose : reference->path().end_pose();
 }
 
 const char* ControllerRun::status_name() const {
@@ -155,11 +149,7 @@ ControllerRun run_controller(const TrackSetup& setup, const std::string& control
     return run;
   }
   run.result = simulate_tracking(*setup.reference, sc.robot, sc.limits, *law, sc.tracking.simulation);
-  CheckOptions check;  // tracking.csv has no s and no kappa of the robot's own
-  check.check_arc_length = false;
-  check.check_curvature = false;
-  check.row_base = kCsvLineOfFirstRow;
-  run.report = check_trajectory(run.result.truth(), sc.limits, check);
+  run.report = check_trajectory(run.result.truth(), sc.limits, truth_check_options(kCsvLineOfFirstRow));
   return run;
 }
 

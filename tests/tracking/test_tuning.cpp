@@ -2,9 +2,12 @@
 // rejected gains are rejected.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <limits>
 
 #include "huygens/planner/path_builder.hpp"
+#include "huygens/planner/planned_motion.hpp"
 #include "huygens/tracking/tuning.hpp"
 
 namespace huygens {
@@ -12,7 +15,7 @@ namespace {
 
 const Limits kPaper{0.2, 0.2, M_PI / 4, M_PI / 4};
 
-PlannedReference paper_like_reference() {
+PlannedMotion paper_like_reference() {
   PathSpec spec;
   spec.segments = {{SegmentType::kLine, 1.0},
                    {SegmentType::kArc, 0.0, 0.6, M_PI / 2},
@@ -21,11 +24,11 @@ PlannedReference paper_like_reference() {
                    {SegmentType::kLine, 0.8}};
   BuildPathResult b = build_path(spec, kPaper.scaled(0.5));
   ProfileResult p = compute_speed_profile(b.path, kPaper.scaled(0.5));
-  return PlannedReference(std::move(b.path), std::move(p));
+  return PlannedMotion(std::move(b.path), std::move(p));
 }
 
 TEST(Tuning, ImprovesTheCostOnHeldOutOffsets) {
-  const PlannedReference ref = paper_like_reference();
+  const PlannedMotion ref = paper_like_reference();
   TrackingProblem problem{&ref, {0.05, 0.4}, kPaper, {}};
   problem.simulation.settle_time_s = 3.0;
   const std::vector<Pose2> tuning = seeded_offsets(3, 1), held_out = seeded_offsets(5, 2);
@@ -46,8 +49,37 @@ TEST(Tuning, ImprovesTheCostOnHeldOutOffsets) {
   }
 }
 
+// The deadline reaches the search: cancelled after the 3rd evaluation, the tuner stops there and says so, and
+// without it the same search runs on to its own end.
+TEST(Tuning, StopsAtTheDeadlineAndSaysSo) {
+  const PlannedMotion ref = paper_like_reference();
+  TrackingProblem problem{&ref, {0.05, 0.4}, kPaper, {}};
+  problem.simulation.settle_time_s = 1.0;
+  std::atomic<bool> cancel{false};
+  TuneOptions o;
+  o.controller = "linear";
+  o.offsets = seeded_offsets(1, 1);
+  o.max_evaluations = 8;
+  o.deadline = Deadline::after(std::numeric_limits<double>::infinity(), &cancel);
+  o.progress = [&](int evaluations, double) {
+    if (evaluations == 3) cancel = true;
+  };
+  const TuneReport stopped = tune_gains(problem, {}, o);
+  ASSERT_TRUE(stopped.status.ok()) << stopped.status.message;
+  EXPECT_EQ(stopped.outcome, TuneTermination::kDeadline) << to_string(stopped.outcome);
+  EXPECT_TRUE(stopped.hit_deadline);
+  EXPECT_EQ(stopped.evaluations, 3);
+  EXPECT_LE(stopped.best_cost, stopped.initial_cost);  // never worse than the start
+  cancel = false;
+  o.progress = nullptr;
+  const TuneReport full = tune_gains(problem, {}, o);
+  EXPECT_EQ(full.outcome, TuneTermination::kEvaluationBudget) << to_string(full.outcome);
+  EXPECT_FALSE(full.hit_deadline);
+  EXPECT_EQ(full.evaluations, 8);
+}
+
 TEST(Tuning, RejectsGainsWhoseRunDiverges) {
-  const PlannedReference ref = paper_like_reference();
+  const PlannedMotion ref = paper_like_reference();
   TrackingProblem problem{&ref, {0.05, 0.4}, kPaper, {}};
   ControllerGains g;
   g.linear = {0.0, 0.0, 0.0};  // no feedback at all: a 0.9 m offset is never corrected
