@@ -32,6 +32,19 @@ Json parameters_json(const IdentifyReport& report) {
   return parameters;
 }
 
+Json wheel_checks_json(const WheelExcitation& e) {
+  return {{"forward_rows", number(e.forward_rows)},
+          {"backward_rows", number(e.backward_rows)},
+          {"forward_fraction", number(e.forward_fraction)},
+          {"backward_fraction", number(e.backward_fraction)},
+          {"speed_spread", number(e.speed_spread)},
+          {"acceleration_snr", number(e.acceleration_snr)},
+          {"acceleration_z", number(e.acceleration_z)},
+          {"inertia_unclamped", number(e.inertia_unclamped)},
+          {"input_shift_samples", number(e.input_shift_samples)},
+          {"input_shift_std_samples", number(e.input_shift_std_samples)}};
+}
+
 Json held_out_json(const IdentifyRun& run) {
   const HeldOutFit& h = run.report.held_out;
   Json j = {{"fraction", run.options.held_out_fraction}, {"rows", h.t_s.size()}};
@@ -71,11 +84,29 @@ Json used_json(const IdentifyRun& run) {
   j["filter_half_window"] = o.filter_half_window;
   j["max_iterations"] = o.max_iterations;
   j["time_budget_s"] = run.command.time_budget_s;
+  j["input_hold"] = to_string(o.input_hold);
   j["identifiable_rel_std"] = o.identifiable_rel_std;
   return j;
 }
 
 }  // namespace
+
+summary::Json identify_checks_json(const IdentifyReport& r) {
+  const IdentifyChecks& c = r.checks;
+  Json j = {{"refusal", to_string(r.refusal)}, {"input_hold", to_string(r.input_hold)}};
+  j["excitation_measured"] = c.excitation_measured;
+  j["speed_threshold_radps"] = number(c.speed_threshold_radps);
+  j["acceleration_noise_radps2"] = number(c.acceleration_noise_radps2);
+  j["inter_sample_mismatch"] = c.inter_sample_mismatch;
+  j["left"] = wheel_checks_json(c.left);
+  j["right"] = wheel_checks_json(c.right);
+  j["thresholds"] = {{"motion_counts", kMotionCounts},
+                     {"min_direction_rows", kMinDirectionRows},
+                     {"min_speed_spread", kMinSpeedSpread},
+                     {"min_acceleration_z", kMinAccelerationZ},
+                     {"max_held_out_speed_nrmse", kMaxHeldOutSpeedNrmse}};
+  return j;
+}
 
 std::string not_identifiable_keys(const IdentifyReport& report) {
   std::string keys;
@@ -96,6 +127,7 @@ std::string identify_report_json(const IdentifyRun& run) {
   j["not_identifiable"] = flagged;
   j["residual_sigma_rad"] = number(r.residual_sigma_rad);
   j["held_out"] = held_out_json(run);
+  j["checks"] = identify_checks_json(r);
   j["solver"] = solver_json(r.solver);
   j["used"] = used_json(run);
   return summary::dump(j);

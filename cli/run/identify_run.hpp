@@ -4,9 +4,10 @@
 #include <string>
 
 #include "huygens/cli/identify_commands.hpp"
-#include "huygens/scenario/scenario.hpp"
 #include "huygens/estimation/identify.hpp"
 #include "huygens/plot/plot.hpp"
+#include "huygens/scenario/scenario.hpp"
+#include "report/summary_json.hpp"
 
 namespace huygens {
 
@@ -21,6 +22,10 @@ struct IdentifyRun {
 /// report.json: status, each parameter (estimate, std, identifiable, equation-error value) under its robot.yaml
 /// key, the held-out NRMSE, the solver summary and the values used (docs/cli.md).
 std::string identify_report_json(const IdentifyRun& run);
+
+/// report.json's "checks": the refusal (or "none"), the input hold used, the excitation measures per wheel and the
+/// thresholds (estimation/identify_checks.hpp).
+summary::Json identify_checks_json(const IdentifyReport& report);
 
 /// robot.yaml: the --robot geometry with the estimated dynamics; comment lines say where it comes from and which
 /// parameters are not identifiable from the log.

@@ -134,6 +134,7 @@ std::string report_json(const SysIdRun& run) {
                                                {"r_squared", number(p.r_squared)}}
                                         : Json{{"error", p.status.message}};
   }
+  j["checks"] = identify_checks_json(r.fit);
   j["logged_speed_lag_s"] = number(r.logged_speed_lag_s);
   Json tests = Json::array();
   for (const SysIdTestSimulation& s : r.tests) tests.push_back(test_json(s, run.reference.has_value()));

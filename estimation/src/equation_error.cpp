@@ -16,14 +16,19 @@ Eigen::VectorXd solve_scaled(const Eigen::MatrixXd& a, const Eigen::VectorXd& y)
   return s.asDiagonal() * as.completeOrthogonalDecomposition().solve(y);
 }
 
-/// The rows the regression uses and the torque held over each (centred ZOH).
+/// The rows the regression uses and the input paired with the derivatives at t_k (identify.hpp, "Inter-sample
+/// behaviour"): zoh the centred held input (u_{k-1} + u_k) / 2, foh the sample u_k.
 struct Rows {
   std::vector<int> used;  ///< rows whose filter window is not shifted at a run's ends
-  double tau(const std::vector<double>& v, int k) const { return 0.5 * (v[k - 1] + v[k]); }
+  InputHold hold = InputHold::kZeroOrder;
+  double tau(const std::vector<double>& v, int k) const {
+    return hold == InputHold::kZeroOrder ? 0.5 * (v[k - 1] + v[k]) : v[k];
+  }
 };
 
-Rows regression_rows(const WheelLog& log, std::size_t n_fit, int edge) {
+Rows regression_rows(const WheelLog& log, std::size_t n_fit, int edge, InputHold hold) {
   Rows r;
+  r.hold = hold;
   for (auto [begin, end] : log.runs())
     for (std::size_t k = begin + edge; k + edge < std::min(end, n_fit); ++k) r.used.push_back(static_cast<int>(k));
   return r;
@@ -84,9 +89,52 @@ template <typename Model>
 Model equation_error_fit(const WheelLog& log, std::size_t n_fit, const WheelDerivatives& d, const IdentifyOptions& o,
                          const Model& held) {
   const ParamTable<Model>& table = param_table<Model>();
-  const Rows rows = regression_rows(log, n_fit, o.filter_half_window);
+  const Rows rows = regression_rows(log, n_fit, o.filter_half_window, o.input_hold);
   const std::vector<double> p = table.values(regress(held, log, rows, d, o));
   return to_model<Model>(make_fit_layout(table).clamp(p), o.geometry);
+}
+
+std::array<double, 2> per_wheel_inertias(const WheelLog& log, std::size_t n_fit, const WheelDerivatives& d,
+                                         const IdentifyOptions& o) {
+  const WheelDynamics w =
+      regress(WheelDynamics{}, log, regression_rows(log, n_fit, o.filter_half_window, o.input_hold), d, o);
+  return {w.left.inertia_kgm2, w.right.inertia_kgm2};
+}
+
+std::array<InputShift, 2> input_shifts(const WheelLog& log, std::size_t n_fit, const WheelDerivatives& d,
+                                       const IdentifyOptions& o) {
+  const Rows rows = regression_rows(log, n_fit, o.filter_half_window, o.input_hold);
+  const int n = static_cast<int>(rows.used.size());
+  std::array<InputShift, 2> out{};
+  double dt = 0.0;
+  for (int k : rows.used) dt += 0.5 * (log.t_s[k + 1] - log.t_s[k - 1]);
+  dt /= std::max(1, n);
+  for (int side = 0; side < 2 && n > 8; ++side) {
+    const std::vector<double>& w = side ? d.speed_right : d.speed_left;
+    const std::vector<double>& a = side ? d.accel_right : d.accel_left;
+    const std::vector<double>& wo = side ? d.speed_left : d.speed_right;  // the other wheel (coupled models)
+    const std::vector<double>& ao = side ? d.accel_left : d.accel_right;
+    const std::vector<double>& u = side ? log.tau_right_Nm : log.tau_left_Nm;
+    Eigen::MatrixXd m(n, 6);
+    Eigen::VectorXd y(n);
+    for (int i = 0; i < n; ++i) {
+      const int k = rows.used[i];
+      const double du = (u[k + 1] - u[k - 1]) / (log.t_s[k + 1] - log.t_s[k - 1]);
+      m.row(i) << a[k], w[k], coulomb_sign(w[k], o.coulomb_width_radps), ao[k], wo[k], du;
+      y(i) = rows.tau(u, k);
+    }
+    Eigen::VectorXd scale = m.colwise().norm().transpose();
+    for (Eigen::Index i = 0; i < scale.size(); ++i) scale(i) = scale(i) > 0.0 ? 1.0 / scale(i) : 1.0;
+    const Eigen::MatrixXd ms = m * scale.asDiagonal();
+    const Eigen::MatrixXd normal = ms.transpose() * ms;
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(normal);
+    const Eigen::VectorXd x = ldlt.solve(ms.transpose() * y);
+    const double rss = (ms * x - y).squaredNorm() / std::max(1, n - 6);
+    const Eigen::MatrixXd cov = ldlt.solve(Eigen::MatrixXd::Identity(6, 6)) * rss;
+    out[side].shift_samples = x(5) * scale(5) / dt;
+    out[side].std_samples = std::sqrt(std::max(0.0, cov(5, 5))) * scale(5) / dt;
+  }
+  return out;
 }
 
 template WheelDynamics equation_error_fit(const WheelLog&, std::size_t, const WheelDerivatives&, const IdentifyOptions&,

@@ -2,6 +2,7 @@
 #include "huygens/estimation/identify.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -23,19 +24,26 @@ double nrmse(const std::vector<double>& sim, const std::vector<double>& meas) {
   return var > 0.0 ? std::sqrt(se / var) : std::numeric_limits<double>::infinity();
 }
 
-HeldOutFit held_out_fit(const WheelLog& log, std::size_t n_fit, const RobotDynamics& d, const IdentifyOptions& o) {
+/// The held-out simulation of identify.hpp, step 4, with the fit's integration (integrate_interval).
+template <typename Model>
+HeldOutFit held_out_fit(const WheelLog& log, std::size_t n_fit, const Model& estimate, const IdentifyOptions& o) {
   HeldOutFit h;
   const WheelLog v = slice(log, n_fit, log.size());
   std::vector<double> al, ar;
   detail::differentiate(v.t_s, v.phi_left_rad, o.filter_half_window, &h.speed_measured_left, &al);
   detail::differentiate(v.t_s, v.phi_right_rad, o.filter_half_window, &h.speed_measured_right, &ar);
   const double half_q = 0.5 * log.angle_resolution_rad;
-  const PlantState x0{v.phi_left_rad[0] + half_q, v.phi_right_rad[0] + half_q, h.speed_measured_left[0],
-                      h.speed_measured_right[0]};
-  std::vector<PlantState> x;
-  const double step =
-      1.01 * (v.t_s.back() - v.t_s.front()) / static_cast<double>(v.size() - 1) / o.substeps;  // as in the fit (about)
-  if (!simulate_plant(d, v.t_s, v.tau_left_Nm, v.tau_right_Nm, x0, {step, o.coulomb_width_radps}, &x).ok()) return h;
+  const std::vector<double> p = param_table<Model>().values(estimate);
+  const detail::IntervalModel m = detail::IntervalModel::of(o);
+  std::vector<PlantState> x{
+      {v.phi_left_rad[0] + half_q, v.phi_right_rad[0] + half_q, h.speed_measured_left[0], h.speed_measured_right[0]}};
+  for (std::size_t k = 0; k + 1 < v.size(); ++k) {
+    PlantState next = x.back();
+    detail::integrate_interval<Model>(p.data(), next.data(), v, k, m);
+    for (double e : next)
+      if (!std::isfinite(e)) return h;
+    x.push_back(next);
+  }
   h.t_s = v.t_s;
   std::vector<double> pl, pr;
   for (const PlantState& s : x) {
@@ -83,6 +91,14 @@ bool IdentifyOptions::IsValid(std::string* error) const {
   return true;
 }
 
+const char* to_string(InputHold hold) { return hold == InputHold::kZeroOrder ? "zoh" : "foh"; }
+
+bool parse_input_hold(const std::string& text, InputHold* out) {
+  if (text != "zoh" && text != "foh") return false;
+  *out = text == "zoh" ? InputHold::kZeroOrder : InputHold::kFirstOrder;
+  return true;
+}
+
 const char* to_string(IdentifyTermination termination) {
   switch (termination) {
     case IdentifyTermination::kConverged:
@@ -95,6 +111,8 @@ const char* to_string(IdentifyTermination termination) {
       return "deadline";
     case IdentifyTermination::kFailedEvaluation:
       return "failed_evaluation";
+    case IdentifyTermination::kRefused:
+      return "refused";
   }
   return "";
 }
@@ -124,8 +142,13 @@ Status outcome_status(const IdentifyReport& rep) {
       return Status::NotConverged("identify: the output-error fit stopped with " + s.detail + after +
                                   "; the estimate is its last iterate");
     case IdentifyTermination::kFailedEvaluation:
+      if (s.iterations == 0)
+        return Status::NotConverged("identify: refused: the model could not be evaluated at the initial guess (" +
+                                    s.detail + ": non-finite simulation); no estimate, no std");
       return Status::NotConverged("identify: the output-error fit failed (" + s.detail + ")" + after +
                                   "; the estimate is its initial guess, without std");
+    case IdentifyTermination::kRefused:
+      return Status::NotConverged("identify: refused (" + std::string(to_string(rep.refusal)) + ")");
     case IdentifyTermination::kDeadline:
       break;
   }
@@ -143,6 +166,32 @@ Status outcome_status(const IdentifyReport& rep) {
   if (!s.covariance_computed) what += ", without std";
   if (rep.held_out.t_s.empty()) what += ", without the held-out fit";
   return Status::NotConverged("identify: the deadline expired " + what);
+}
+
+/// The checks after a fit (identify_checks.hpp, "physical" and "held out"): sets rep->refusal and a
+/// kNotConverged status naming the first that fails.
+template <typename Model>
+void refuse_estimate(const ParamTable<Model>& table, const std::vector<double>& p, const HeldOutFit& h,
+                     IdentifyReport* rep) {
+  std::ostringstream m;
+  m.precision(4);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const ParamField<Model>& f = table.params[i];
+    const bool floored = f.bound == ParamBound::kPositive && p[i] <= kFloorMargin * kPositiveFloor;
+    if (std::isfinite(p[i]) && !floored) continue;
+    rep->refusal = IdentifyRefusal::kNonPhysical;
+    m << "identify: refused: " << f.key << " = " << p[i] << " " << f.unit
+      << (floored ? " is at its fit floor (not positive): the log does not support the model" : " is not finite");
+    rep->status = Status::NotConverged(m.str());
+    return;
+  }
+  if (h.t_s.empty()) return;
+  const double worst = std::max(h.nrmse_speed_left, h.nrmse_speed_right);
+  if (worst <= kMaxHeldOutSpeedNrmse) return;  // NaN-safe: a NaN NRMSE fails too
+  rep->refusal = IdentifyRefusal::kHeldOutMisfit;
+  m << "identify: refused: held-out speed NRMSE " << h.nrmse_speed_left << " / " << h.nrmse_speed_right
+    << " (left / right) above " << kMaxHeldOutSpeedNrmse << ": the model does not predict the held-out log";
+  rep->status = Status::NotConverged(m.str());
 }
 
 /// identify() of a model the output-error fit integrates (wheels, unicycle).
@@ -168,22 +217,55 @@ IdentifyReport identify_model(const WheelLog& log, const IdentifyOptions& o) {
   rep.solver.termination = IdentifyTermination::kDeadline;  // until a step completes
   rep.solver.detail = "DEADLINE";
   rep.solver.hit_deadline = true;
+  rep.input_hold = o.input_hold;
   detail::WheelDerivatives derivatives;
   const bool derivatives_done = detail::wheel_derivatives(log, n_fit, o.filter_half_window, o.deadline, &derivatives);
   // The held parameters keep the guess's values (the model's defaults without one: the unicycle's b1 = 0).
   const Model given = o.initial_guess ? std::get<Model>(*o.initial_guess) : Model{};
   if (!o.initial_guess && !derivatives_done) return rep.status = outcome_status(rep), rep;
-  Model guess = o.initial_guess ? given : detail::equation_error_fit(log, n_fit, derivatives, o, given);
-  guess.use_geometry(o.geometry);  // geometry from the options, whatever the guess says
-  rep.equation_error = guess;
-  const std::vector<double> p0 = table.values(guess);
   const double q = log.angle_resolution_rad;
   const double sigma = o.angle_noise_rad > 0.0 ? o.angle_noise_rad
                        : q > 0.0               ? q / std::sqrt(12.0)
                                                : kUnknownAngleNoise_rad;
+  std::array<double, 2> inertias{};  // the sign check's per-wheel regression (identify_checks.hpp)
+  if (derivatives_done) {
+    inertias = detail::per_wheel_inertias(log, n_fit, derivatives, o);
+    rep.checks.left.inertia_unclamped = inertias[0], rep.checks.right.inertia_unclamped = inertias[1];
+    const std::array<detail::InputShift, 2> shifts = detail::input_shifts(log, n_fit, derivatives, o);
+    for (int side = 0; side < 2; ++side) {
+      WheelExcitation& e = side ? rep.checks.right : rep.checks.left;
+      e.input_shift_samples = shifts[side].shift_samples, e.input_shift_std_samples = shifts[side].std_samples;
+      rep.checks.inter_sample_mismatch =
+          rep.checks.inter_sample_mismatch ||
+          (std::abs(e.input_shift_samples) > kInputShiftFlagSamples &&
+           std::abs(e.input_shift_samples) > kInputShiftSigmas * e.input_shift_std_samples);
+    }
+    detail::measure_excitation(log, n_fit, derivatives, sigma, o.filter_half_window, &rep.checks);
+    if (Status e = detail::excitation_status(rep.checks, &rep.refusal); !e.ok() && o.check_excitation)
+      return rep.status = e, rep;
+    rep.refusal = IdentifyRefusal::kNone;
+  }
+  Model guess = o.initial_guess ? given : detail::equation_error_fit(log, n_fit, derivatives, o, given);
+  guess.use_geometry(o.geometry);  // geometry from the options, whatever the guess says
+  rep.equation_error = guess;
+  const std::vector<double> p0 = table.values(guess);
 
   std::vector<double> p = p0;
   rep.parameters = estimates<Model>(p, p0);
+  for (int side = 0; side < 2 && derivatives_done; ++side) {
+    if (inertias[side] >= 0.0) continue;
+    rep.estimate = guess;
+    rep.solver.termination = IdentifyTermination::kRefused;
+    rep.solver.detail = "REFUSED";
+    rep.solver.hit_deadline = false;
+    rep.refusal = IdentifyRefusal::kSignInverted;
+    std::ostringstream m;
+    m << "identify: refused: the " << (side ? "right" : "left")
+      << " wheel's torque and acceleration have opposite signs (per-wheel equation-error inertia " << inertias[side]
+      << " kg m^2 < 0): an encoder or a motor wired backwards?";
+    return rep.status = Status::NotConverged(m.str()), rep;
+  }
+  bool failed_evaluation = false;
   if (o.output_error && derivatives_done) {
     IdentifyOptions shooting = o;
     if (!(o.segment_length_s > 0.0)) shooting.segment_length_s = automatic_segment_length_s(log, n_fit, sigma);
@@ -199,6 +281,7 @@ IdentifyReport identify_model(const WheelLog& log, const IdentifyOptions& o) {
       e.std = std::sqrt(std::max(0.0, oe.covariance[i][i]));
       e.std_white = std::sqrt(std::max(0.0, oe.covariance_white[i][i]));
     }
+    failed_evaluation = oe.summary.termination == IdentifyTermination::kFailedEvaluation;
   } else if (!o.output_error) {
     rep.solver.termination = IdentifyTermination::kEquationErrorOnly;
     rep.solver.detail = "EQUATION_ERROR_ONLY";
@@ -207,7 +290,7 @@ IdentifyReport identify_model(const WheelLog& log, const IdentifyOptions& o) {
   for (ParameterEstimate& e : rep.parameters) e.identifiable = e.std <= o.identifiable_rel_std * std::abs(e.value);
   const Model estimate = detail::to_model<Model>(p, o.geometry);
   rep.estimate = estimate;
-  if (hold_out && estimate.IsValid(&why)) {
+  if (hold_out && estimate.IsValid(&why) && !failed_evaluation) {
     if (o.deadline.expired())
       rep.solver.hit_deadline = true;
     else
@@ -215,6 +298,11 @@ IdentifyReport identify_model(const WheelLog& log, const IdentifyOptions& o) {
   }
   if (rep.solver.hit_deadline) rep.solver.termination = IdentifyTermination::kDeadline;
   rep.status = outcome_status(rep);
+  if (failed_evaluation) {
+    rep.refusal = IdentifyRefusal::kFailedEvaluation;
+  } else if (rep.status.ok()) {
+    refuse_estimate(table, p, rep.held_out, &rep);
+  }
   return rep;
 }
 
@@ -241,6 +329,11 @@ IdentifyReport identify_voltage(const WheelLog& log, const IdentifyOptions& o) {
     const double scale = fields[i].get(scales);
     p.name = fields[i].name, p.key = fields[i].key, p.unit = fields[i].unit;
     p.value *= scale, p.std *= scale, p.std_white *= scale, p.initial *= scale;
+  }
+  std::string why;  // kV = b / r > 0 where the wheels model allows b = 0 (identify_checks.hpp, "physical")
+  if (rep.status.ok() && !std::get<VoltageDynamics>(rep.estimate).IsValid(&why)) {
+    rep.refusal = IdentifyRefusal::kNonPhysical;
+    rep.status = Status::NotConverged("identify: refused: the estimate is not a valid voltage model: " + why);
   }
   return rep;
 }

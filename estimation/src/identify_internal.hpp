@@ -1,6 +1,7 @@
 #pragma once
 // Internals of identify.cpp shared by its translation units (not installed).
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <limits>
 #include <vector>
@@ -98,6 +99,48 @@ struct FitModel<UnicycleDynamics> {
   }
 };
 
+/// What integrate_interval needs besides the parameters: the unicycle's geometry (r, b), the Coulomb smoothing
+/// width, the RK4 steps per logged interval and the inter-sample behaviour of the inputs.
+struct IntervalModel {
+  double r = 0.0, b = 0.0, width = 0.0;
+  int substeps = 1;
+  InputHold hold = InputHold::kZeroOrder;
+
+  static IntervalModel of(const IdentifyOptions& o) {
+    return {o.geometry.wheel_radius_m, 0.5 * o.geometry.track_width_m, o.coulomb_width_radps, o.substeps, o.input_hold};
+  }
+};
+
+/// Integrates the fit's model (parameters p, table order) over the logged interval [t_k, t_{k+1}) of `log` in
+/// m.substeps classical RK4 steps (identify.hpp, "Inter-sample behaviour"): zoh holds the inputs of row k
+/// (rk4_step, as plant.hpp's step_plant); foh evaluates them, linear between rows k and k + 1, at each RK4 stage's
+/// own time (stages at 0, h/2, h/2, h of each step).
+template <typename Model, typename T>
+void integrate_interval(const T* p, T* x, const WheelLog& log, std::size_t k, const IntervalModel& m) {
+  const double h = (log.t_s[k + 1] - log.t_s[k]) / m.substeps;
+  if (m.hold == InputHold::kZeroOrder) {
+    const T tau[2] = {T(log.tau_left_Nm[k]), T(log.tau_right_Nm[k])};
+    auto accel = [&](const T* w, T* dw) { FitModel<Model>::accelerations(p, w, tau, m.r, m.b, m.width, dw); };
+    for (int i = 0; i < m.substeps; ++i) rk4_step(accel, x, h);
+    return;
+  }
+  const double du[2] = {log.tau_left_Nm[k + 1] - log.tau_left_Nm[k], log.tau_right_Nm[k + 1] - log.tau_right_Nm[k]};
+  const double c[4] = {0.0, 0.5, 0.5, 1.0};
+  for (int i = 0; i < m.substeps; ++i) {
+    T ks[4][4];
+    T xs[4];
+    for (int st = 0; st < 4; ++st) {
+      for (int j = 0; j < 4; ++j) xs[j] = st == 0 ? x[j] : x[j] + (c[st] * h) * ks[st - 1][j];
+      const double s = (i + c[st]) / m.substeps;  // fraction of the logged interval
+      const T tau[2] = {T(log.tau_left_Nm[k] + s * du[0]), T(log.tau_right_Nm[k] + s * du[1])};
+      ks[st][0] = xs[2];
+      ks[st][1] = xs[3];
+      FitModel<Model>::accelerations(p, xs + 2, tau, m.r, m.b, m.width, ks[st] + 2);
+    }
+    for (int j = 0; j < 4; ++j) x[j] += (h / 6.0) * (ks[0][j] + 2.0 * ks[1][j] + 2.0 * ks[2][j] + ks[3][j]);
+  }
+}
+
 /// Physical parameters (table order) -> the model, with the geometry of the options.
 template <typename Model>
 Model to_model(const std::vector<double>& p, const DiffDriveGeometry& g) {
@@ -112,6 +155,24 @@ Model to_model(const std::vector<double>& p, const DiffDriveGeometry& g) {
 template <typename Model>
 Model equation_error_fit(const WheelLog& log, std::size_t n_fit, const WheelDerivatives& d,
                          const IdentifyOptions& options, const Model& held);
+
+/// The unclamped inertia H of the per-wheel regression tau = H a + b w + c sgn(w) on rows [0, n_fit), left and
+/// right (identify_checks.hpp, the sign check).
+std::array<double, 2> per_wheel_inertias(const WheelLog& log, std::size_t n_fit, const WheelDerivatives& d,
+                                         const IdentifyOptions& options);
+
+/// The input shift of each wheel (identify_checks.hpp, "inter-sample behaviour"), left and right.
+struct InputShift {
+  double shift_samples = 0.0, std_samples = 0.0;
+};
+std::array<InputShift, 2> input_shifts(const WheelLog& log, std::size_t n_fit, const WheelDerivatives& d,
+                                       const IdentifyOptions& options);
+
+/// The excitation measures of identify_checks.hpp on rows [0, n_fit) (the inertias in `out` are kept).
+void measure_excitation(const WheelLog& log, std::size_t n_fit, const WheelDerivatives& d, double sigma_rad,
+                        int filter_half_window, IdentifyChecks* out);
+/// kBadInput naming the first excitation check `checks` fails (and *refusal the cause); Ok and kNone otherwise.
+Status excitation_status(const IdentifyChecks& checks, IdentifyRefusal* refusal);
 
 /// What the output-error fit returns: physical parameters, their covariance, the segment states, the summary.
 struct OutputErrorResult {

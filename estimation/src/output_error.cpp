@@ -27,8 +27,8 @@ struct SegmentCost {
   const std::vector<double>* p0;  // the held parameters' values
   std::size_t first, count;       // rows [first, first + count); integrates to row first + count when has_next
   bool has_next;
-  double inv_sigma, w_angle, w_speed, width, r, b;
-  int substeps;
+  double inv_sigma, w_angle, w_speed;
+  IntervalModel model;
 
   template <typename T>
   bool operator()(T const* const* blocks, T* res) const {
@@ -43,10 +43,7 @@ struct SegmentCost {
       res[2 * j] = (x[0] - log->phi_left_rad[k]) * inv_sigma;
       res[2 * j + 1] = (x[1] - log->phi_right_rad[k]) * inv_sigma;
       if (j >= steps) break;
-      const T tau[2] = {T(log->tau_left_Nm[k]), T(log->tau_right_Nm[k])};
-      auto accel = [&](const T* w, T* dw) { FitModel<Model>::accelerations(p, w, tau, r, b, width, dw); };
-      const double h = (log->t_s[k + 1] - log->t_s[k]) / substeps;
-      for (int i = 0; i < substeps; ++i) rk4_step(accel, x, h);
+      integrate_interval<Model>(p, x, *log, k, model);
     }
     if (has_next) {
       const T* x1 = blocks[2];
@@ -183,8 +180,7 @@ OutputErrorResult output_error_fit(const WheelLog& log, std::size_t n_fit, const
     const bool next = linked[s];
     auto* c = new ceres::DynamicAutoDiffCostFunction<SegmentCost<Model>, kJetStride>(new SegmentCost<Model>{
         &log, &layout, &p0, starts[s], ends[s] - starts[s], next, 1.0 / sigma, o.continuity_weight / sigma,
-        o.continuity_weight * dt_mean / sigma, o.coulomb_width_radps, o.geometry.wheel_radius_m,
-        0.5 * o.geometry.track_width_m, o.substeps});
+        o.continuity_weight * dt_mean / sigma, IntervalModel::of(o)});
     c->AddParameterBlock(nz);
     c->AddParameterBlock(4);
     if (next) c->AddParameterBlock(4);
@@ -215,12 +211,13 @@ OutputErrorResult output_error_fit(const WheelLog& log, std::size_t n_fit, const
   so.max_solver_time_in_seconds = std::min(o.deadline.remaining_s(), so.max_solver_time_in_seconds);
   so.function_tolerance = 1e-10;
   so.num_threads = 1;
+  so.logging_type = ceres::SILENT;  // a failed evaluation is reported in the summary (one line), not by glog
   DeadlineCallback on_deadline(o.deadline);
   so.callbacks.push_back(&on_deadline);
   ceres::Solver::Summary sum;
   ceres::Solve(so, &problem, &sum);
 
-  out.summary.iterations = static_cast<int>(sum.iterations.size()) - 1;
+  out.summary.iterations = std::max(0, static_cast<int>(sum.iterations.size()) - 1);  // none: -1 from Ceres
   out.summary.time_s = sum.total_time_in_seconds;
   out.summary.detail = ceres::TerminationTypeToString(sum.termination_type);
   const bool stopped = on_deadline.hit || (o.deadline.expired() && out.summary.iterations < o.max_iterations);

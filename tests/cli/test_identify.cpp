@@ -112,11 +112,12 @@ TEST_F(IdentifyCli, WheelsRoundTripRecoversTheInertiasAndWritesEveryOutput) {
 }
 
 // One encoder (issue 17): simulate-log --robot-out records the encoder the log was read through, and identify
-// models that encoder (its resolution in report.json) unless --counts-per-rev overrides it.
+// models that encoder (its resolution in report.json) unless --counts-per-rev overrides it. 20 s: in 5 s the left
+// wheel only turns forward, a log identify refuses before fitting (identify_checks.hpp).
 TEST_F(IdentifyCli, SimulateLogRecordsTheEncoderThatIdentifyModels) {
   const std::string robot = file("logged.robot.yaml"), log = file("logged.csv");
   const RunResult sim = run("simulate-log " + data("sync_wheels.robot.yaml") +
-                            " --duration 5 --counts-per-rev 1024 --robot-out " + robot + " -o " + log);
+                            " --duration 20 --counts-per-rev 1024 --robot-out " + robot + " -o " + log);
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
   const RobotFileResult written = load_robot_file(robot);
   ASSERT_TRUE(written.status.ok()) << written.status.message;

@@ -67,7 +67,9 @@ TEST(IdentifyWheels, ConvergesFromACrudeInitialGuess) {
 
 TEST(IdentifyWheels, FlagsFrictionItCannotSeeWhenTheWheelsNeverSlowDown) {
   // A constant torque at steady speed with a tiny ripple: viscous and Coulomb friction act almost as one
-  // constant torque, so at least one of them must be flagged; the inertia is still seen.
+  // constant torque, so at least one of them must be flagged; the inertia is still seen. The wheels turn one way
+  // only, so by default the log is refused before fitting (identify_checks.hpp); the flags are those of the fit
+  // made anyway (check_excitation false).
   const RobotDynamics truth = wheel_robot();
   SimulateLogOptions lo = log_options(4);
   lo.excitation.offset_Nm = 0.5;
@@ -77,7 +79,13 @@ TEST(IdentifyWheels, FlagsFrictionItCannotSeeWhenTheWheelsNeverSlowDown) {
   lo.initial_state = {0.0, 0.0, (0.5 - 0.10) / 0.05, (0.5 - 0.12) / 0.06};
   WheelLog log;
   ASSERT_TRUE(simulate_log(truth, lo, &log).ok());
-  const IdentifyReport r = identify(log, identify_options(truth));
+  IdentifyOptions o = identify_options(truth);
+  const IdentifyReport refused = identify(log, o);
+  EXPECT_EQ(refused.status.code, StatusCode::kBadInput) << refused.status.message;
+  EXPECT_EQ(refused.refusal, IdentifyRefusal::kOneDirection);
+  o.check_excitation = false;
+  const IdentifyReport r = identify(log, o);
+  ASSERT_EQ(r.parameters.size(), 6u) << r.status.message;
   for (const ParameterEstimate& p : r.parameters)
     std::printf("%-20s %12.6g +- %10.3g %s\n", p.name.c_str(), p.value, p.std,
                 p.identifiable ? "" : "not identifiable");

@@ -6,13 +6,13 @@
 //    linear in its parameters, solved by least squares and clamped to the physical bounds.
 // 2. Output error (Ceres): multiple shooting over segments of `segment_length_s`; each segment's initial state
 //    (phi_L, phi_R, w_L, w_R) is a parameter block; the model is integrated on the logged timestamps (`substeps`
-//    RK4 steps per interval, torques held: plant.hpp); residuals (phi_sim - phi_meas) / sigma with sigma = q / sqrt(12)
-//    (q the encoder resolution); soft continuity between segments: continuity_weight * defect / sigma on the
-//    angles and continuity_weight * defect * dt_mean / sigma on the speeds. Automatic differentiation.
-//    Bounds: H_i > 0, friction and damping >= 0, and M positive definite by optimising lambda_+- = m11 +- m12 > 0
-//    (M's eigenvalues). Coulomb sgn(w) is smoothed as tanh(w / coulomb_width_radps) (wheel_dynamics.hpp).
-//    Unicycle: D and (b1, b2) give only three viscous coefficients, so b1 is held at the initial guess's value
-//    (0 without one) and reported as not identifiable; d11, d22, b2 then absorb it (wheel_dynamics.hpp).
+//    RK4 steps per interval, the input between samples as IdentifyOptions::input_hold says); residuals (phi_sim -
+//    phi_meas) / sigma with sigma = q / sqrt(12) (q the encoder resolution); soft continuity between segments:
+//    continuity_weight * defect / sigma on the angles and continuity_weight * defect * dt_mean / sigma on the speeds.
+//    Automatic differentiation. Bounds: H_i > 0, friction and damping >= 0, and M positive definite by optimising
+//    lambda_+- = m11 +- m12 > 0 (M's eigenvalues). Coulomb sgn(w) is smoothed as tanh(w / coulomb_width_radps)
+//    (wheel_dynamics.hpp). Unicycle: D and (b1, b2) give only three viscous coefficients, so b1 is held at the initial
+//    guess's value (0 without one) and reported as not identifiable; d11, d22, b2 then absorb it (wheel_dynamics.hpp).
 // 3. Uncertainty: a cluster-robust (sandwich) covariance with the shooting segments as clusters, which allows for
 //    residuals correlated within a segment (the input noise acts as process noise); when its J^T J is singular,
 //    ceres::Covariance (SPARSE_QR; DENSE_SVD pseudo-inverse when rank-deficient) scaled by the residual variance
@@ -22,6 +22,17 @@
 // angle (H = kA r, b = kV r, c = kS with r = geometry.wheel_radius_m) and reported as kA, kV, kS.
 // 4. Fit quality: the last held_out_fraction of the log is not fitted; from the state there (measured angle,
 //    filtered speed) the estimate is simulated over it; NRMSE = RMS(error) / std(measured) of angles and speeds.
+//
+// Inter-sample behaviour (IdentifyOptions::input_hold, as MATLAB iddata's InterSample): kZeroOrder holds u_k over
+// [t_k, t_{k+1}) (a command: SysId voltages, simulate-log's torques; plant.hpp's step_plant); kFirstOrder takes
+// u(t) linear between the samples (samples of a continuous signal: efforts, currents). Used by all three steps:
+// the equation-error regression pairs the filtered derivatives at t_k with the centred held input
+// (u_{k-1} + u_k) / 2 (zoh) or with u_k (foh); the output-error and held-out integrations evaluate the input at
+// each RK4 stage's time (foh) or hold it (zoh).
+//
+// Refusals (identify_checks.hpp, docs/identification.md "Refusals"): before fitting, a log that does not excite
+// what is identified is refused (kBadInput); after fitting, a sign-inverted log, a failed evaluation, a non-physical
+// estimate or a held-out misfit (kNotConverged). IdentifyReport::refusal names the cause, `checks` the measures.
 //
 // Parameters: the model's ParamTable (model/dynamics_params.hpp) gives their order, names, robot-file keys, units,
 // bounds (positive: >= kPositiveFloor in the fit, non-negative: >= 0, finite: free) and which are held; a
@@ -36,6 +47,7 @@
 #include <string>
 #include <vector>
 
+#include "huygens/estimation/identify_checks.hpp"
 #include "huygens/estimation/wheel_log.hpp"
 #include "huygens/model/deadline.hpp"
 #include "huygens/model/diff_drive.hpp"
@@ -43,21 +55,35 @@
 
 namespace huygens {
 
+/// How a logged input behaves between its samples (see "Inter-sample behaviour" above).
+enum class InputHold {
+  kZeroOrder,   ///< "zoh": held from t_k to t_{k+1}
+  kFirstOrder,  ///< "foh": linear from u_k at t_k to u_{k+1} at t_{k+1}
+};
+/// "zoh", "foh".
+const char* to_string(InputHold hold);
+/// "zoh" or "foh"; false otherwise.
+bool parse_input_hold(const std::string& text, InputHold* out);
+
 struct IdentifyOptions {
   DynamicsModel model = DynamicsModel::kWheels;
-  DiffDriveGeometry geometry{0.04, 0.29};  ///< unicycle: r = wheel radius, b = track / 2
-  double coulomb_width_radps = 1e-3;       ///< tanh smoothing width of sgn(w) (bias: docs/identification.md)
-  int substeps = 2;                        ///< RK4 steps per logged interval (stiff near w = 0 for a small width)
-  double segment_length_s = 0.0;           ///< multiple-shooting segment length; 0: automatic_segment_length_s
-  double continuity_weight = 1.0;          ///< soft continuity weight (see above)
-  double held_out_fraction = 0.2;          ///< last part of the log kept for validation
-  int filter_half_window = 8;              ///< equation-error derivative filter, samples each side
+  DiffDriveGeometry geometry{0.04, 0.29};        ///< unicycle: r = wheel radius, b = track / 2
+  double coulomb_width_radps = 1e-3;             ///< tanh smoothing width of sgn(w) (bias: docs/identification.md)
+  int substeps = 2;                              ///< RK4 steps per logged interval (stiff near w = 0 for a small width)
+  InputHold input_hold = InputHold::kZeroOrder;  ///< the inputs between samples (see above)
+  double segment_length_s = 0.0;                 ///< multiple-shooting segment length; 0: automatic_segment_length_s
+  double continuity_weight = 1.0;                ///< soft continuity weight (see above)
+  double held_out_fraction = 0.2;                ///< last part of the log kept for validation
+  int filter_half_window = 8;                    ///< equation-error derivative filter, samples each side
   double angle_noise_rad = 0.0;  ///< residual sigma; 0: q / sqrt(12) from the log (kUnknownAngleNoise_rad if unknown)
   int max_iterations = 100;
   /// Wall-clock budget of the whole identification (and cancellation); default: none. See "Deadline" above.
   Deadline deadline;
   double identifiable_rel_std = 0.2;
-  bool output_error = true;                    ///< false: the equation-error estimate alone
+  bool output_error = true;  ///< false: the equation-error estimate alone
+  /// false: fit a log the excitation checks refuse (identify_checks.hpp); the measures are still reported. The
+  /// checks after the fit always apply.
+  bool check_excitation = true;
   std::optional<RobotDynamics> initial_guess;  ///< skips the equation-error guess when given
 
   bool IsValid(std::string* error) const;
@@ -89,9 +115,10 @@ enum class IdentifyTermination {
   kDeadline,           ///< the deadline expired or was cancelled: the report holds what was reached then
   kFailedEvaluation,   ///< Ceres FAILURE: the model could not be evaluated (non-finite at the guess, too many
                        ///< invalid steps); the estimate is the initial guess, no covariance
+  kRefused,            ///< a check refused the log before the output-error fit (IdentifyReport::refusal)
 };
 
-/// "converged", "equation_error_only", "no_convergence", "deadline", "failed_evaluation".
+/// "converged", "equation_error_only", "no_convergence", "deadline", "failed_evaluation", "refused".
 const char* to_string(IdentifyTermination termination);
 
 struct SolverSummary {
@@ -131,6 +158,9 @@ struct IdentifyReport {
   double residual_sigma_rad = 0.0;  ///< RMS of the weighted residuals times sigma
   HeldOutFit held_out;
   SolverSummary solver;
+  InputHold input_hold = InputHold::kZeroOrder;      ///< the inter-sample behaviour used
+  IdentifyRefusal refusal = IdentifyRefusal::kNone;  ///< why the estimate was refused (status says it in a line)
+  IdentifyChecks checks;                             ///< the measures the refusals were decided on
 };
 
 /// Identifies `options.model` from `log`. kBadInput for invalid options or a log too short for the parameters.
