@@ -215,7 +215,14 @@ OutputErrorResult output_error_fit(const WheelLog& log, std::size_t n_fit, const
   DeadlineCallback on_deadline(o.deadline);
   so.callbacks.push_back(&on_deadline);
   ceres::Solver::Summary sum;
-  ceres::Solve(so, &problem, &sum);
+  {
+    // Ceres logs a failed first evaluation through glog at ERROR whatever logging_type says; the summary reports it
+    // (one line from the CLI), so glog is held to FATAL for the solve.
+    const int level = FLAGS_minloglevel;
+    FLAGS_minloglevel = google::GLOG_FATAL;
+    ceres::Solve(so, &problem, &sum);
+    FLAGS_minloglevel = level;
+  }
 
   out.summary.iterations = std::max(0, static_cast<int>(sum.iterations.size()) - 1);  // none: -1 from Ceres
   out.summary.time_s = sum.total_time_in_seconds;
