@@ -8,7 +8,7 @@ file(GLOB HUYGENS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/comm
 
 huygens_library(cli_core SOURCES ${HUYGENS_CLI_SOURCES}
                 PUBLIC_DEPS huygens::model huygens::planner huygens::tracking huygens::scenario
-                PRIVATE_DEPS huygens::estimation huygens::plot CLI11::CLI11 nlohmann_json::nlohmann_json)
+                PRIVATE_DEPS huygens::estimation huygens::rosbag2 huygens::plot CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(huygens_cli_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # "run/track_run.hpp", ...
 add_library(huygens::cli ALIAS huygens_cli_core)
 

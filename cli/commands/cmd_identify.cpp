@@ -5,7 +5,9 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <variant>
@@ -15,6 +17,7 @@
 #include "huygens/cli/output.hpp"
 #include "huygens/estimation/sysid_fit.hpp"
 #include "huygens/model/csv.hpp"
+#include "huygens/rosbag2/joint_state_log.hpp"
 #include "run/identify_run.hpp"
 
 namespace huygens {
@@ -71,12 +74,40 @@ Status resolve(const IdentifyCommandOptions& c, const Deadline& deadline, Identi
     const double q = encoder.resolution_rad();
     o.angle_noise_rad = std::sqrt(q * q / 12.0 + encoder.noise_std_rad * encoder.noise_std_rad);
   }
-  WheelLogReadOptions read;
-  read.counts_per_rev = encoder.counts_per_rev;
-  read.motor_constant_Nm_per_A = c.motor_constant_Nm_per_A;
-  read.min_rows = parameter_names(o.model).size();
-  read.deadline = deadline;
-  return read_wheel_log(c.log_csv, read, &run->log);
+  if (!c.input_hold.empty() && !parse_input_hold(c.input_hold, &o.input_hold))
+    return Status::BadInput("identify: --input-hold '" + c.input_hold + "' must be 'zoh' or 'foh'");
+  const std::size_t min_rows = parameter_names(o.model).size();
+  Status read_status = Status::Ok();
+  InputHold format_hold = InputHold::kZeroOrder;   // the log format's default (identify_commands.hpp)
+  if (std::filesystem::is_directory(c.log_csv)) {  // a rosbag2 folder of sensor_msgs/JointState
+    rosbag2::JointStateReadOptions bag;
+    bag.topic = c.joint_states;
+    bag.left_joint = c.left_joint, bag.right_joint = c.right_joint;
+    bag.time_source = c.receive_time ? rosbag2::StampSource::kReceiveTime : rosbag2::StampSource::kHeaderStamp;
+    bag.effort = c.motor_constant_Nm_per_A > 0.0 ? rosbag2::EffortUnit::kCurrent : rosbag2::EffortUnit::kTorque;
+    bag.motor_constant_Nm_per_A = c.motor_constant_Nm_per_A;
+    bag.counts_per_rev = encoder.counts_per_rev;
+    bag.min_rows = min_rows;
+    if (std::string why; !bag.IsValid(&why)) return Status::BadInput("identify: " + why);
+    read_status = rosbag2::read_joint_state_log(c.log_csv, bag, &run->log);
+    format_hold = InputHold::kFirstOrder;  // effort: a sampled continuous signal
+  } else {
+    CsvTable table;
+    read_status = read_csv(c.log_csv, &table, deadline);
+    if (read_status.ok()) {
+      WheelLogReadOptions read;
+      read.counts_per_rev = encoder.counts_per_rev;
+      read.motor_constant_Nm_per_A = c.motor_constant_Nm_per_A;
+      read.min_rows = min_rows;
+      read.deadline = deadline;
+      read_status = wheel_log_from_csv(table, c.log_csv, read, &run->log);
+      const auto& names = table.columns;
+      if (std::find(names.begin(), names.end(), "tau_left") == names.end()) format_hold = InputHold::kFirstOrder;
+    }
+  }
+  if (c.input_hold.empty()) o.input_hold = format_hold;
+  run->command.input_hold = to_string(o.input_hold);
+  return read_status;
 }
 
 Status write_outputs(const IdentifyRun& run) {
@@ -94,14 +125,22 @@ void print_summary(const IdentifyRun& run, std::ostream& out) {
   const std::string flagged = not_identifiable_keys(r);
   const bool deadline = r.solver.termination == IdentifyTermination::kDeadline;
   out << "identify: " << run.command.log_csv << " (" << run.log.size() << " rows), " << to_string(model_of(r.estimate))
-      << ": " << (deadline && r.solver.detail != "DEADLINE" ? "deadline (Ceres " + r.solver.detail + ")" : r.solver.detail)
-      << " after " << r.solver.iterations
-      << " iterations, " << r.solver.time_s << " s; ";
+      << ": "
+      << (deadline && r.solver.detail != "DEADLINE" ? "deadline (Ceres " + r.solver.detail + ")" : r.solver.detail)
+      << " after " << r.solver.iterations << " iterations, " << r.solver.time_s << " s; ";
   if (r.held_out.t_s.empty())
     out << "no held-out fit";
   else
     out << "held-out speed NRMSE " << r.held_out.nrmse_speed_left << " / " << r.held_out.nrmse_speed_right;
-  out << (flagged.empty() ? "" : "; not identifiable: " + flagged) << "\n"
+  out << (flagged.empty() ? "" : "; not identifiable: " + flagged) << "; input hold " << to_string(r.input_hold);
+  if (r.checks.inter_sample_mismatch) {
+    const double shift = std::abs(r.checks.left.input_shift_samples) > std::abs(r.checks.right.input_shift_samples)
+                             ? r.checks.left.input_shift_samples
+                             : r.checks.right.input_shift_samples;
+    out << " (the input looks shifted by " << shift << " samples: try --input-hold "
+        << (r.input_hold == InputHold::kZeroOrder ? "foh" : "zoh") << ")";
+  }
+  out << "\n"
       << "identify: wrote " << run.command.out_dir << "/{" << (r.status.ok() ? "robot.yaml, " : "") << "report.json"
       << (run.command.plot ? ", identify.png, identify.svg}" : "}") << "\n";
 }
@@ -118,11 +157,18 @@ int run_identify(const IdentifyCommandOptions& options, std::ostream& out, std::
     return exit_code(s);
   };
   const std::string& path = options.log_csv;
-  if (path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0) return run_identify_sysid(options, out, err);
+  if (path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0) {
+    if (!options.input_hold.empty() && options.input_hold != "zoh")
+      return fail(Status::BadInput("identify: --input-hold '" + options.input_hold +
+                                   "': a SysId log's voltages are commands, held between samples (zoh)"));
+    return run_identify_sysid(options, out, err);
+  }
   if (!options.reference.empty()) return fail(Status::BadInput("identify: --reference is for SysId .json logs only"));
   if (options.input_delay_s != 0.0)
     return fail(Status::BadInput("identify: --input-delay is for SysId .json logs only"));
   if (options.skip_onset_s != 0.0) return fail(Status::BadInput("identify: --skip-onset is for SysId .json logs only"));
+  if (!options.left_joint.empty() != !options.right_joint.empty())
+    return fail(Status::BadInput("identify: --left-joint and --right-joint go together"));
   if (options.robot.empty()) return fail(Status::BadInput("identify: --robot ROBOT.yaml is required for a CSV log"));
   if (const Status s = resolve(options, deadline, &run); !s.ok()) return fail(s);
   if (options.progress) {
@@ -146,7 +192,8 @@ Command add_identify_command(CLI::App& app) {
                                      "robot.yaml, report.json, identify.png and identify.svg to OUTDIR");
   sub->add_option("log", o->log_csv,
                   "wheel log CSV: t, phi_* or ticks_*, tau_* or current_* (docs/identification.md), "
-                  "or a WPILib SysId drivetrain log FILE.json (docs/real_logs.md)")
+                  "a WPILib SysId drivetrain log FILE.json (docs/real_logs.md), or a rosbag2 folder of "
+                  "sensor_msgs/JointState (docs/rosbag2.md)")
       ->required();
   sub->add_option("--robot", o->robot,
                   "robot file giving wheel_radius and track_width (docs/scenario.md); required "
@@ -162,6 +209,16 @@ Command add_identify_command(CLI::App& app) {
                   "encoder counts per revolution (needed for ticks_* columns; overrides the robot file's "
                   "robot.encoder.counts_per_rev)");
   sub->add_option("--motor-constant", o->motor_constant_Nm_per_A, "k_t [N m/A] (needed for current_* columns)");
+  sub->add_option("--input-hold", o->input_hold,
+                  "the inputs between samples: zoh (held: commands) or foh (linear: samples of a continuous "
+                  "signal); default: zoh for tau_* columns and SysId voltages, foh for current_* columns and a bag's "
+                  "effort (docs/identification.md)");
+  sub->add_option("--joint-states", o->joint_states, "rosbag2 folder: the sensor_msgs/JointState topic")
+      ->capture_default_str();
+  sub->add_option("--left-joint", o->left_joint, "rosbag2 folder: the left wheel's joint name (with --right-joint)");
+  sub->add_option("--right-joint", o->right_joint, "rosbag2 folder: the right wheel's joint name");
+  sub->add_flag("--receive-time", o->receive_time,
+                "rosbag2 folder: time from the receive time instead of the header stamp");
   sub->add_option("--max-iterations", o->max_iterations, "output-error solver iterations")->capture_default_str();
   sub->add_option("--time-budget", o->time_budget_s,
                   "wall-clock budget of reading, fitting and the covariance [s]; when it expires the report holds "

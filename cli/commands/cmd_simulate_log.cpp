@@ -10,6 +10,7 @@
 #include "commands/excitation_flags.hpp"
 #include "huygens/cli/exit_codes.hpp"
 #include "huygens/cli/output.hpp"
+#include "huygens/rosbag2/joint_state_log.hpp"
 #include "huygens/scenario/scenario.hpp"
 
 namespace huygens {
@@ -62,6 +63,13 @@ int run_simulate_log(const SimulateLogCommandOptions& options, std::ostream& out
                                                                      options.out_csv + " was read through"}));
     if (!status.ok()) std::remove(options.out_csv.c_str());
   }
+  if (status.ok() && !options.bag_dir.empty()) {  // every file or none
+    status = rosbag2::write_joint_state_bag(options.bag_dir, log, rosbag2::JointStateWriteOptions{});
+    if (!status.ok()) {
+      std::remove(options.out_csv.c_str());
+      if (!options.robot_out.empty()) std::remove(options.robot_out.c_str());
+    }
+  }
   if (!status.ok()) {
     err << status.message << "\n";
     return exit_code(status);
@@ -69,7 +77,8 @@ int run_simulate_log(const SimulateLogCommandOptions& options, std::ostream& out
   out << "simulate-log: " << options.robot << " (" << to_string(model_of(*robot.dynamics)) << "), "
       << to_string(sim.excitation.kind) << ", " << log.size() << " rows over " << log.t_s.back() << " s, "
       << sim.encoder.counts_per_rev << " counts/rev, seed " << sim.seed << "; wrote " << options.out_csv
-      << (options.robot_out.empty() ? "" : " and " + options.robot_out) << "\n";
+      << (options.robot_out.empty() ? "" : " and " + options.robot_out)
+      << (options.bag_dir.empty() ? "" : " and the bag " + options.bag_dir) << "\n";
   return 0;
 }
 
@@ -91,6 +100,9 @@ Command add_simulate_log_command(CLI::App& app) {
   sub->add_option("--torque-noise", o->torque_noise_Nm, "sigma of the logged torque's noise [N m]")
       ->capture_default_str();
   sub->add_flag("--ticks", o->ticks, "write ticks_left,ticks_right [counts] instead of phi_left,phi_right [rad]");
+  sub->add_option("--bag", o->bag_dir,
+                  "also write the log as a rosbag2 folder (sqlite3) of sensor_msgs/JointState on /joint_states "
+                  "(docs/rosbag2.md); it must not exist");
   return {sub, [o] { return run_simulate_log(*o, std::cout, std::cerr); }};
 }
 

@@ -3,6 +3,7 @@
 // each one the same way.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <string>
 #include <variant>
@@ -85,6 +86,10 @@ Json used_json(const IdentifyRun& run) {
   j["max_iterations"] = o.max_iterations;
   j["time_budget_s"] = run.command.time_budget_s;
   j["input_hold"] = to_string(o.input_hold);
+  if (std::filesystem::is_directory(run.command.log_csv)) {
+    j["joint_states"] = run.command.joint_states;
+    j["time_source"] = run.command.receive_time ? "receive_time" : "header_stamp";
+  }
   j["identifiable_rel_std"] = o.identifiable_rel_std;
   return j;
 }

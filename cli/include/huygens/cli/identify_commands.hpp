@@ -30,6 +30,7 @@ struct SimulateLogCommandOptions {
   double jitter_s = 1e-3;                ///< timestamps k / rate + U(-jitter, jitter)
   double torque_noise_Nm = 0.01;         ///< sigma of the logged torque's noise
   bool ticks = false;                    ///< write ticks_left,ticks_right instead of phi_left,phi_right
+  std::string bag_dir;                   ///< when set: the log also as a rosbag2 JointState bag (sqlite3) there
 };
 
 /// Simulates the robot's dynamics under the excitation and writes the log (atomically). 0 or 2 (bad input).
@@ -46,8 +47,9 @@ struct ExciteCommandOptions {
 int run_excite(const ExciteCommandOptions& options, std::ostream& out, std::ostream& err);
 Command add_excite_command(CLI::App& app);
 
-/// `huygens identify LOG.csv --robot ROBOT.yaml -o OUTDIR [--model wheels|unicycle] [--counts-per-rev N]
-/// [--motor-constant K] [--max-iterations N] [--time-budget S] [--no-plot]`.
+/// `huygens identify LOG.csv|BAG_DIR --robot ROBOT.yaml -o OUTDIR [--model wheels|unicycle] [--counts-per-rev N]
+/// [--motor-constant K] [--input-hold zoh|foh] [--joint-states TOPIC --left-joint NAME --right-joint NAME
+/// --receive-time] [--max-iterations N] [--time-budget S] [--no-plot]`.
 struct IdentifyCommandOptions {
   std::string log_csv;
   std::string robot;           ///< geometry (its dynamics, if any, are not used); optional for a SysId .json log
@@ -59,7 +61,13 @@ struct IdentifyCommandOptions {
   /// > 0: overrides the robot file's robot.encoder.counts_per_rev (0: the robot file's, if any); needed for ticks_*
   /// columns; sets the encoder resolution q of the residual model. After resolve(): the value used.
   double counts_per_rev = 0.0;
-  double motor_constant_Nm_per_A = 0.0;  ///< needed for current_* columns
+  double motor_constant_Nm_per_A = 0.0;  ///< needed for current_* columns; a bag's effort is then a current
+  /// --input-hold zoh|foh; empty: the log format's default (SysId voltages and tau_* columns zoh, current_*
+  /// columns and a bag's effort foh). After resolve(): the value used.
+  std::string input_hold;
+  std::string joint_states = "/joint_states";  ///< rosbag2 folder: the sensor_msgs/JointState topic
+  std::string left_joint, right_joint;         ///< rosbag2 folder: joint names (both or neither)
+  bool receive_time = false;                   ///< rosbag2 folder: time from the receive time, not the header stamp
   int max_iterations = 100;
   double time_budget_s = 30.0;
   double segment_length_s = 0.0;  ///< multiple-shooting segment length [s]; 0: automatic (identification.md, "Segment
