@@ -107,6 +107,11 @@ Status resolve(const IdentifyCommandOptions& c, const Deadline& deadline, Identi
   }
   if (c.input_hold.empty()) o.input_hold = format_hold;
   run->command.input_hold = to_string(o.input_hold);
+  if (read_status.ok() && !(run->log.angle_resolution_rad > 0.0)) {  // resolution from the data (issue 20)
+    run->lattice_searched = true;
+    run->lattice = detect_angle_lattice(run->log);
+    if (run->lattice.found) run->log.angle_resolution_rad = run->lattice.resolution_rad;
+  }
   return read_status;
 }
 
@@ -133,6 +138,12 @@ void print_summary(const IdentifyRun& run, std::ostream& out) {
   else
     out << "held-out speed NRMSE " << r.held_out.nrmse_speed_left << " / " << r.held_out.nrmse_speed_right;
   out << (flagged.empty() ? "" : "; not identifiable: " + flagged) << "; input hold " << to_string(r.input_hold);
+  if (run.lattice_searched) {
+    if (run.lattice.found)
+      out << "; encoder " << run.lattice.counts_per_rev << " counts/rev detected in the angles";
+    else
+      out << "; the angles look continuous (no encoder lattice found)";
+  }
   if (r.checks.inter_sample_mismatch) {
     const double shift = std::abs(r.checks.left.input_shift_samples) > std::abs(r.checks.right.input_shift_samples)
                              ? r.checks.left.input_shift_samples

@@ -86,6 +86,12 @@ Json used_json(const IdentifyRun& run) {
   j["max_iterations"] = o.max_iterations;
   j["time_budget_s"] = run.command.time_budget_s;
   j["input_hold"] = to_string(o.input_hold);
+  if (run.lattice_searched) {
+    j["angle_lattice"] = {{"found", run.lattice.found},
+                          {"counts_per_rev", number(run.lattice.counts_per_rev)},
+                          {"steps", run.lattice.steps},
+                          {"worst_residual_counts", number(run.lattice.worst_residual_counts)}};
+  }
   if (std::filesystem::is_directory(run.command.log_csv)) {
     j["joint_states"] = run.command.joint_states;
     j["time_source"] = run.command.receive_time ? "receive_time" : "header_stamp";

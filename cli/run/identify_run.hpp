@@ -4,6 +4,7 @@
 #include <string>
 
 #include "huygens/cli/identify_commands.hpp"
+#include "huygens/estimation/angle_lattice.hpp"
 #include "huygens/estimation/identify.hpp"
 #include "huygens/plot/plot.hpp"
 #include "huygens/scenario/scenario.hpp"
@@ -16,6 +17,10 @@ struct IdentifyRun {
   RobotSpec robot;                 ///< the --robot file (its geometry is used)
   WheelLog log;
   IdentifyOptions options;  ///< what identify() was given
+  /// The angle lattice looked for when neither --counts-per-rev nor robot.encoder gave a resolution
+  /// (angle_lattice.hpp); `lattice_searched` false when one was given.
+  bool lattice_searched = false;
+  AngleLattice lattice;
   IdentifyReport report;
 };
 

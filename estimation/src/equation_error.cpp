@@ -119,7 +119,9 @@ std::array<InputShift, 2> input_shifts(const WheelLog& log, std::size_t n_fit, c
     Eigen::VectorXd y(n);
     for (int i = 0; i < n; ++i) {
       const int k = rows.used[i];
-      const double du = (u[k + 1] - u[k - 1]) / (log.t_s[k + 1] - log.t_s[k - 1]);
+      // The central difference of the paired input sequence (Rows::tau): symmetric about t_k for zoh too (a
+      // difference of the samples themselves would put a held torque step half a sample early).
+      const double du = (rows.tau(u, k + 1) - rows.tau(u, k - 1)) / (log.t_s[k + 1] - log.t_s[k - 1]);
       m.row(i) << a[k], w[k], coulomb_sign(w[k], o.coulomb_width_radps), ao[k], wo[k], du;
       y(i) = rows.tau(u, k);
     }

@@ -92,6 +92,19 @@ TEST_F(IdentifyBagCli, BadBagFlagsExitTwoWithOneLine) {
   EXPECT_NE(sysid.err.find("SysId"), std::string::npos) << sysid.err;
 }
 
+TEST_F(IdentifyBagCli, TheEncoderResolutionIsDetectedWhenNotGiven) {
+  // w.csv: phi_* columns of a 4096-count encoder; the robot file has no robot.encoder.
+  const nlohmann::json j = report("csv");  // from ABagIdentifiesToTheParametersOfTheCsvOfTheSameRun
+  ASSERT_TRUE(j["used"].contains("angle_lattice"));
+  EXPECT_TRUE(j["used"]["angle_lattice"]["found"].get<bool>());
+  EXPECT_EQ(j["used"]["angle_lattice"]["counts_per_rev"].get<double>(), 4096.0);
+  EXPECT_DOUBLE_EQ(j["used"]["angle_resolution_rad"].get<double>(), 2.0 * M_PI / 4096.0);
+  const RunResult given = identify(file("w.csv"), "csv_given", " --counts-per-rev 4096");
+  ASSERT_EQ(given.exit_code, 0) << given.err;
+  EXPECT_FALSE(report("csv_given")["used"].contains("angle_lattice"));  // given: not searched
+  EXPECT_EQ(given.out.find("detected"), std::string::npos) << given.out;
+}
+
 TEST_F(IdentifyBagCli, RefusalsWriteNoRobotFile) {
   // A robot that never moves: refused before fitting, exit 2, nothing written.
   std::ostringstream still;

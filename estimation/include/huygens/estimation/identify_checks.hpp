@@ -24,12 +24,12 @@
 //                detected when z = (mean(a^2) / sigma_a^2 - 1) / sqrt(2 (2h + 1) / N) >= kMinAccelerationZ (a
 //                steps log is at rest most of the time: its RMS(a) / sigma_a may be below 2, its z is large).
 // Inter-sample behaviour (a flag, not a refusal): the per-wheel regression above with the other wheel's a and w
-// and the input's derivative du/dt (central difference) as extra columns, y = model + s du/dt, pairs each row with
-// the input at t_k + s: s = 0 when identify.hpp's "Inter-sample behaviour" matches the log, s = -1/2 sample when
-// zoh is assumed for a continuous input (the centred held input is the input half a sample earlier), +1/2 for foh
-// on a held one (or an input delay of that size). |s| > kInputShiftFlagSamples and > kInputShiftSigmas times its
-// least-squares std (white residuals: optimistic, hence the absolute bound too) sets inter_sample_mismatch.
-// After fitting:
+// and the input's derivative du/dt (of the paired input: the backward difference for zoh, central for foh) as extra
+// columns, y = model + s du/dt, pairs each row with the input at t_k + s: s = 0 when identify.hpp's "Inter-sample
+// behaviour" matches the log, s = -1/2 sample when zoh is assumed for a continuous input (the centred held input is the
+// input half a sample earlier), +1/2 for foh on a held one (or an input delay of that size). |s| >
+// kInputShiftFlagSamples and > kInputShiftSigmas times its least-squares std (white residuals: optimistic, hence the
+// absolute bound too) sets inter_sample_mismatch. After fitting:
 //   sign:        the per-wheel equation-error regression tau = H a + b w + c sgn(w), before clamping, gives
 //                H < 0 on a wheel: its torque and its acceleration have opposite signs (an encoder or a motor wired
 //                backwards) -> kSignInverted;
