@@ -11,6 +11,9 @@ endif()
 option(HUYGENS_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(HUYGENS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HUYGENS_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# The libFuzzer targets of fuzz/ (scripts/fuzz): a configuration of its own, with clang++, that builds only the
+# libraries the targets read with, instrumented (-fsanitize=fuzzer-no-link,address,undefined).
+option(HUYGENS_FUZZ "Build only the libFuzzer targets of fuzz/ and the libraries they need (clang++)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -20,6 +23,16 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(HuygensDependencies)
 include(HuygensTargets)
+
+if(HUYGENS_FUZZ)
+  foreach(folder model solvers planner estimation tracking scenario rosbag2)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
+      add_subdirectory(${folder})
+    endif()
+  endforeach()
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 add_subdirectory(model)
 add_subdirectory(solvers)

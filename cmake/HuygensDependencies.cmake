@@ -14,8 +14,10 @@ huygens_require(Eigen3_FOUND "Eigen 3" libeigen3-dev)
 find_package(yaml-cpp QUIET)
 huygens_require(yaml-cpp_FOUND "yaml-cpp" libyaml-cpp-dev)
 
-find_package(CLI11 QUIET CONFIG)
-huygens_require(CLI11_FOUND "CLI11" libcli11-dev)
+if(NOT HUYGENS_FUZZ)  # the fuzz configuration builds no CLI and no figures
+  find_package(CLI11 QUIET CONFIG)
+  huygens_require(CLI11_FOUND "CLI11" libcli11-dev)
+endif()
 
 find_package(nlohmann_json 3 QUIET CONFIG)
 huygens_require(nlohmann_json_FOUND "nlohmann-json" nlohmann-json3-dev)
@@ -40,8 +42,10 @@ find_package(PkgConfig QUIET)
 huygens_require(PKG_CONFIG_FOUND "pkg-config" pkg-config)
 pkg_check_modules(IPOPT QUIET IMPORTED_TARGET ipopt)
 huygens_require(IPOPT_FOUND "Ipopt" coinor-libipopt-dev)
-pkg_check_modules(PLPLOT QUIET IMPORTED_TARGET plplot-c++ plplot)  # the C library too: plsabort
-huygens_require(PLPLOT_FOUND "PLplot C++" "libplplot-dev plplot-driver-cairo")
+if(NOT HUYGENS_FUZZ)
+  pkg_check_modules(PLPLOT QUIET IMPORTED_TARGET plplot-c++ plplot)  # the C library too: plsabort
+  huygens_require(PLPLOT_FOUND "PLplot C++" "libplplot-dev plplot-driver-cairo")
+endif()
 
 if(HUYGENS_BUILD_TESTS)
   find_package(GTest QUIET)

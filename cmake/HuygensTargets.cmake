@@ -1,7 +1,10 @@
 # Warnings and sanitizers are PRIVATE options on huygens' own targets: no directory-wide flags.
 function(huygens_target_options target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
-  if(HUYGENS_SANITIZE)
+  if(HUYGENS_FUZZ)  # fuzz/: coverage for libFuzzer on every library the targets link
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
+  if(HUYGENS_SANITIZE OR HUYGENS_FUZZ)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
     # Eigen stops trusting glibc's 16-byte malloc alignment under __SANITIZE_ADDRESS__ and switches to its own

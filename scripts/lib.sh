@@ -1,5 +1,5 @@
 # shellcheck shell=bash
-# Shared by scripts/demo and scripts/test: install the missing Debian packages, configure once, build.
+# Shared by scripts/demo, scripts/test and scripts/fuzz: install the missing Debian packages, configure once, build.
 # Sourced, not run; the caller sets -euo pipefail.
 
 HUYGENS_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -13,6 +13,7 @@ HUYGENS_PACKAGES=(
   libgtest-dev googletest libbenchmark-dev
   libplplot-dev plplot-driver-cairo
   cyclonedds-dev cyclonedds-tools
+  clang libclang-rt-dev python3
 )
 
 # Installs only the packages that are not installed yet (nothing, and no apt-get, on a second run).
@@ -39,12 +40,21 @@ huygens_install_packages() {
   "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
 }
 
-# huygens_build DIR [CMAKE_ARGS...]: configures DIR once (kept and reused afterwards), then builds it.
+# huygens_build DIR [CMAKE_ARGS...] [-- BUILD_ARGS...]: configures DIR once (kept and reused afterwards), then builds
+# it (BUILD_ARGS, e.g. --target NAME..., go to cmake --build).
 huygens_build() {
-  local dir="$1"
+  local dir="$1" configure=() build=()
   shift
-  if [[ ! -f "$dir/CMakeCache.txt" ]]; then
-    cmake -S "$HUYGENS_ROOT" -B "$dir" "$@"
+  while (($#)) && [[ "$1" != -- ]]; do
+    configure+=("$1")
+    shift
+  done
+  if (($#)); then
+    shift
+    build=("$@")
   fi
-  cmake --build "$dir" -j"$(nproc)"
+  if [[ ! -f "$dir/CMakeCache.txt" ]]; then
+    cmake -S "$HUYGENS_ROOT" -B "$dir" "${configure[@]}"
+  fi
+  cmake --build "$dir" -j"$(nproc)" "${build[@]}"
 }

@@ -22,7 +22,8 @@ function(huygens_test name)
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} huygens_test_support GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE HUYGENS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # for examples/, data/
   huygens_target_options(${name})
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+  # LABELS: the binary's name, so that `ctest -L test_cli` selects one binary (scripts/test --inputs)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
 endfunction()
 
 # One binary per folder; a folder without sources yet gives no binary.

@@ -5,15 +5,17 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <iostream>
 #include <memory>
 
+#include "figures/plot_blocks.hpp"
 #include "huygens/cli/output.hpp"
 #include "huygens/estimation/sysid_fit.hpp"
 #include "huygens/model/csv.hpp"
 #include "run/identify_run.hpp"
-#include "figures/plot_blocks.hpp"
 
 namespace huygens {
 namespace {
@@ -85,6 +87,14 @@ void print_summary(const IdentifyRun& run, std::ostream& out) {
       << (run.command.plot ? ", identify.png, identify.svg}" : "}") << "\n";
 }
 
+/// A SysId log: the name ends in ".json", in any case (".JSON" too).
+bool has_json_extension(const std::string& path) {
+  const std::string json = ".json";
+  if (path.size() < json.size()) return false;
+  return std::equal(json.begin(), json.end(), path.end() - static_cast<std::ptrdiff_t>(json.size()),
+                    [](char a, char b) { return a == std::tolower(static_cast<unsigned char>(b)); });
+}
+
 }  // namespace
 
 int run_identify(const IdentifyCommandOptions& options, std::ostream& out, std::ostream& err) {
@@ -94,7 +104,7 @@ int run_identify(const IdentifyCommandOptions& options, std::ostream& out, std::
     return s.exit_code();
   };
   const std::string& path = options.log_csv;
-  if (path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0) return run_identify_sysid(options, out, err);
+  if (has_json_extension(path)) return run_identify_sysid(options, out, err);
   if (!options.reference.empty()) return fail(Status::BadInput("identify: --reference is for SysId .json logs only"));
   if (options.input_delay_s != 0.0)
     return fail(Status::BadInput("identify: --input-delay is for SysId .json logs only"));

@@ -9,6 +9,7 @@
 
 #include "huygens/cli/commands.hpp"
 #include "huygens/cli/identify_commands.hpp"
+#include "huygens/cli/number_flags.hpp"
 #include "huygens/cli/output.hpp"
 
 namespace {
@@ -54,6 +55,7 @@ int main(int argc, char** argv) {
       huygens::add_compare_command(app), huygens::add_tune_command(app),     huygens::add_simulate_log_command(app),
       huygens::add_excite_command(app),  huygens::add_identify_command(app), huygens::add_fleet_command(app),
   };
+  huygens::require_decimal_numbers(&app);  // --seed -1, --dt 0x10: errors, not 2^64 - 1 and 16
 
   if (argc > 1 && argv[1][0] != '-' && !is_command(commands, argv[1])) {
     std::cerr << "huygens: unknown command '" << argv[1] << "'; commands: " << command_names(commands) << "\n";

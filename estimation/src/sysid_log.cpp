@@ -4,16 +4,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+
+#include "huygens/model/input_text.hpp"
 
 namespace huygens {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
 constexpr std::size_t kColumns = 9;
-constexpr double kTimeTolerance = 1e-9;  // [s] timestamps this close count as equal when delaying the voltages
+constexpr double kTimeTolerance = 1e-9;       // [s] timestamps this close count as equal when delaying the voltages
+constexpr std::size_t kMaxReasonChars = 240;  // of a JSON parser's message: its words, not the input
 constexpr const char* kColumnNames[kColumns] = {"t", "VL", "VR", "pL", "pR", "vL", "vR", "theta", "omega"};
 
 Status bad(const std::string& source, const std::string& what) { return Status::BadInput(source + ": " + what); }
@@ -59,6 +61,50 @@ Status read_test(const nlohmann::json& rows, const std::string& source, const st
   return Status::Ok();
 }
 
+/// The JSON text into *j; "SOURCE:LINE:COLUMN: invalid JSON: REASON" at the byte where the parser stopped otherwise
+/// (nlohmann's reason, the token it last read as an excerpt).
+Status parse_json(const std::string& text, const std::string& source, nlohmann::json* j) {
+  try {
+    *j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    std::size_t line = 1, column = 1;  // of the byte e.byte (1-based) names
+    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
+      if (text[i] == '\n')
+        ++line, column = 1;
+      else
+        ++column;
+    }
+    std::string reason = e.what();
+    const std::size_t colon = reason.find(": ", reason.find("column"));  // after "parse error at line L, column C"
+    reason = colon == std::string::npos ? "parse error" : reason.substr(colon + 2);
+    // nlohmann: "REASON; last read: 'TOKEN'" and maybe "; expected WHAT" after it; TOKEN is input
+    const std::string kLastRead = "; last read: '";
+    if (const std::size_t last = reason.find(kLastRead); last != std::string::npos) {
+      const std::size_t token = last + kLastRead.size();
+      std::size_t end = reason.rfind("'; expected ");
+      if (end == std::string::npos || end < token) end = reason.size() - 1;  // the closing quote
+      reason =
+          reason.substr(0, token) + excerpt(std::string_view(reason).substr(token, end - token)) + reason.substr(end);
+    }
+    return Status::BadInput(source + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                            ": invalid JSON: " + excerpt(reason, kMaxReasonChars));
+  } catch (const nlohmann::json::exception& e) {  // e.g. out_of_range.406 "number overflow parsing '1e999'"
+    const std::string what = e.what();
+    const std::size_t id_end = what.find("] ");  // after nlohmann's "[json.exception.NAME.ID] "
+    return bad(source, "invalid JSON: " +
+                           excerpt(id_end == std::string::npos ? what : what.substr(id_end + 2), kMaxReasonChars));
+  }
+  return Status::Ok();
+}
+
+/// "key 'KEY' is missing" or, when present, "key 'KEY' must be WHAT, got TYPE" (unless `ok` says it is WHAT).
+Status key_of_type(const nlohmann::json& j, const std::string& source, const char* key,
+                   bool (*ok)(const nlohmann::json&), const char* what) {
+  if (!j.contains(key)) return bad(source, std::string("key '") + key + "' is missing");
+  if (!ok(j[key])) return bad(source, std::string("key '") + key + "' must be " + what + ", got " + j[key].type_name());
+  return Status::Ok();
+}
+
 double smallest_step(const std::vector<double>& p) {
   double q = 0.0;
   for (std::size_t k = 1; k < p.size(); ++k) {
@@ -79,16 +125,19 @@ double SysIdLog::wheel_radius_m() const { return units_per_rotation_m / kTwoPi; 
 
 Status parse_sysid_log(const std::string& text, const std::string& source, SysIdLog* out) {
   *out = SysIdLog{};
-  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-  if (j.is_discarded() || !j.is_object()) return bad(source, "not a JSON object (a SysId log is one)");
+  nlohmann::json j;
+  if (Status s = parse_json(text, source, &j); !s.ok()) return s;
+  if (!j.is_object()) return bad(source, std::string("not a JSON object (a SysId log is one), got ") + j.type_name());
   if (!j.contains("sysid") || j["sysid"] != true) return bad(source, "key 'sysid' must be true (not a SysId log?)");
-  if (!j.contains("test") || !j["test"].is_string()) return bad(source, "key 'test' is missing");
+  const auto is_string = [](const nlohmann::json& x) { return x.is_string(); };
+  const auto is_number = [](const nlohmann::json& x) { return x.is_number(); };
+  if (Status s = key_of_type(j, source, "test", is_string, "a string"); !s.ok()) return s;
   const std::string test = j["test"].get<std::string>();
   if (test != "Drivetrain" && test != "Drivetrain (Angular)")
-    return bad(source, "test '" + test + "' is not a drivetrain test ('Drivetrain' or 'Drivetrain (Angular)')");
+    return bad(source,
+               "test '" + excerpt(test) + "' is not a drivetrain test ('Drivetrain' or 'Drivetrain (Angular)')");
   out->angular = test == "Drivetrain (Angular)";
-  if (!j.contains("unitsPerRotation") || !j["unitsPerRotation"].is_number())
-    return bad(source, "key 'unitsPerRotation' is missing");
+  if (Status s = key_of_type(j, source, "unitsPerRotation", is_number, "a number"); !s.ok()) return s;
   const double upr = j["unitsPerRotation"].get<double>();
   if (!(upr > 0.0 && std::isfinite(upr))) return bad(source, "unitsPerRotation " + number(upr) + " must be > 0");
   out->units_per_rotation_m = upr;
@@ -108,11 +157,9 @@ Status parse_sysid_log(const std::string& text, const std::string& source, SysId
 }
 
 Status read_sysid_log(const std::string& path, SysIdLog* out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Status::BadInput(path + ": cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_sysid_log(text.str(), path, out);
+  std::string text;
+  if (Status s = read_input_file(path, &text); !s.ok()) return s;
+  return parse_sysid_log(text, path, out);
 }
 
 std::vector<double> delayed_volts(const SysIdTest& t, bool right, double delay_s) {

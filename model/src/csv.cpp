@@ -1,18 +1,20 @@
 #include "huygens/model/csv.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
+#include <unordered_set>
 #include <utility>
+
+#include "huygens/model/input_text.hpp"
 
 namespace huygens {
 namespace {
 
 std::string_view trim(std::string_view s) {
-  const auto is_space = [](char c) { return c == ' ' || c == '\t'; };
+  const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };  // '\r': stray CRs of CRCRLF ends
   while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
   while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
   return s;
@@ -40,11 +42,11 @@ bool parse_number(std::string_view cell, double* value, std::string* why) {
   errno = 0;
   *value = std::strtod(text.c_str(), &end);
   if (end != text.c_str() + text.size()) {
-    *why = "cannot read '" + text + "' as a number";
+    *why = "cannot read '" + excerpt(text) + "' as a number";
     return false;
   }
   if (errno == ERANGE && std::isinf(*value)) {  // underflow to a subnormal or zero is fine
-    *why = "'" + text + "' is beyond the range of double";
+    *why = "'" + excerpt(text) + "' is beyond the range of double";
     return false;
   }
   return true;
@@ -52,7 +54,7 @@ bool parse_number(std::string_view cell, double* value, std::string* why) {
 
 std::string where(const std::string& source, std::size_t line, std::string_view column) {
   std::string s = source + ":" + std::to_string(line) + ":";
-  if (!column.empty()) s.append(column).append(":");
+  if (!column.empty()) s.append(excerpt(column)).append(":");  // a header's name as an excerpt: it is input
   return s;
 }
 
@@ -94,12 +96,9 @@ void CsvTable::add_column(std::string name, std::vector<double> values) {
 }
 
 Status read_csv(const std::string& path, CsvTable* out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Status::BadInput(path + ": cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) return Status::BadInput(path + ": read error");
-  return parse_csv(text.str(), path, out);
+  std::string text;
+  if (Status s = read_input_file(path, &text); !s.ok()) return s;
+  return parse_csv(text, path, out);
 }
 
 Status parse_csv(const std::string& text, const std::string& source_name, CsvTable* out) {
@@ -116,16 +115,19 @@ Status parse_csv(const std::string& text, const std::string& source_name, CsvTab
   if (lines.empty()) return Status::BadInput(where(source_name, 1, "") + " empty file, expected a header line");
 
   *out = CsvTable{};
+  std::unordered_set<std::string_view> names;  // a wide header is checked in linear time, not quadratic
   for (std::string_view name : split_cells(lines[0])) {
     const std::size_t index = out->columns.size() + 1;
     if (name.empty())
       return Status::BadInput(where(source_name, 1, "") + " column " + std::to_string(index) + " has no name");
-    if (out->column_index(name) >= 0)
-      return Status::BadInput(where(source_name, 1, name) + " column name appears twice");
+    if (!names.insert(name).second) return Status::BadInput(where(source_name, 1, name) + " column name appears twice");
     out->add_column(std::string(name), {});
   }
   const std::size_t n_columns = out->columns.size();
-  for (auto& column : out->data) column.reserve(lines.size() - 1);
+  // A row of n cells takes at least 2 n - 1 bytes: reserve no more rows than the text can hold, not columns x lines
+  // (a 2 MB file of a 2000-column header and a million short lines reserved 16 GB).
+  const std::size_t max_rows = std::min(lines.size() - 1, text.size() / (2 * n_columns - 1) + 1);
+  for (auto& column : out->data) column.reserve(max_rows);
 
   std::string why;
   for (std::size_t i = 1; i < lines.size(); ++i) {

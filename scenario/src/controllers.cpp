@@ -32,7 +32,7 @@ Status check_controller_name(const std::string& name, const std::string& what, b
   for (const std::string& known : names) {
     if (name == known) return Status::Ok();
   }
-  return Status::BadInput(what + " '" + name + "' is not a controller" +
+  return Status::BadInput(what + " '" + excerpt(name) + "' is not a controller" +
                           schema::suggestion(name, names, "controllers"));
 }
 

@@ -3,37 +3,35 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <sstream>
 
-#include "huygens/scenario/controller_names.hpp"
 #include "huygens/model/csv.hpp"
+#include "huygens/model/input_text.hpp"
+#include "huygens/scenario/controller_names.hpp"
 #include "scenario_tracking.hpp"
 #include "yaml_schema.hpp"
 
 namespace huygens {
 
 Status load_gains_file(const std::string& path, ControllerGains* gains) {
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Status::BadInput(path + ": cannot open: " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) return Status::BadInput(path + ": cannot read: " + std::strerror(errno));
+  std::string text;
+  if (Status s = read_input_file(path, &text); !s.ok()) return s;
+  return parse_gains_file(text, path, gains);
+}
+
+Status parse_gains_file(const std::string& yaml_text, const std::string& source_name, ControllerGains* gains) {
   ControllerGains read = *gains;
   try {
-    const YAML::Node root = YAML::Load(text.str());
+    const YAML::Node root = YAML::Load(yaml_text);
     if (!root.IsMap()) {
       schema::fail(root,
                    "a gains file is a map with keys linear, pure_pursuit, bang_bang; got " + schema::kind_of(root));
     }
     read_gains_block(root, "gains", root, &read);
   } catch (const schema::SchemaError& e) {
-    return Status::BadInput(schema::location(path, e.mark) + e.message);
+    return Status::BadInput(schema::location(source_name, e.mark) + e.message);
   } catch (const YAML::Exception& e) {
-    return Status::BadInput(schema::location(path, e.mark) + "invalid YAML: " + e.msg);
+    return Status::BadInput(schema::location(source_name, e.mark) + "invalid YAML: " + schema::yaml_reason(e));
   }
   *gains = read;
   return Status::Ok();

@@ -4,13 +4,11 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <functional>
 #include <vector>
 
+#include "huygens/model/input_text.hpp"
 #include "scenario_fleet.hpp"
 #include "scenario_map.hpp"
 #include "scenario_robot.hpp"
@@ -28,6 +26,7 @@ using schema::read_angle;
 using schema::read_number;
 using schema::require;
 using schema::require_key;
+using schema::yaml_reason;
 
 constexpr const char* kTopLevel = "the scenario";
 
@@ -59,7 +58,7 @@ TransitionMode read_transitions(const YAML::Node& root) {
   const std::string text = node.IsScalar() ? node.Scalar() : "";
   if (text == "clothoid") return TransitionMode::kClothoid;
   if (text == "stop") return TransitionMode::kStop;
-  fail(node, "transitions '" + text + "' must be 'clothoid' or 'stop'");
+  fail(node, "transitions '" + excerpt(text) + "' must be 'clothoid' or 'stop'");
 }
 
 }  // namespace
@@ -94,7 +93,7 @@ SegmentSpec read_segment(const YAML::Node& item, int index) {
     require(offset.value != 0.0, offset, context, "must be nonzero");
     seg.length_m = schema::read_positive(body, "length", context, "m");
     require(std::abs(offset.value) < seg.length_m, offset, context,
-            "must be smaller in magnitude than length " + body["length"].Scalar() + " m");
+            "must be smaller in magnitude than length " + schema::text_of(body["length"]) + " m");
     seg.offset_m = offset.value;
   } else if (type == "turn") {
     check_keys(body, {"angle", "angle_deg"}, context, type_node);
@@ -103,7 +102,7 @@ SegmentSpec read_segment(const YAML::Node& item, int index) {
     require(angle.value != 0.0, angle, context, "must be nonzero");
     seg.angle_rad = angle.value;
   } else {
-    fail(type_node, at + ": unknown segment type '" + type + "'" +
+    fail(type_node, at + ": unknown segment type '" + excerpt(type) + "'" +
                         schema::suggestion(type, {"line", "arc", "lane_change", "turn"}, "segment types"));
   }
   return seg;
@@ -157,23 +156,8 @@ Status parse_yaml(const std::string& yaml_text, const std::string& source_name,
   } catch (const schema::SchemaError& e) {
     return Status::BadInput(schema::location(source_name, e.mark) + e.message);
   } catch (const YAML::Exception& e) {
-    return Status::BadInput(schema::location(source_name, e.mark) + "invalid YAML: " + e.msg);
+    return Status::BadInput(schema::location(source_name, e.mark) + "invalid YAML: " + yaml_reason(e));
   }
-  return Status::Ok();
-}
-
-/// The whole file at `path`; "PATH: cannot open: REASON" / "cannot read" otherwise.
-Status read_text_file(const std::string& path, std::string* text) {
-  errno = 0;
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (!file) return Status::BadInput(path + ": cannot open: " + std::strerror(errno));
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof(buffer), file)) > 0) text->append(buffer, n);
-  const bool read_error = std::ferror(file) != 0;
-  const int read_errno = errno;
-  std::fclose(file);
-  if (read_error) return Status::BadInput(path + ": cannot read: " + std::strerror(read_errno));
   return Status::Ok();
 }
 
@@ -200,14 +184,14 @@ RobotFileResult parse_robot_file(const std::string& yaml_text, const std::string
 ScenarioResult load_scenario_file(const std::string& path) {
   ScenarioResult result;
   std::string text;
-  result.status = read_text_file(path, &text);
+  result.status = read_input_file(path, &text);
   return result.status.ok() ? parse_scenario(text, path) : result;
 }
 
 RobotFileResult load_robot_file(const std::string& path) {
   RobotFileResult result;
   std::string text;
-  result.status = read_text_file(path, &text);
+  result.status = read_input_file(path, &text);
   return result.status.ok() ? parse_robot_file(text, path) : result;
 }
 

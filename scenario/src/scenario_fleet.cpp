@@ -37,8 +37,7 @@ bool read_bool(const YAML::Node& map, const std::string& key, const std::string&
   if (!node) return fallback;
   bool value = false;
   if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) {
-    fail(node, ctx + ": " + key + " '" + (node.IsScalar() ? node.Scalar() : schema::kind_of(node)) +
-                   "' must be true or false");
+    fail(node, ctx + ": " + key + " '" + schema::text_of(node) + "' must be true or false");
   }
   return value;
 }
@@ -104,7 +103,7 @@ FleetPath read_fleet_path(const YAML::Node& robot, const std::string& ctx, const
     p.type = FleetPathType::kComposite;
     p.composite = built.path;
   } else {
-    fail(type_node, pctx + ": unknown path type '" + type + "'" +
+    fail(type_node, pctx + ": unknown path type '" + excerpt(type) + "'" +
                         schema::suggestion(type, {"line", "sinusoid", "tanh", "circle", "segments"}, "path types"));
   }
   return p;
@@ -124,14 +123,13 @@ std::vector<std::pair<int, int>> read_graph(const YAML::Node& fleet, int n) {
     else if (name == "complete")
       edges = complete_edges(n);
     else
-      fail(node, ctx + ": unknown graph '" + name + "'" +
+      fail(node, ctx + ": unknown graph '" + excerpt(name) + "'" +
                      schema::suggestion(name, {"line", "ring", "complete"}, "graphs") +
                      ", or give a list of edges [[1, 2], ...]");
   } else if (node.IsSequence()) {
     for (const YAML::Node& e : node) {
       int a = 0, b = 0;
-      if (!e.IsSequence() || e.size() != 2 || !YAML::convert<int>::decode(e[0], a) ||
-          !YAML::convert<int>::decode(e[1], b)) {
+      if (!e.IsSequence() || e.size() != 2 || !schema::decode_integer(e[0], &a) || !schema::decode_integer(e[1], &b)) {
         fail(e, ctx + ": an edge is a pair of robot ids such as [1, 2], got " + schema::kind_of(e));
       }
       if (a < 1 || b < 1 || a > n || b > n) {
@@ -217,8 +215,8 @@ void read_formation(const YAML::Node& fleet, int n, FormationSchedule* f) {
     }
     for (const YAML::Node& v : offsets) {
       double x = 0.0;
-      if (!v.IsScalar() || !YAML::convert<double>::decode(v, x) || !std::isfinite(x)) {
-        fail(v, ic + ".offsets: '" + (v.IsScalar() ? v.Scalar() : schema::kind_of(v)) + "' is not a finite number");
+      if (!schema::decode_number(v, &x) || !std::isfinite(x)) {
+        fail(v, ic + ".offsets: '" + schema::text_of(v) + "' is not a finite number");
       }
       step.offsets.push_back(x);
     }

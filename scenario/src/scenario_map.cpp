@@ -35,10 +35,8 @@ Pose2 read_goal(const YAML::Node& root) {
 /// A finite number that is an element of a list (`what` names it in messages).
 double list_number(const YAML::Node& node, const std::string& what) {
   double value = 0.0;
-  if (!node.IsScalar() || !YAML::convert<double>::decode(node, value)) {
-    fail(node, what + " must be a number, got " + schema::kind_of(node));
-  }
-  if (!std::isfinite(value)) fail(node, what + " '" + node.Scalar() + "' must be a finite number");
+  if (!schema::decode_number(node, &value)) fail(node, what + " must be a number, got " + schema::kind_of(node));
+  if (!std::isfinite(value)) fail(node, what + " '" + schema::text_of(node) + "' must be a finite number");
   return value;
 }
 
@@ -53,11 +51,11 @@ void read_bounds(const YAML::Node& map_node, ObstacleMap* map) {
   const char* names[4] = {"x_min", "y_min", "x_max", "y_max"};
   for (std::size_t i = 0; i < 4; ++i) b[i] = list_number(bounds[i], std::string("map.bounds: ") + names[i]);
   if (!(b[0] < b[2]))
-    fail(bounds[2],
-         "map.bounds: x_max " + bounds[2].Scalar() + " m must be greater than x_min " + bounds[0].Scalar() + " m");
+    fail(bounds[2], "map.bounds: x_max " + schema::text_of(bounds[2]) + " m must be greater than x_min " +
+                        schema::text_of(bounds[0]) + " m");
   if (!(b[1] < b[3]))
-    fail(bounds[3],
-         "map.bounds: y_max " + bounds[3].Scalar() + " m must be greater than y_min " + bounds[1].Scalar() + " m");
+    fail(bounds[3], "map.bounds: y_max " + schema::text_of(bounds[3]) + " m must be greater than y_min " +
+                        schema::text_of(bounds[1]) + " m");
   map->x_min_m = b[0];
   map->y_min_m = b[1];
   map->x_max_m = b[2];
@@ -141,7 +139,7 @@ RoutePlannerOptions read_planner(const YAML::Node& root) {
     const std::string text = name.IsScalar() ? name.Scalar() : "";
     schema::Keys known(std::begin(kRoutePlannerNames), std::end(kRoutePlannerNames));
     if (std::find(known.begin(), known.end(), text) == known.end()) {
-      fail(name, "planner: unknown name '" + (text.empty() ? schema::kind_of(name) : text) + "'" +
+      fail(name, "planner: unknown name '" + (text.empty() ? schema::kind_of(name) : excerpt(text)) + "'" +
                      schema::suggestion(text, known, "planners"));
     }
     o.name = text;
@@ -149,7 +147,7 @@ RoutePlannerOptions read_planner(const YAML::Node& root) {
   const auto whole = [&](const char* key, double low, double high, double fallback) {
     const schema::Number n = read_number(node, key, "planner", "", fallback);
     if (!(n.value == std::floor(n.value) && n.value >= low && n.value <= high)) {
-      fail(n.node, std::string("planner: ") + key + " " + n.node.Scalar() + " must be a whole number in [" +
+      fail(n.node, std::string("planner: ") + key + " " + schema::text_of(n.node) + " must be a whole number in [" +
                        schema_integer(low) + ", " + schema_integer(high) + "]");
     }
     return n.value;
@@ -160,7 +158,7 @@ RoutePlannerOptions read_planner(const YAML::Node& root) {
   if (const YAML::Node flag = node["tangent_route"]) {
     const std::string text = flag.IsScalar() ? flag.Scalar() : "";
     if (text != "true" && text != "false") {
-      fail(flag, "planner: tangent_route " + (text.empty() ? schema::kind_of(flag) : "'" + text + "'") +
+      fail(flag, "planner: tangent_route " + (text.empty() ? schema::kind_of(flag) : "'" + excerpt(text) + "'") +
                      " must be true or false");
     }
     o.tangent_route = text == "true";

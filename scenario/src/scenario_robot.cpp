@@ -41,7 +41,7 @@ RobotDynamics read_dynamics(const YAML::Node& robot, const DiffDriveGeometry& ge
   const std::string model_text = model_node.IsScalar() ? model_node.Scalar() : "";
   RobotDynamics d;
   if (!parse_dynamics_model(model_text, &d.model)) {
-    fail(model_node, std::string(kContext) + ": unknown model '" + model_text + "'" +
+    fail(model_node, std::string(kContext) + ": unknown model '" + excerpt(model_text) + "'" +
                          schema::suggestion(model_text, {"wheels", "unicycle", "voltage"}, "models"));
   }
   const std::vector<DynamicsKey>& keys = dynamics_keys(d.model);
@@ -65,7 +65,7 @@ RobotDynamics read_dynamics(const YAML::Node& robot, const DiffDriveGeometry& ge
   if (d.model == DynamicsModel::kUnicycle) {
     const schema::Number m12 = read_number(node, "m12", kContext, "kg m^2");
     schema::require(std::abs(m12.value) < d.unicycle.m11_kgm2, m12, kContext,
-                    "must satisfy |m12| < m11 = " + node["m11"].Scalar() + " (M positive definite)");
+                    "must satisfy |m12| < m11 = " + schema::text_of(node["m11"]) + " (M positive definite)");
   }
   std::string why;
   if (!d.IsValid(&why)) fail(owner, std::string(kContext) + ": " + why);  // a bound the table does not name

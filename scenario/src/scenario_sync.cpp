@@ -61,7 +61,7 @@ void read_synchronization_gains(const YAML::Node& gains, const std::string& cont
     else if (text == "extraction")
       out->beta_form = BetaForm::kExtraction;
     else {
-      schema::fail(form, ctx + ": unknown beta_form '" + text + "'" +
+      schema::fail(form, ctx + ": unknown beta_form '" + excerpt(text) + "'" +
                              schema::suggestion(text, {"coupling_weighted", "extraction"}, "beta forms"));
     }
   }
@@ -75,7 +75,7 @@ void read_synchronization_gains(const YAML::Node& gains, const std::string& cont
       }
     }
     if (!known) {
-      schema::fail(form, ctx + ": unknown coupling '" + text + "'" +
+      schema::fail(form, ctx + ": unknown coupling '" + excerpt(text) + "'" +
                              schema::suggestion(text, {"auto", "curvature", "angle"}, "coupling forms"));
     }
   }
@@ -116,9 +116,9 @@ std::optional<TimeLawSpec> read_time_law(const YAML::Node& root) {
   TimeLawSpec spec;
   for (std::size_t k = 0; k < c.size(); ++k) {
     double value = 0.0;
-    if (!c[k].IsScalar() || !YAML::convert<double>::decode(c[k], value) || !std::isfinite(value)) {
-      schema::fail(c[k], ctx + ".coefficients[" + std::to_string(k) + "] '" + (c[k].IsScalar() ? c[k].Scalar() : "") +
-                             "' is not a finite number");
+    if (!schema::decode_number(c[k], &value) || !std::isfinite(value)) {
+      schema::fail(c[k], ctx + ".coefficients[" + std::to_string(k) + "] '" +
+                             (c[k].IsScalar() ? schema::text_of(c[k]) : "") + "' is not a finite number");
     }
     spec.coefficients.push_back(value);
   }

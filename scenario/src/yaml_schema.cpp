@@ -9,6 +9,7 @@ namespace {
 
 constexpr std::size_t kMaxSuggestionDistance = 2;  ///< edit distance within which a typo is named
 constexpr double kRadPerDeg = M_PI / 180.0;
+constexpr std::size_t kMaxYamlReasonChars = 120;  ///< of yaml-cpp's messages: its words, and a character of input
 
 /// Levenshtein distance (insertions, deletions, substitutions).
 std::size_t edit_distance(const std::string& a, const std::string& b) {
@@ -39,6 +40,8 @@ std::string location(const std::string& source, const YAML::Mark& mark) {
   return source + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1) + ": ";
 }
 
+std::string yaml_reason(const YAML::Exception& e) { return excerpt(e.msg, kMaxYamlReasonChars); }
+
 void fail(const YAML::Node& at, const std::string& message) {
   throw SchemaError{at.IsDefined() ? at.Mark() : YAML::Mark::null_mark(), message};
 }
@@ -47,7 +50,19 @@ std::string kind_of(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "nothing";
   if (node.IsSequence()) return "a list";
   if (node.IsMap()) return "a map";
-  return "'" + node.Scalar() + "'";
+  return "'" + excerpt(node.Scalar()) + "'";
+}
+
+std::string text_of(const YAML::Node& node) { return node.IsScalar() ? excerpt(node.Scalar()) : kind_of(node); }
+
+bool is_quoted(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "!"; }  // yaml-cpp: "?" if plain
+
+bool decode_number(const YAML::Node& node, double* value) {
+  return node.IsScalar() && !is_quoted(node) && YAML::convert<double>::decode(node, *value);
+}
+
+bool decode_integer(const YAML::Node& node, int* value) {
+  return node.IsScalar() && !is_quoted(node) && YAML::convert<int>::decode(node, *value);
 }
 
 std::string suggestion(const std::string& word, const Keys& known, const std::string& kind) {
@@ -70,9 +85,9 @@ void check_keys(const YAML::Node& node, const Keys& allowed, const std::string& 
   for (const auto& entry : node) {
     const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : kind_of(entry.first);
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-      fail(entry.first, "unknown key '" + key + "' in " + context + suggestion(key, allowed, "keys"));
+      fail(entry.first, "unknown key '" + excerpt(key) + "' in " + context + suggestion(key, allowed, "keys"));
     }
-    if (!seen.insert(key).second) fail(entry.first, "duplicate key '" + key + "' in " + context);
+    if (!seen.insert(key).second) fail(entry.first, "duplicate key '" + excerpt(key) + "' in " + context);
   }
 }
 
@@ -94,9 +109,11 @@ Number read_number(const YAML::Node& map, const std::string& key, const std::str
   if (!map[key] && fallback) return {*fallback, YAML::Node(YAML::NodeType::Undefined), key, unit};
   Number n{0.0, require_key(map, key, context), key, unit};
   if (!n.node.IsScalar()) fail(n.node, context + ": " + key + " must be a number, got " + kind_of(n.node));
-  if (!YAML::convert<double>::decode(n.node, n.value)) {
-    fail(n.node, context + ": " + key + " '" + n.node.Scalar() + "' is not a number");
+  if (is_quoted(n.node)) {
+    fail(n.node, context + ": " + key + " '" + text_of(n.node) + "' is quoted: write a number without quotes");
   }
+  if (!decode_number(n.node, &n.value))
+    fail(n.node, context + ": " + key + " '" + text_of(n.node) + "' is not a number");
   require(std::isfinite(n.value), n, context, "must be a finite number");
   return n;
 }
@@ -123,7 +140,7 @@ Number read_angle(const YAML::Node& map, const std::string& key, const std::stri
 
 void require(bool ok, const Number& number, const std::string& context, const std::string& what) {
   if (ok) return;
-  const std::string text = number.node.IsDefined() ? number.node.Scalar() : std::to_string(number.value);
+  const std::string text = number.node.IsDefined() ? text_of(number.node) : std::to_string(number.value);
   const std::string unit = std::isfinite(number.value) && !number.unit.empty() ? " " + number.unit : "";
   fail(number.node, context + ": " + number.key + " " + text + unit + " " + what);
 }

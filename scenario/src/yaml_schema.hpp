@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "huygens/model/input_text.hpp"  // excerpt(): input text in messages
+
 namespace huygens::schema {
 
 /// A schema or value error at `mark` (0-based line/column, as yaml-cpp gives them).
@@ -21,11 +23,27 @@ using Keys = std::vector<std::string>;
 /// "FILE:LINE:COL: " with 1-based line and column; "FILE: " when the mark is unknown.
 std::string location(const std::string& source, const YAML::Mark& mark);
 
+/// yaml-cpp's reason for a YAML error, fit for a one-line message (it can hold the offending input character:
+/// "unknown escape character: \x00").
+std::string yaml_reason(const YAML::Exception& e);
+
 /// Throws SchemaError at `at` (or at an unknown place when `at` is undefined).
 [[noreturn]] void fail(const YAML::Node& at, const std::string& message);
 
-/// "a list", "a map", "nothing", "'text'": what a node is, for messages.
+/// "a list", "a map", "nothing", "'text'": what a node is, for messages (the text as an excerpt: printable, one
+/// line, at most kExcerptChars characters of it; model/input_text.hpp).
 std::string kind_of(const YAML::Node& node);
+
+/// A scalar's text for messages, as an excerpt (the node's kind when it is not a scalar).
+std::string text_of(const YAML::Node& node);
+
+/// True when `node` is quoted ('2', "2"): a string in YAML, whatever its text.
+bool is_quoted(const YAML::Node& node);
+
+/// The number of a plain (unquoted) scalar into *value; false for a map, a list, a quoted scalar or text that is
+/// not a number. decode_integer: the same for a whole number of int's range.
+bool decode_number(const YAML::Node& node, double* value);
+bool decode_integer(const YAML::Node& node, int* value);
 
 /// "; did you mean 'length'?" when a known word is within edit distance 2, else "; known KIND: a, b, c".
 std::string suggestion(const std::string& word, const Keys& known, const std::string& kind);

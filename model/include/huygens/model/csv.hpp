@@ -3,8 +3,8 @@
 // name, not position; numbers are written in the shortest form that reads back to the same double.
 //
 // Accepted input: a header line of unique column names, then one line per row of numeric cells separated
-// by commas. Spaces and tabs around names and cells are ignored, CRLF line ends are tolerated, blank lines
-// at the end are ignored. Cells are parsed with std::strtod in the "C" locale's syntax: "nan", "inf" and
+// by commas. Spaces, tabs and carriage returns around names and cells are ignored (CRLF line ends, and stray
+// CRs before them, are tolerated), blank lines at the end are ignored. Cells are parsed with std::strtod in the "C" locale's syntax: "nan", "inf" and
 // "-inf" read as the IEEE values (so that the checker can flag them); anything after the number, an empty
 // cell, a quote, or a finite number beyond the range of double is an error. No quoting, no comments.
 // Every error is one line "FILE:ROW:COLUMN: message", ROW the 1-based line number in the file.

@@ -13,6 +13,8 @@ namespace huygens {
 /// kept. kBadInput "FILE:LINE:COL: MESSAGE" (one line) on a file that cannot be read, invalid YAML, an
 /// unknown key or a bad value; `*gains` is then left as it was.
 Status load_gains_file(const std::string& path, ControllerGains* gains);
+/// The same from YAML text; `source_name` stands for the file name in messages.
+Status parse_gains_file(const std::string& yaml_text, const std::string& source_name, ControllerGains* gains);
 
 /// The text of a gains file holding `controller`'s block only, every gain of it (not only the tunable ones)
 /// at full precision (shortest round trip), after the comment lines `header` (each written "# LINE").
