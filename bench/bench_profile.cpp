@@ -9,6 +9,9 @@
 //    the longer ones, so their mix of segment types differs (and cost depends on it: a lane change is four
 //    clothoids). BM_RandomProfileSplit/N profiles the same 1,000 segments cut into paths of N segments.
 //  * BM_ReferenceSample/{0,1}: sample_trajectory at dt = 0.01 s of the reference case.
+//  * BM_LaneChangeBuild/P: build_path of one lane change of offset P % of its 2 m length (85: next to the
+//    feasibility edge, 0.854 x length); BM_RandomBuildAndProfile/10: build_path + compute_speed_profile of
+//    the 10-segment random path (issue 24's targets: <= 10 us and <= 50 us).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -109,6 +112,34 @@ void BM_RandomProfileSplit(benchmark::State& state) {
   state.SetLabel(chunks.front().name);
 }
 BENCHMARK(BM_RandomProfileSplit)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+
+void BM_LaneChangeBuild(benchmark::State& state) {
+  PathSpec spec;
+  const double length_m = 2.0;
+  spec.segments = {
+      {SegmentType::kLaneChange, length_m, 0.0, 0.0, 0.01 * static_cast<double>(state.range(0)) * length_m}};
+  const Limits limits = reference_limits();
+  double end_y = 0.0;
+  for (auto _ : state) {
+    const BuildPathResult b = build_path(spec, limits);
+    end_y = b.path.end_pose().y_m;
+    keep(end_y);
+  }
+  state.counters["end_y_m"] = end_y;
+}
+BENCHMARK(BM_LaneChangeBuild)->Arg(25)->Arg(85)->Unit(benchmark::kMicrosecond);
+
+void BM_RandomBuildAndProfile(benchmark::State& state) {
+  const ProfileCase& c = profile_case(static_cast<int>(state.range(0)));
+  ProfileResult p;
+  for (auto _ : state) {
+    const BuildPathResult b = build_path(c.spec, c.limits);
+    p = compute_speed_profile(b.path, c.limits);
+    keep(p.duration_s);
+  }
+  if (profile_ok(state, c, p)) set_profile_counters(state, c, p);
+}
+BENCHMARK(BM_RandomBuildAndProfile)->Arg(10)->Unit(benchmark::kMicrosecond);
 
 void BM_ReferenceSample(benchmark::State& state) {
   const ProfileCase& c = profile_case(static_cast<int>(state.range(0)));
