@@ -1,5 +1,6 @@
 #include "huygens/planner/clothoid.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace huygens {
@@ -13,35 +14,40 @@ constexpr double kLargePhase = 100.0;          // kappa0^2 / (2|sigma|) above wh
 constexpr double kMomentSeriesLimit = 6.0;     // |w| below which moments use their power series
 constexpr double kRoundoff = 1e-17;            // series truncation, relative
 
-// F(x) = sum_n (i pi/2)^n x^(2n+1) / (n! (2n+1)).
+// |z|^2 without the hypot that std::norm and std::abs go through (libstdc++ without -ffast-math).
+double norm2(cd z) { return z.real() * z.real() + z.imag() * z.imag(); }
+
+// F(x) = sum_n (i pi/2)^n x^(2n+1) / (n! (2n+1)), in real arithmetic: with a_n = x q^n / n!, q = pi x^2 / 2,
+// C = sum_m (-1)^m a_2m / (4m + 1) and S = sum_m (-1)^m a_2m+1 / (4m + 3). Each part is summed until its own
+// terms fall below kRoundoff of it (C, S > 0 for x > 0), so S keeps full relative precision at small x too.
 cd fresnel_series(double x) {
-  const cd q(0.0, M_PI / 2.0 * x * x);
-  cd term = x;  // (i pi x^2/2)^n x / n!
-  cd sum = x;
+  const double q = M_PI / 2.0 * x * x;
+  double a = x, c = x, s = 0.0;
   for (int n = 1; n < 200; ++n) {
-    term *= q / static_cast<double>(n);
-    const cd add = term / static_cast<double>(2 * n + 1);
-    sum += add;
-    if (std::abs(add) < kRoundoff * std::abs(sum)) break;
+    a *= q / n;
+    const double term = a / (2 * n + 1);
+    const double signed_term = (n & 2) ? -term : term;  // i^n: +1, +i, -1, -i, ...
+    ((n & 1) ? s : c) += signed_term;
+    if (term <= kRoundoff * std::min(c, s)) break;
   }
-  return sum;
+  return {c, s};
 }
 
 // erfc(z) for Re z > 0 by the Laplace continued fraction
 // erfc z = e^{-z^2}/sqrt(pi) * 1/(z + (1/2)/(z + 1/(z + (3/2)/(z + ...)))), modified Lentz.
 cd erfc_continued_fraction(cd z) {
-  const double tiny = 1e-300;
+  const double tiny = 1e-150;  // Lentz: a denominator below this in modulus is replaced by it
   cd f = z, c = z, d = 0.0;
   for (int n = 1; n < 5000; ++n) {
     const double an = 0.5 * n;
     d = z + an * d;
-    if (std::abs(d) < tiny) d = tiny;
+    if (norm2(d) < tiny * tiny) d = tiny;
     c = z + an / c;
-    if (std::abs(c) < tiny) c = tiny;
+    if (norm2(c) < tiny * tiny) c = tiny;
     d = 1.0 / d;
     const cd delta = c * d;
     f *= delta;
-    if (std::abs(delta - 1.0) < 1e-16) break;
+    if (norm2(delta - 1.0) < 1e-32) break;  // |delta - 1| < 1e-16
   }
   return std::exp(-z * z) / (std::sqrt(M_PI) * f);
 }
@@ -60,7 +66,7 @@ void moments(double w, int mmax, cd* out) {
       for (int j = 1; j < 400; ++j) {
         term *= iw / static_cast<double>(j);
         sum += term / static_cast<double>(m + j + 1);
-        if (std::abs(term) < kRoundoff) break;
+        if (norm2(term) < kRoundoff * kRoundoff) break;
       }
       out[m] = sum;
     } else if (m < std::abs(w)) {
@@ -71,7 +77,7 @@ void moments(double w, int mmax, cd* out) {
       for (int j = 1; j < 100000; ++j) {
         term *= -iw / static_cast<double>(m + j + 1);
         sum += term;
-        if (std::abs(term) < kRoundoff * std::abs(sum)) break;
+        if (norm2(term) < kRoundoff * kRoundoff * norm2(sum)) break;
       }
       out[m] = e * sum;
     }
@@ -112,7 +118,7 @@ cd clothoid_displacement(double kappa0, double sigma, double s) {
     for (int k = 1; k <= terms; ++k) {
       coef *= step / static_cast<double>(k);
       sum += coef * mom[2 * k];
-      if (std::abs(coef) < kRoundoff * s) break;
+      if (norm2(coef) < kRoundoff * kRoundoff * s * s) break;
     }
     return sum;
   }

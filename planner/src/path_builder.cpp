@@ -48,7 +48,8 @@ SegmentGeometry segment_geometry(const SegmentSpec& seg, int index) {
       g.is_turn = true;
       break;
     case SegmentType::kLaneChange: {
-      g.pieces = lane_change_pieces(seg.offset_m, seg.length_m, index);
+      const std::array<PieceDesc, 4> lane = lane_change_pieces(seg.offset_m, seg.length_m, index);
+      g.pieces.assign(lane.begin(), lane.end());
       for (const PieceDesc& p : g.pieces) g.length_m += p.length_m;
       return g;  // curvature 0 at both ends
     }
