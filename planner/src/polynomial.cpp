@@ -56,6 +56,22 @@ Poly operator*(double s, const Poly& a) {
 
 namespace {
 
+constexpr double kContactRel = 1e-12;  // a value below this fraction of its terms' magnitude is round-off
+
+// Sum of |c_i| |x|^i: the magnitude of the terms, against which p(x) is compared.
+double magnitude(const Poly& p, double x) {
+  double r = 0.0;
+  for (int i = Poly::kMaxDegree; i >= 0; --i) r = r * std::abs(x) + std::abs(p.c[i]);
+  return r;
+}
+
+// q with p(x) = (x - a) q(x) + p(a) (synthetic division).
+Poly deflate(const Poly& p, double a) {
+  Poly q;
+  for (int i = Poly::kMaxDegree; i > 0; --i) q.c[i - 1] = p.c[i] + (i < Poly::kMaxDegree ? a * q.c[i] : 0.0);
+  return q;
+}
+
 // Root of p on [a, b] where p(a), p(b) have opposite signs: bisection to the last representable bit.
 double bisect(const Poly& p, double a, double b) {
   double fa = p(a);
@@ -76,43 +92,53 @@ double bisect(const Poly& p, double a, double b) {
 
 }  // namespace
 
-std::vector<double> roots_in(const Poly& p, double lo, double hi) {
-  std::vector<double> roots;
+Roots roots_in(const Poly& p, double lo, double hi) {
+  Roots roots;
   if (!(hi > lo)) return roots;
   const int deg = p.degree();
   if (deg == 0) return roots;
   if (deg == 1) {
     const double r = -p.c[0] / p.c[1];
-    if (r >= lo && r <= hi) roots.push_back(r);
+    if (r >= lo && r <= hi) roots.push(r);
     return roots;
   }
   // Monotone pieces between the critical points.
-  std::vector<double> knots{lo};
+  std::array<double, Roots::kCapacity + 2> knots{};
+  int nk = 0;
+  knots[nk++] = lo;
   for (double r : roots_in(p.derivative(), lo, hi))
-    if (r > knots.back()) knots.push_back(r);
-  if (hi > knots.back()) knots.push_back(hi);
-  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
+    if (r > knots[nk - 1]) knots[nk++] = r;
+  if (hi > knots[nk - 1]) knots[nk++] = hi;
+  for (int i = 0; i + 1 < nk; ++i) {
     const double a = knots[i], b = knots[i + 1];
     const double fa = p(a), fb = p(b);
     if (fa == 0.0) {
-      if (roots.empty() || roots.back() != a) roots.push_back(a);
+      if (roots.empty() || roots.back() != a) roots.push(a);
     } else if ((fa < 0) != (fb < 0) && fb != 0.0) {
-      roots.push_back(bisect(p, a, b));
+      roots.push(bisect(p, a, b));
     }
-    if (fb == 0.0 && i + 2 == knots.size()) roots.push_back(b);
+    if (fb == 0.0 && i + 2 == nk) roots.push(b);
   }
   return roots;
 }
 
 double first_rise(const Poly& p, double lo, double hi, double skip) {
-  std::vector<double> cuts{lo};
+  std::array<double, Roots::kCapacity + 2> cuts{};
+  int n = 0;
+  cuts[n++] = lo;
   for (double r : roots_in(p, lo, hi))
-    if (r > lo + skip && r < hi) cuts.push_back(r);
-  cuts.push_back(hi);
-  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+    if (r > lo + skip && r < hi) cuts[n++] = r;
+  cuts[n++] = hi;
+  for (int i = 0; i + 1 < n; ++i) {
     if (p(0.5 * (cuts[i] + cuts[i + 1])) > 0.0) return cuts[i];
   }
   return hi;
+}
+
+double first_rise_from_contact(const Poly& p, double lo, double hi, double skip) {
+  Poly q = p;
+  for (int m = 0; m < 2 && q.degree() > 0 && std::abs(q(lo)) <= kContactRel * magnitude(q, lo); ++m) q = deflate(q, lo);
+  return first_rise(q, lo, hi, skip);  // (x - lo)^m > 0 on (lo, hi]: q has the sign of p there
 }
 
 }  // namespace huygens::detail

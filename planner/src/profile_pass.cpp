@@ -1,6 +1,7 @@
 #include "profile_pass.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -10,8 +11,10 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kOnCurveRel = 1e-12;  // u within this of the MVC counts as on it
 constexpr double kSkipRel = 1e-13;     // roots this close to the current point (relative to span) are the point itself
-constexpr int kMaxEvents = 10000;      // per span; a handful in practice
-constexpr double kTangentRel = 1e-6;   // crossings flatter than this (relative) are tangencies
+constexpr double kTouchRel = 10.0 * kSkipRel;  // arcs this short (relative to span) are touch points
+constexpr int kMaxEvents = 10000;              // per span; a handful in practice
+constexpr double kTangentRel = 1e-6;           // crossings flatter than this (relative) are tangencies
+constexpr double kTieRel = 1e-12;              // two bounds this close (relative, in u) are a tie in the envelope
 
 Curve lin(double xs, double us, double m, ProfileConstraint c) {
   Curve r;
@@ -56,24 +59,55 @@ Poly difference(const Curve& f, const Curve& g, const Span& sp) {
   return poly(f, sp, k2) - poly(g, sp, k2);
 }
 
-std::vector<Curve> mvc_components(const Span& sp, const PassLimits& lim) {
-  std::vector<Curve> comps{lin(0.0, lim.v2, 0.0, ProfileConstraint::kVelocity)};
+/// The components of the MVC on a span (v_max; omega unless straight; the alpha band where ks != 0).
+struct MvcSet {
+  std::array<Curve, 3> c;
+  std::size_t n = 0;
+
+  const Curve* begin() const { return c.data(); }
+  const Curve* end() const { return c.data() + n; }
+  std::size_t size() const { return n; }
+  const Curve& operator[](std::size_t i) const { return c[i]; }
+};
+
+MvcSet mvc_components(const Span& sp, const PassLimits& lim) {
+  MvcSet comps;
+  comps.c[comps.n++] = lin(0.0, lim.v2, 0.0, ProfileConstraint::kVelocity);
   if (!sp.straight()) {
     Curve w = inv(sp, 0.0, 0.0, 0.0, ProfileConstraint::kOmega);
     w.W = lim.w2;
-    comps.push_back(w);
+    comps.c[comps.n++] = w;
   }
   if (sp.ks != 0.0) {
     const double aks = std::abs(sp.ks);
-    comps.push_back(lin(0.0, (lim.alpha + lim.a * sp.k0) / aks, lim.a * sp.ks / aks, ProfileConstraint::kAlphaBand));
+    comps.c[comps.n++] =
+        lin(0.0, (lim.alpha + lim.a * sp.k0) / aks, lim.a * sp.ks / aks, ProfileConstraint::kAlphaBand);
   }
   return comps;
 }
 
-double skip_of(const Span& sp) { return kSkipRel * std::max(1.0, sp.len); }
+bool on_mvc(const Curve& c) {
+  return c.constraint == ProfileConstraint::kVelocity || c.constraint == ProfileConstraint::kOmega ||
+         c.constraint == ProfileConstraint::kAlphaBand;
+}
+
+// The lower of the two bounds f, g at x; a tie (header of lower_envelope) goes to the arc at an a or alpha
+// limit, and between two of a kind to the current arc.
+const Curve& lower_at(const Curve& f, const Curve& g, const Span& sp, double x, const Curve* current) {
+  const double vf = value(f, sp, x), vg = value(g, sp, x);
+  if (!(std::abs(vf - vg) <= kTieRel * std::max(std::abs(vf), std::abs(vg)))) return vf <= vg ? f : g;
+  if (on_mvc(f) != on_mvc(g)) return on_mvc(f) ? g : f;
+  if (current && same_curve(*current, g)) return g;
+  if (current && same_curve(*current, f)) return f;
+  return vf <= vg ? f : g;
+}
+
+// Relative to the span's own length, so that the passes behave alike at every scale (a 1e-6 m lane change
+// has features of 1e-14 m).
+double skip_of(const Span& sp) { return kSkipRel * sp.len; }
 
 // Index of the MVC component that is the minimum just after x.
-std::size_t active_component(const std::vector<Curve>& comps, const Span& sp, double x) {
+std::size_t active_component(const MvcSet& comps, const Span& sp, double x) {
   double vmin = kInf;
   for (const Curve& c : comps) vmin = std::min(vmin, value(c, sp, x));
   std::size_t best = 0;
@@ -112,6 +146,8 @@ double followable_until(const Curve& c, const Span& sp, const PassLimits& lim, d
 
 }  // namespace
 
+double touch_length(const Span& sp) { return kTouchRel * sp.len; }
+
 double value(const Curve& c, const Span& sp, double x) {
   if (c.kind == Curve::kLin) return c.us + c.m * (x - c.xs);
   const double k = sp.k(x);
@@ -125,11 +161,10 @@ double mvc(const Span& sp, const PassLimits& lim, double x) {
   return m;
 }
 
-std::vector<LocalArc> forward_pass(const Span& sp, const PassLimits& lim, double u_in, double* u_out) {
-  const std::vector<Curve> comps = mvc_components(sp, lim);
+void forward_pass(const Span& sp, const PassLimits& lim, double u_in, double* u_out, std::vector<LocalArc>* out) {
+  const MvcSet comps = mvc_components(sp, lim);
   const double skip = skip_of(sp);
   const Poly k = kpoly(sp);
-  std::vector<LocalArc> out;
   double x = 0.0;
   double u = std::min(u_in, mvc(sp, lim, 0.0));
   for (int event = 0; x < sp.len && event < kMaxEvents; ++event) {
@@ -141,9 +176,8 @@ std::vector<LocalArc> forward_pass(const Span& sp, const PassLimits& lim, double
       for (std::size_t j = 0; j < comps.size(); ++j)
         if (j != ci) xe = std::min(xe, first_rise(difference(comps[ci], comps[j], sp), x, sp.len, skip));
       if (xe > x) {
-        Curve c = comps[ci];
-        out.push_back({x, xe, c});
-        u = value(c, sp, xe);
+        out->push_back({x, xe, comps[ci]});
+        u = value(comps[ci], sp, xe);
         x = xe;
         continue;
       }
@@ -164,45 +198,49 @@ std::vector<LocalArc> forward_pass(const Span& sp, const PassLimits& lim, double
       xe = first_rise(sw, x, sp.len, skip);
       if (xe <= x) xe = first_rise(sw, x, sp.len, 1e3 * skip);  // both tests tie at a switch point
     }
-    for (const Curve& c : comps) xe = std::min(xe, first_rise(difference(f, c, sp), x, sp.len, skip));
+    // Where the free curve leaves an MVC component (u on it at x), the rise is decided past the contact.
+    for (const Curve& c : comps) {
+      const double cx = value(c, sp, x);
+      const Poly d = difference(f, c, sp);
+      xe = std::min(xe, std::abs(u - cx) <= kOnCurveRel * cx ? first_rise_from_contact(d, x, sp.len, skip)
+                                                             : first_rise(d, x, sp.len, skip));
+    }
     if (xe <= x) xe = std::min(sp.len, x + skip);  // degenerate tie: step past it
-    out.push_back({x, xe, f});
+    out->push_back({x, xe, f});
     u = std::min(value(f, sp, xe), mvc(sp, lim, xe));
     x = xe;
   }
   if (u_out) *u_out = u;
-  return out;
 }
 
-std::vector<LocalArc> backward_pass(const Span& sp, const PassLimits& lim, double u_end, double* u_start) {
-  const Span r = sp.reflected();
-  std::vector<LocalArc> rev = forward_pass(r, lim, u_end, u_start);
-  std::vector<LocalArc> out;
-  out.reserve(rev.size());
-  for (auto it = rev.rbegin(); it != rev.rend(); ++it) {
-    LocalArc a = *it;
-    a.x0 = sp.len - it->x1;
-    a.x1 = sp.len - it->x0;
-    a.c.xs = sp.len - it->c.xs;
-    a.c.m = -it->c.m;
-    a.c.B = -it->c.B;
+void backward_pass(const Span& sp, const PassLimits& lim, double u_end, double* u_start, std::vector<LocalArc>* out) {
+  const std::size_t first = out->size();
+  forward_pass(sp.reflected(), lim, u_end, u_start, out);
+  std::reverse(out->begin() + static_cast<std::ptrdiff_t>(first), out->end());
+  for (std::size_t i = first; i < out->size(); ++i) {
+    LocalArc& a = (*out)[i];
+    const double x0 = sp.len - a.x1, x1 = sp.len - a.x0;
+    a.x0 = x0;
+    a.x1 = x1;
+    a.c.xs = sp.len - a.c.xs;
+    a.c.m = -a.c.m;
+    a.c.B = -a.c.B;
     if (a.c.constraint == ProfileConstraint::kAccel) a.c.constraint = ProfileConstraint::kDecel;
     if (a.c.constraint == ProfileConstraint::kAlphaAccel) a.c.constraint = ProfileConstraint::kAlphaDecel;
-    out.push_back(a);
   }
-  if (!out.empty()) {
-    out.front().x0 = 0.0;
-    out.back().x1 = sp.len;
+  if (out->size() > first) {
+    (*out)[first].x0 = 0.0;
+    out->back().x1 = sp.len;
   }
-  return out;
 }
 
-std::vector<LocalArc> lower_envelope(const Span& sp, const std::vector<LocalArc>& f, const std::vector<LocalArc>& g) {
-  std::vector<LocalArc> out;
+void lower_envelope(const Span& sp, const LocalArc* f, std::size_t nf, const LocalArc* g, std::size_t ng,
+                    std::vector<LocalArc>* out) {
+  const std::size_t first = out->size();
   const double skip = skip_of(sp);
   std::size_t i = 0, j = 0;
   double x = 0.0;
-  while (x < sp.len && i < f.size() && j < g.size()) {
+  while (x < sp.len && i < nf && j < ng) {
     const double xe = std::min(f[i].x1, g[j].x1);
     if (xe > x) {
       // Crossings of the two bounds. Roots where the difference has (almost) no slope are tangencies, where
@@ -211,30 +249,32 @@ std::vector<LocalArc> lower_envelope(const Span& sp, const std::vector<LocalArc>
       const Poly d = difference(f[i].c, g[j].c, sp);
       const Poly dd = d.derivative();
       const double span_d = std::max({std::abs(d(x)), std::abs(d(xe)), std::abs(d(0.5 * (x + xe)))});
-      std::vector<double> cuts{x};
+      std::array<double, Roots::kCapacity + 2> cuts{};
+      std::size_t nc = 0;
+      cuts[nc++] = x;
       for (double r : roots_in(d, x, xe))
-        if (r > cuts.back() + skip && r < xe - skip && std::abs(dd(r)) * (xe - x) > kTangentRel * span_d)
-          cuts.push_back(r);
-      cuts.push_back(xe);
-      for (std::size_t q = 0; q + 1 < cuts.size(); ++q) {
-        if (cuts[q + 1] - cuts[q] < skip && !out.empty()) {  // a touch point, not an arc
-          out.back().x1 = cuts[q + 1];
+        if (r > cuts[nc - 1] + skip && r < xe - skip && std::abs(dd(r)) * (xe - x) > kTangentRel * span_d)
+          cuts[nc++] = r;
+      cuts[nc++] = xe;
+      for (std::size_t q = 0; q + 1 < nc; ++q) {
+        const bool have = out->size() > first;
+        if (cuts[q + 1] - cuts[q] < skip && have) {  // a touch point, not an arc
+          out->back().x1 = cuts[q + 1];
           continue;
         }
-        const double mid = 0.5 * (cuts[q] + cuts[q + 1]);
-        const Curve& pick = value(f[i].c, sp, mid) <= value(g[j].c, sp, mid) ? f[i].c : g[j].c;
-        if (!out.empty() && out.back().x1 == cuts[q] && same_curve(out.back().c, pick)) {
-          out.back().x1 = cuts[q + 1];
+        const Curve* current = have && out->back().x1 == cuts[q] ? &out->back().c : nullptr;
+        const Curve& pick = lower_at(f[i].c, g[j].c, sp, 0.5 * (cuts[q] + cuts[q + 1]), current);
+        if (current && same_curve(*current, pick)) {
+          out->back().x1 = cuts[q + 1];
         } else {
-          out.push_back({cuts[q], cuts[q + 1], pick});
+          out->push_back({cuts[q], cuts[q + 1], pick});
         }
       }
     }
     x = xe;
     if (f[i].x1 <= x) ++i;
-    if (j < g.size() && g[j].x1 <= x) ++j;
+    if (j < ng && g[j].x1 <= x) ++j;
   }
-  return out;
 }
 
 }  // namespace huygens::detail

@@ -1,7 +1,8 @@
 #pragma once
 // Internal: one span of the speed profile (a stretch of a path piece on which kappa keeps its sign), the
 // closed-form curves u(x) = v(x)^2 that make up the profile on it, the forward pass and the lower envelope.
-// See speed_profile.hpp for the mathematics.
+// See speed_profile.hpp for the mathematics. Nothing here allocates except the output vectors the caller
+// passes, which only grow (ProfileWorkspace keeps them between calls).
 #include <algorithm>
 #include <cstddef>
 #include <vector>
@@ -46,13 +47,22 @@ struct PassLimits {
 };
 
 double value(const Curve& c, const Span& sp, double x);
+/// Envelope arcs no longer than this are touch points (the passes step past ties), not arcs [m].
+double touch_length(const Span& sp);
 double mvc(const Span& sp, const PassLimits& lim, double x);
 
-/// Steepest admissible ascent from u_in at x = 0, clamped to the followable parts of the MVC.
-std::vector<LocalArc> forward_pass(const Span& sp, const PassLimits& lim, double u_in, double* u_out);
-/// The forward pass of the reflected span, mapped back: the steepest-descent bound ending at u_end.
-std::vector<LocalArc> backward_pass(const Span& sp, const PassLimits& lim, double u_end, double* u_start);
-/// Pointwise minimum of two arc lists that both cover [0, len].
-std::vector<LocalArc> lower_envelope(const Span& sp, const std::vector<LocalArc>& f, const std::vector<LocalArc>& g);
+/// Steepest admissible ascent from u_in at x = 0, clamped to the followable parts of the MVC; its arcs are
+/// appended to *out.
+void forward_pass(const Span& sp, const PassLimits& lim, double u_in, double* u_out, std::vector<LocalArc>* out);
+/// The forward pass of the reflected span, mapped back: the steepest-descent bound ending at u_end,
+/// appended to *out.
+void backward_pass(const Span& sp, const PassLimits& lim, double u_end, double* u_start, std::vector<LocalArc>* out);
+/// Pointwise minimum of two arc lists f[0, nf) and g[0, ng) that both cover [0, len], appended to *out.
+/// Where the two agree to round-off (a tangency, whose touch point no root finder locates better than
+/// sqrt(eps)) the arc at an a or alpha limit is kept rather than an MVC component: a pass follows the MVC
+/// checking only its own slope bound, so past the true touch point the MVC may be steeper than the other
+/// bound allows, while a limit arc is admissible by construction.
+void lower_envelope(const Span& sp, const LocalArc* f, std::size_t nf, const LocalArc* g, std::size_t ng,
+                    std::vector<LocalArc>* out);
 
 }  // namespace huygens::detail

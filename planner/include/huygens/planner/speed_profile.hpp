@@ -17,7 +17,25 @@
 // machine precision. Time follows in closed form, t = 2 ds/(v0 + v1) or ds (k0 + k1)/(k0 v0 + k1 v1).
 // Curvature jumps (transitions: stop) and turns in place force v = 0; a turn in place is the bang-bang
 // rotation under omega_max and alpha_max (a triangle or a trapezoid in omega).
+//
+// Within limits by construction, to round-off (tests/planner/test_profile_limits.cpp, one case each):
+//  * an arc's end speeds are clamped to the MVC: an intersection found in absolute arc length is off by
+//    |u'| ulp(s), which on a 5e-11 m ramp puts u 1e-8 above v_max^2;
+//  * an arc's stored end time is rounded up where t0 + dt rounded down, so that |dv| <= a_max (t1 - t0)
+//    between its rows (a 2 us ramp at t = 58 s was otherwise 2e-9 too steep); a turn's phases store the
+//    angular acceleration of their rounded durations;
+//  * where a bound touches the MVC (a tangency, located only to sqrt(eps)), the envelope keeps the arc at an
+//    a or alpha limit rather than the MVC, which is admissible only for the pass that follows it, and the
+//    passes decide whether a curve rises above the one it leaves past the contact (polynomial.hpp);
+//  * an inverse-square arc is evaluated from its end of smaller curvature (k^2 = k0^2 - |ks| xi cancels from
+//    the other), and a backward arc ending near kappa = 0 keeps the pass's own kappa and u there (an alpha
+//    arc turns an error in kappa into one in a amplified by alpha_max / (a_max kappa));
+//  * the passes' tolerances are relative to each span and curvature continuity to |kappa|, so the same motion
+//    at another scale (a 1e-6 m lane change) is the same profile.
+// Allocation: compute_speed_profile(path, limits, options, &workspace, &result) reuses the vectors of the
+// workspace and of the result, so that once they have grown to a path's size a call allocates nothing.
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -55,8 +73,9 @@ struct ProfileArc {
   double s0_m = 0.0, s1_m = 0.0;
   double t0_s = 0.0, t1_s = 0.0;
   double v0_mps = 0.0, v1_mps = 0.0;  ///< speed at the ends (0 for a turn)
-  // Geometry at s0: |kappa(s)| = k0 + ks (s - s0), kappa = kappa_sign |kappa|, sigma = d kappa / d s.
-  double k0 = 0.0, ks = 0.0, kappa_sign = 1.0, sigma = 0.0;
+  // Geometry at s0: |kappa(s)| = k0 + ks (s - s0), kappa = kappa_sign |kappa|, sigma = d kappa / d s;
+  // k1 = |kappa| at s1 (exact, not k0 + ks (s1 - s0) rounded in absolute s).
+  double k0 = 0.0, ks = 0.0, kappa_sign = 1.0, sigma = 0.0, k1 = 0.0;
   // kLinear: u = v0^2 + m (s - s0), acceleration m/2. kInverseSquare: u k^2 = (k0 v0)^2 + B (s - s0)(k(s) + k0).
   double m = 0.0, B = 0.0;
   // kTurn: omega(tau) = omega0 + alpha tau, heading turned so far in this turn at t0: turned0.
@@ -83,7 +102,30 @@ struct ProfileResult {
   ProfileState at_arc(std::size_t i, double tau) const;
 };
 
+/// Scratch storage of compute_speed_profile (spans, pass arcs), kept between calls: once it and the result
+/// have grown to the largest path seen, a call allocates nothing. One workspace per thread.
+class ProfileWorkspace {
+ public:
+  struct Impl;  ///< defined in planner/src/speed_profile.cpp
+
+  ProfileWorkspace();
+  ~ProfileWorkspace();
+  ProfileWorkspace(ProfileWorkspace&&) noexcept;
+  ProfileWorkspace& operator=(ProfileWorkspace&&) noexcept;
+
+  Impl& impl();  ///< (re)created on first use, also after a move
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
 ProfileResult compute_speed_profile(const CompositePath& path, const Limits& limits,
                                     const ProfileOptions& options = {});
+
+/// The same profile written into *result (its arcs' storage reused) with *workspace's scratch storage (a
+/// temporary one when workspace is null); returns result->status. No heap allocation once both have grown to
+/// the path's size, except for an error message.
+Status compute_speed_profile(const CompositePath& path, const Limits& limits, const ProfileOptions& options,
+                             ProfileWorkspace* workspace, ProfileResult* result);
 
 }  // namespace huygens
