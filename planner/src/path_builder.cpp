@@ -60,6 +60,67 @@ SegmentGeometry segment_geometry(const SegmentSpec& seg, int index) {
   return g;
 }
 
+// Heading is rounded by curvature x ulp(s) ~ curvature x s x 1.1e-16 where s is the absolute arc length:
+// curvature x path length up to this keeps it near 1e-10 rad, a tenth of the checker's heading tolerance.
+constexpr double kMaxCurvatureTimesLength = 1e6;
+
+// What is wrong with one segment on its own, "" when nothing is (messages are formatted only then).
+std::string segment_problem(const SegmentSpec& seg) {
+  const auto say = [](const auto&... parts) {
+    std::ostringstream os;
+    (os << ... << parts);
+    return os.str();
+  };
+  const bool angle_ok = std::isfinite(seg.angle_rad) && std::abs(seg.angle_rad) > tol::kAngleEps;
+  switch (seg.type) {
+    case SegmentType::kLine:
+      if (!positive(seg.length_m)) return say("length ", seg.length_m, " m must be positive");
+      break;
+    case SegmentType::kArc:
+      if (!positive(seg.radius_m)) return say("radius ", seg.radius_m, " m must be positive");
+      if (!angle_ok) return say("angle ", seg.angle_rad, " rad must be finite and non-zero");
+      if (!(seg.radius_m * std::abs(seg.angle_rad) > tol::kLengthEps)) {
+        return say("length ", seg.radius_m * std::abs(seg.angle_rad), " m (radius x angle) must exceed ",
+                   tol::kLengthEps, " m");
+      }
+      break;
+    case SegmentType::kTurn:
+      if (!angle_ok) return say("angle ", seg.angle_rad, " rad must be finite and non-zero");
+      break;
+    case SegmentType::kLaneChange: {
+      std::string why;
+      if (!lane_change_feasible(seg.offset_m, seg.length_m, &why)) return why;
+      const double piece = lane_change_pieces(seg.offset_m, seg.length_m, 0)[0].length_m;
+      if (!(piece > tol::kLengthEps)) {
+        return say("length ", seg.length_m, " m is too short: its clothoids of ", piece, " m must exceed ",
+                   tol::kLengthEps, " m");
+      }
+      break;
+    }
+  }
+  return {};
+}
+
+// Arc length and largest |curvature| of a valid segment (a lane change by its forward length).
+struct SegmentSize {
+  double length_m = 0.0;
+  double peak_curvature_per_m = 0.0;
+};
+
+SegmentSize segment_size(const SegmentSpec& seg) {
+  switch (seg.type) {
+    case SegmentType::kLine:
+      return {seg.length_m, 0.0};
+    case SegmentType::kArc:
+      return {seg.radius_m * std::abs(seg.angle_rad), 1.0 / seg.radius_m};
+    case SegmentType::kLaneChange:
+      return {seg.length_m, std::abs(lane_change_pieces(seg.offset_m, seg.length_m, 0)[1].kappa0_per_m)};
+    case SegmentType::kTurn:
+      break;
+  }
+  return {};
+}
+
 }  // namespace
 
 Status validate_path_spec(const PathSpec& spec) {
@@ -67,33 +128,27 @@ Status validate_path_spec(const PathSpec& spec) {
     return Status::BadInput("start pose must be finite");
   }
   if (spec.segments.empty()) return Status::BadInput("path has no segments");
+  double path_length = 0.0;
+  for (std::size_t i = 0; i < spec.segments.size(); ++i) {
+    const std::string why = segment_problem(spec.segments[i]);
+    if (!why.empty()) return Status::BadInput(describe(i, spec.segments[i]) + why);
+    path_length += segment_size(spec.segments[i]).length_m;
+  }
   for (std::size_t i = 0; i < spec.segments.size(); ++i) {
     const SegmentSpec& seg = spec.segments[i];
+    const double kappa = segment_size(seg).peak_curvature_per_m;
+    if (kappa == 0.0 || kappa * path_length <= kMaxCurvatureTimesLength) continue;
     std::ostringstream os;
     os << describe(i, seg);
-    switch (seg.type) {
-      case SegmentType::kLine:
-        if (!positive(seg.length_m)) os << "length " << seg.length_m << " m must be positive";
-        break;
-      case SegmentType::kArc:
-        if (!positive(seg.radius_m)) {
-          os << "radius " << seg.radius_m << " m must be positive";
-        } else if (!std::isfinite(seg.angle_rad) || std::abs(seg.angle_rad) <= tol::kAngleEps) {
-          os << "angle " << seg.angle_rad << " rad must be finite and non-zero";
-        }
-        break;
-      case SegmentType::kTurn:
-        if (!std::isfinite(seg.angle_rad) || std::abs(seg.angle_rad) <= tol::kAngleEps) {
-          os << "angle " << seg.angle_rad << " rad must be finite and non-zero";
-        }
-        break;
-      case SegmentType::kLaneChange: {
-        std::string why;
-        if (!lane_change_feasible(seg.offset_m, seg.length_m, &why)) os << why;
-        break;
-      }
+    if (seg.type == SegmentType::kArc) {
+      os << "radius " << seg.radius_m << " m";
+    } else {
+      os << "peak curvature " << kappa << " 1/m";
     }
-    if (os.str() != describe(i, seg)) return Status::BadInput(os.str());
+    os << " is too tight for a path of " << path_length << " m: curvature x path length " << kappa * path_length
+       << " exceeds " << kMaxCurvatureTimesLength << " (headings are evaluated at absolute arc length s, "
+       << "rounded by curvature x ulp(s))";
+    return Status::BadInput(os.str());
   }
   return Status::Ok();
 }

@@ -39,8 +39,10 @@ struct BuildPathResult {
   double end_heading_shift_rad = 0.0;
 };
 
-/// Checks every segment (positive finite lengths and radii, finite angles, feasible lane changes) and
-/// names the first bad one: "segment 3 (arc): radius -0.5 m must be positive".
+/// Checks every segment (positive finite lengths and radii, finite angles, feasible lane changes, arcs and
+/// lane changes long enough not to vanish, curvature x path length at most 1e6: beyond it the heading at
+/// absolute arc length s is rounded by more than 1e-10 rad) and names the first bad one: "segment 3 (arc):
+/// radius -0.5 m must be positive".
 Status validate_path_spec(const PathSpec& spec);
 
 /// Builds the path; `limits` size the transitions (ignored in kStop mode).
