@@ -4,6 +4,8 @@
 //    textbook grid's random case}: compute_speed_profile alone, the path built once outside the loop;
 //    counter exact_s (and, in stop mode, err_vs_closed_form against (10 + pi/2)/0.2 + 3 = 60.853981634 s).
 //  * BM_ReferenceBuildAndProfile/{0,1}: build_path + compute_speed_profile together.
+//  * BM_ProfileWorkspace/{0,1,-100}, BM_ReferenceBuildAndProfileWorkspace/{0,1}: the same with the workspace
+//    overload (ProfileWorkspace and ProfileResult reused, no allocation in the profile once grown).
 //  * BM_RandomProfile/N: random composite paths of N = 10, 100, 1,000 segments; Complexity(oN) fits the
 //    cost against N, and counter s_per_segment is the time per segment. The shorter paths are prefixes of
 //    the longer ones, so their mix of segment types differs (and cost depends on it: a lane change is four
@@ -70,6 +72,31 @@ void BM_ReferenceBuildAndProfile(benchmark::State& state) {
   if (profile_ok(state, c, p)) set_profile_counters(state, c, p);
 }
 BENCHMARK(BM_ReferenceBuildAndProfile)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+void BM_ProfileWorkspace(benchmark::State& state) {
+  const ProfileCase& c = profile_case(static_cast<int>(state.range(0)));
+  ProfileWorkspace workspace;
+  ProfileResult p;
+  for (auto _ : state) {
+    compute_speed_profile(c.path, c.limits, {}, &workspace, &p);
+    keep(p.duration_s);
+  }
+  if (profile_ok(state, c, p)) set_profile_counters(state, c, p);
+}
+BENCHMARK(BM_ProfileWorkspace)->Arg(0)->Arg(1)->Arg(-100)->Unit(benchmark::kMicrosecond);
+
+void BM_ReferenceBuildAndProfileWorkspace(benchmark::State& state) {
+  const ProfileCase& c = profile_case(static_cast<int>(state.range(0)));
+  ProfileWorkspace workspace;
+  ProfileResult p;
+  for (auto _ : state) {
+    const BuildPathResult b = build_path(c.spec, c.limits);
+    compute_speed_profile(b.path, c.limits, {}, &workspace, &p);
+    keep(p.duration_s);
+  }
+  if (profile_ok(state, c, p)) set_profile_counters(state, c, p);
+}
+BENCHMARK(BM_ReferenceBuildAndProfileWorkspace)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_RandomProfile(benchmark::State& state) {
   const int segments = static_cast<int>(state.range(0));

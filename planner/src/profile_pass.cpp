@@ -156,8 +156,16 @@ double value(const Curve& c, const Span& sp, double x) {
 }
 
 double mvc(const Span& sp, const PassLimits& lim, double x) {
-  double m = kInf;
-  for (const Curve& c : mvc_components(sp, lim)) m = std::min(m, value(c, sp, x));
+  // The least of the values of mvc_components(sp, lim) at x, the same expressions without building them.
+  double m = lim.v2;
+  if (!sp.straight()) {
+    const double k = sp.k(x);
+    m = std::min(m, k > 0.0 ? lim.w2 / (k * k) : kInf);
+  }
+  if (sp.ks != 0.0) {
+    const double aks = std::abs(sp.ks);
+    m = std::min(m, (lim.alpha + lim.a * sp.k0) / aks + lim.a * sp.ks / aks * x);
+  }
   return m;
 }
 
