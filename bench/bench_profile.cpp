@@ -50,52 +50,35 @@ bool profile_ok(benchmark::State& state, const ProfileCase& c, const ProfileResu
   return true;
 }
 
-void BM_Profile(benchmark::State& state) {
+// One profile per iteration of profile_case(state.range(0)): of the path built once (or built in the loop
+// too, `build`), by the one-shot call (or into a reused workspace and result, `workspace`).
+void profile_loop(benchmark::State& state, bool build, bool workspace) {
   const ProfileCase& c = profile_case(static_cast<int>(state.range(0)));
+  ProfileWorkspace storage;
   ProfileResult p;
   for (auto _ : state) {
-    p = compute_speed_profile(c.path, c.limits);
+    const BuildPathResult b = build ? build_path(c.spec, c.limits) : BuildPathResult{};
+    const CompositePath& path = build ? b.path : c.path;
+    if (workspace) {
+      compute_speed_profile(path, c.limits, {}, &storage, &p);
+    } else {
+      p = compute_speed_profile(path, c.limits);
+    }
     keep(p.duration_s);
   }
   if (profile_ok(state, c, p)) set_profile_counters(state, c, p);
 }
+
+void BM_Profile(benchmark::State& state) { profile_loop(state, false, false); }
 BENCHMARK(BM_Profile)->Arg(0)->Arg(1)->Arg(-100)->Unit(benchmark::kMicrosecond);
 
-void BM_ReferenceBuildAndProfile(benchmark::State& state) {
-  const ProfileCase& c = profile_case(static_cast<int>(state.range(0)));
-  ProfileResult p;
-  for (auto _ : state) {
-    const BuildPathResult b = build_path(c.spec, c.limits);
-    p = compute_speed_profile(b.path, c.limits);
-    keep(p.duration_s);
-  }
-  if (profile_ok(state, c, p)) set_profile_counters(state, c, p);
-}
+void BM_ReferenceBuildAndProfile(benchmark::State& state) { profile_loop(state, true, false); }
 BENCHMARK(BM_ReferenceBuildAndProfile)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
-void BM_ProfileWorkspace(benchmark::State& state) {
-  const ProfileCase& c = profile_case(static_cast<int>(state.range(0)));
-  ProfileWorkspace workspace;
-  ProfileResult p;
-  for (auto _ : state) {
-    compute_speed_profile(c.path, c.limits, {}, &workspace, &p);
-    keep(p.duration_s);
-  }
-  if (profile_ok(state, c, p)) set_profile_counters(state, c, p);
-}
+void BM_ProfileWorkspace(benchmark::State& state) { profile_loop(state, false, true); }
 BENCHMARK(BM_ProfileWorkspace)->Arg(0)->Arg(1)->Arg(-100)->Unit(benchmark::kMicrosecond);
 
-void BM_ReferenceBuildAndProfileWorkspace(benchmark::State& state) {
-  const ProfileCase& c = profile_case(static_cast<int>(state.range(0)));
-  ProfileWorkspace workspace;
-  ProfileResult p;
-  for (auto _ : state) {
-    const BuildPathResult b = build_path(c.spec, c.limits);
-    compute_speed_profile(b.path, c.limits, {}, &workspace, &p);
-    keep(p.duration_s);
-  }
-  if (profile_ok(state, c, p)) set_profile_counters(state, c, p);
-}
+void BM_ReferenceBuildAndProfileWorkspace(benchmark::State& state) { profile_loop(state, true, true); }
 BENCHMARK(BM_ReferenceBuildAndProfileWorkspace)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_RandomProfile(benchmark::State& state) {
@@ -156,16 +139,7 @@ void BM_LaneChangeBuild(benchmark::State& state) {
 }
 BENCHMARK(BM_LaneChangeBuild)->Arg(25)->Arg(85)->Unit(benchmark::kMicrosecond);
 
-void BM_RandomBuildAndProfile(benchmark::State& state) {
-  const ProfileCase& c = profile_case(static_cast<int>(state.range(0)));
-  ProfileResult p;
-  for (auto _ : state) {
-    const BuildPathResult b = build_path(c.spec, c.limits);
-    p = compute_speed_profile(b.path, c.limits);
-    keep(p.duration_s);
-  }
-  if (profile_ok(state, c, p)) set_profile_counters(state, c, p);
-}
+void BM_RandomBuildAndProfile(benchmark::State& state) { profile_loop(state, true, false); }
 BENCHMARK(BM_RandomBuildAndProfile)->Arg(10)->Unit(benchmark::kMicrosecond);
 
 void BM_ReferenceSample(benchmark::State& state) {

@@ -123,41 +123,46 @@ TEST(ProfileWorkspace, OneWorkspaceServesPathsUpToTheLargestWithoutAllocating) {
   EXPECT_EQ(counter.count(), 0);
 }
 
-TEST(ProfileWorkspace, AMovedFromWorkspaceStillWorks) {
+/// The reference case's profile computed once into a workspace and a result.
+class WarmWorkspace : public ::testing::Test {
+ protected:
+  void SetUp() override { ASSERT_TRUE(run(&workspace).ok()); }
+  Status run(ProfileWorkspace* w, const ProfileOptions& options) {
+    return compute_speed_profile(c.path, c.limits, options, w, &result);
+  }
+  Status run(ProfileWorkspace* w) { return run(w, c.options); }
+
   const Case c = cases().front();
   ProfileWorkspace workspace;
   ProfileResult result;
-  ASSERT_TRUE(compute_speed_profile(c.path, c.limits, c.options, &workspace, &result).ok());
+};
+
+TEST_F(WarmWorkspace, AMovedFromWorkspaceStillWorks) {
   ProfileWorkspace taken = std::move(workspace);
-  ASSERT_TRUE(compute_speed_profile(c.path, c.limits, c.options, &taken, &result).ok());
-  ASSERT_TRUE(compute_speed_profile(c.path, c.limits, c.options, &workspace, &result).ok());
+  ASSERT_TRUE(run(&taken).ok());
+  ASSERT_TRUE(run(&workspace).ok());
   expect_same_profile(result, compute_speed_profile(c.path, c.limits, c.options));
 }
 
-TEST(ProfileWorkspace, TheCounterCountsTheOneShotCall) {
+TEST_F(WarmWorkspace, TheCounterCountsTheOneShotCall) {
   // The one-shot call builds a workspace and a result: the counter must see that, or the tests above prove
   // nothing.
-  const Case c = cases().front();
   CountAllocations counter;
   const ProfileResult once = compute_speed_profile(c.path, c.limits, c.options);
   EXPECT_TRUE(once.status.ok());
   EXPECT_GT(counter.count(), 0);
 }
 
-TEST(ProfileWorkspace, ErrorsAreReportedAndTheResultIsReset) {
-  const Case c = cases().front();
-  ProfileWorkspace workspace;
-  ProfileResult result;
-  ASSERT_TRUE(compute_speed_profile(c.path, c.limits, c.options, &workspace, &result).ok());
+TEST_F(WarmWorkspace, ErrorsAreReportedAndTheResultIsReset) {
   ProfileOptions bad;
   bad.v_start_mps = -1.0;
-  const Status s = compute_speed_profile(c.path, c.limits, bad, &workspace, &result);
+  const Status s = run(&workspace, bad);
   EXPECT_EQ(s.code, StatusCode::kBadInput);
   EXPECT_EQ(result.status.message, s.message);
   EXPECT_TRUE(result.arcs.empty());
   EXPECT_EQ(result.duration_s, 0.0);
   // And the next good call succeeds with the same storage.
-  ASSERT_TRUE(compute_speed_profile(c.path, c.limits, c.options, &workspace, &result).ok());
+  ASSERT_TRUE(run(&workspace).ok());
   EXPECT_FALSE(result.arcs.empty());
 }
 
