@@ -44,13 +44,26 @@ bool same_curve(const Curve& a, const Curve& b) {
 
 Poly kpoly(const Span& sp) { return Poly(sp.k0, sp.ks); }
 
-// u (kLin) or u k^2 (kInv, or kLin when times_k2).
+// u (kLin) or u k^2 (kInv, or kLin when times_k2), the products written out (a hot path).
 Poly poly(const Curve& c, const Span& sp, bool times_k2) {
+  Poly r;
   if (c.kind == Curve::kLin) {
-    const Poly p(c.us - c.m * c.xs, c.m);
-    return times_k2 ? p * (kpoly(sp) * kpoly(sp)) : p;
+    const double p0 = c.us - c.m * c.xs, p1 = c.m;
+    if (!times_k2) return Poly(p0, p1);
+    // (p0 + p1 x)(k0 + ks x)^2
+    const double k0 = sp.k0, ks = sp.ks;
+    r.c[0] = p0 * (k0 * k0);
+    r.c[1] = p1 * (k0 * k0) + p0 * (2.0 * k0 * ks);
+    r.c[2] = p1 * (2.0 * k0 * ks) + p0 * (ks * ks);
+    r.c[3] = p1 * (ks * ks);
+    return r;
   }
-  return Poly(c.W) + c.B * (Poly(-c.xs, 1.0) * Poly(sp.k0 + c.kx, sp.ks));
+  // W + B (x - xs)(k0 + kx + ks x)
+  const double a = sp.k0 + c.kx;
+  r.c[0] = c.W + c.B * (-c.xs * a);
+  r.c[1] = c.B * (a - c.xs * sp.ks);
+  r.c[2] = c.B * sp.ks;
+  return r;
 }
 
 // f - g in a common form whose sign is that of f(x) - g(x) where k > 0.
