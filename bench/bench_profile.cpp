@@ -14,9 +14,16 @@
 //  * BM_LaneChangeBuild/P: build_path of one lane change of offset P % of its 2 m length (85: next to the
 //    feasibility edge, 0.854 x length); BM_RandomBuildAndProfile/10: build_path + compute_speed_profile of
 //    the 10-segment random path (issue 24's targets: <= 10 us and <= 50 us).
+//  * `bench_profile --calls N OPERATION ARG`: N calls of one operation and nothing else, for instruction
+//    counts under valgrind --tool=callgrind (docs/performance.md): lane P (as BM_LaneChangeBuild), or
+//    build, profile, profile_ws, build_profile, build_profile_ws of profile_case(ARG).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
 #include <vector>
 
 #include "huygens/planner/trajectory_sampler.hpp"
@@ -123,11 +130,16 @@ void BM_RandomProfileSplit(benchmark::State& state) {
 }
 BENCHMARK(BM_RandomProfileSplit)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
-void BM_LaneChangeBuild(benchmark::State& state) {
+/// One lane change of offset `percent` % of its 2 m length.
+PathSpec lane_change_spec(int percent) {
   PathSpec spec;
   const double length_m = 2.0;
-  spec.segments = {
-      {SegmentType::kLaneChange, length_m, 0.0, 0.0, 0.01 * static_cast<double>(state.range(0)) * length_m}};
+  spec.segments = {{SegmentType::kLaneChange, length_m, 0.0, 0.0, 0.01 * percent * length_m}};
+  return spec;
+}
+
+void BM_LaneChangeBuild(benchmark::State& state) {
+  const PathSpec spec = lane_change_spec(static_cast<int>(state.range(0)));
   const Limits limits = reference_limits();
   double end_y = 0.0;
   for (auto _ : state) {
@@ -156,7 +168,46 @@ void BM_ReferenceSample(benchmark::State& state) {
 }
 BENCHMARK(BM_ReferenceSample)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
+// The --calls mode (header); returns the process status.
+int calls(long n, const char* operation, int arg) {
+  const std::string op = operation;
+  const bool lane = op == "lane";
+  const ProfileCase& c = profile_case(lane ? 1 : arg);
+  const PathSpec spec = lane ? lane_change_spec(arg) : c.spec;
+  ProfileWorkspace workspace;
+  ProfileResult p;
+  double sum = 0.0;
+  for (long i = 0; i < n; ++i) {
+    if (lane || op == "build") {
+      sum += build_path(spec, c.limits).path.length();
+    } else if (op == "profile" || op == "profile_ws") {
+      if (op == "profile") p = compute_speed_profile(c.path, c.limits);
+      if (op == "profile_ws") compute_speed_profile(c.path, c.limits, {}, &workspace, &p);
+      sum += p.duration_s;
+    } else if (op == "build_profile" || op == "build_profile_ws") {
+      const BuildPathResult b = build_path(spec, c.limits);
+      if (op == "build_profile") p = compute_speed_profile(b.path, c.limits);
+      if (op == "build_profile_ws") compute_speed_profile(b.path, c.limits, {}, &workspace, &p);
+      sum += p.duration_s;
+    } else {
+      std::fprintf(stderr, "bench_profile --calls: unknown operation %s\n", operation);
+      return 2;
+    }
+  }
+  std::printf("%ld calls of %s %d: sum %.17g\n", n, operation, arg, sum);
+  return 0;
+}
+
 }  // namespace
 }  // namespace huygens::bench
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  if (argc == 5 && std::strcmp(argv[1], "--calls") == 0) {
+    return huygens::bench::calls(std::atol(argv[2]), argv[3], std::atoi(argv[4]));
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
