@@ -15,6 +15,7 @@ constexpr double kTouchRel = 10.0 * kSkipRel;  // arcs this short (relative to s
 constexpr int kMaxEvents = 10000;              // per span; a handful in practice
 constexpr double kTangentRel = 1e-6;           // crossings flatter than this (relative) are tangencies
 constexpr double kTieRel = 1e-12;              // two bounds this close (relative, in u) are a tie in the envelope
+constexpr double kPolishRel = 1e-9;            // a crossing is polished within this (relative to span) of its root
 
 Curve lin(double xs, double us, double m, ProfileConstraint c) {
   Curve r;
@@ -119,6 +120,38 @@ const Curve& lower_at(const Curve& f, const Curve& g, const Span& sp, double x, 
 // has features of 1e-14 m).
 double skip_of(const Span& sp) { return kSkipRel * sp.len; }
 
+// A crossing of f and g at r, a root of their difference polynomial, polished on the curves' own values
+// (regula falsi, Illinois, in a bracket about r within [lo, hi]) where one of them is an inverse-square
+// curve: that polynomial is u k^2 expanded about x = 0 and loses digits far from it, where kappa -> 0 at
+// the span's other end (a crossing 2e-12 m off there left a 1e-10 jump in v between the two arcs).
+double polish_crossing(const Curve& f, const Curve& g, const Span& sp, double r, double lo, double hi) {
+  if (f.kind != Curve::kInv && g.kind != Curve::kInv) return r;
+  auto d = [&](double x) { return value(f, sp, x) - value(g, sp, x); };
+  const double w = kPolishRel * sp.len;
+  double a = std::max(lo, r - w), b = std::min(hi, r + w);
+  double fa = d(a), fb = d(b);
+  if (!(fa < 0.0 ? fb > 0.0 : (fa > 0.0 && fb < 0.0))) return r;  // no sign change about r: keep it
+  int last = 0;                                                   // side moved last: -1 a, +1 b
+  for (int it = 0; it < 100; ++it) {
+    const double m = (a * fb - b * fa) / (fb - fa);
+    if (!(m > a && m < b)) break;
+    const double fm = d(m);
+    if (fm == 0.0) return m;
+    if ((fm < 0.0) == (fa < 0.0)) {
+      a = m;
+      fa = fm;
+      if (last == -1) fb *= 0.5;
+      last = -1;
+    } else {
+      b = m;
+      fb = fm;
+      if (last == +1) fa *= 0.5;
+      last = +1;
+    }
+  }
+  return std::abs(fa) <= std::abs(fb) ? a : b;
+}
+
 // Index of the MVC component that is the minimum just after x.
 std::size_t active_component(const MvcSet& comps, const Span& sp, double x) {
   double vmin = kInf;
@@ -147,8 +180,10 @@ double followable_until(const Curve& c, const Span& sp, const PassLimits& lim, d
       return (sp.straight() || sp.ks * lim.v2 <= lim.alpha * (1.0 + kOnCurveRel)) ? sp.len : x;
     case ProfileConstraint::kOmega: {  // slope -2 ks u / k <= 2 a  (always <= U_alpha)
       if (sp.ks >= 0.0) return sp.len;
-      const Poly k = kpoly(sp);
-      return first_rise(Poly(-sp.ks * c.W) - lim.a * (k * k * k), x, sp.len, skip_of(sp));
+      // Up to k^3 = |ks| W / a, in closed form: as the root of |ks| W - a k^3 expanded about x = 0 it is off
+      // by eps k0^3 / (k^2 |ks|), 4e-10 relative in x where k = k0 / 150 (1.2e-9 in a: a ~ 1 / k^3).
+      const double x_end = (sp.k0 - std::cbrt(-sp.ks * c.W / lim.a)) / -sp.ks;
+      return x_end <= x + skip_of(sp) ? x : std::min(x_end, sp.len);
     }
     case ProfileConstraint::kAlphaBand:  // the bands force u' = -2a (ks > 0) or +2a (ks < 0); slope is +-a
       return sp.ks < 0.0 ? sp.len : x;
@@ -194,8 +229,11 @@ void forward_pass(const Span& sp, const PassLimits& lim, double u_in, double* u_
     if (u >= cu * (1.0 - kOnCurveRel)) {
       u = std::min(u, cu);
       double xe = followable_until(comps[ci], sp, lim, x);
-      for (std::size_t j = 0; j < comps.size(); ++j)
-        if (j != ci) xe = std::min(xe, first_rise(difference(comps[ci], comps[j], sp), x, sp.len, skip));
+      for (std::size_t j = 0; j < comps.size(); ++j) {
+        if (j == ci) continue;
+        const double r = first_rise(difference(comps[ci], comps[j], sp), x, sp.len, skip);
+        if (r < xe) xe = (r > x && r < sp.len) ? polish_crossing(comps[ci], comps[j], sp, r, x, sp.len) : r;
+      }
       if (xe > x) {
         out->push_back({x, xe, comps[ci]});
         u = value(comps[ci], sp, xe);
@@ -223,8 +261,9 @@ void forward_pass(const Span& sp, const PassLimits& lim, double u_in, double* u_
     for (const Curve& c : comps) {
       const double cx = value(c, sp, x);
       const Poly d = difference(f, c, sp);
-      xe = std::min(xe, std::abs(u - cx) <= kOnCurveRel * cx ? first_rise_from_contact(d, x, sp.len, skip)
-                                                             : first_rise(d, x, sp.len, skip));
+      const bool contact = std::abs(u - cx) <= kOnCurveRel * cx;
+      const double r = contact ? first_rise_from_contact(d, x, sp.len, skip) : first_rise(d, x, sp.len, skip);
+      if (r < xe) xe = (r > x && r < sp.len) ? polish_crossing(f, c, sp, r, x, sp.len) : r;
     }
     if (xe <= x) xe = std::min(sp.len, x + skip);  // degenerate tie: step past it
     out->push_back({x, xe, f});
@@ -274,8 +313,10 @@ void lower_envelope(const Span& sp, const LocalArc* f, std::size_t nf, const Loc
       std::size_t nc = 0;
       cuts[nc++] = x;
       for (double r : roots_in(d, x, xe))
-        if (r > cuts[nc - 1] + skip && r < xe - skip && std::abs(dd(r)) * (xe - x) > kTangentRel * span_d)
-          cuts[nc++] = r;
+        if (r > cuts[nc - 1] + skip && r < xe - skip && std::abs(dd(r)) * (xe - x) > kTangentRel * span_d) {
+          const double polished = polish_crossing(f[i].c, g[j].c, sp, r, cuts[nc - 1], xe);
+          cuts[nc++] = polished;
+        }
       cuts[nc++] = xe;
       for (std::size_t q = 0; q + 1 < nc; ++q) {
         const bool have = out->size() > first;

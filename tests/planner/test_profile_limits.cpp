@@ -123,6 +123,29 @@ TEST(ProfileLimits, ABackwardAlphaArcEndingNearZeroCurvatureKeepsAmax) {
       plans_within_limits(spec, {1.7860551350696801, 0.738099333582659, 1.43643214710984, 0.82179027407738925}));
 }
 
+TEST(ProfileLimits, TheOmegaLimitEndsWhereItGetsSteeperThanAmaxToFullPrecision) {
+  // Case 9876 of the campaign below: the backward pass leaves the omega limit at kappa = k0 / 150, where the
+  // root of |ks| W - a k^3 expanded about the far end was 4e-10 off in x, 1.2e-9 in a (now in closed form).
+  const PathSpec spec = spec_of({lane(0.62336596873715566, 0.32020536472089073)});
+  EXPECT_TRUE(
+      plans_within_limits(spec, {40.336549712564441, 82.503456788859182, 0.011523522336948372, 30.232258695121441}));
+}
+
+TEST(ProfileLimits, CrossingsNearZeroCurvatureJoinTheArcsWithoutAJumpInV) {
+  // Case 11044 of the campaign below: the forward a-limited line crosses the backward alpha arc at kappa =
+  // k0 / 90; as a root of the u k^2 polynomial about x = 0 the crossing was 2e-12 m off, and the two arcs
+  // met with a 1.6e-10 m/s jump in v, which the sampled |dv| <= a_max h test saw over a 1 ms row interval
+  // (crossings with an inverse-square curve are polished on the curves' own values now).
+  const PathSpec spec =
+      spec_of({lane(2.421366340819318, -0.2543896604738341), lane(4.6924831272036052, 2.4735669944542025)},
+              TransitionMode::kStop);
+  const Limits lim{27.619109271448018, 87.753374649118825, 0.010064319764950978, 0.9016766800519227};
+  EXPECT_TRUE(plans_within_limits(spec, lim, 50));
+  const ProfileResult p = compute_speed_profile(build_path(spec, lim).path, lim);
+  for (std::size_t i = 1; i < p.arcs.size(); ++i)
+    EXPECT_NEAR(p.arcs[i].v0_mps, p.arcs[i - 1].v1_mps, 1e-12 * lim.v_max_mps) << "arc " << i;
+}
+
 TEST(ProfileLimits, RandomPathsUnderLimitsSpanningFourDecadesStayWithinLimits) {
   std::mt19937_64 rng(1729);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
