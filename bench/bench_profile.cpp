@@ -17,6 +17,8 @@
 //  * `bench_profile --calls N OPERATION ARG`: N calls of one operation and nothing else, for instruction
 //    counts under valgrind --tool=callgrind (docs/performance.md): lane P (as BM_LaneChangeBuild), or
 //    build, profile, profile_ws, build_profile, build_profile_ws of profile_case(ARG).
+//  * BM_PlanTrajectory/{0,1}: plan_trajectory of the reference case, the whole pipeline as `huygens plan` runs it:
+//    build_path, the profile, the rows at dt = 0.01 s and the checker over them.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -26,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "huygens/planner/plan_trajectory.hpp"
 #include "huygens/planner/trajectory_sampler.hpp"
 #include "profile_cases.hpp"
 
@@ -197,6 +200,22 @@ int calls(long n, const char* operation, int arg) {
   std::printf("%ld calls of %s %d: sum %.17g\n", n, operation, arg, sum);
   return 0;
 }
+void BM_PlanTrajectory(benchmark::State& state) {
+  const ProfileCase& c = profile_case(static_cast<int>(state.range(0)));
+  const PlanRequest request{c.spec, c.limits};
+  PlanResult r;
+  for (auto _ : state) {
+    r = plan_trajectory(request);
+    benchmark::DoNotOptimize(r.trajectory.samples.data());
+  }
+  if (r.outcome != PlanOutcome::kPlanned) {
+    state.SkipWithError(r.status.message.c_str());
+    return;
+  }
+  state.counters["rows"] = static_cast<double>(r.trajectory.samples.size());
+  if (profile_ok(state, c, r.profile)) set_profile_counters(state, c, r.profile);
+}
+BENCHMARK(BM_PlanTrajectory)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace huygens::bench

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <random>
 
-#include "huygens/model/trajectory_check.hpp"
 #include "huygens/solvers/bounded_minimize.hpp"
 
 namespace huygens {
@@ -12,14 +11,6 @@ namespace {
 constexpr double kLateralScale_m = 0.01;
 constexpr double kHeadingScale_rad = 0.05;
 constexpr double kFinalScale_m = 0.01;
-
-// The true motion has no s or kappa columns: the checker verifies the limits and x, y, theta against v, omega.
-CheckOptions truth_check_options() {
-  CheckOptions o;
-  o.check_arc_length = false;
-  o.check_curvature = false;
-  return o;
-}
 
 double run_cost(const SimulationResult& r) {
   // rms(e_y) and the final distance are in the run's metrics; rms(e_theta) is not (the metrics keep its max).
@@ -67,6 +58,20 @@ CostBreakdown tracking_cost(const TrackingProblem& p, const std::string& control
   return c;
 }
 
+const char* to_string(TuneTermination termination) {
+  switch (termination) {
+    case TuneTermination::kConverged:
+      return "converged";
+    case TuneTermination::kEvaluationBudget:
+      return "evaluation_budget";
+    case TuneTermination::kDeadline:
+      return "deadline";
+    case TuneTermination::kFailed:
+      return "failed";
+  }
+  return "?";
+}
+
 TuneReport tune_gains(const TrackingProblem& p, const ControllerGains& start, const TuneOptions& o) {
   TuneReport report;
   report.initial = tunable_gains(o.controller, start);
@@ -84,7 +89,7 @@ TuneReport tune_gains(const TrackingProblem& p, const ControllerGains& start, co
   mo.lower = report.initial.lower;
   mo.upper = report.initial.upper;
   mo.max_evaluations = o.max_evaluations;
-  mo.time_budget_s = o.time_budget_s;
+  mo.deadline = o.deadline;
   mo.progress = o.progress;
   const auto f = [&](const std::vector<double>& x) {
     return tracking_cost(p, o.controller, with_tuned_values(o.controller, start, x), o.offsets).cost;
@@ -93,8 +98,12 @@ TuneReport tune_gains(const TrackingProblem& p, const ControllerGains& start, co
   report.status = m.status;
   report.evaluations = m.evaluations;
   report.seconds = m.seconds;
-  report.hit_time_budget = m.hit_time_budget;
+  report.hit_deadline = m.hit_deadline;
   report.termination = m.termination;
+  report.outcome = !m.status.ok()            ? TuneTermination::kFailed
+                   : m.hit_deadline          ? TuneTermination::kDeadline
+                   : m.hit_evaluation_budget ? TuneTermination::kEvaluationBudget
+                                             : TuneTermination::kConverged;
   // Keep the start when the search found nothing better (never hand back worse gains).
   const bool improved = m.status.ok() && m.value < report.initial_cost;
   report.best = report.initial;
