@@ -14,6 +14,7 @@ HUYGENS_PACKAGES=(
   libplplot-dev plplot-driver-cairo
   cyclonedds-dev cyclonedds-tools
   clang libclang-rt-dev python3
+  libfastcdr-dev libsqlite3-dev libzstd-dev liblz4-dev zlib1g-dev
 )
 
 # Installs only the packages that are not installed yet (nothing, and no apt-get, on a second run).

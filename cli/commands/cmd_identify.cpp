@@ -10,8 +10,10 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <variant>
 
 #include "figures/plot_blocks.hpp"
+#include "huygens/cli/exit_codes.hpp"
 #include "huygens/cli/output.hpp"
 #include "huygens/estimation/sysid_fit.hpp"
 #include "huygens/model/csv.hpp"
@@ -26,16 +28,17 @@ Status bad_flag(const std::string& flag, double x, const std::string& what) {
   return Status::BadInput("identify: " + flag + " " + format_csv_number(x) + " " + what);
 }
 
-/// Flags first, then the robot file, then the log (one line naming row and column on a bad one).
-Status resolve(const IdentifyCommandOptions& c, IdentifyRun* run) {
+/// Flags first, then the robot file, then the log (one line naming row and column on a bad one); the log is read
+/// within `deadline` (--time-budget from the command's start).
+Status resolve(const IdentifyCommandOptions& c, const Deadline& deadline, IdentifyRun* run) {
   run->command = c;
   IdentifyOptions& o = run->options;
   if (!parse_dynamics_model(c.model.empty() ? "wheels" : c.model, &o.model)) {
     return Status::BadInput("identify: --model '" + c.model + "' must be 'wheels', 'unicycle' or 'voltage'");
   }
-  if (!(c.counts_per_rev >= 0.0 && std::isfinite(c.counts_per_rev))) {
-    return bad_flag("--counts-per-rev", c.counts_per_rev, "must be >= 0");
-  }
+  EncoderSpec flag;
+  flag.counts_per_rev = c.counts_per_rev;
+  if (std::string why; !flag.IsValid(&why)) return Status::BadInput("identify: --counts-per-rev: " + why);
   if (!(c.motor_constant_Nm_per_A >= 0.0 && std::isfinite(c.motor_constant_Nm_per_A))) {
     return bad_flag("--motor-constant", c.motor_constant_Nm_per_A, "N m/A must be >= 0");
   }
@@ -47,22 +50,34 @@ Status resolve(const IdentifyCommandOptions& c, IdentifyRun* run) {
     return bad_flag("--segment-length", c.segment_length_s, "s must be >= 0 (0: automatic)");
   }
   o.max_iterations = c.max_iterations;
-  o.time_budget_s = c.time_budget_s;
+  o.deadline = deadline;
   o.segment_length_s = c.segment_length_s;
   const RobotFileResult robot = load_robot_file(c.robot);
   if (!robot.status.ok()) return robot.status;
   run->robot = robot.robot;
   o.geometry = robot.robot;
-  if (o.model == DynamicsModel::kVoltage) {  // volts in: the smoothing and substeps of the SysId logs (sysid_fit.hpp)
-    const SysIdFitOptions sysid;
-    o.coulomb_width_radps = sysid.coulomb_width_mps / o.geometry.wheel_radius_m;
-    o.substeps = sysid.substeps;
-    if (!(o.segment_length_s > 0.0)) o.segment_length_s = sysid.segment_length_s;  // automatic: torque models only
+  std::visit(overloaded{[&](const VoltageDynamics&) {   // volts in: the smoothing and substeps of the SysId logs
+                          const SysIdFitOptions sysid;  // (sysid_fit.hpp)
+                          o.coulomb_width_radps = sysid.coulomb_width_mps / o.geometry.wheel_radius_m;
+                          o.substeps = sysid.substeps;
+                          if (!(o.segment_length_s > 0.0))  // automatic: torque models only
+                            o.segment_length_s = sysid.segment_length_s;
+                        },
+                        [](const auto&) {}},
+             make_dynamics(o.model));
+  // The residual model's encoder: the robot file's robot.encoder, --counts-per-rev over its resolution.
+  EncoderSpec encoder = robot.robot.encoder.value_or(EncoderSpec{0.0});
+  if (c.counts_per_rev > 0.0) encoder.counts_per_rev = c.counts_per_rev;
+  run->command.counts_per_rev = encoder.counts_per_rev;
+  if (encoder.noise_std_rad > 0.0) {  // quantisation (uniform, q^2 / 12) and the reading noise, independent
+    const double q = encoder.resolution_rad();
+    o.angle_noise_rad = std::sqrt(q * q / 12.0 + encoder.noise_std_rad * encoder.noise_std_rad);
   }
   WheelLogReadOptions read;
-  read.counts_per_rev = c.counts_per_rev;
+  read.counts_per_rev = encoder.counts_per_rev;
   read.motor_constant_Nm_per_A = c.motor_constant_Nm_per_A;
   read.min_rows = parameter_names(o.model).size();
+  read.deadline = deadline;
   return read_wheel_log(c.log_csv, read, &run->log);
 }
 
@@ -79,10 +94,16 @@ Status write_outputs(const IdentifyRun& run) {
 void print_summary(const IdentifyRun& run, std::ostream& out) {
   const IdentifyReport& r = run.report;
   const std::string flagged = not_identifiable_keys(r);
-  out << "identify: " << run.command.log_csv << " (" << run.log.size() << " rows), " << to_string(r.estimate.model)
-      << ": " << r.solver.termination << " after " << r.solver.iterations << " iterations, " << r.solver.time_s
-      << " s; held-out speed NRMSE " << r.held_out.nrmse_speed_left << " / " << r.held_out.nrmse_speed_right
-      << (flagged.empty() ? "" : "; not identifiable: " + flagged) << "\n"
+  const bool deadline = r.solver.termination == IdentifyTermination::kDeadline;
+  out << "identify: " << run.command.log_csv << " (" << run.log.size() << " rows), " << to_string(model_of(r.estimate))
+      << ": " << (deadline && r.solver.detail != "DEADLINE" ? "deadline (Ceres " + r.solver.detail + ")" : r.solver.detail)
+      << " after " << r.solver.iterations
+      << " iterations, " << r.solver.time_s << " s; ";
+  if (r.held_out.t_s.empty())
+    out << "no held-out fit";
+  else
+    out << "held-out speed NRMSE " << r.held_out.nrmse_speed_left << " / " << r.held_out.nrmse_speed_right;
+  out << (flagged.empty() ? "" : "; not identifiable: " + flagged) << "\n"
       << "identify: wrote " << run.command.out_dir << "/{" << (r.status.ok() ? "robot.yaml, " : "") << "report.json"
       << (run.command.plot ? ", identify.png, identify.svg}" : "}") << "\n";
 }
@@ -98,10 +119,13 @@ bool has_json_extension(const std::string& path) {
 }  // namespace
 
 int run_identify(const IdentifyCommandOptions& options, std::ostream& out, std::ostream& err) {
+  // The budget counts from here: reading, fitting and the covariance (cancelled only by time; figures and files
+  // are written after it).
+  const Deadline deadline = Deadline::after(options.time_budget_s > 0.0 ? options.time_budget_s : 0.0);
   IdentifyRun run;
   const auto fail = [&](const Status& s) {
     err << s.message << "\n";
-    return s.exit_code();
+    return exit_code(s);
   };
   const std::string& path = options.log_csv;
   if (has_json_extension(path)) return run_identify_sysid(options, out, err);
@@ -110,7 +134,7 @@ int run_identify(const IdentifyCommandOptions& options, std::ostream& out, std::
     return fail(Status::BadInput("identify: --input-delay is for SysId .json logs only"));
   if (options.skip_onset_s != 0.0) return fail(Status::BadInput("identify: --skip-onset is for SysId .json logs only"));
   if (options.robot.empty()) return fail(Status::BadInput("identify: --robot ROBOT.yaml is required for a CSV log"));
-  if (const Status s = resolve(options, &run); !s.ok()) return fail(s);
+  if (const Status s = resolve(options, deadline, &run); !s.ok()) return fail(s);
   if (options.progress) {
     err << "identify: fitting " << parameter_names(run.options.model).size() << " parameters to " << run.log.size()
         << " rows (" << run.log.t_s.back() - run.log.t_s.front() << " s of log)...\n";
@@ -144,10 +168,15 @@ Command add_identify_command(CLI::App& app) {
   sub->add_option("--model", o->model,
                   "wheels (default for a CSV log), unicycle or voltage (inputs in V); a SysId log is always voltage")
       ->capture_default_str();
-  sub->add_option("--counts-per-rev", o->counts_per_rev, "encoder counts per revolution (needed for ticks_* columns)");
+  sub->add_option("--counts-per-rev", o->counts_per_rev,
+                  "encoder counts per revolution (needed for ticks_* columns; overrides the robot file's "
+                  "robot.encoder.counts_per_rev)");
   sub->add_option("--motor-constant", o->motor_constant_Nm_per_A, "k_t [N m/A] (needed for current_* columns)");
   sub->add_option("--max-iterations", o->max_iterations, "output-error solver iterations")->capture_default_str();
-  sub->add_option("--time-budget", o->time_budget_s, "output-error solver time limit [s]")->capture_default_str();
+  sub->add_option("--time-budget", o->time_budget_s,
+                  "wall-clock budget of reading, fitting and the covariance [s]; when it expires the report holds "
+                  "what was reached (exit 4)")
+      ->capture_default_str();
   sub->add_option("--input-delay", o->input_delay_s,
                   "SysId log only: dead time between the logged voltage and "
                   "the motor [s], >= 0")

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "huygens/planner/path_builder.hpp"
+#include "huygens/planner/planned_motion.hpp"
 #include "huygens/tracking/fleet_graph.hpp"
 #include "yaml_schema.hpp"
 
@@ -101,7 +102,7 @@ FleetPath read_fleet_path(const YAML::Node& robot, const std::string& ctx, const
     const BuildPathResult built = build_path(spec, scenario.limits);
     if (!built.status.ok()) fail(type_node, c + ": " + built.status.message);
     p.type = FleetPathType::kComposite;
-    p.composite = built.path;
+    p.composite = std::make_shared<CompositeReferencePath>(built.path);
   } else {
     fail(type_node, pctx + ": unknown path type '" + excerpt(type) + "'" +
                         schema::suggestion(type, {"line", "sinusoid", "tanh", "circle", "segments"}, "path types"));
@@ -273,14 +274,15 @@ FleetOptions read_fleet(const YAML::Node& root, const Scenario& scenario) {
              kFleet, key_node(root, "fleet"));
   FleetOptions o;
   if (scenario.robot.dynamics) {
-    if (scenario.robot.dynamics->model != DynamicsModel::kUnicycle) {
+    const UnicycleDynamics* unicycle = std::get_if<UnicycleDynamics>(&*scenario.robot.dynamics);
+    if (!unicycle) {
       fail(key_node(root, "robot"),
            "robot.dynamics: huygens fleet needs model unicycle (eq. (1) of the coordination "
            "paper), got " +
-               std::string(to_string(scenario.robot.dynamics->model)));
+               std::string(to_string(model_of(*scenario.robot.dynamics))));
     }
     const double limit = o.plant.torque_limit_Nm;
-    o.plant = scenario.robot.dynamics->unicycle;
+    o.plant = *unicycle;
     if (!std::isfinite(o.plant.torque_limit_Nm)) o.plant.torque_limit_Nm = limit;
   }
   o.limits = scenario.limits;

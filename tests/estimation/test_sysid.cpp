@@ -181,7 +181,23 @@ TEST(SysIdFit, RejectsBadOptionsNamingTheItem) {
   o = {}, o.held_out_tests = {4};
   EXPECT_NE(message(o).find("held-out test 4 must be 0 to 3"), std::string::npos);
   o = {}, o.reference = synthetic_truth(), o.reference->left.kA_Vs2pm = -1.0;
-  EXPECT_NE(message(o).find("reference: left kA"), std::string::npos);
+  EXPECT_NE(message(o).find("reference: kA_left -1 V s^2/m must be positive"), std::string::npos) << message(o);
+}
+
+TEST(SysIdFit, OneExpiredDeadlineCoversEveryFit) {
+  SysIdFitOptions o;
+  o.deadline = Deadline::after(0.0);
+  const SysIdFitReport r = identify_sysid(synthetic_linear_log(synthetic_truth(), 2e-5, 3), o);
+  EXPECT_EQ(r.status.code, StatusCode::kNotConverged) << r.status.message;
+  EXPECT_TRUE(r.hit_deadline);
+  EXPECT_EQ(r.fit.solver.termination, IdentifyTermination::kDeadline);
+  EXPECT_TRUE(r.fit.parameters.empty());
+  ASSERT_EQ(r.tests.size(), 4u);  // each test still reported, its held-out fit not done
+  for (const SysIdTestSimulation& t : r.tests) {
+    EXPECT_FALSE(t.held_out_converged) << t.test;
+    EXPECT_TRUE(std::isinf(t.nrmse_position_held_out)) << t.test;
+    EXPECT_TRUE(std::isinf(t.nrmse_position_all)) << t.test;
+  }
 }
 
 TEST(SysIdFit, TrackWidthOfASyntheticSpin) {

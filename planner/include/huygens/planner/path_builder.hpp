@@ -39,9 +39,16 @@ struct BuildPathResult {
   double end_heading_shift_rad = 0.0;
 };
 
-/// Checks every segment (positive finite lengths and radii, finite angles, feasible lane changes) and
-/// names the first bad one: "segment 3 (arc): radius -0.5 m must be positive".
+/// Checks every segment (positive finite lengths and radii, finite angles, feasible lane changes, arcs and
+/// lane changes long enough not to vanish, curvature x path length at most 1e6: beyond it the heading at
+/// absolute arc length s is rounded by more than 1e-10 rad) and names the first bad one: "segment 3 (arc):
+/// radius -0.5 m must be positive".
 Status validate_path_spec(const PathSpec& spec);
+
+/// The sizing rule above: the length of the clothoid from curvature `kappa_from_per_m` to `kappa_to_per_m`,
+/// |kb - ka| v*^2 / alpha_max with v* = min(v_max, omega_max / max(|ka|, |kb|)) [m]. The route's fillets
+/// (route_planner.hpp, step 3) are sized by the same rule, from 0 to the arc's curvature. `limits` must be valid.
+double transition_length_m(double kappa_from_per_m, double kappa_to_per_m, const Limits& limits);
 
 /// Builds the path; `limits` size the transitions (ignored in kStop mode).
 BuildPathResult build_path(const PathSpec& spec, const Limits& limits);

@@ -1,7 +1,8 @@
 #pragma once
 // Torque-level closed loop of the synchronization controller (docs/synchronization.md).
 //
-// Each sample T: the encoders read the true wheel angles quantised down to whole counts (counts_per_rev = 0: exact),
+// Each sample T: the encoders read the true wheel angles (model/encoder.hpp: quantised down to whole counts, 0 counts:
+// exact; optional seeded noise),
 // the controller (synchronization.hpp) computes the torques from those readings and its observers, the torques are
 // clamped to the plant's torque limit (clamps are counted) and held over the sample, and the plant
 // H_i phi_i'' + b_i phi_i' + c_i sgn(phi_i') = tau_i (model/wheel_dynamics.hpp, friction the controller need not know)
@@ -11,8 +12,10 @@
 // phi_d(0) + initial_error (the paper's e(0) = (0.2, 0.1) rad), and the observers at the first readings.
 #include <vector>
 
+#include "huygens/model/encoder.hpp"
 #include "huygens/model/status.hpp"
 #include "huygens/model/wheel_dynamics.hpp"
+#include "huygens/tracking/simulator.hpp"
 #include "huygens/tracking/synchronization.hpp"
 
 namespace huygens {
@@ -21,7 +24,7 @@ struct WheelSimOptions {
   WheelDynamics plant;                       ///< the true wheels (default: the paper's H, no friction, no torque limit)
   int plant_substeps = 4;                    ///< RK4 steps per sample, >= 1
   double coulomb_width_radps = 0.01;         ///< tanh smoothing of the plant's sgn (0: exact sgn)
-  int counts_per_rev = 0;                    ///< encoder resolution; 0: exact angles
+  EncoderSpec encoder{0.0};                  ///< the wheel encoders (model/encoder.hpp); default exact angles
   double initial_error_rad[2] = {0.0, 0.0};  ///< e(0) = phi(0) - phi_d(0), left and right
   double settle_time_s = 0.0;                ///< simulated time after the reference ends
   double threshold_rad = 0.01;               ///< |e_i|, |eps| bound for the settling times
@@ -68,6 +71,15 @@ struct WheelSimResult {
 
 WheelSimResult simulate_synchronization(const MotionReference& reference, const DiffDriveGeometry& geometry,
                                         const SynchronizationOptions& controller, const WheelSimOptions& options = {});
+
+/// The body motion of a torque-level run in the form of the kinematic loop's (simulator.hpp), so that both are
+/// written, checked and compared alike: per sample v, omega from the true wheel speeds (a, alpha their forward
+/// differences over the sample, 0 at the last), the estimate by odometry (eqs. (5)-(6)) on the measured angles from
+/// the true start, the "command" the observers' estimated twist (the controller commands torques, not a twist), the
+/// target the reference's state; status the run's; metrics tracking_metrics against the reference's end with the
+/// thresholds of `thresholds`, clipped_commands the clamped torques.
+SimulationResult body_motion(const WheelSimResult& run, const MotionReference& reference,
+                             const DiffDriveGeometry& geometry, const SimulationOptions& thresholds);
 
 /// Metrics of a run's samples (used by simulate_synchronization; public for logs).
 WheelSimMetrics synchronization_metrics(const std::vector<WheelSimSample>& samples, double threshold_rad);
