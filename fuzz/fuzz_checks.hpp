@@ -25,7 +25,7 @@ inline constexpr std::size_t kMaxMessageBytes = 1000;
 /// character (a tab neither), nothing of the input echoed raw.
 inline void expect_one_line_error(const Status& status, const char* what) {
   if (status.ok()) return;
-  if (status.code != StatusCode::kBadInput) broken(what, "code " + std::to_string(status.exit_code()));
+  if (status.code != StatusCode::kBadInput) broken(what, "code " + std::to_string(static_cast<int>(status.code)));
   const std::string& m = status.message;
   if (m.empty()) broken(what, "empty message");
   if (m.size() > kMaxMessageBytes) broken(what, std::to_string(m.size()) + " bytes: " + m.substr(0, 200));

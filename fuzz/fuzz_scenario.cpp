@@ -4,10 +4,13 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <type_traits>
+#include <variant>
 
 #include "fuzz_checks.hpp"
+#include "huygens/model/dynamics_params.hpp"
+#include "huygens/model/plant.hpp"
 #include "huygens/scenario/gains_file.hpp"
-#include "huygens/scenario/robot_keys.hpp"
 #include "huygens/scenario/scenario.hpp"
 
 namespace {
@@ -21,10 +24,16 @@ void expect_same_robot(const huygens::RobotSpec& a, const huygens::RobotSpec& b)
                a.dynamics.has_value() == b.dynamics.has_value();
   if (equal && a.footprint_radius_m) equal = same(*a.footprint_radius_m, *b.footprint_radius_m);
   if (equal && a.dynamics) {
-    huygens::RobotDynamics da = *a.dynamics, db = *b.dynamics;
-    equal = da.model == db.model && same(da.torque_limit_Nm(), db.torque_limit_Nm());
-    for (const huygens::DynamicsKey& k : huygens::dynamics_keys(da.model))
-      equal = equal && same(*k.field(&da), *k.field(&db));
+    const huygens::RobotDynamics &da = *a.dynamics, &db = *b.dynamics;
+    equal = da.index() == db.index() && same(huygens::input_limit(da), huygens::input_limit(db));
+    if (equal) {
+      std::visit(
+          [&](const auto& ma) {
+            const auto& mb = std::get<std::decay_t<decltype(ma)>>(db);
+            for (const auto& p : huygens::param_table(ma).params) equal = equal && same(p.get(ma), p.get(mb));
+          },
+          da);
+    }
   }
   if (!equal) broken("robot_yaml round trip", huygens::robot_yaml(a));
 }

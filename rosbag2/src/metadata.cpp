@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "huygens/model/input_text.hpp"
+
 namespace huygens::rosbag2 {
 namespace {
 
@@ -48,7 +50,7 @@ class MetadataParser {
       return node.as<T>();
     } catch (const YAML::Exception&) {
       fail(node, "key '" + join(path, key) + "': '" +
-                     (node.IsScalar() ? node.Scalar() : std::string("(not a scalar)")) + "' is not a valid " +
+                     (node.IsScalar() ? excerpt(node.Scalar()) : std::string("(not a scalar)")) + "' is not a valid " +
                      type_name<T>());
     }
   }
@@ -86,7 +88,7 @@ class MetadataParser {
       root = YAML::Load(text);
     } catch (const YAML::Exception& e) {
       throw ParseError{source_ + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                       ": " + e.msg};
+                       ": " + excerpt(e.msg, kExcerptMessageChars)};
     }
     if (!root.IsMap() || !root[kRoot]) fail(root, std::string("missing key '") + kRoot + "'");
     const YAML::Node b = root[kRoot];
@@ -222,7 +224,7 @@ Status parse_metadata(const std::string& yaml_text, const std::string& source, B
   } catch (const ParseError& e) {
     return Status::BadInput(e.message);
   } catch (const YAML::Exception& e) {
-    return Status::BadInput(source + ": " + e.what());
+    return Status::BadInput(source + ": " + excerpt(e.what(), kExcerptMessageChars));
   }
   return Status::Ok();
 }

@@ -9,7 +9,6 @@ namespace {
 
 constexpr std::size_t kMaxSuggestionDistance = 2;  ///< edit distance within which a typo is named
 constexpr double kRadPerDeg = M_PI / 180.0;
-constexpr std::size_t kMaxYamlReasonChars = 120;  ///< of yaml-cpp's messages: its words, and a character of input
 
 /// Levenshtein distance (insertions, deletions, substitutions).
 std::size_t edit_distance(const std::string& a, const std::string& b) {
@@ -40,7 +39,7 @@ std::string location(const std::string& source, const YAML::Mark& mark) {
   return source + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1) + ": ";
 }
 
-std::string yaml_reason(const YAML::Exception& e) { return excerpt(e.msg, kMaxYamlReasonChars); }
+std::string yaml_reason(const YAML::Exception& e) { return excerpt(e.msg, kExcerptMessageChars); }
 
 void fail(const YAML::Node& at, const std::string& message) {
   throw SchemaError{at.IsDefined() ? at.Mark() : YAML::Mark::null_mark(), message};

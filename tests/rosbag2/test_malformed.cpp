@@ -102,6 +102,18 @@ TEST(MalformedBags, EveryMissingMetadataKeyIsNamed) {
   expect_error(parse_metadata("a: [\n", "m.yaml", &m), "m.yaml:");
 }
 
+// Found by fuzz_rosbag2: yaml-cpp quotes the offending byte in its message ("unknown escape character: " and a NUL);
+// the message must stay one printable line (docs/reliability.md, "One-line errors").
+TEST(MalformedBags, ControlBytesInMetadataAreEscapedInTheMessage) {
+  BagMetadata m;
+  const std::string text = std::string("a: \"\\") + '\0' + "\"\n\x1b[31m: 1\n";
+  const Status s = parse_metadata(text, "m.yaml", &m);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message.find("m.yaml:1:"), std::string::npos) << s.message;
+  for (const char c : s.message) EXPECT_TRUE(c >= 0x20 && c < 0x7f) << "byte " << int(c) << " in: " << s.message;
+  EXPECT_NE(s.message.find("\\x00"), std::string::npos) << s.message;
+}
+
 TEST(MalformedBags, BagLevelErrorsNameTheProblem) {
   HUYGENS_REQUIRE_SHARED_BAGS();
   testing::TempDir tmp("rosbag2_bag_errors");

@@ -12,6 +12,8 @@ namespace huygens {
 
 /// The most characters of the input an excerpt shows; a longer text is cut there and ends in "...".
 inline constexpr std::size_t kExcerptChars = 40;
+/// The most characters shown of a parser library's own message (yaml-cpp's): its words and the input they quote.
+inline constexpr std::size_t kExcerptMessageChars = 120;
 /// The largest input file a reader takes [bytes] (1 GiB): a larger one, or a device without end, is an error.
 inline constexpr std::size_t kMaxInputFileBytes = std::size_t{1} << 30;
 
