@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -156,6 +157,14 @@ void print_summary(const IdentifyRun& run, std::ostream& out) {
       << (run.command.plot ? ", identify.png, identify.svg}" : "}") << "\n";
 }
 
+/// A SysId log: the name ends in ".json", in any case (".JSON" too).
+bool has_json_extension(const std::string& path) {
+  const std::string json = ".json";
+  if (path.size() < json.size()) return false;
+  return std::equal(json.begin(), json.end(), path.end() - static_cast<std::ptrdiff_t>(json.size()),
+                    [](char a, char b) { return a == std::tolower(static_cast<unsigned char>(b)); });
+}
+
 }  // namespace
 
 int run_identify(const IdentifyCommandOptions& options, std::ostream& out, std::ostream& err) {
@@ -168,7 +177,7 @@ int run_identify(const IdentifyCommandOptions& options, std::ostream& out, std::
     return exit_code(s);
   };
   const std::string& path = options.log_csv;
-  if (path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0) {
+  if (has_json_extension(path)) {
     if (!options.input_hold.empty() && options.input_hold != "zoh")
       return fail(Status::BadInput("identify: --input-hold '" + options.input_hold +
                                    "': a SysId log's voltages are commands, held between samples (zoh)"));

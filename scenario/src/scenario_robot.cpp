@@ -38,7 +38,7 @@ Model read_model(const YAML::Node& node, const YAML::Node& owner, const std::str
     const ParamField<Model>&d = table.params[table.definite->diagonal], &o = table.params[table.definite->off_diagonal];
     const schema::Number off = read_number(node, o.key, kContext, o.unit);
     schema::require(std::abs(off.value) < d.get(m), off, kContext,
-                    std::string("must satisfy |") + o.key + "| < " + d.key + " = " + node[d.key].Scalar() + " (" +
+                    std::string("must satisfy |") + o.key + "| < " + d.key + " = " + schema::text_of(node[d.key]) + " (" +
                         table.definite->matrix + " positive definite)");
   }
   std::string why;
@@ -56,7 +56,7 @@ RobotDynamics read_dynamics(const YAML::Node& robot, const DiffDriveGeometry& ge
   if (!parse_dynamics_model(model_text, &model)) {
     schema::Keys models;
     for_each_dynamics_model([&](const auto& m) { models.push_back(param_table(m).name); });
-    fail(model_node, std::string(kContext) + ": unknown model '" + model_text + "'" +
+    fail(model_node, std::string(kContext) + ": unknown model '" + excerpt(model_text) + "'" +
                          schema::suggestion(model_text, models, "models"));
   }
   return std::visit(
