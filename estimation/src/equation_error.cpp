@@ -34,15 +34,23 @@ Rows regression_rows(const WheelLog& log, std::size_t n_fit, int edge, InputHold
   return r;
 }
 
+/// One wheel's filtered speed and acceleration and its input (side 0 left, 1 right).
+struct WheelColumns {
+  const std::vector<double>&w, &a, &u;
+};
+WheelColumns columns(const WheelLog& log, const WheelDerivatives& d, int side) {
+  return {side ? d.speed_right : d.speed_left, side ? d.accel_right : d.accel_left,
+          side ? log.tau_right_Nm : log.tau_left_Nm};
+}
+
 /// eq. (6) per wheel, separately: columns (H, b, c) of each side; nothing is held. Not clamped.
 WheelDynamics regress(const WheelDynamics&, const WheelLog& log, const Rows& rows, const WheelDerivatives& d,
                       const IdentifyOptions& o) {
   const int n = static_cast<int>(rows.used.size());
   WheelDynamics out;
   for (int side = 0; side < 2; ++side) {
-    const std::vector<double>& w = side ? d.speed_right : d.speed_left;
-    const std::vector<double>& a = side ? d.accel_right : d.accel_left;
-    const std::vector<double>& u = side ? log.tau_right_Nm : log.tau_left_Nm;
+    const WheelColumns c = columns(log, d, side);
+    const std::vector<double>&w = c.w, &a = c.a, &u = c.u;
     Eigen::MatrixXd m(n, 3);
     Eigen::VectorXd y(n);
     for (int i = 0; i < n; ++i) {
@@ -110,11 +118,8 @@ std::array<InputShift, 2> input_shifts(const WheelLog& log, std::size_t n_fit, c
   for (int k : rows.used) dt += 0.5 * (log.t_s[k + 1] - log.t_s[k - 1]);
   dt /= std::max(1, n);
   for (int side = 0; side < 2 && n > 8; ++side) {
-    const std::vector<double>& w = side ? d.speed_right : d.speed_left;
-    const std::vector<double>& a = side ? d.accel_right : d.accel_left;
-    const std::vector<double>& wo = side ? d.speed_left : d.speed_right;  // the other wheel (coupled models)
-    const std::vector<double>& ao = side ? d.accel_left : d.accel_right;
-    const std::vector<double>& u = side ? log.tau_right_Nm : log.tau_left_Nm;
+    const WheelColumns c = columns(log, d, side), other = columns(log, d, 1 - side);  // other: coupled models
+    const std::vector<double>&w = c.w, &a = c.a, &u = c.u, &wo = other.w, &ao = other.a;
     Eigen::MatrixXd m(n, 6);
     Eigen::VectorXd y(n);
     for (int i = 0; i < n; ++i) {

@@ -94,7 +94,10 @@ TEST_F(IdentifyBagCli, BadBagFlagsExitTwoWithOneLine) {
 
 TEST_F(IdentifyBagCli, TheEncoderResolutionIsDetectedWhenNotGiven) {
   // w.csv: phi_* columns of a 4096-count encoder; the robot file has no robot.encoder.
-  const nlohmann::json j = report("csv");  // from ABagIdentifiesToTheParametersOfTheCsvOfTheSameRun
+  const RunResult found = identify(file("w.csv"), "csv_found");
+  ASSERT_EQ(found.exit_code, 0) << found.err;
+  EXPECT_NE(found.out.find("encoder 4096 counts/rev detected in the angles"), std::string::npos) << found.out;
+  const nlohmann::json j = report("csv_found");
   ASSERT_TRUE(j["used"].contains("angle_lattice"));
   EXPECT_TRUE(j["used"]["angle_lattice"]["found"].get<bool>());
   EXPECT_EQ(j["used"]["angle_lattice"]["counts_per_rev"].get<double>(), 4096.0);
