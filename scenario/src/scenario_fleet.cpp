@@ -121,6 +121,10 @@ std::vector<std::pair<int, int>> read_graph(const YAML::Node& fleet, int n) {
       edges = line_edges(n);
     else if (name == "ring")
       edges = ring_edges(n);
+    else if (name == "complete" && static_cast<long long>(n) * (n - 1) / 2 > kMaxFleetEdges)
+      fail(node, ctx + ": complete on " + std::to_string(n) + " robots has " +
+                     std::to_string(static_cast<long long>(n) * (n - 1) / 2) + " edges, more than " +
+                     std::to_string(kMaxFleetEdges));
     else if (name == "complete")
       edges = complete_edges(n);
     else
@@ -128,6 +132,9 @@ std::vector<std::pair<int, int>> read_graph(const YAML::Node& fleet, int n) {
                      schema::suggestion(name, {"line", "ring", "complete"}, "graphs") +
                      ", or give a list of edges [[1, 2], ...]");
   } else if (node.IsSequence()) {
+    if (static_cast<long long>(node.size()) > kMaxFleetEdges) {
+      fail(node, ctx + ": " + std::to_string(node.size()) + " edges, more than " + std::to_string(kMaxFleetEdges));
+    }
     for (const YAML::Node& e : node) {
       int a = 0, b = 0;
       if (!e.IsSequence() || e.size() != 2 || !schema::decode_integer(e[0], &a) || !schema::decode_integer(e[1], &b)) {

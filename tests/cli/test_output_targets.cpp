@@ -8,6 +8,8 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <string>
 #include <thread>
 
 #include "run_huygens.hpp"
@@ -63,7 +65,22 @@ TEST(OutputTargets, SigtermWhileWaitingToWriteExits143) {
             static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // long enough to reach open(); shorter is fine too
+  // Wait until the child blocks in open() on the FIFO (the kernel names that wait "wait_for_partner"), by which time
+  // main() has installed its signal handlers; a fixed sleep raced with a slow start on a loaded machine.
+  const std::string wchan = "/proc/" + std::to_string(pid) + "/wchan";
+  bool blocked = false;
+  for (int i = 0; i < 2000 && !blocked; ++i) {  // at most 20 s
+    std::ifstream in(wchan);
+    std::string where;
+    std::getline(in, where);
+    blocked = where == "wait_for_partner";
+    if (!blocked) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (!blocked) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, nullptr, 0);
+    FAIL() << "huygens excite did not reach open() on the FIFO within 20 s";
+  }
   ASSERT_EQ(::kill(pid, SIGTERM), 0);
   int status = 0;
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);

@@ -227,11 +227,15 @@ TEST(RefineMinTime, LimitedMemoryBfgsReachesTheSameOptimum) {
   const Trajectory warm = warm_start(corridor_path(), kLimits);
   RefineOptions o;
   o.intervals = 20;
+  // The optimum, not the budget, is under test: both solves take about 2 s at load average 7 here, and L-BFGS hit
+  // the default 10 s wall-clock budget on a machine loaded ten times over (then it returns its best point so far).
+  o.time_budget_s = 600.0;
   const RefineResult exact = refine_min_time(warm, kLimits, o, c);
   o.exact_hessian = false;
   const RefineResult lbfgs = refine_min_time(warm, kLimits, o, c);
   expect_valid_refinement(exact, kLimits);
   expect_valid_refinement(lbfgs, kLimits);
+  ASSERT_FALSE(exact.hit_deadline || lbfgs.hit_deadline);
   EXPECT_NEAR(lbfgs.duration_s, exact.duration_s, 1e-6 * exact.duration_s);
   EXPECT_GT(lbfgs.iterations, exact.iterations);  // measured: several times more (docs/performance.md)
 }

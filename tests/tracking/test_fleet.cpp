@@ -207,6 +207,35 @@ TEST(Fleet, DisconnectedGraphIsBadInput) {
   EXPECT_NE(r.status.message.find("not connected"), std::string::npos) << r.status.message;
 }
 
+// Issue 23: `fleet --duration 1e9` grew by 33 MB/s until memory ran out. Each size bound refuses before the run starts
+// and names what it counted; a run just inside the bounds still starts (the bounds are not off by a factor).
+TEST(Fleet, RunsBeyondTheSizeBoundsAreRefusedBeforeTheyStart) {
+  std::mt19937_64 rng(7);
+  FleetOptions base = parallel_lines(3, rng);
+  base.edges = complete_edges(3);
+  const auto refused = [](const FleetOptions& o, const std::string& words) {
+    const Status s = o.Validate();
+    EXPECT_EQ(s.code, StatusCode::kBadInput) << words;
+    EXPECT_NE(s.message.find(words), std::string::npos) << s.message;
+  };
+  FleetOptions o = base;
+  o.duration_s = 1e9;
+  refused(o, "robot samples, more than");
+  o.record_every = 0;  // nothing recorded: the work bound still holds
+  refused(o, "robot steps and messages, more than");
+  o = base;
+  o.duration_s = kMaxFleetRecordedRows / 3.0 * o.sample_time_s * 0.99;  // 4.95e6 rows, 1.6e6 samples: inside both
+  EXPECT_TRUE(o.check_size().ok()) << o.check_size().message;
+  o.duration_s *= 1.02;
+  refused(o, "robot samples");
+  o = base;
+  o.channel.delay_s = kMaxFleetQueuedMessages * o.sample_time_s;  // 6 directed edges, 1e7 samples of delay
+  refused(o, "messages in flight");
+  o = base;
+  o.edges.assign(static_cast<std::size_t>(kMaxFleetEdges) + 1, {0, 1});  // the count alone: check_size
+  EXPECT_NE(o.check_size().message.find("edges, more than"), std::string::npos) << o.check_size().message;
+}
+
 TEST(Fleet, PacketLossLeavesALagUnlessNeighboursArePredicted) {
   // A lost message leaves the receiver with a neighbour's s_j that lags by about v_L times its age: the coordination
   // error keeps fluctuating at that size. Predicting s_j + s_j' (t - stamp) from the message removes the lag.

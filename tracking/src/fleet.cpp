@@ -128,6 +128,35 @@ Status FleetOptions::Validate() const {
   if (!positive(divergence_position_m) || !positive(divergence_coordination))
     return Status::BadInput("divergence bounds must be positive");
   if (record_every < 0) return Status::BadInput("record_every must be >= 0");
+  return check_size();
+}
+
+Status FleetOptions::check_size() const {
+  const double n = static_cast<double>(robots.size()), directed = 2.0 * static_cast<double>(edges.size());
+  if (static_cast<double>(edges.size()) > static_cast<double>(kMaxFleetEdges)) {
+    return Status::BadInput("graph: " + std::to_string(edges.size()) + " edges, more than " +
+                            std::to_string(kMaxFleetEdges));
+  }
+  const double samples = duration_s / sample_time_s;  // before sample_count: it may not fit a long long
+  const double substeps = std::max(1.0, std::ceil(sample_time_s / max_step_s));
+  const std::string run = "duration " + format_csv_number(duration_s) + " s at sample_time " +
+                          format_csv_number(sample_time_s) + " s (" + format_csv_number(samples) + " samples) with " +
+                          std::to_string(robots.size()) + " robots and " + std::to_string(edges.size()) + " edges";
+  if (record_every > 0 && samples / record_every * n > kMaxFleetRecordedRows) {
+    return Status::BadInput(run + " records " + format_csv_number(samples / record_every * n) +
+                            " robot samples, more than " + format_csv_number(kMaxFleetRecordedRows));
+  }
+  if (samples * (n * substeps + directed) > kMaxFleetWork) {
+    return Status::BadInput(run + " is " + format_csv_number(samples * (n * substeps + directed)) +
+                            " robot steps and messages, more than " + format_csv_number(kMaxFleetWork));
+  }
+  const double queued = directed * (std::ceil(channel.delay_s / sample_time_s) + 1.0);
+  if (queued > kMaxFleetQueuedMessages) {
+    return Status::BadInput("delay " + format_csv_number(channel.delay_s) + " s at sample_time " +
+                            format_csv_number(sample_time_s) + " s over " + std::to_string(edges.size()) +
+                            " edges holds " + format_csv_number(queued) + " messages in flight, more than " +
+                            format_csv_number(kMaxFleetQueuedMessages));
+  }
   return Status::Ok();
 }
 

@@ -26,6 +26,16 @@
 
 namespace huygens {
 
+/// The size of a run is bounded before it starts (FleetOptions::Validate), so that its time and memory follow from
+/// its inputs (docs/reliability.md, "Bounded time and memory"): at most kMaxFleetEdges undirected edges (a complete
+/// graph on 1,415 robots), at most kMaxFleetRecordedRows recorded robot samples (about 0.2 kB each: 1 GB), at most
+/// kMaxFleetWork units of work (one unit: one robot's plant sub-step or one directed edge's message in one sample)
+/// and at most kMaxFleetQueuedMessages messages in flight in the delayed channel.
+inline constexpr long long kMaxFleetEdges = 1'000'000;
+inline constexpr double kMaxFleetRecordedRows = 5e6;
+inline constexpr double kMaxFleetWork = 2e9;
+inline constexpr double kMaxFleetQueuedMessages = 1e7;
+
 struct FleetRobotSpec {
   FleetPath path;
   Pose2 start;      ///< true pose at t = 0 (at rest)
@@ -56,6 +66,9 @@ struct FleetOptions {
   /// Table 1's robot (m11 = 0.37955, m12 = -0.01455) with model/'s damping, no friction and a 20 N m torque limit.
   static UnicycleDynamics default_plant();
   Status Validate() const;
+  /// The size bounds above (called by Validate): kBadInput naming duration, sample time, robots and edges and the
+  /// size they imply.
+  Status check_size() const;
 };
 
 /// One recorded sample of one robot. e_x, e_y, e_theta are the paper's (4): R^T(psi)(eta - eta_d(s)).
