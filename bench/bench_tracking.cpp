@@ -78,6 +78,7 @@ void BM_WholeRun(benchmark::State& state) {
   SimulationOptions opt;
   opt.start_offset = {0.0, 0.05, 0.1};
   opt.settle_time_s = 60.0 - ref.duration();
+  if (state.range(0) == 2) opt.estimator = Estimator::kBanded;  // Method A as designed, as before issue 18
   for (auto _ : state) {
     SimulationResult r = simulate_tracking(ref, kRobot, kLimits, *ctl, opt);
     benchmark::DoNotOptimize(r.metrics.rms_lateral_m);
@@ -85,6 +86,32 @@ void BM_WholeRun(benchmark::State& state) {
   state.counters["steps"] = static_cast<double>(sample_count(ref.duration() + opt.settle_time_s, opt.sample_time_s));
 }
 BENCHMARK(BM_WholeRun)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+// The same 60 s run on the dynamic plant (model/drive_plant.hpp): FRC 7028's voltage model under a 1 kHz wheel-speed
+// servo (60,000 servo ticks), 40 ms latency and the worked example's calibration errors (issue 18: target < 20 ms).
+void BM_WholeRunDynamicPlant(benchmark::State& state) {
+  const PlannedMotion& ref = reference();
+  auto ctl = make(static_cast<int>(state.range(0)));
+  state.SetLabel(ctl->name());
+  SimulationOptions opt;
+  opt.start_offset = {0.0, 0.05, 0.1};
+  opt.settle_time_s = 60.0 - ref.duration();
+  opt.estimator = state.range(0) == 2 ? Estimator::kBanded : Estimator::kOdometry;
+  opt.plant.model = PlantModel::kDynamics;
+  VoltageDynamics frc7028;
+  frc7028.left = frc7028.right = {0.70888, 2.4834, 0.29679};
+  frc7028.voltage_limit_V = 12.0;
+  opt.plant.dynamics = frc7028;
+  opt.plant.imperfections.radius_error_left = opt.plant.imperfections.radius_error_right = 0.005;
+  opt.plant.imperfections.track_width_error = 0.01;
+  opt.plant.imperfections.latency_s = 0.04;
+  for (auto _ : state) {
+    SimulationResult r = simulate_tracking(ref, kRobot, kLimits, *ctl, opt);
+    benchmark::DoNotOptimize(r.metrics.rms_lateral_m);
+  }
+  state.counters["servo_ticks"] = 60.0 * opt.plant.servo.rate_hz;
+}
+BENCHMARK(BM_WholeRunDynamicPlant)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -24,6 +24,7 @@ path:
   - line: {length: 0.6}
 tracking:
   controller: bang_bang
+  estimator: banded   # every controller sees the banded pose, Method A's design (docs/paper_experiment.md)
   sample_time: 0.02
   reference_limits: {v_max: 0.1, a_max: 0.1, omega_max: 0.39269908169872414, alpha_max: 0.39269908169872414}
   start_offset: {x: 0.0, y: -0.05, theta_deg: -5}

@@ -22,7 +22,9 @@ constexpr int kExitViolation = 1;  // some true motion fails the checker: a bug
 Status write_outputs(const CompareCommandOptions& o, const TrackSetup& setup, const std::vector<ControllerRun>& runs) {
   OutputDir dir(o.out_dir);
   Status status = dir.stage("comparison.md", comparison_markdown(setup, runs));
-  if (status.ok()) status = dir.stage("comparison.csv", comparison_csv(runs));
+  if (status.ok())
+    status = dir.stage("comparison.csv",
+                       comparison_csv(runs, setup.scenario.tracking.simulation.plant.model == PlantModel::kDynamics));
   if (status.ok() && o.plot) status = plot::stage_figure(dir, compare_figure(setup, runs), "comparison");
   for (const ControllerRun& run : runs) {
     if (status.ok()) status = stage_run_files(dir, run.controller + "/", setup, run);

@@ -144,8 +144,14 @@ int run_tune(const TuneCommandOptions& o, std::ostream& out, std::ostream& err) 
   held.seed = o.seed + kHeldOutSeedOffset;
   held.offsets = o.offsets > 0 ? o.offsets : 1;
   const std::vector<Pose2> held_offsets = seeded_offsets(held.offsets, held.seed);
-  held.start = tracking_cost(problem, o.controller, t.gains, held_offsets);
-  held.tuned = tracking_cost(problem, o.controller, report.gains, held_offsets);
+  // On the dynamic plant the held-out runs draw other noise too: the encoders' and the drive's from other seeds.
+  TrackingProblem held_problem = problem;
+  if (held_problem.simulation.plant.model == PlantModel::kDynamics) {
+    held_problem.simulation.encoder.seed += kHeldOutSeedOffset;
+    held_problem.simulation.plant.imperfections.seed += kHeldOutSeedOffset;
+  }
+  held.start = tracking_cost(held_problem, o.controller, t.gains, held_offsets);
+  held.tuned = tracking_cost(held_problem, o.controller, report.gains, held_offsets);
 
   OutputDir dir(o.out_dir);
   Status status = dir.stage("gains.yaml", gains_file_text(o.controller, report.gains, gains_header(o, setup, report)));

@@ -2,6 +2,7 @@
 // (docs/tracking.md defines them), in mm / deg / s in the Markdown table and in SI units at full
 // precision in the CSV file. A value that is not finite (never settled, never completed) is "—" in the
 // table and "nan" in the CSV file.
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -33,6 +34,34 @@ const Column kColumns[] = {
      "%.2f"},
 };
 
+/// The drive input's unit: V for the voltage model, N m otherwise.
+const char* input_unit(const SimulationOptions& o) {
+  return model_of(o.plant.dynamics) == DynamicsModel::kVoltage ? "V" : "N m";
+}
+
+bool dynamic(const SimulationOptions& o) { return o.plant.model == PlantModel::kDynamics; }
+
+/// The plant's line above the table: the model, its source and every imperfection (only for the dynamic plant).
+std::string plant_text(const TrackSetup& setup) {
+  const SimulationOptions& o = setup.scenario.tracking.simulation;
+  const auto g = [](double x) { return plot::number_text("%.4g", x); };
+  if (!dynamic(o)) return "Plant: kinematic (ideal drives).";
+  const PlantOptions p = loop_plant_options(o);
+  const DrivePlant plant(p, setup.scenario.robot, setup.scenario.limits);
+  const PlantImperfections& e = p.imperfections;
+  std::ostringstream os;
+  os << "Plant: dynamics, model " << to_string(model_of(p.dynamics)) << " from " << setup.scenario.tracking.plant_source
+     << ", input limit " << g(plant.input_limit()) << " " << input_unit(o) << "; servo " << g(p.servo.rate_hz)
+     << " Hz, kp " << g(plant.kp(0)) << " / " << g(plant.kp(1)) << ", ki " << g(plant.ki(0)) << " / " << g(plant.ki(1))
+     << ". Imperfections: radius error " << g(100.0 * e.radius_error_left) << " % left, "
+     << g(100.0 * e.radius_error_right) << " % right; track width error " << g(100.0 * e.track_width_error)
+     << " %; latency " << g(1000.0 * e.latency_s) << " ms; traction mu "
+     << (std::isfinite(e.traction_mu) ? g(e.traction_mu) : std::string("none")) << "; input noise "
+     << g(e.input_noise_std) << " " << input_unit(o) << " (seed " << e.seed << "); encoder noise "
+     << g(o.encoder.noise_std_rad) << " rad (seed " << o.encoder.seed << ").";
+  return os.str();
+}
+
 }  // namespace
 
 std::string comparison_markdown(const TrackSetup& setup, const std::vector<ControllerRun>& runs) {
@@ -46,18 +75,26 @@ std::string comparison_markdown(const TrackSetup& setup, const std::vector<Contr
      << " s under v " << g(r.v_max_mps) << " m/s, a " << g(r.a_max_mps2) << " m/s², ω " << g(r.omega_max_radps)
      << " rad/s, α " << g(r.alpha_max_radps2) << " rad/s²; sample time " << g(t.simulation.sample_time_s)
      << " s, encoders " << t.simulation.encoder.counts_per_rev << " counts/rev, start offset (" << g(kMm * offset.x_m)
-     << " mm, " << g(kMm * offset.y_m) << " mm, " << g(kDeg * offset.theta_rad)
-     << "°). Definitions: docs/tracking.md.\n\n";
+     << " mm, " << g(kMm * offset.y_m) << " mm, " << g(kDeg * offset.theta_rad) << "°), estimator "
+     << to_string(t.simulation.estimator) << ". Definitions: docs/tracking.md.\n\n";
+  const bool servo = dynamic(t.simulation);
+  if (servo) md << plant_text(setup) << "\n\n";
   md << "| controller | status |";
   for (const Column& c : kColumns) md << " " << c.header << " |";
-  md << " clipped |\n|---|---|";
-  for (std::size_t i = 0; i <= std::size(kColumns); ++i) md << "---:|";
+  md << " clipped |";
+  if (servo) md << " peak drive [" << input_unit(t.simulation) << "] | saturated [%] |";
+  md << "\n|---|---|";
+  for (std::size_t i = 0; i <= std::size(kColumns) + (servo ? 2 : 0); ++i) md << "---:|";
   md << "\n";
   for (const ControllerRun& run : runs) {
     md << "| " << run.controller << " | " << run.status_name() << " |";
     for (const Column& c : kColumns)
       md << " " << value_text(c.table_format, c.table_scale * c.value(run.result.metrics)) << " |";
-    md << " " << run.result.metrics.clipped_commands << " |\n";
+    md << " " << run.result.metrics.clipped_commands << " |";
+    if (servo)
+      md << " " << value_text("%.2f", run.result.servo.peak_input) << " | "
+         << value_text("%.1f", 100.0 * run.result.servo.saturated_fraction()) << " |";
+    md << "\n";
   }
   const char* gap = "\n";  // a blank line before the list of messages
   for (const ControllerRun& run : runs) {
@@ -68,14 +105,18 @@ std::string comparison_markdown(const TrackSetup& setup, const std::vector<Contr
   return md.str();
 }
 
-std::string comparison_csv(const std::vector<ControllerRun>& runs) {
+std::string comparison_csv(const std::vector<ControllerRun>& runs, bool servo) {
   std::string csv = "controller,status";
   for (const Column& c : kColumns) csv += std::string(",") + c.csv_name;
-  csv += ",clipped_commands\n";
+  csv += servo ? ",clipped_commands,peak_drive_input,saturated_fraction\n" : ",clipped_commands\n";
   for (const ControllerRun& run : runs) {
     csv += run.controller + "," + run.status_name();
     for (const Column& c : kColumns) csv += "," + format_csv_number(c.value(run.result.metrics));
-    csv += "," + std::to_string(run.result.metrics.clipped_commands) + "\n";
+    csv += "," + std::to_string(run.result.metrics.clipped_commands);
+    if (servo)
+      csv += "," + format_csv_number(run.result.servo.peak_input) + "," +
+             format_csv_number(run.result.servo.saturated_fraction());
+    csv += "\n";
   }
   return csv;
 }

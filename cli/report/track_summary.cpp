@@ -13,6 +13,30 @@ Json errors_json(const TrackingErrors& e) {
   return {{"e_x_m", number(e.e_x_m)}, {"e_y_m", number(e.e_y_m)}, {"e_theta_rad", number(e.e_theta_rad)}};
 }
 
+/// The plant used (docs/cli.md): the model, and for the dynamic plant its source, servo and imperfections.
+Json plant_json(const TrackSetup& setup) {
+  const SimulationOptions& o = setup.scenario.tracking.simulation;
+  Json j = {{"model", to_string(o.plant.model)}};
+  if (o.plant.model == PlantModel::kKinematic) return j;
+  const PlantOptions p = loop_plant_options(o);
+  const DrivePlant plant(p, setup.scenario.robot, setup.scenario.limits);
+  const PlantImperfections& e = p.imperfections;
+  j["dynamics_model"] = to_string(model_of(p.dynamics));
+  j["source"] = setup.scenario.tracking.plant_source;
+  j["input_limit"] = number(plant.input_limit());
+  j["servo"] = {{"rate_hz", number(p.servo.rate_hz)},
+                {"kp", {number(plant.kp(0)), number(plant.kp(1))}},
+                {"ki", {number(plant.ki(0)), number(plant.ki(1))}}};
+  j["imperfections"] = {
+      {"radius_error", {{"left", number(e.radius_error_left)}, {"right", number(e.radius_error_right)}}},
+      {"track_width_error", number(e.track_width_error)},
+      {"latency_s", number(e.latency_s)},
+      {"traction_mu", number(e.traction_mu)},
+      {"input_noise_std", number(e.input_noise_std)},
+      {"seed", e.seed}};
+  return j;
+}
+
 Json used_json(const TrackSetup& setup, const std::string& controller) {
   const TrackingSettings& t = setup.scenario.tracking;
   const EncoderSpec& e = t.simulation.encoder;
@@ -28,7 +52,9 @@ Json used_json(const TrackSetup& setup, const std::string& controller) {
             {"noise_std_rad", number(e.noise_std_rad)},
             {"seed", e.seed}}},
           {"start_offset", summary::pose_json(t.simulation.start_offset)},
-          {"gains", gains}};
+          {"gains", gains},
+          {"estimator", to_string(t.simulation.estimator)},
+          {"plant", plant_json(setup)}};
 }
 
 /// The synchronization run's own figures (docs/cli.md), and what it used beyond the common keys.
@@ -75,6 +101,13 @@ std::string track_summary_json(const TrackSetup& setup, const ControllerRun& run
   json["final_errors"] = errors_json(m.final_errors);
   json["final_distance_m"] = number(m.final_position_error_m);
   json["clipped_commands"] = m.clipped_commands;
+  if (setup.scenario.tracking.simulation.plant.model == PlantModel::kDynamics) {
+    const ServoStats& servo = run.result.servo;
+    json["servo"] = {{"ticks", servo.ticks},
+                     {"saturated_fraction", number(servo.saturated_fraction())},
+                     {"peak_input", number(servo.peak_input)},
+                     {"max_speed_error_radps", number(servo.max_speed_error_radps)}};
+  }
   json["reference_duration_s"] = number(setup.reference_duration());
   json["reference_length_m"] = number(setup.built.path.length());
   json["simulated_s"] = number(samples.empty() ? 0.0 : samples.back().t_s);

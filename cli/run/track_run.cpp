@@ -124,6 +124,7 @@ Status check_sample_count(const std::string& command, double simulated_s, double
 
 const char* ControllerRun::status_name() const {
   if (!report.ok) return "violation";
+  if (result.saturated) return "saturated";
   return diverged() ? "diverged" : "ok";
 }
 
@@ -149,7 +150,10 @@ ControllerRun run_controller(const TrackSetup& setup, const std::string& control
     return run;
   }
   run.result = simulate_tracking(*setup.reference, sc.robot, sc.limits, *law, sc.tracking.simulation);
-  run.report = check_trajectory(run.result.truth(), sc.limits, truth_check_options(kCsvLineOfFirstRow));
+  // The kinematic plant's motion is within the limits by construction (a violation is a bug); a dynamic plant is a
+  // physical robot, whose motion the limits do not bound (its servo's saturation is reported instead).
+  if (sc.tracking.simulation.plant.model == PlantModel::kKinematic)
+    run.report = check_trajectory(run.result.truth(), sc.limits, truth_check_options(kCsvLineOfFirstRow));
   return run;
 }
 

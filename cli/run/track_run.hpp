@@ -114,7 +114,8 @@ plot::Figure synchronization_figure(const TrackSetup& setup, const ControllerRun
 
 /// comparison.md and comparison.csv: one row per run.
 std::string comparison_markdown(const TrackSetup& setup, const std::vector<ControllerRun>& runs);
-std::string comparison_csv(const std::vector<ControllerRun>& runs);
+/// `servo`: the dynamic plant's columns peak_drive_input (V or N m) and saturated_fraction too.
+std::string comparison_csv(const std::vector<ControllerRun>& runs, bool servo = false);
 /// comparison.png / comparison.svg: every true path over the reference, e_y and e_theta against time.
 plot::Figure compare_figure(const TrackSetup& setup, const std::vector<ControllerRun>& runs);
 

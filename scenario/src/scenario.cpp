@@ -144,7 +144,7 @@ Scenario read_scenario(const YAML::Node& root, const std::string& source) {
   // A route search replaces `path`; a fleet's robots have their own paths.
   if (!s.route && (!root["fleet"] || root["path"])) s.path.segments = read_path(root);
   s.time_law = read_time_law(root);
-  s.tracking = read_tracking(root, s.limits, s.robot);
+  s.tracking = read_tracking(root, s.limits, s.robot, source);
   if (root["fleet"]) s.fleet = read_fleet(root, s);
   return s;
 }

@@ -68,7 +68,8 @@ void read_gains_block(const YAML::Node& gains, const std::string& context, const
   }
 }
 
-TrackingSettings read_tracking(const YAML::Node& root, const Limits& limits, const RobotSpec& robot) {
+TrackingSettings read_tracking(const YAML::Node& root, const Limits& limits, const RobotSpec& robot,
+                               const std::string& source) {
   TrackingSettings s;
   if (robot.encoder) s.simulation.encoder = *robot.encoder;
   s.reference_limits = limits.scaled(0.5);
@@ -77,7 +78,7 @@ TrackingSettings read_tracking(const YAML::Node& root, const Limits& limits, con
   const std::string ctx = "tracking";
   check_keys(t,
              {"controller", "sample_time", "reference_limits", "encoder", "start_offset", "settle_time", "gains",
-              "initial_wheel_error"},
+              "initial_wheel_error", "estimator", "plant"},
              ctx, key_node(root, "tracking"));
   if (const YAML::Node c = t["controller"]) {
     const std::string name = c.IsScalar() ? c.Scalar() : "";
@@ -99,6 +100,7 @@ TrackingSettings read_tracking(const YAML::Node& root, const Limits& limits, con
     read_gains_block(gains, "tracking.gains", key_node(t, "gains"), &s.gains, &s.synchronization);
   }
   read_initial_wheel_error(t, s.initial_wheel_error_rad);
+  read_plant(t, robot, source, &s);
   return s;
 }
 

@@ -31,7 +31,11 @@ void read_initial_wheel_error(const YAML::Node& tracking, double* out);
 /// The top-level `reference: {time_law: {coefficients: [...], duration}}`, if present.
 std::optional<TimeLawSpec> read_time_law(const YAML::Node& root);
 
+// scenario_plant.cpp: `tracking.estimator` and `tracking.plant` (robot_file relative to `source`'s folder).
+void read_plant(const YAML::Node& tracking, const RobotSpec& robot, const std::string& source, TrackingSettings* s);
+
 /// Reads `root["tracking"]` (all keys optional); throws schema::SchemaError on any bad key or value.
-TrackingSettings read_tracking(const YAML::Node& root, const Limits& limits, const RobotSpec& robot);
+TrackingSettings read_tracking(const YAML::Node& root, const Limits& limits, const RobotSpec& robot,
+                               const std::string& source = "");
 
 }  // namespace huygens

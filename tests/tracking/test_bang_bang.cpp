@@ -105,6 +105,7 @@ SimulationResult straight_line_run(int counts_per_rev) {
   const PlannedMotion ref = plan(spec, kPaper.scaled(0.5));
   BangBangTracker ctl;
   SimulationOptions opt;
+  opt.estimator = Estimator::kBanded;  // Method A as designed (bang_bang.hpp)
   opt.start_offset = {0.0, -0.05, 0.0};
   opt.encoder.counts_per_rev = counts_per_rev;
   return simulate_tracking(ref, kRobot, kPaper, ctl, opt);
@@ -160,6 +161,7 @@ TEST(BangBangTracker, ParksSidewaysWithAShallowApproachWhenTurningIsSlow) {
   for (double settle_s : {5.0, 15.0}) {
     BangBangTracker ctl;
     SimulationOptions opt;
+    opt.estimator = Estimator::kBanded;
     opt.start_offset = {-0.01266, 0.02962, -0.0248};
     opt.settle_time_s = settle_s;
     const SimulationResult r = simulate_tracking(ref, kRobot, limits, ctl, opt);
@@ -248,6 +250,7 @@ ChatterCampaign chatter_campaign(int counts_per_rev) {
     opt.encoder.seed = c;
     opt.encoder.counts_per_rev = counts_per_rev;
     opt.settle_time_s = 15.0;
+    opt.estimator = Estimator::kBanded;
     BangBangTracker ctl;
     const SimulationResult r = simulate_tracking(ref, kRobot, limits, ctl, opt);
     EXPECT_TRUE(r.status.ok()) << "case " << c << ": " << r.status.message;

@@ -74,6 +74,7 @@ void run_random_campaign(const std::string& controller, double final_lateral_bou
     SimulationOptions opt;
     opt.start_offset = {0.05 * u(rng), 0.05 * u(rng), 0.15 * u(rng)};
     opt.encoder.seed = c;
+    if (controller == "bang_bang") opt.estimator = Estimator::kBanded;  // Method A as designed (bang_bang.hpp)
     auto ctl = make_controller(controller, {});
     const SimulationResult r = simulate_tracking(ref, kRobot, limits, *ctl, opt);
     const std::string failure = campaign_failure(r, limits, final_lateral_bound, final_position_bound);

@@ -33,6 +33,7 @@ TEST(Tuning, ImprovesTheCostOnHeldOutOffsets) {
   problem.simulation.settle_time_s = 3.0;
   const std::vector<Pose2> tuning = seeded_offsets(3, 1), held_out = seeded_offsets(5, 2);
   for (const char* controller : {"linear", "bang_bang"}) {
+    problem.simulation.estimator = std::string(controller) == "bang_bang" ? Estimator::kBanded : Estimator::kOdometry;
     TuneOptions o;
     o.controller = controller;
     o.offsets = tuning;

@@ -171,8 +171,8 @@ Twist BangBangTracker::step(const TrackingContext& ctx) {
   const Limits& l = ctx.limits;
   const double T = ctx.dt_s;
   const Twist& prev = ctx.previous_command;
-  // The pose the laws see: the robot's own motion within the sensor's bands around the odometry (BandedPose).
-  const Pose2 estimate = pose_.update(ctx.estimate, prev, T, ctx.heading_band_rad, ctx.position_band_m);
+  // The pose the laws see: the loop's estimator (simulator.hpp; the banded pose reproduces the design below).
+  const Pose2& estimate = ctx.estimate;
   const TrackingErrors e = tracking_errors(target.pose, estimate);
 
   double theta_p = target.pose.theta_rad, omega_p = target.omega_radps;

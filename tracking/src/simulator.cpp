@@ -9,6 +9,7 @@
 #include "huygens/model/sampling.hpp"
 #include "huygens/model/tolerances.hpp"
 #include "huygens/model/unicycle_interval.hpp"
+#include "huygens/tracking/bang_bang.hpp"
 #include "huygens/tracking/closed_loop.hpp"
 
 namespace huygens {
@@ -16,69 +17,52 @@ namespace {
 
 constexpr double kClipRel = 1e-9;  // a command beyond a limit by more than this (relative) is clipped
 
-struct Drive {  // the drives' true state
-  Pose2 pose;
-  double v = 0.0, omega = 0.0, phi_l = 0.0, phi_r = 0.0;
-};
-
-// Follows (v_cmd, w_cmd) over dt within the limits: linear ramps (constant a, alpha), the pose by the unicycle
-// interval integration (model/unicycle_interval.hpp) with `panels` panels (its proven bound <= kPoseQuadrature_m).
-void advance(Drive& d, const Twist& cmd, const Limits& l, const DiffDriveGeometry& g, double dt, int panels, double* a,
-             double* alpha) {
-  *a = std::clamp((cmd.v_mps - d.v) / dt, -l.a_max_mps2, l.a_max_mps2);
-  *alpha = std::clamp((cmd.omega_radps - d.omega) / dt, -l.alpha_max_radps2, l.alpha_max_radps2);
-  double dx = 0.0, dy = 0.0;
-  unicycle_displacement({d.v, *a, d.pose.theta_rad, d.omega, *alpha}, dt, panels, &dx, &dy);
-  const double ds = d.v * dt + 0.5 * *a * dt * dt, dth = d.omega * dt + 0.5 * *alpha * dt * dt;
-  d.pose = {d.pose.x_m + dx, d.pose.y_m + dy, d.pose.theta_rad + dth};
-  d.phi_l += (ds - 0.5 * g.track_width_m * dth) / g.wheel_radius_m;
-  d.phi_r += (ds + 0.5 * g.track_width_m * dth) / g.wheel_radius_m;
-  d.v += *a * dt;
-  d.omega += *alpha * dt;
-}
-
 bool beyond(double value, double limit) { return std::abs(value) > limit * (1.0 + kClipRel); }
 
-// The kinematic loop for run_closed_loop (closed_loop.hpp). The plant (integrate) is the drives following the
-// applied twist exactly within the limits (advance).
+// The closed loop for run_closed_loop (closed_loop.hpp). The plant (integrate) is the DrivePlant: the drives
+// following the applied twist exactly within the limits (kinematic), or the robot's dynamics under its servo.
 class KinematicLoop {
  public:
   KinematicLoop(const MotionReference& ref, const DiffDriveGeometry& g, const Limits& limits,
                 KinematicController& controller, const SimulationOptions& o, SimulationResult* r)
-      : ref_(ref),
-        g_(g),
-        limits_(limits),
-        controller_(controller),
-        o_(o),
-        r_(r),
-        encoder_(o.encoder),
-        panels_(choose_panels(o.sample_time_s, limits, tol::kPoseQuadrature_m)) {
+      : ref_(ref), limits_(limits), controller_(controller), o_(o), r_(r), plant_(loop_plant_options(o), g, limits) {
     const Pose2 s0 = ref.path().start_pose();
     const double c = std::cos(s0.theta_rad), sn = std::sin(s0.theta_rad);
-    d_.pose = {s0.x_m + c * o.start_offset.x_m - sn * o.start_offset.y_m,
-               s0.y_m + sn * o.start_offset.x_m + c * o.start_offset.y_m, s0.theta_rad + o.start_offset.theta_rad};
-    odo_.emplace(g, d_.pose, encoder_.read(d_.phi_l), encoder_.read(d_.phi_r));
-    const double count = encoder_.resolution_rad();
+    plant_.reset({s0.x_m + c * o.start_offset.x_m - sn * o.start_offset.y_m,
+                  s0.y_m + sn * o.start_offset.x_m + c * o.start_offset.y_m, s0.theta_rad + o.start_offset.theta_rad});
+    const WheelAngles first = plant_.read_encoders();
+    odo_.emplace(g, plant_.state().pose, first.left_rad, first.right_rad);
+    const double count = plant_.options().encoder.resolution_rad();
     heading_band_ = g.wheel_radius_m / g.track_width_m * (2.0 * count + 6.0 * o.encoder.noise_std_rad);
     position_band_ = g.wheel_radius_m * (count + 3.0 * o.encoder.noise_std_rad);
     controller.reset();
+    banded_.reset();
     r->samples.reserve(static_cast<std::size_t>(sample_count(ref.duration() + o.settle_time_s, o.sample_time_s)) + 1);
   }
 
   void sense(long long k, double t) {  // encoders -> odometry; the reference at t
+    const DriveState& x = plant_.state();
     s_ = TrackingSample{};
     s_.t_s = t;
-    s_.truth = d_.pose;
-    s_.v_mps = d_.v;
-    s_.omega_radps = d_.omega;
-    s_.phi_left_rad = d_.phi_l;
-    s_.phi_right_rad = d_.phi_r;
-    s_.estimate = k == 0 ? odo_->pose() : odo_->update(encoder_.read(d_.phi_l), encoder_.read(d_.phi_r));
+    s_.truth = x.pose;
+    s_.v_mps = x.v_mps;
+    s_.omega_radps = x.omega_radps;
+    s_.phi_left_rad = x.phi_rad[0];
+    s_.phi_right_rad = x.phi_rad[1];
+    if (k == 0) {
+      s_.estimate = odo_->pose();
+    } else {
+      const WheelAngles m = plant_.read_encoders();
+      s_.estimate = odo_->update(m.left_rad, m.right_rad);
+    }
     s_.target = ref_.at(t);
     s_.errors = tracking_errors(s_.target.pose, s_.truth);
   }
   void control(double t) {
-    TrackingContext ctx{t, o_.sample_time_s, s_.estimate, previous_, &ref_, limits_, heading_band_, position_band_};
+    const Pose2 seen = o_.estimator == Estimator::kBanded
+                           ? banded_.update(s_.estimate, previous_, o_.sample_time_s, heading_band_, position_band_)
+                           : s_.estimate;
+    TrackingContext ctx{t, o_.sample_time_s, seen, previous_, &ref_, limits_, heading_band_, position_band_};
     s_.command = controller_.step(ctx);
     error_m_ = std::hypot(s_.target.pose.x_m - s_.truth.x_m, s_.target.pose.y_m - s_.truth.y_m);
     diverging_ = !std::isfinite(s_.command.v_mps) || !std::isfinite(s_.command.omega_radps) ||
@@ -88,8 +72,8 @@ class KinematicLoop {
     if (diverging_) return;
     const double T = o_.sample_time_s;
     if (beyond(s_.command.v_mps, limits_.v_max_mps) || beyond(s_.command.omega_radps, limits_.omega_max_radps) ||
-        beyond((s_.command.v_mps - d_.v) / T, limits_.a_max_mps2) ||
-        beyond((s_.command.omega_radps - d_.omega) / T, limits_.alpha_max_radps2)) {
+        beyond((s_.command.v_mps - previous_.v_mps) / T, limits_.a_max_mps2) ||
+        beyond((s_.command.omega_radps - previous_.omega_radps) / T, limits_.alpha_max_radps2)) {
       ++r_->metrics.clipped_commands;
     }
     applied_ = {std::clamp(s_.command.v_mps, -limits_.v_max_mps, limits_.v_max_mps),
@@ -105,21 +89,23 @@ class KinematicLoop {
   }
   void integrate(double T) {  // the recorded sample gets the a, alpha applied over [t, t + T]
     TrackingSample& s = r_->samples.back();
-    advance(d_, applied_, limits_, g_, T, panels_, &s.a_mps2, &s.alpha_radps2);
-    previous_ = {d_.v, d_.omega};
+    plant_.command(applied_, s.t_s);
+    plant_.advance(T);
+    s.a_mps2 = plant_.state().a_mps2;
+    s.alpha_radps2 = plant_.state().alpha_radps2;
+    previous_ = plant_.commanded();
   }
+  const ServoStats& servo() const { return plant_.servo_stats(); }
 
  private:
   const MotionReference& ref_;
-  const DiffDriveGeometry& g_;
   const Limits& limits_;
   KinematicController& controller_;
   const SimulationOptions& o_;
   SimulationResult* r_;
-  Encoder encoder_;
-  int panels_;
-  Drive d_;
+  DrivePlant plant_;
   std::optional<Odometry> odo_;
+  BandedPose banded_;
   double heading_band_ = 0.0, position_band_ = 0.0;
   Twist previous_, applied_;
   TrackingSample s_;
@@ -181,6 +167,10 @@ bool SimulationOptions::IsValid(std::string* error) const {
        << ") must be finite";
   else if (!std::isfinite(settle_time_s) || settle_time_s < 0.0)
     os << "settle_time " << settle_time_s << " s must be >= 0";
+  else if (!(saturated_fraction_max >= 0.0 && saturated_fraction_max <= 1.0))
+    os << "saturated_fraction_max " << saturated_fraction_max << " must lie in [0, 1]";
+  else if (!loop_plant_options(*this).IsValid(&why))
+    os << "plant: " << why;
   else
     return true;
   if (error) *error = os.str();
@@ -198,7 +188,30 @@ SimulationResult simulate_tracking(const MotionReference& ref, const DiffDriveGe
   KinematicLoop loop(ref, g, limits, controller, o, &r);
   run_closed_loop(loop, sample_count(ref.duration() + o.settle_time_s, o.sample_time_s), o.sample_time_s);
   finish_metrics(r, ref, o);
+  r.servo = loop.servo();
+  if (r.status.ok() && r.servo.saturated_fraction() > o.saturated_fraction_max) {
+    std::ostringstream os;
+    os << controller.name() << ": the servo saturated in " << 100.0 * r.servo.saturated_fraction() << " % of its "
+       << r.servo.ticks << " ticks (more than " << 100.0 * o.saturated_fraction_max << " %): the drives cannot follow";
+    r.status = Status::NotConverged(os.str());
+    r.saturated = true;
+  }
   return r;
+}
+
+PlantOptions loop_plant_options(const SimulationOptions& o) {
+  PlantOptions p = o.plant;
+  p.encoder = o.encoder;
+  p.servo.command_period_s = o.sample_time_s;
+  return p;
+}
+
+const char* to_string(Estimator estimator) { return estimator == Estimator::kBanded ? "banded" : "odometry"; }
+
+bool parse_estimator(const std::string& text, Estimator* out) {
+  if (text == "odometry") return *out = Estimator::kOdometry, true;
+  if (text == "banded") return *out = Estimator::kBanded, true;
+  return false;
 }
 
 CheckOptions truth_check_options(std::size_t row_base) {

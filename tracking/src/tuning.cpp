@@ -46,7 +46,8 @@ CostBreakdown tracking_cost(const TrackingProblem& p, const std::string& control
       why = r.status.message;
     else if (r.metrics.clipped_commands > 0)
       why = std::to_string(r.metrics.clipped_commands) + " clipped commands";
-    else if (!check_trajectory(r.truth(), p.limits, truth_check_options()).ok)
+    else if (p.simulation.plant.model == PlantModel::kKinematic &&
+             !check_trajectory(r.truth(), p.limits, truth_check_options()).ok)
       why = "the true motion fails the checker";
     if (!why.empty()) {
       if (c.rejected++ == 0) c.rejection = why;

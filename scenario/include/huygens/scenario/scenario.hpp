@@ -30,6 +30,8 @@ struct TrackingSettings {
   double initial_wheel_error_rad[2] = {0.0, 0.0};  ///< tracking.initial_wheel_error {left, right}
   Limits reference_limits;                         ///< the reference is planned under these (default: half of `limits`)
   SimulationOptions simulation;  ///< sample_time, start_offset, settle_time; encoder from robot.encoder (or default)
+  /// Where the dynamic plant's model came from: tracking.plant.robot_file's path, or "robot.dynamics"; "" kinematic.
+  std::string plant_source;
 };
 
 /// The kinematic controllers (`compare` runs each; `tracking.controller` and `--controller` also accept

@@ -41,10 +41,11 @@
 //    kick of the command: with 4096-count encoders the heading estimate jitters by a count of wheel
 //    difference (R 2 pi / (4096 l_A), 0.19 mrad on the paper's robot) every sample, and the command's
 //    acceleration alternated sign at the sample rate (78,168 alternations on the 200 campaign paths). The
-//    laws therefore see a BandedPose: the robot's own motion (which the drives follow exactly), kept within
-//    the bands the encoders guarantee around the odometry (TrackingContext; derived in simulator.hpp) and
-//    projected onto them when it leaves them. With the motion exact it never leaves them, so the law sees
-//    what ideal encoders would show; with slip it stays within the sensor's resolution of the odometry.
+//    laws are therefore meant to see a BandedPose (since issue 18 the loop's estimator, `tracking.estimator:
+//    banded`, open to every controller; with `odometry` the laws see the odometry): the robot's own motion (which the
+//    drives follow exactly), kept within the bands the encoders guarantee around the odometry (TrackingContext; derived
+//    in simulator.hpp) and projected onto them when it leaves them. With the motion exact it never leaves them, so the
+//    law sees what ideal encoders would show; with slip it stays within the sensor's resolution of the odometry.
 //  * Feedforward over the sample. The command is reached at the end of the sample, so the target's change
 //    over the sample (its v and omega at t + T minus at t) is fed forward; the sampled law works on the
 //    rates relative to the target's. Without it the robot reacts one sample late at each corner of the
@@ -142,7 +143,6 @@ class BangBangTracker final : public KinematicController {
   void reset() override {
     parking_ = false;
     park_mode_ = ParkMode::kNone;
-    pose_.reset();
   }
   Twist step(const TrackingContext& ctx) override;
 
@@ -154,7 +154,6 @@ class BangBangTracker final : public KinematicController {
   ParkMode park_mode_ = ParkMode::kNone;
   double park_heading_rad_ = 0.0, park_psi_rad_ = 0.0;  ///< kShallow: the approach heading, and its angle to the line
   void choose_park(const TrackingErrors& e, double heading_rad, double target_heading_rad, const Limits& limits);
-  BandedPose pose_;
 };
 
 }  // namespace huygens

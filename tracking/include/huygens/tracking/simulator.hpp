@@ -19,9 +19,16 @@
 // (-c, c): the heading's in (-2c, 2c) R/l_A, the distance's in (-c, c) R. With encoder noise sigma (four
 // readings enter) each band adds three standard deviations: 3 (2 sigma) R/l_A and 3 sigma R. The position
 // also drifts with the heading error (at most 2c R/l_A per metre travelled), which no band bounds.
+//
+// The plant (issue 18) is a DrivePlant (model/drive_plant.hpp): the kinematic one above by default, or the robot's
+// dynamics with a wheel-speed servo and imperfections. Odometry and the controllers use the nominal geometry.
+// The estimator is the same for every controller (Estimator): the odometry pose, or the banded pose (BandedPose,
+// bang_bang.hpp: the robot's commanded motion kept within the encoders' bands around the odometry), which the
+// loop computes from the command it issued.
 #include <vector>
 
 #include "huygens/model/diff_drive.hpp"
+#include "huygens/model/drive_plant.hpp"
 #include "huygens/model/encoder.hpp"
 #include "huygens/model/status.hpp"
 #include "huygens/model/trajectory.hpp"
@@ -29,6 +36,15 @@
 #include "huygens/tracking/controller.hpp"
 
 namespace huygens {
+
+/// What the controllers see as the pose (tracking.estimator).
+enum class Estimator {
+  kOdometry,  ///< wheel odometry from the encoders
+  kBanded,    ///< BandedPose around the odometry (bang_bang.hpp)
+};
+/// "odometry", "banded".
+const char* to_string(Estimator estimator);
+bool parse_estimator(const std::string& text, Estimator* out);
 
 struct SimulationOptions {
   double sample_time_s = 0.02;         ///< T_s, > 0
@@ -40,6 +56,11 @@ struct SimulationOptions {
   double settle_heading_rad = 0.05;    ///< ... and |e_theta| below this for the rest of the run
   double goal_position_m = 0.02;       ///< completion: within this of the end pose ...
   double goal_heading_rad = 0.05;      ///< ... and this of its heading, after the reference ended
+  Estimator estimator = Estimator::kOdometry;
+  /// The plant; its `encoder` and servo.command_period_s are replaced by `encoder` and sample_time_s.
+  PlantOptions plant;
+  /// A dynamics run whose servo saturates in more than this fraction of its ticks ends kNotConverged, in [0, 1].
+  double saturated_fraction_max = 0.5;
 
   bool IsValid(std::string* error) const;
 };
@@ -70,6 +91,9 @@ struct SimulationResult {
   Status status;  ///< kNotConverged when the run diverged (with where and when)
   std::vector<TrackingSample> samples;
   TrackingMetrics metrics;
+  ServoStats servo;  ///< the wheel-speed servo's counts (dynamics plant; zeros for the kinematic one)
+  /// The servo saturated in more than options.saturated_fraction_max of its ticks (status kNotConverged says so).
+  bool saturated = false;
   Trajectory truth() const;  ///< the true motion as a Trajectory (for the checker)
 };
 
@@ -78,6 +102,9 @@ struct SimulationResult {
 /// simulate_tracking uses it; public for other closed loops (the CLI's synchronization runs).
 TrackingMetrics tracking_metrics(const std::vector<TrackingSample>& samples, const Pose2& goal,
                                  double reference_duration_s, const SimulationOptions& options);
+
+/// The plant a loop drives: options.plant with options.encoder and the sample time as its command period.
+PlantOptions loop_plant_options(const SimulationOptions& options);
 
 /// The checker's options for a run's true motion (SimulationResult::truth()): it has no s or kappa of its own, so the
 /// limits and the consistency of x, y, theta with v, omega are checked (`row_base` as for a file: 2 after a header).

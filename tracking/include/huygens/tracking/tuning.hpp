@@ -4,7 +4,9 @@
 //
 // Cost of one run:  J = rms(e_y) / 1 cm + rms(e_theta) / 0.05 rad + final distance to the end pose / 1 cm,
 // averaged over the offsets. A run that diverges, clips a command or whose true motion fails the checker
-// is rejected: its gains cost kRejectedCost, whatever the other runs did.
+// is rejected: its gains cost kRejectedCost, whatever the other runs did. On the dynamic plant (simulation.plant)
+// the checker is not applied (a physical robot's motion is not bounded by the limits); a run whose servo saturates
+// most of the time ends kNotConverged and is rejected.
 #include <cstdint>
 #include <functional>
 #include <string>
