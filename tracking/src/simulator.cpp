@@ -189,12 +189,16 @@ SimulationResult simulate_tracking(const MotionReference& ref, const DiffDriveGe
   run_closed_loop(loop, sample_count(ref.duration() + o.settle_time_s, o.sample_time_s), o.sample_time_s);
   finish_metrics(r, ref, o);
   r.servo = loop.servo();
-  if (r.status.ok() && r.servo.saturated_fraction() > o.saturated_fraction_max) {
+  if (r.servo.saturated_fraction() > o.saturated_fraction_max) {  // a divergence says so too
     std::ostringstream os;
-    os << controller.name() << ": the servo saturated in " << 100.0 * r.servo.saturated_fraction() << " % of its "
-       << r.servo.ticks << " ticks (more than " << 100.0 * o.saturated_fraction_max << " %): the drives cannot follow";
-    r.status = Status::NotConverged(os.str());
-    r.saturated = true;
+    os << "the servo saturated in " << 100.0 * r.servo.saturated_fraction() << " % of its " << r.servo.ticks
+       << " ticks (more than " << 100.0 * o.saturated_fraction_max << " %): the drives cannot follow";
+    if (r.status.ok()) {
+      r.status = Status::NotConverged(controller.name() + ": " + os.str());
+      r.saturated = true;
+    } else {
+      r.status.message += "; " + os.str();
+    }
   }
   return r;
 }
