@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -106,6 +108,14 @@ void print_summary(const IdentifyRun& run, std::ostream& out) {
       << (run.command.plot ? ", identify.png, identify.svg}" : "}") << "\n";
 }
 
+/// A SysId log: the name ends in ".json", in any case (".JSON" too).
+bool has_json_extension(const std::string& path) {
+  const std::string json = ".json";
+  if (path.size() < json.size()) return false;
+  return std::equal(json.begin(), json.end(), path.end() - static_cast<std::ptrdiff_t>(json.size()),
+                    [](char a, char b) { return a == std::tolower(static_cast<unsigned char>(b)); });
+}
+
 }  // namespace
 
 int run_identify(const IdentifyCommandOptions& options, std::ostream& out, std::ostream& err) {
@@ -118,7 +128,7 @@ int run_identify(const IdentifyCommandOptions& options, std::ostream& out, std::
     return exit_code(s);
   };
   const std::string& path = options.log_csv;
-  if (path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0) return run_identify_sysid(options, out, err);
+  if (has_json_extension(path)) return run_identify_sysid(options, out, err);
   if (!options.reference.empty()) return fail(Status::BadInput("identify: --reference is for SysId .json logs only"));
   if (options.input_delay_s != 0.0)
     return fail(Status::BadInput("identify: --input-delay is for SysId .json logs only"));
