@@ -3,6 +3,7 @@
 // each one the same way.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <string>
 #include <variant>
@@ -30,6 +31,19 @@ Json parameters_json(const IdentifyReport& report) {
                          {"equation_error", number(p.initial)}};
   }
   return parameters;
+}
+
+Json wheel_checks_json(const WheelExcitation& e) {
+  return {{"forward_rows", number(e.forward_rows)},
+          {"backward_rows", number(e.backward_rows)},
+          {"forward_fraction", number(e.forward_fraction)},
+          {"backward_fraction", number(e.backward_fraction)},
+          {"speed_spread", number(e.speed_spread)},
+          {"acceleration_snr", number(e.acceleration_snr)},
+          {"acceleration_z", number(e.acceleration_z)},
+          {"inertia_unclamped", number(e.inertia_unclamped)},
+          {"input_shift_samples", number(e.input_shift_samples)},
+          {"input_shift_std_samples", number(e.input_shift_std_samples)}};
 }
 
 Json held_out_json(const IdentifyRun& run) {
@@ -71,11 +85,39 @@ Json used_json(const IdentifyRun& run) {
   j["filter_half_window"] = o.filter_half_window;
   j["max_iterations"] = o.max_iterations;
   j["time_budget_s"] = run.command.time_budget_s;
+  j["input_hold"] = to_string(o.input_hold);
+  if (run.lattice_searched) {
+    j["angle_lattice"] = {{"found", run.lattice.found},
+                          {"counts_per_rev", number(run.lattice.counts_per_rev)},
+                          {"steps", run.lattice.steps},
+                          {"worst_residual_counts", number(run.lattice.worst_residual_counts)}};
+  }
+  if (std::filesystem::is_directory(run.command.log_csv)) {
+    j["joint_states"] = run.command.joint_states;
+    j["time_source"] = run.command.receive_time ? "receive_time" : "header_stamp";
+  }
   j["identifiable_rel_std"] = o.identifiable_rel_std;
   return j;
 }
 
 }  // namespace
+
+summary::Json identify_checks_json(const IdentifyReport& r) {
+  const IdentifyChecks& c = r.checks;
+  Json j = {{"refusal", to_string(r.refusal)}, {"input_hold", to_string(r.input_hold)}};
+  j["excitation_measured"] = c.excitation_measured;
+  j["speed_threshold_radps"] = number(c.speed_threshold_radps);
+  j["acceleration_noise_radps2"] = number(c.acceleration_noise_radps2);
+  j["inter_sample_mismatch"] = c.inter_sample_mismatch;
+  j["left"] = wheel_checks_json(c.left);
+  j["right"] = wheel_checks_json(c.right);
+  j["thresholds"] = {{"motion_counts", kMotionCounts},
+                     {"min_direction_rows", kMinDirectionRows},
+                     {"min_speed_spread", kMinSpeedSpread},
+                     {"min_acceleration_z", kMinAccelerationZ},
+                     {"max_held_out_speed_nrmse", kMaxHeldOutSpeedNrmse}};
+  return j;
+}
 
 std::string not_identifiable_keys(const IdentifyReport& report) {
   std::string keys;
@@ -96,6 +138,7 @@ std::string identify_report_json(const IdentifyRun& run) {
   j["not_identifiable"] = flagged;
   j["residual_sigma_rad"] = number(r.residual_sigma_rad);
   j["held_out"] = held_out_json(run);
+  j["checks"] = identify_checks_json(r);
   j["solver"] = solver_json(r.solver);
   j["used"] = used_json(run);
   return summary::dump(j);
