@@ -1,16 +1,20 @@
 cmake_minimum_required(VERSION 3.20)
+# Release is the default build type of a single-config generator: a cache default set before project() only when
+# the user gave none (no FORCE), so -DCMAKE_BUILD_TYPE=... (even empty) wins; multi-config generators choose per build.
+get_property(huygens_multi_config GLOBAL PROPERTY GENERATOR_IS_MULTI_CONFIG)
+if(NOT huygens_multi_config AND NOT DEFINED CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type (default Release)")
+endif()
 project(huygens VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
-endif()
 
 option(HUYGENS_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(HUYGENS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HUYGENS_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(BUILD_SHARED_LIBS "Build huygens' libraries as shared libraries (default: static)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -31,6 +35,8 @@ add_subdirectory(scenario)
 add_subdirectory(plot)
 add_subdirectory(cli)
 add_subdirectory(nodes)
+
+include(HuygensPackage)  # cmake --install: libraries, headers, `huygens`, huygensConfig.cmake
 
 if(HUYGENS_BUILD_TESTS)
   enable_testing()

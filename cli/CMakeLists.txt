@@ -11,6 +11,7 @@ huygens_library(cli_core SOURCES ${HUYGENS_CLI_SOURCES}
                 PRIVATE_DEPS huygens::estimation huygens::plot CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(huygens_cli_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # "run/track_run.hpp", ...
 add_library(huygens::cli ALIAS huygens_cli_core)
+set_target_properties(huygens_cli_core PROPERTIES EXPORT_NAME cli)  # huygens::cli in the installed package
 
 add_executable(huygens src/main.cpp)
 target_link_libraries(huygens PRIVATE huygens::cli CLI11::CLI11)
@@ -18,3 +19,4 @@ huygens_target_options(huygens)
 # build/huygens, where scripts/demo and the README say it is.
 set_target_properties(huygens PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(huygens PRIVATE HUYGENS_VERSION="${PROJECT_VERSION}")
+huygens_install(huygens)

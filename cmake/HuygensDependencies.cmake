@@ -23,7 +23,8 @@ huygens_require(nlohmann_json_FOUND "nlohmann-json" nlohmann-json3-dev)
 find_package(Ceres QUIET)
 huygens_require(Ceres_FOUND "Ceres Solver" libceres-dev)
 
-find_package(NLopt QUIET CONFIG PATHS /usr/lib/x86_64-linux-gnu/cmake/nlopt_cxx NO_DEFAULT_PATH)
+include(HuygensFindNLoptCxx)
+huygens_find_nlopt_cxx(QUIET)
 huygens_require(NLopt_FOUND "NLopt (C++)" libnlopt-cxx-dev)
 
 find_package(ompl QUIET)

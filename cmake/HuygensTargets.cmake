@@ -12,12 +12,34 @@ function(huygens_target_options target)
   endif()
 endfunction()
 
-# huygens_library(NAME folder SOURCES ... DEPS ...): one library target per folder, alias huygens::NAME.
+include(GNUInstallDirs)
+
+# huygens_install(TARGET...): installs huygens' own targets into the export set huygensTargets (the package
+# huygensConfig.cmake, cmake/HuygensPackage.cmake): libraries into lib/, executables into bin/.
+function(huygens_install)
+  install(TARGETS ${ARGN} EXPORT huygensTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endfunction()
+
+# huygens_library(NAME SOURCES ... PUBLIC_DEPS ... PRIVATE_DEPS ...): one library target per folder, huygens_NAME,
+# alias huygens::NAME (its name in the installed package too). STATIC, or SHARED with -DBUILD_SHARED_LIBS=ON.
+# Installed with its public headers (the folder's include/huygens/...).
 function(huygens_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
-  add_library(huygens_${name} STATIC ${ARG_SOURCES})
+  add_library(huygens_${name} ${ARG_SOURCES})
   add_library(huygens::${name} ALIAS huygens_${name})
-  target_include_directories(huygens_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  set_target_properties(huygens_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(huygens_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(huygens_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   huygens_target_options(huygens_${name})
+  huygens_install(huygens_${name})
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  endif()
 endfunction()
+
+# Shared libraries: the installed `huygens` (bin/) finds them in ../lib (the build tree's RPATH is CMake's default).
+if(BUILD_SHARED_LIBS)
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()

@@ -25,8 +25,12 @@ file(GLOB_RECURSE HUYGENS_NODES_IDL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 idlc_generate(TARGET huygens_nodes_idl_gen FILES ${HUYGENS_NODES_IDL} BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/idl
               INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/idl DEFAULT_EXTENSIBILITY final)
 add_library(huygens_nodes_idl STATIC)
-target_link_libraries(huygens_nodes_idl PRIVATE huygens_nodes_idl_gen PUBLIC CycloneDDS::ddsc)
-target_include_directories(huygens_nodes_idl PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+# Static even with BUILD_SHARED_LIBS (then PIC, inside libhuygens_nodes.so); installed because a static
+# huygens::nodes links it. The generated sources and headers belong to the build tree only.
+target_link_libraries(huygens_nodes_idl PRIVATE $<BUILD_INTERFACE:huygens_nodes_idl_gen> PUBLIC CycloneDDS::ddsc)
+target_include_directories(huygens_nodes_idl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>)
+set_target_properties(huygens_nodes_idl PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME nodes_idl)
+huygens_install(huygens_nodes_idl)
 
 # The shipped configuration, embedded in the library (participant.hpp: shipped_cyclone_config).
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/config/cyclonedds.xml)
