@@ -1,6 +1,6 @@
 #pragma once
 // The limit flags shared by every command that reads limits: --v-max, --a-max, --omega-max, --alpha-max.
-// Each given flag overrides the scenario's limit of the same meaning (DESIGN.md: flags override scenario
+// Each given flag overrides the scenario's limit of the same meaning (docs/design.md: flags override scenario
 // values; summary.json records the values actually used).
 #include <string>
 

@@ -13,7 +13,7 @@
 
 namespace {
 
-constexpr int kExitBadInput = 2;  // DESIGN.md: bad file, flag or value
+constexpr int kExitBadInput = 2;  // docs/design.md: bad file, flag or value
 
 /// CLI11's message on one line.
 std::string one_line(std::string message) {

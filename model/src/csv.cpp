@@ -56,7 +56,7 @@ std::string where(const std::string& source, std::size_t line, std::string_view 
   return s;
 }
 
-/// Columns of trajectory.csv, in the order they are written (DESIGN.md).
+/// Columns of trajectory.csv, in the order they are written (docs/design.md).
 struct TrajectoryField {
   const char* name;
   double TrajectorySample::*member;

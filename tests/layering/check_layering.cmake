@@ -1,4 +1,4 @@
-# The layering rules of DESIGN.md as a test (ctest -R layering): run as
+# The layering rules of docs/design.md as a test (ctest -R layering): run as
 #   cmake -DHUYGENS_SOURCE_DIR=<source tree> -P tests/layering/check_layering.cmake
 # and fails, listing every offending line, when
 #   1. a file under tracking/ includes a planner/ header (tracking depends on model, estimation and solvers only);
@@ -49,7 +49,7 @@ foreach(f IN LISTS public_headers)
 endforeach()
 
 if(violations)
-  message(FATAL_ERROR "layering rules broken (DESIGN.md, 'Dependencies point one way'):${violations}")
+  message(FATAL_ERROR "layering rules broken (docs/design.md, 'Dependencies point one way'):${violations}")
 endif()
 list(LENGTH tracking_files nt)
 list(LENGTH model_files nm)

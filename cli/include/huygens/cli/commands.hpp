@@ -5,7 +5,7 @@
 // main.cpp lists the add_*_command functions and runs the one the user chose. A later subcommand
 // (tune, fleet) adds one pair here and one line there; simulate-log, excite and identify are declared in
 // huygens/cli/identify_commands.hpp.
-// Exit codes (DESIGN.md): 0 ok, 1 violation, 2 bad input, 3 no solution, 4 not converged.
+// Exit codes (docs/design.md): 0 ok, 1 violation, 2 bad input, 3 no solution, 4 not converged.
 #include <cstdint>
 #include <functional>
 #include <iosfwd>

@@ -1,5 +1,5 @@
 #pragma once
-// Output files of the CLI: never half-written (DESIGN.md "Errors"). A file is written in full to a
+// Output files of the CLI: never half-written (docs/design.md "Errors"). A file is written in full to a
 // temporary name in its own directory, then renamed over the target, which POSIX makes atomic.
 // Numbers in CSV and JSON text: format_csv_number() of huygens/model/csv.hpp (shortest round trip).
 #include <functional>

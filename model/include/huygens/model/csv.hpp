@@ -1,5 +1,5 @@
 #pragma once
-// Numeric CSV tables and the `trajectory.csv` format (DESIGN.md, "CSV files"): readers match columns by
+// Numeric CSV tables and the `trajectory.csv` format (docs/design.md, "CSV files"): readers match columns by
 // name, not position; numbers are written in the shortest form that reads back to the same double.
 //
 // Accepted input: a header line of unique column names, then one line per row of numeric cells separated

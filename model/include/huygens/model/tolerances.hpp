@@ -4,7 +4,7 @@
 
 namespace huygens::tol {
 
-/// Relative slack allowed on a hard limit (|v| <= v_max (1 + kLimitRel)): DESIGN.md's contract.
+/// Relative slack allowed on a hard limit (|v| <= v_max (1 + kLimitRel)): docs/design.md, "Limits are hard".
 inline constexpr double kLimitRel = 1e-9;
 /// Arc length below which a path piece is treated as empty [m].
 inline constexpr double kLengthEps = 1e-12;

@@ -1,6 +1,6 @@
 #pragma once
 // A time-sampled trajectory: the data every planner produces and every controller follows.
-// Columns match `trajectory.csv` (DESIGN.md): t,s,x,y,theta,kappa,v,a,omega,alpha, SI units, theta unwrapped.
+// Columns match `trajectory.csv` (docs/design.md): t,s,x,y,theta,kappa,v,a,omega,alpha, SI units, theta unwrapped.
 #include <vector>
 
 namespace huygens {

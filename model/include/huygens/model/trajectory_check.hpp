@@ -1,6 +1,6 @@
 #pragma once
 // The constraint-satisfaction checker behind `huygens check` and the test helpers of tests/support/:
-// verifies that a sampled trajectory could come from a motion within the hard limits (DESIGN.md,
+// verifies that a sampled trajectory could come from a motion within the hard limits (docs/design.md,
 // "Limits are hard") and that its positions and heading agree with its v and omega columns.
 //
 // Conditions, for limits L and r = CheckOptions::limit_rel:
@@ -40,7 +40,7 @@
 namespace huygens {
 
 struct CheckOptions {
-  /// Relative slack on every limit (DESIGN.md: 1e-9).
+  /// Relative slack on every limit (docs/design.md: 1e-9).
   double limit_rel = tol::kLimitRel;
   /// Absolute slack on the x, y and s residuals of condition 4 [m]: the error of a planner's exact
   /// evaluation of its path (Fresnel integrals, about 1e-14 relative) with a wide margin.

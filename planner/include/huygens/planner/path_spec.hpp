@@ -22,7 +22,7 @@ struct SegmentSpec {
   double offset_m = 0.0;   ///< lane_change: lateral shift, positive to the left
 };
 
-/// How curvature jumps (line <-> arc) are handled (DESIGN.md "Limits are hard").
+/// How curvature jumps (line <-> arc) are handled (docs/design.md "Limits are hard").
 enum class TransitionMode {
   kClothoid,  ///< insert clothoid transitions sized from the limits so the robot need not stop (default)
   kStop,      ///< keep the exact requested geometry; the profile stops at each jump
