@@ -15,6 +15,11 @@ option(HUYGENS_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(HUYGENS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HUYGENS_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(BUILD_SHARED_LIBS "Build huygens' libraries as shared libraries (default: static)" OFF)
+# Optional components (docs/architecture.md, "Optional components"): OFF compiles them out, with their tests;
+# huygens/config.hpp (generated) says which are built (HUYGENS_HAS_OMPL, HUYGENS_HAS_IPOPT, HUYGENS_HAS_PLOTS).
+option(HUYGENS_WITH_OMPL "Route search among obstacles (planner/route_planner.hpp) with OMPL" ON)
+option(HUYGENS_WITH_IPOPT "Minimum-time refinement (planner/min_time_refine.hpp) with Ipopt" ON)
+option(HUYGENS_WITH_PLOTS "Figures (huygens::plot, the CLI's PNG and SVG files) with PLplot" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

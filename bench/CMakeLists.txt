@@ -14,6 +14,10 @@ foreach(source ${HUYGENS_BENCH_SOURCES})
   if(stem STREQUAL "dds" AND NOT TARGET huygens::nodes)
     continue()  # huygens::nodes (HUYGENS_WITH_DDS) is not built
   endif()
+  if((stem STREQUAL "route" AND NOT HUYGENS_WITH_OMPL)
+     OR (stem STREQUAL "refine" AND NOT (HUYGENS_WITH_IPOPT AND HUYGENS_WITH_OMPL)))
+    continue()  # needs an optional component that is not built (bench_refine: both; docs/architecture.md)
+  endif()
   add_executable(bench_${stem} ${source})
   target_link_libraries(bench_${stem} PRIVATE ${HUYGENS_BENCH_LIBS} benchmark::benchmark)
   # The seeded random paths and grid references of the tests (tests/support/*.hpp, header-only).

@@ -25,9 +25,29 @@ function(huygens_test name)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# Optional components (docs/architecture.md): the test files that need one that is not built are not compiled
+# (tests/cli/test_optional_components.cpp checks what the CLI says instead).
+set(HUYGENS_TESTS_NEED_OMPL planner/test_route_planner.cpp planner/test_path_length_bound.cpp
+    planner/test_plan_trajectory.cpp planner/test_min_time_refine_maps.cpp cli/test_plan_route.cpp
+    cli/test_shipped_maps.cpp cli/test_plan_refine.cpp)
+set(HUYGENS_TESTS_NEED_IPOPT solvers/test_ipopt.cpp planner/test_min_time_refine.cpp
+    planner/test_min_time_refine_maps.cpp planner/test_min_time_refine_random.cpp planner/test_plan_trajectory.cpp
+    cli/test_plan_refine.cpp)
+set(HUYGENS_TESTS_NEED_PLOTS)
+set(HUYGENS_TESTS_NOT_BUILT)
+foreach(component OMPL IPOPT PLOTS)
+  if(NOT HUYGENS_WITH_${component})
+    list(TRANSFORM HUYGENS_TESTS_NEED_${component} PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+    list(APPEND HUYGENS_TESTS_NOT_BUILT ${HUYGENS_TESTS_NEED_${component}})
+  endif()
+endforeach()
+
 # One binary per folder; a folder without sources yet gives no binary.
 function(huygens_test_folder name folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(sources AND HUYGENS_TESTS_NOT_BUILT)
+    list(REMOVE_ITEM sources ${HUYGENS_TESTS_NOT_BUILT})
+  endif()
   if(sources)
     huygens_test(${name} SOURCES ${sources} DEPS ${ARGN})
   endif()

@@ -142,6 +142,7 @@ int run_plan(const PlanCommandOptions& options, std::ostream& out, std::ostream&
   PlanRun run;
   Scenario scenario;
   if (const Status s = resolve_inputs(options, &scenario, &run.used); !s.ok()) return fail(err, s);
+  if (const Status s = require_route_planner(scenario, "plan"); !s.ok()) return fail(err, s);
   run.plan = plan_trajectory(plan_request(scenario, run.used.limits, run.used.speeds), plan_options(options, run.used));
   const PlanResult& plan = run.plan;
   if (!plan.has_trajectory()) return fail_plan(options, scenario, run, err);

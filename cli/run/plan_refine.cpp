@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "huygens/config.hpp"
+
 namespace huygens {
 namespace {
 
@@ -64,6 +66,9 @@ Json refine_summary_json(const PlanRefinement& r) {
 }
 
 Status validate_refine_flags(const PlanCommandOptions& o) {
+#if !HUYGENS_HAS_IPOPT  // docs/architecture.md, "Optional components"
+  return Status::BadInput("`huygens plan`: refinement not built (HUYGENS_WITH_IPOPT=OFF)");
+#endif
   const RefineFlags& f = o.refine;
   if (o.v_start_mps != 0.0 || o.v_end_mps != 0.0) {
     return Status::BadInput("plan: --refine plans from rest to rest: --v-start " + str(o.v_start_mps) +

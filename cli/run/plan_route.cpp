@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "huygens/config.hpp"
+
 namespace huygens {
 namespace {
 
@@ -35,6 +37,13 @@ Json corners_json(const std::vector<RouteCorner>& corners) {
 }
 
 }  // namespace
+
+Status require_route_planner(const Scenario& scenario, const std::string& command) {
+  if (!HUYGENS_HAS_OMPL && scenario.route) {
+    return Status::BadInput("`huygens " + command + "`: route planning not built (HUYGENS_WITH_OMPL=OFF)");
+  }
+  return Status::Ok();
+}
 
 PlanRequest plan_request(const Scenario& scenario, const Limits& limits, const ProfileOptions& speeds) {
   PlanRequest request{scenario.path, limits, speeds};

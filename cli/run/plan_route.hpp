@@ -11,6 +11,10 @@ namespace huygens {
 /// has `goal` and `map`, else its path.
 PlanRequest plan_request(const Scenario& scenario, const Limits& limits, const ProfileOptions& speeds = {});
 
+/// Ok, or kBadInput "`huygens COMMAND`: route planning not built (HUYGENS_WITH_OMPL=OFF)" when `scenario` asks for
+/// a route search (goal and map) and this build has no route planner (huygens/config.hpp: HUYGENS_HAS_OMPL 0).
+Status require_route_planner(const Scenario& scenario, const std::string& command);
+
 /// Searches the route of `scenario` under run->used (limits, transitions), and sets run->plan's route and built (the
 /// route's path; requested end = the goal): plan_path (plan_trajectory.hpp). kNoSolution: no exact route
 /// (run->plan.route->result.approximate tells whether there is an approximate one); kNotConverged: the converted

@@ -90,6 +90,7 @@ Status prepare_tracking(const std::string& command, const std::string& scenario_
   }
 
   if (setup->scenario.route) {  // the searched route, as huygens plan finds it, but under the reference limits
+    if (Status s = require_route_planner(setup->scenario, command); !s.ok()) return s;
     PlanRun route;
     route.used.limits = t.reference_limits;
     route.used.transitions = setup->scenario.path.transitions;

@@ -8,6 +8,8 @@
 // PlannerTerminationCondition) only stops a search that runs too long.
 #include "huygens/planner/route_planner.hpp"
 
+#include "huygens/config.hpp"
+#if HUYGENS_HAS_OMPL  // else plan_route says "route planning not built" (docs/architecture.md)
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -18,6 +20,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -31,8 +34,6 @@
 namespace huygens {
 namespace {
 
-namespace ob = ompl::base;
-namespace og = ompl::geometric;
 using Clock = std::chrono::steady_clock;
 
 constexpr double kGoalToleranceM = 1e-9;         ///< OMPL's goal threshold: the goal sample itself reaches it
@@ -78,6 +79,22 @@ Status check_endpoint(const ObstacleMap& map, const Pose2& pose, const char* nam
   }
   return Status::Ok();
 }
+
+double polyline_length(const std::vector<Point2>& p) {
+  double total = 0.0;
+  for (std::size_t i = 1; i < p.size(); ++i) total += std::hypot(p[i].x_m - p[i - 1].x_m, p[i].y_m - p[i - 1].y_m);
+  return total;
+}
+
+struct Search {
+  std::vector<Point2> route;  ///< OMPL's path, empty when none
+  bool exact = false;
+  RouteStats stats;
+};
+
+#if HUYGENS_HAS_OMPL
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
 
 Point2 point_of(const ob::State* s) {
   const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
@@ -129,18 +146,6 @@ class SegmentValidator : public ob::MotionValidator {
  private:
   const ObstacleMap& map_;
   double threshold_;
-};
-
-double polyline_length(const std::vector<Point2>& p) {
-  double total = 0.0;
-  for (std::size_t i = 1; i < p.size(); ++i) total += std::hypot(p[i].x_m - p[i - 1].x_m, p[i].y_m - p[i - 1].y_m);
-  return total;
-}
-
-struct Search {
-  std::vector<Point2> route;  ///< OMPL's path, empty when none
-  bool exact = false;
-  RouteStats stats;
 };
 
 Search search(const RouteRequest& request, const RoutePlannerOptions& options, double threshold,
@@ -221,6 +226,7 @@ Search search(const RouteRequest& request, const RoutePlannerOptions& options, d
   }
   return out;
 }
+#endif  // HUYGENS_HAS_OMPL
 
 /// Drops a vertex closer than kLengthEps to the previous one (the last vertex is kept, replacing its neighbour).
 std::vector<Point2> distinct(const std::vector<Point2>& p) {
@@ -341,7 +347,11 @@ RouteResult plan_route(const RouteRequest& request, const Limits& limits, const 
     found.route = {start};  // already there: only the heading to turn
     found.exact = true;
   } else {
+#if HUYGENS_HAS_OMPL
     found = search(request, options, threshold, deadline);
+#else
+    return fail(Status::BadInput("plan_route: route planning not built (HUYGENS_WITH_OMPL=OFF)"));
+#endif
   }
   result.stats = found.stats;
   // The caller's deadline may have been the earlier one; without it the budget that stopped the search is ours.

@@ -2,7 +2,10 @@
 // panel (series, limit lines, markers, arrows, legend) is in plot_panel.cpp.
 #include "huygens/plot/plot.hpp"
 
+#include "huygens/config.hpp"
+#if HUYGENS_HAS_PLOTS  // else render says "figures not built" (docs/architecture.md)
 #include <plplot/plstream.h>
+#endif
 
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +14,7 @@
 #include "plot_detail.hpp"
 
 namespace huygens::plot {
+#if HUYGENS_HAS_PLOTS
 namespace {
 
 /// PLplot reports recoverable errors through this handler instead of printing them (plsabort).
@@ -145,6 +149,7 @@ void draw_figure(plstream& pls, const Figure& f) {
 }
 
 }  // namespace
+#endif  // HUYGENS_HAS_PLOTS
 
 std::string literal(const std::string& text) {
   std::string out;
@@ -157,6 +162,11 @@ Status render(const Figure& figure, Format format, const std::string& file, cons
   if (figure.rows < 1 || figure.cols < 1 || figure.width_px < 1 || figure.height_px < 1) {
     return cannot("empty figure grid or page");
   }
+#if !HUYGENS_HAS_PLOTS
+  static_cast<void>(format);
+  static_cast<void>(file);
+  return cannot("figures not built (HUYGENS_WITH_PLOTS=OFF)");
+#else
   const char* device = format == Format::kPng ? "pngcairo" : "svgcairo";
   if (!have_device(device))
     return cannot(std::string("PLplot has no '") + device + "' device (install plplot-driver-cairo)");
@@ -178,6 +188,7 @@ Status render(const Figure& figure, Format format, const std::string& file, cons
   std::error_code ec;
   if (std::filesystem::file_size(file, ec) == 0 || ec) return cannot("PLplot wrote no file");
   return Status::Ok();
+#endif  // HUYGENS_HAS_PLOTS
 }
 
 }  // namespace huygens::plot

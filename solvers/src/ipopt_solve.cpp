@@ -1,8 +1,11 @@
 // The Ipopt adapter behind solve_nlp(): an Ipopt::TNLP that forwards to an NlpProblem. The only file that includes
 // Ipopt's headers (solvers/CMakeLists.txt links PkgConfig::IPOPT privately).
+#include "huygens/config.hpp"
+#if HUYGENS_HAS_IPOPT
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -13,6 +16,7 @@
 #include "huygens/solvers/nlp.hpp"
 
 namespace huygens::solvers {
+#if HUYGENS_HAS_IPOPT
 namespace {
 
 /// Ipopt reads |bound| >= 1e19 as "no bound" (its nlp_lower/upper_bound_inf defaults).
@@ -233,6 +237,7 @@ void map_status(Ipopt::ApplicationReturnStatus s, bool on_deadline, NlpResult* r
 }
 
 }  // namespace
+#endif  // HUYGENS_HAS_IPOPT
 
 const char* nlp_termination_name(NlpTermination termination) {
   switch (termination) {
@@ -275,6 +280,12 @@ bool NlpOptions::IsValid(std::string* error) const {
 
 NlpResult solve_nlp(const NlpProblem& problem, const NlpOptions& options) {
   NlpResult r;
+#if !HUYGENS_HAS_IPOPT  // docs/architecture.md, "Optional components"
+  static_cast<void>(problem);
+  static_cast<void>(options);
+  r.status = Status::BadInput("solve_nlp: Ipopt not built (HUYGENS_WITH_IPOPT=OFF)");
+  return r;
+#else
   std::string why;
   if (!options.IsValid(&why)) {
     r.status = Status::BadInput("solve_nlp: " + why);
@@ -323,6 +334,7 @@ NlpResult solve_nlp(const NlpProblem& problem, const NlpOptions& options) {
     r.status = Status::NotConverged("Ipopt: reported success without a solution");
   }
   return r;
+#endif  // HUYGENS_HAS_IPOPT
 }
 
 }  // namespace huygens::solvers

@@ -13,11 +13,17 @@
 #include <string>
 #include <vector>
 
+#include "huygens/config.hpp"
+
 namespace CLI {
 class App;
 }
 
 namespace huygens {
+
+/// The default of every command's `plot` option: figures are written when this build has them
+/// (HUYGENS_WITH_PLOTS, huygens/config.hpp); without them a command writes no PNG or SVG file.
+inline constexpr bool kFigures = HUYGENS_HAS_PLOTS;
 
 /// A declared subcommand: `app` is set once CLI11 parsed it; `run` then does the work and returns the exit code.
 struct Command {
@@ -66,7 +72,7 @@ struct PlanCommandOptions {
   LimitFlags limit_flags;    ///< override the scenario's limits
   double v_start_mps = 0.0;  ///< speed at the start [m/s], >= 0
   double v_end_mps = 0.0;    ///< speed at the end [m/s], >= 0
-  bool plot = true;          ///< write plan.png and plan.svg
+  bool plot = kFigures;      ///< write plan.png and plan.svg
   RefineFlags refine;        ///< --refine and its settings
 };
 
@@ -92,7 +98,7 @@ struct TrackingCommandOptions {
   std::string scenario;  ///< scenario file (docs/scenario.md)
   std::string out_dir;   ///< created only when the files are about to be written
   TrackingFlags flags;
-  bool plot = true;  ///< write the figure (PNG and SVG)
+  bool plot = kFigures;  ///< write the figure (PNG and SVG)
 };
 
 /// `huygens track ... [--controller linear|pure_pursuit|bang_bang]`.
@@ -145,7 +151,7 @@ struct FleetCommandOptions {
   std::string out_dir;               ///< created only when the files are about to be written
   std::optional<double> delay_s;     ///< overrides fleet.communication.delay, >= 0
   std::optional<double> duration_s;  ///< overrides fleet.duration, > 0
-  bool plot = true;                  ///< write fleet.png and fleet.svg
+  bool plot = kFigures;              ///< write fleet.png and fleet.svg
 };
 
 /// Simulates the fleet and writes OUTDIR/{robot_<id>.csv..., coordination.csv, summary.json, fleet.png, fleet.svg},

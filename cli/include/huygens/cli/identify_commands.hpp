@@ -64,7 +64,7 @@ struct IdentifyCommandOptions {
   double time_budget_s = 30.0;
   double segment_length_s = 0.0;  ///< multiple-shooting segment length [s]; 0: automatic (identification.md, "Segment
                                   ///< length"; a SysId log keeps 1 s)
-  bool plot = true;               ///< write identify.png and identify.svg
+  bool plot = kFigures;           ///< write identify.png and identify.svg
   bool progress = false;          ///< a line on `err` before and after the fit (set when stderr is a terminal)
 };
 
