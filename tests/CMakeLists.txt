@@ -33,7 +33,9 @@ set(HUYGENS_TESTS_NEED_OMPL planner/test_route_planner.cpp planner/test_path_len
 set(HUYGENS_TESTS_NEED_IPOPT solvers/test_ipopt.cpp planner/test_min_time_refine.cpp
     planner/test_min_time_refine_maps.cpp planner/test_min_time_refine_random.cpp planner/test_plan_trajectory.cpp
     cli/test_plan_refine.cpp)
-set(HUYGENS_TESTS_NEED_PLOTS)
+# ... and those that check a command's figure files among its outputs (with their other files):
+set(HUYGENS_TESTS_NEED_PLOTS cli/test_plan.cpp cli/test_plan_route.cpp cli/test_track.cpp cli/test_track_sync.cpp
+    cli/test_tune.cpp cli/test_fleet_cli.cpp cli/test_identify.cpp cli/test_identify_sysid.cpp)
 set(HUYGENS_TESTS_NOT_BUILT)
 foreach(component OMPL IPOPT PLOTS)
   if(NOT HUYGENS_WITH_${component})
