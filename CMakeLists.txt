@@ -20,6 +20,9 @@ option(BUILD_SHARED_LIBS "Build huygens' libraries as shared libraries (default:
 option(HUYGENS_WITH_OMPL "Route search among obstacles (planner/route_planner.hpp) with OMPL" ON)
 option(HUYGENS_WITH_IPOPT "Minimum-time refinement (planner/min_time_refine.hpp) with Ipopt" ON)
 option(HUYGENS_WITH_PLOTS "Figures (huygens::plot, the CLI's PNG and SVG files) with PLplot" ON)
+# The libFuzzer targets of fuzz/ (scripts/fuzz): a configuration of its own, with clang++, that builds only the
+# libraries the targets read with, instrumented (-fsanitize=fuzzer-no-link,address,undefined).
+option(HUYGENS_FUZZ "Build only the libFuzzer targets of fuzz/ and the libraries they need (clang++)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -29,6 +32,16 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(HuygensDependencies)
 include(HuygensTargets)
+
+if(HUYGENS_FUZZ)
+  foreach(folder model solvers planner estimation tracking scenario rosbag2)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
+      add_subdirectory(${folder})
+    endif()
+  endforeach()
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 add_subdirectory(model)
 add_subdirectory(solvers)
