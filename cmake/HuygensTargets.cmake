@@ -20,4 +20,5 @@ function(huygens_library name)
   target_include_directories(huygens_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_link_libraries(huygens_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   huygens_target_options(huygens_${name})
+  set_target_properties(huygens_${name} PROPERTIES POSITION_INDEPENDENT_CODE ${HUYGENS_WITH_PYTHON})  # python/ links it
 endfunction()

@@ -14,6 +14,7 @@ HUYGENS_PACKAGES=(
   libplplot-dev plplot-driver-cairo
   cyclonedds-dev cyclonedds-tools
   libfastcdr-dev libsqlite3-dev libzstd-dev liblz4-dev zlib1g-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
 )
 
 # Installs only the packages that are not installed yet (nothing, and no apt-get, on a second run).

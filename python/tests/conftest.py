@@ -1,0 +1,25 @@
+"""Shared fixtures: the source tree and the `huygens` executable (set by CTest, python/CMakeLists.txt)."""
+import os
+import pathlib
+
+import pytest
+
+ROOT = pathlib.Path(os.environ.get("HUYGENS_SOURCE_DIR", pathlib.Path(__file__).resolve().parents[2]))
+
+
+@pytest.fixture(scope="session")
+def source_dir():
+    return ROOT
+
+
+@pytest.fixture(scope="session")
+def default_scenario():
+    return ROOT / "examples" / "default.yaml"
+
+
+@pytest.fixture(scope="session")
+def huygens_exe():
+    exe = pathlib.Path(os.environ.get("HUYGENS_EXE", ROOT / "build" / "huygens"))
+    if not exe.is_file():
+        pytest.fail(f"the huygens executable {exe} is not built (set HUYGENS_EXE)")
+    return exe
