@@ -27,6 +27,7 @@
 #include "huygens/tracking/controller_registry.hpp"
 #include "huygens/tracking/controllers.hpp"
 #include "huygens/tracking/reference.hpp"
+#include "run/track_run.hpp"  // cli/: huygens track's set-up, run and tracking.csv table
 
 namespace py = pybind11;
 
@@ -348,6 +349,51 @@ struct PyReference {
   std::shared_ptr<const MotionReference> motion;
 };
 
+// ---------------------------------------------------------------------------------------------------------------
+// track: `huygens track`'s set-up and run (cli/run/track_run.hpp), its tracking.csv columns as arrays.
+
+struct PyTrack {
+  ControllerRun run;
+  py::dict arrays;  ///< tracking.csv columns
+  py::dict metrics;
+};
+
+std::shared_ptr<PyTrack> track(const py::object& scenario_file, const std::string& controller,
+                               const std::optional<double>& sample_time_s) {
+  const std::string path = py::str(py::module_::import("os").attr("fspath")(scenario_file));
+  TrackingFlags flags;
+  flags.sample_time_s = sample_time_s;
+  auto out = std::make_shared<PyTrack>();
+  Status status;
+  std::optional<CsvTable> table;
+  {
+    py::gil_scoped_release release;
+    TrackSetup setup;
+    status = prepare_tracking("track", path, flags, controller, &setup);
+    if (status.ok() && setup.scenario.tracking.controller == kSynchronizationController) {
+      status = prepare_synchronization("track", &setup);
+    }
+    if (status.ok()) {
+      out->run = run_controller(setup, setup.scenario.tracking.controller);
+      table = tracking_table(out->run.result);
+      if (out->run.wheels) add_synchronization_columns(*out->run.wheels, &*table);
+    }
+  }
+  if (!status.ok()) raise(status, status.code == StatusCode::kBadInput ? &errors().scenario : nullptr);
+  out->arrays = table_arrays(std::make_shared<const CsvTable>(std::move(*table)));
+  const TrackingMetrics& m = out->run.result.metrics;
+  py::dict d;  // the keys of summary.json (cli/report/track_summary.cpp)
+  d["rms_lateral_error_m"] = m.rms_lateral_m;
+  d["max_lateral_error_m"] = m.max_lateral_m;
+  d["max_heading_error_rad"] = m.max_heading_rad;
+  d["settling_time_s"] = m.settling_time_s;
+  d["completion_time_s"] = m.completion_time_s;
+  d["final_distance_m"] = m.final_position_error_m;
+  d["clipped_commands"] = m.clipped_commands;
+  out->metrics = d;
+  return out;
+}
+
 }  // namespace
 }  // namespace huygens
 
@@ -567,4 +613,32 @@ PYBIND11_MODULE(huygens, m) {
       .def_property_readonly("name", &PyController::name)
       .def_property_readonly("gains", &PyController::gains, "the gains used, by name")
       .def_property_readonly("dt_s", &PyController::dt_s, "the sample time [s]");
+
+  py::class_<PyTrack, std::shared_ptr<PyTrack>>(m, "TrackResult", "What track returned.")
+      .def_property_readonly(
+          "controller", [](const PyTrack& t) { return t.run.controller; }, "the controller that ran")
+      .def_property_readonly(
+          "status", [](const PyTrack& t) { return std::string(t.run.status_name()); },
+          "'ok', 'diverged', or 'violation' (the true motion fails the checker: a bug)")
+      .def_property_readonly(
+          "message", [](const PyTrack& t) { return t.run.message(); }, "empty when ok; else where and how")
+      .def_property_readonly(
+          "tracking", [](const PyTrack& t) { return py::dict(t.arrays); },
+          "dict of read-only 1-D float64 arrays keyed by the tracking.csv columns (t, x, y, theta, v, omega, a,\n"
+          "alpha: the true motion; x_ref ... omega_ref; e_x, e_y, e_theta; x_est ...; v_cmd, omega_cmd; phi_left,\n"
+          "phi_right), the values `huygens track` writes; views that keep the run alive, as for plan_trajectory.")
+      .def_property_readonly(
+          "metrics", [](const PyTrack& t) { return py::dict(t.metrics); },
+          "summary.json's rms_lateral_error_m, max_lateral_error_m, max_heading_error_rad, settling_time_s,\n"
+          "completion_time_s (NaN: never), final_distance_m, clipped_commands")
+      .def_property_readonly(
+          "check", [](const PyTrack& t) { return report_dict(t.run.report); },
+          "the checker's report of the true motion against the actuator limits (rows are CSV lines)");
+
+  m.def("track", &track, py::arg("scenario"), py::arg("controller") = "", py::arg("sample_time") = py::none(),
+        "Simulates the closed loop of a scenario file as `huygens track SCENARIO` does: the reference planned\n"
+        "under tracking.reference_limits, the robot from tracking.start_offset, encoders, odometry and the\n"
+        "controller (default: tracking.controller; or a name of controller_names() or 'synchronization') at\n"
+        "sample_time [s] (default: tracking.sample_time). Returns a huygens.TrackResult; a bad scenario or option\n"
+        "raises ScenarioError. A diverged run is returned (status 'diverged'). The GIL is released while it runs.");
 }
