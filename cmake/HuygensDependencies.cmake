@@ -56,12 +56,13 @@ if(HUYGENS_BUILD_BENCH)
   huygens_require(benchmark_FOUND "Google Benchmark" libbenchmark-dev)
 endif()
 
-# The Python module (python/): on when pybind11 (pybind11-dev) and Python 3 with NumPy are found.
+# The Python module (python/): on when pybind11 (pybind11-dev) and Python 3 with NumPy are found, except with the
+# sanitizers (an ASan module does not load into the interpreter without LD_PRELOAD) and in the fuzz configuration.
 find_package(Python3 QUIET COMPONENTS Interpreter Development.Module NumPy)
 if(Python3_FOUND)
   find_package(pybind11 2.6 QUIET CONFIG)
 endif()
-if(pybind11_FOUND)
+if(pybind11_FOUND AND NOT HUYGENS_SANITIZE AND NOT HUYGENS_FUZZ)
   set(huygens_python_default ON)
 else()
   set(huygens_python_default OFF)

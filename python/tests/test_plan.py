@@ -1,6 +1,5 @@
 """plan_trajectory from Python against `huygens plan` on the same scenario, paths built from segments, and the
 ownership of the trajectory arrays."""
-import csv
 import gc
 import math
 import subprocess
@@ -13,14 +12,7 @@ import huygens
 COLUMNS = ["t", "s", "x", "y", "theta", "kappa", "v", "a", "omega", "alpha"]
 
 
-def read_csv(path):
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    header, body = rows[0], rows[1:]
-    return header, {name: np.array([float(r[i]) for r in body]) for i, name in enumerate(header)}
-
-
-def test_default_scenario_equals_cli_files(default_scenario, huygens_exe, tmp_path):
+def test_default_scenario_equals_cli_files(default_scenario, huygens_exe, read_csv, tmp_path):
     subprocess.run([str(huygens_exe), "plan", str(default_scenario), "-o", str(tmp_path), "--no-plot"], check=True,
                    capture_output=True)
     header, cli = read_csv(tmp_path / "trajectory.csv")

@@ -1,5 +1,4 @@
 """track(): `huygens track`'s closed loop from Python, equal to the CLI's tracking.csv and summary.json."""
-import csv
 import json
 import subprocess
 
@@ -9,14 +8,8 @@ import pytest
 import huygens
 
 
-def read_csv(path):
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    return rows[0], {name: np.array([float(r[i]) for r in rows[1:]]) for i, name in enumerate(rows[0])}
-
-
 @pytest.mark.parametrize("controller", ["linear", "pure_pursuit"])
-def test_track_equals_cli_files(default_scenario, huygens_exe, tmp_path, controller):
+def test_track_equals_cli_files(default_scenario, huygens_exe, read_csv, tmp_path, controller):
     subprocess.run([str(huygens_exe), "track", str(default_scenario), "-o", str(tmp_path), "--no-plot",
                     "--controller", controller], check=True, capture_output=True)
     header, cli = read_csv(tmp_path / "tracking.csv")
