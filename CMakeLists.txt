@@ -63,3 +63,6 @@ endif()
 if(HUYGENS_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+if(HUYGENS_WITH_PYTHON)
+  add_subdirectory(python)  # the Python module `huygens` (docs/python.md); after enable_testing(): its pytest test
+endif()

@@ -61,4 +61,20 @@ if(HUYGENS_BUILD_BENCH)
   huygens_require(benchmark_FOUND "Google Benchmark" libbenchmark-dev)
 endif()
 
+# The Python module (python/): on when pybind11 (pybind11-dev) and Python 3 with NumPy are found, except with the
+# sanitizers (an ASan module does not load into the interpreter without LD_PRELOAD) and in the fuzz configuration.
+find_package(Python3 QUIET COMPONENTS Interpreter Development.Module NumPy)
+if(Python3_FOUND)
+  find_package(pybind11 2.6 QUIET CONFIG)
+endif()
+if(pybind11_FOUND AND NOT HUYGENS_SANITIZE AND NOT HUYGENS_FUZZ)
+  set(huygens_python_default ON)
+else()
+  set(huygens_python_default OFF)
+endif()
+option(HUYGENS_WITH_PYTHON "The Python module `huygens` (python/, docs/python.md): pybind11 + NumPy" ${huygens_python_default})
+if(HUYGENS_WITH_PYTHON)
+  huygens_require(pybind11_FOUND "pybind11 with Python 3 and NumPy" "pybind11-dev python3-dev python3-numpy")
+endif()
+
 message(STATUS "huygens: Eigen ${Eigen3_VERSION}, Ceres ${Ceres_VERSION}, NLopt ${NLopt_VERSION}, OMPL ${OMPL_VERSION}, Ipopt ${IPOPT_VERSION}, PLplot ${PLPLOT_plplot_VERSION}, nlohmann-json ${nlohmann_json_VERSION}")

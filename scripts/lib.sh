@@ -15,6 +15,7 @@ HUYGENS_PACKAGES=(
   cyclonedds-dev cyclonedds-tools
   clang libclang-rt-dev python3
   libfastcdr-dev libsqlite3-dev libzstd-dev liblz4-dev zlib1g-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
 )
 
 # Installs only the packages that are not installed yet (nothing, and no apt-get, on a second run).
