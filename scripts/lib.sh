@@ -56,7 +56,8 @@ huygens_build() {
     build=("$@")
   fi
   if [[ ! -f "$dir/CMakeCache.txt" ]]; then
-    cmake -S "$HUYGENS_ROOT" -B "$dir" "${configure[@]}"
+    # Debian's interpreter (with python3-numpy and pybind11), not another python3 that PATH may name first
+    cmake -S "$HUYGENS_ROOT" -B "$dir" -DPython3_EXECUTABLE=/usr/bin/python3 "${configure[@]}"
   fi
   cmake --build "$dir" -j"$(nproc)" "${build[@]}"
 }
