@@ -75,7 +75,8 @@ TEST(IdentifySysIdCli, RealLinearLogWritesAVoltageRobotTheSimulatorDrives) {
   testing::TempDir dir("test_identify_sysid");
   const std::string out = dir.file("id");
   const RunResult r = testing::run_huygens(
-      dir, "identify " + log + " --reference " + kReference + "frc8744-134230.robot.yaml -o " + out);
+      dir, "identify " + log + " --reference " + kReference + "frc8744-134230.robot.yaml -o " + out +
+               " --time-budget 600");  // the fit, not the default budget: under ASan and load it took 32 s
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   for (const char* name : {"robot.yaml", "report.json", "identify.png", "identify.svg"})
     EXPECT_TRUE(fs::exists(out + "/" + name)) << name;
