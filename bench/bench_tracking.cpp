@@ -70,19 +70,31 @@ void BM_ReferenceAt(benchmark::State& state) {
 }
 BENCHMARK(BM_ReferenceAt);
 
-// A whole closed-loop run of 60 s at 50 Hz (3,000 steps), encoders and odometry included.
-void BM_WholeRun(benchmark::State& state) {
-  const PlannedMotion& ref = reference();
-  auto ctl = make(static_cast<int>(state.range(0)));
-  state.SetLabel(ctl->name());
+// The options of a whole 60 s run of controller `controller` (2: Method A, on its banded pose as designed, as before
+// issue 18; the others on odometry), 5 cm / 0.1 rad off the start.
+SimulationOptions whole_run_options(const PlannedMotion& ref, long controller) {
   SimulationOptions opt;
   opt.start_offset = {0.0, 0.05, 0.1};
   opt.settle_time_s = 60.0 - ref.duration();
-  if (state.range(0) == 2) opt.estimator = Estimator::kBanded;  // Method A as designed, as before issue 18
+  opt.estimator = controller == 2 ? Estimator::kBanded : Estimator::kOdometry;
+  return opt;
+}
+
+// The timed loop: the benchmark's controller (state.range(0)) over `ref` with `opt`.
+void time_whole_run(benchmark::State& state, const PlannedMotion& ref, const SimulationOptions& opt) {
+  auto ctl = make(static_cast<int>(state.range(0)));
+  state.SetLabel(ctl->name());
   for (auto _ : state) {
     SimulationResult r = simulate_tracking(ref, kRobot, kLimits, *ctl, opt);
     benchmark::DoNotOptimize(r.metrics.rms_lateral_m);
   }
+}
+
+// A whole closed-loop run of 60 s at 50 Hz (3,000 steps), encoders and odometry included.
+void BM_WholeRun(benchmark::State& state) {
+  const PlannedMotion& ref = reference();
+  const SimulationOptions opt = whole_run_options(ref, state.range(0));
+  time_whole_run(state, ref, opt);
   state.counters["steps"] = static_cast<double>(sample_count(ref.duration() + opt.settle_time_s, opt.sample_time_s));
 }
 BENCHMARK(BM_WholeRun)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
@@ -91,12 +103,7 @@ BENCHMARK(BM_WholeRun)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 // servo (60,000 servo ticks), 40 ms latency and the worked example's calibration errors (issue 18: target < 20 ms).
 void BM_WholeRunDynamicPlant(benchmark::State& state) {
   const PlannedMotion& ref = reference();
-  auto ctl = make(static_cast<int>(state.range(0)));
-  state.SetLabel(ctl->name());
-  SimulationOptions opt;
-  opt.start_offset = {0.0, 0.05, 0.1};
-  opt.settle_time_s = 60.0 - ref.duration();
-  opt.estimator = state.range(0) == 2 ? Estimator::kBanded : Estimator::kOdometry;
+  SimulationOptions opt = whole_run_options(ref, state.range(0));
   opt.plant.model = PlantModel::kDynamics;
   VoltageDynamics frc7028;
   frc7028.left = frc7028.right = {0.70888, 2.4834, 0.29679};
@@ -105,10 +112,7 @@ void BM_WholeRunDynamicPlant(benchmark::State& state) {
   opt.plant.imperfections.radius_error_left = opt.plant.imperfections.radius_error_right = 0.005;
   opt.plant.imperfections.track_width_error = 0.01;
   opt.plant.imperfections.latency_s = 0.04;
-  for (auto _ : state) {
-    SimulationResult r = simulate_tracking(ref, kRobot, kLimits, *ctl, opt);
-    benchmark::DoNotOptimize(r.metrics.rms_lateral_m);
-  }
+  time_whole_run(state, ref, opt);
   state.counters["servo_ticks"] = 60.0 * opt.plant.servo.rate_hz;
 }
 BENCHMARK(BM_WholeRunDynamicPlant)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);

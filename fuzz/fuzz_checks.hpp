@@ -4,11 +4,13 @@
 // records as a crash (its input lands in build-fuzz/crashes/).
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
+#include "huygens/model/csv.hpp"
 #include "huygens/model/status.hpp"
 
 namespace huygens::fuzz {
@@ -43,6 +45,14 @@ inline bool same(const std::vector<double>& a, const std::vector<double>& b) {
   for (std::size_t i = 0; i < a.size(); ++i)
     if (!same(a[i], b[i])) return false;
   return true;
+}
+
+/// The fuzzer's bytes as a CSV table "fuzz.csv" in *table: true when parse_csv accepted them; a rejection must be a
+/// one-line error (the CSV targets' common first step).
+inline bool parse_fuzz_csv(const std::uint8_t* data, std::size_t size, CsvTable* table) {
+  const Status parsed = parse_csv(std::string(reinterpret_cast<const char*>(data), size), "fuzz.csv", table);
+  expect_one_line_error(parsed, "parse_csv");
+  return parsed.ok();
 }
 
 }  // namespace huygens::fuzz

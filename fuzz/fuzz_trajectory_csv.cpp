@@ -33,11 +33,8 @@ huygens::CheckReport check(const huygens::Trajectory& trajectory, const huygens:
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string text(reinterpret_cast<const char*>(data), size);
   huygens::CsvTable table;
-  const huygens::Status parsed = huygens::parse_csv(text, "fuzz.csv", &table);
-  huygens::fuzz::expect_one_line_error(parsed, "parse_csv");
-  if (!parsed.ok()) return 0;
+  if (!huygens::fuzz::parse_fuzz_csv(data, size, &table)) return 0;
   huygens::Trajectory trajectory;
   huygens::TrajectoryCsvColumns present;
   const huygens::Status read = huygens::trajectory_from_csv(table, &trajectory, "fuzz.csv", &present);

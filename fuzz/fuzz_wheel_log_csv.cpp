@@ -43,11 +43,8 @@ void read_log(const huygens::CsvTable& table, const huygens::WheelLogReadOptions
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string text(reinterpret_cast<const char*>(data), size);
   huygens::CsvTable table;
-  const huygens::Status parsed = huygens::parse_csv(text, "fuzz.csv", &table);
-  huygens::fuzz::expect_one_line_error(parsed, "parse_csv");
-  if (!parsed.ok()) return 0;
+  if (!huygens::fuzz::parse_fuzz_csv(data, size, &table)) return 0;
   huygens::CsvTable back;
   if (const huygens::Status s = huygens::parse_csv(huygens::write_csv_string(table), "back.csv", &back); !s.ok())
     broken("write_csv_string reads back", s.message);
