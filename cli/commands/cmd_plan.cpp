@@ -121,7 +121,8 @@ int fail_plan(const PlanCommandOptions& o, const Scenario& scenario, const PlanR
       return fail(err, {plan.status.code, "plan: " + plan.status.message});
     case PlanStage::kSample:  // too many rows: in the flag's words
       return fail(err, Status::BadInput("plan: --dt " + str(o.dt_s) + " s gives more than " + str(kMaxRows) +
-                                        " rows over " + str(plan.profile.duration_s) + " s"));
+                                        " rows: the trajectory is too long to sample at that spacing (" +
+                                        dominant_limit(plan.profile, run.used.limits) + ")"));
     case PlanStage::kCheck:
       err << "plan: internal error: the planned trajectory fails the checker; nothing written\n"
           << format_check_report(plan.report, run.used.limits);

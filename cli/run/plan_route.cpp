@@ -73,6 +73,11 @@ std::string route_summary_line(const PlanRoute& route) {
   std::size_t fillets = 0;
   for (const RouteCorner& c : r.corners) fillets += c.fillet ? 1 : 0;
   std::ostringstream os;
+  if (r.raw_route.size() == 1) {  // plan_route does not search when the goal is at the start position
+    os << "plan: route: the goal is at the start position: no search, a turn in place of "
+       << std::abs(std::remainder(route.request.goal.theta_rad - route.request.start.theta_rad, 2.0 * M_PI)) << " rad";
+    return os.str();
+  }
   os << "plan: route: " << route.options.name << ", " << r.stats.iterations << " iterations in "
      << 1e3 * r.stats.search_s << " ms (time budget " << (r.stats.time_budget_hit ? "hit" : "not hit") << "), ";
   if (r.stats.first_solution_iteration >= 0) {

@@ -75,6 +75,10 @@ std::string segment_problem(const SegmentSpec& seg) {
   switch (seg.type) {
     case SegmentType::kLine:
       if (!positive(seg.length_m)) return say("length ", seg.length_m, " m must be positive");
+      // A shorter line would be dropped as round-off (CompositePath), leaving a path of no length.
+      if (!(seg.length_m > tol::kLengthEps)) {
+        return say("length ", seg.length_m, " m must exceed ", tol::kLengthEps, " m");
+      }
       break;
     case SegmentType::kArc:
       if (!positive(seg.radius_m)) return say("radius ", seg.radius_m, " m must be positive");

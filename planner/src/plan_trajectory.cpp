@@ -1,7 +1,11 @@
 // plan_trajectory(): path -> profile -> rows -> checker -> refinement (plan_trajectory.hpp).
 #include "huygens/planner/plan_trajectory.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <iterator>
+#include <sstream>
 #include <utility>
 
 #include "huygens/model/csv.hpp"
@@ -104,6 +108,49 @@ bool PlanOptions::IsValid(std::string* error) const {
   return why.empty();
 }
 
+std::string dominant_limit(const ProfileResult& profile, const Limits& limits) {
+  struct Share {
+    const char* name;
+    double value;
+    const char* unit;
+    double time_s;
+  };
+  Share shares[] = {{"v_max", limits.v_max_mps, "m/s", 0.0},
+                    {"a_max", limits.a_max_mps2, "m/s^2", 0.0},
+                    {"omega_max", limits.omega_max_radps, "rad/s", 0.0},
+                    {"alpha_max", limits.alpha_max_radps2, "rad/s^2", 0.0}};
+  for (const ProfileArc& a : profile.arcs) {
+    const double dt = a.t1_s - a.t0_s;
+    switch (a.constraint) {
+      case ProfileConstraint::kVelocity:
+        shares[0].time_s += dt;
+        break;
+      case ProfileConstraint::kAccel:
+      case ProfileConstraint::kDecel:
+        shares[1].time_s += dt;
+        break;
+      case ProfileConstraint::kOmega:
+        shares[2].time_s += dt;
+        break;
+      case ProfileConstraint::kAlphaAccel:
+      case ProfileConstraint::kAlphaDecel:
+      case ProfileConstraint::kAlphaBand:
+        shares[3].time_s += dt;
+        break;
+      case ProfileConstraint::kTurn:
+        shares[a.alpha == 0.0 ? 2 : 3].time_s += dt;
+        break;
+    }
+  }
+  const Share& top = *std::max_element(std::begin(shares), std::end(shares),
+                                       [](const Share& x, const Share& y) { return x.time_s < y.time_s; });
+  const double percent = profile.duration_s > 0.0 ? 100.0 * top.time_s / profile.duration_s : 0.0;
+  std::ostringstream os;
+  os << top.name << " " << str(top.value) << " " << top.unit << " binds " << std::setprecision(3) << percent
+     << " % of its " << std::setprecision(6) << profile.duration_s << " s";
+  return os.str();
+}
+
 const char* plan_outcome_name(PlanOutcome outcome) {
   switch (outcome) {
     case PlanOutcome::kPlanned:
@@ -171,7 +218,8 @@ PlanResult plan_trajectory(const PlanRequest& request, const PlanOptions& option
   if (r.profile.duration_s / options.dt_s > options.max_rows) {
     set_outcome(&r, PlanOutcome::kBadInput,
                 Status::BadInput("plan: dt " + str(options.dt_s) + " s gives more than " + str(options.max_rows) +
-                                 " rows over " + str(r.profile.duration_s) + " s"));
+                                 " rows: the trajectory is too long to sample at that spacing (" +
+                                 dominant_limit(r.profile, request.limits) + ")"));
     return r;
   }
   r.trajectory = sample_trajectory(r.built.path, r.profile, {options.dt_s});

@@ -323,6 +323,12 @@ RouteResult plan_route(const RouteRequest& request, const Limits& limits, const 
   if (!std::isfinite(request.footprint_radius_m) || request.footprint_radius_m < 0.0) {
     return fail(Status::BadInput("robot.footprint_radius " + fmt(request.footprint_radius_m) + " m must be >= 0"));
   }
+  if (std::hypot(request.goal.x_m - request.start.x_m, request.goal.y_m - request.start.y_m) <= tol::kLengthEps &&
+      std::abs(std::remainder(request.goal.theta_rad - request.start.theta_rad, 2.0 * M_PI)) <= tol::kAngleEps) {
+    // A plan of no motion would be an empty trajectory: refused rather than written (issue 23).
+    return fail(Status::BadInput("goal (x " + fmt(request.goal.x_m) + ", y " + fmt(request.goal.y_m) + ", theta " +
+                                 fmt(request.goal.theta_rad) + " rad) is the start pose: nothing to plan"));
+  }
   const ObstacleMap& map = request.map;
   const double required = required_distance(map, request.footprint_radius_m);
   result.required_distance_m = required;

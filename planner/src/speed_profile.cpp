@@ -82,7 +82,15 @@ void layout(const CompositePath& path, double u_start, double u_end, Layout* L) 
     const PathPiece& p = pieces[i];
     if (p.kind == PieceKind::kTurn) {
       if (L->spans.empty()) L->starts_with_turn = true;
-      L->turns.push_back({L->spans.size(), i, p.turn_angle_rad});
+      // Turns in place of one sign with nothing between them are one rotation, driven as one bang-bang turn
+      // (rest to rest once, not once per segment); its rows keep the first turn's piece, whose start pose the
+      // sampler adds the turned angle to. Turns of opposite signs stay apart: the path turns back.
+      detail::TurnAt* previous = L->turns.empty() ? nullptr : &L->turns.back();
+      if (previous && previous->boundary == L->spans.size() && (previous->angle > 0.0) == (p.turn_angle_rad > 0.0)) {
+        previous->angle += p.turn_angle_rad;
+      } else {
+        L->turns.push_back({L->spans.size(), i, p.turn_angle_rad});
+      }
       stop_pending = true;
       continue;
     }

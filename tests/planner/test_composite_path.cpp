@@ -115,6 +115,11 @@ TEST(PathSpecValidation, NamesTheSegmentAndTheValue) {
   EXPECT_EQ(validate_path_spec(spec).code, StatusCode::kBadInput);
   spec.segments.clear();
   EXPECT_EQ(validate_path_spec(spec).message, "path has no segments");
+  // A line CompositePath would drop as round-off leaves a path of no length (an empty trajectory): refused.
+  spec.segments = {{SegmentType::kLine, 1e-12}};
+  EXPECT_EQ(validate_path_spec(spec).message, "segment 1 (line): length 1e-12 m must exceed 1e-12 m");
+  spec.segments = {{SegmentType::kLine, 2e-12}};
+  EXPECT_TRUE(validate_path_spec(spec).ok());
 }
 
 TEST(CompositePath, RandomPathsAreContinuousAndMatchNumericalIntegration) {

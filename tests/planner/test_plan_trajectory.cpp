@@ -244,6 +244,12 @@ TEST(PlanTrajectory, BadInputNamesTheItemAndTheValue) {
   options.dt_s = 1e-7;  // more than max_rows rows
   expect_bad(plan_trajectory({l_path(), kLimits}, options), PlanStage::kSample,
              "dt 1e-07 s gives more than 5e+06 rows");
+  // The message names the limit that makes the trajectory long (not the spacing asked for).
+  const PlanResult slow =
+      plan_trajectory({l_path(), {kLimits.v_max_mps, 1e-9, kLimits.omega_max_radps, kLimits.alpha_max_radps2}});
+  ASSERT_EQ(slow.stage, PlanStage::kSample);
+  EXPECT_NE(slow.status.message.find("(a_max 1e-09 m/s^2 binds 100 % of its "), std::string::npos)
+      << slow.status.message;
   options = {};
   options.refine = RefineOptions{};
   expect_bad(plan_trajectory({l_path(), kLimits, {0.0, 0.1}}, options), PlanStage::kOptions, "v_end 0.1");

@@ -153,6 +153,24 @@ TEST(RoutePlanner, EndpointsOutsideOrInCollisionSayWhy) {
   EXPECT_EQ(r.termination, RouteTermination::kInvalidStart);
 }
 
+TEST(RoutePlanner, AGoalAtTheStartPoseIsRefusedAndAHeadingOnlyGoalIsATurnInPlace) {
+  testing::RandomMapCase c;
+  c.map.x_max_m = 5;
+  c.map.y_max_m = 5;
+  c.footprint_radius_m = 0.2;
+  c.start = {1, 1, 0};
+  c.goal = {1, 1, 2.0 * M_PI};  // the same pose: no motion, so no trajectory to write
+  RouteResult r = plan(c, fast_options(1));
+  EXPECT_EQ(r.status.code, StatusCode::kBadInput);
+  EXPECT_EQ(r.status.message, "goal (x 1, y 1, theta 6.28319 rad) is the start pose: nothing to plan");
+  c.goal = {1, 1, 1.0};
+  r = plan(c, fast_options(1));
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  ASSERT_EQ(r.path.pieces().size(), 1u);
+  EXPECT_EQ(r.path.pieces()[0].kind, PieceKind::kTurn);
+  EXPECT_NEAR(r.path.end_pose().theta_rad, 1.0, 1e-15);
+}
+
 TEST(RoutePlanner, SameSeedSameRouteManySeedsInOneProcess) {
   const testing::RandomMapCase c = testing::random_map(7);
   for (const char* name : {"rrt_star", "rrt_connect"}) {

@@ -68,6 +68,31 @@ TEST(SpeedProfile, TurnInPlaceTrapezoidAndTriangle) {
   EXPECT_NEAR(p.at(p.duration_s).turned_rad, -0.5, 1e-15);
 }
 
+TEST(SpeedProfile, ConsecutiveTurnsOfOneSignAreOneRotation) {
+  // Two quarter turns in a row are the half turn: one trapezoid (pi / omega_max + omega_max / alpha_max = 5 s),
+  // not two rest-to-rest quarter turns (2 x 3 s), in both transition modes; the rows end at the summed heading.
+  // Turns of opposite signs stay two rotations (the path turns back).
+  const double half = M_PI / (M_PI / 4) + 1.0;
+  for (TransitionMode mode : {TransitionMode::kStop, TransitionMode::kClothoid}) {
+    PathSpec spec;
+    spec.segments = {turn(M_PI / 2), turn(M_PI / 2)};
+    spec.transitions = mode;
+    const BuildPathResult b = build_path(spec, kPaper);
+    ASSERT_TRUE(b.status.ok()) << b.status.message;
+    const ProfileResult p = compute_speed_profile(b.path, kPaper);
+    ASSERT_TRUE(p.status.ok()) << p.status.message;
+    EXPECT_NEAR(p.duration_s, half, kRel * half);
+    const Trajectory traj = sample_trajectory(b.path, p, {0.01});
+    ASSERT_FALSE(traj.samples.empty());
+    EXPECT_NEAR(traj.samples.back().theta_rad, M_PI, 1e-12);
+    EXPECT_NEAR(traj.samples.back().omega_radps, 0.0, 1e-12);
+  }
+  EXPECT_NEAR(profile_of({turn(0.5), turn(0.25), line(1.0), turn(1.0)}, kPaper).duration_s,
+              profile_of({turn(0.75), line(1.0), turn(1.0)}, kPaper).duration_s, 1e-12);
+  const double quarter = (M_PI / 2) / (M_PI / 4) + 1.0;
+  EXPECT_NEAR(profile_of({turn(M_PI / 2), turn(-M_PI / 2)}, kPaper).duration_s, 2.0 * quarter, kRel);
+}
+
 TEST(SpeedProfile, ReferenceCaseWithStops) {
   // 5 m line + quarter arc r = 1 m + 5 m line, stop at each curvature jump: three rest-to-rest segments.
   const ProfileResult p = profile_of({line(5.0), arc(1.0, M_PI / 2), line(5.0)}, kPaper);

@@ -37,12 +37,20 @@ inline void fill_grid(const CompositePath& path, const Limits& lim, int points, 
   g.node_cap.push_back(0.0);
   bool stop = false;
   double kprev = 0.0;
+  // Turns in place of one sign in a row are one rotation from rest to rest (its closed-form time), not several.
+  double turning = 0.0;
+  const auto end_turn = [&] {
+    if (turning != 0.0) g.turn_time += turn_time(turning, lim);
+    turning = 0.0;
+  };
   for (const PathPiece& p : path.pieces()) {
     if (p.kind == PieceKind::kTurn) {
-      g.turn_time += turn_time(p.turn_angle_rad, lim);
+      if (turning != 0.0 && (turning > 0.0) != (p.turn_angle_rad > 0.0)) end_turn();
+      turning += p.turn_angle_rad;
       stop = true;
       continue;
     }
+    end_turn();
     if (!g.h.empty() && (stop || std::abs(p.kappa0_per_m - kprev) > tol::kCurvatureEps)) g.node_cap.back() = 0.0;
     stop = false;
     const int n = std::max(2, static_cast<int>(std::lround(points * p.length_m / path.length())));
@@ -60,6 +68,7 @@ inline void fill_grid(const CompositePath& path, const Limits& lim, int points, 
     }
     kprev = p.kappa1();
   }
+  end_turn();
   g.node_cap.back() = 0.0;
 }
 

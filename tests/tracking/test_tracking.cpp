@@ -97,6 +97,29 @@ TEST(TrackingCampaign, PurePursuitOnRandomPlannedPaths) { run_random_campaign("p
 // Method A parks on the end point once the target is at rest: within 1 cm.
 TEST(TrackingCampaign, BangBangOnRandomPlannedPaths) { run_random_campaign("bang_bang", 0.01, 0.01); }
 
+TEST(Tracking, PurePursuitTurnsInPlaceTheWayThePathTurnsEvenBeyondAHalfTurn) {
+  // A turn in place of 185 deg (or a path ending with one of 270 deg) must turn the robot the way the path
+  // turns: taking the bearing's principal value, the robot turned the short way, -175 deg (-90 deg).
+  const Limits limits{0.2, 0.2, M_PI / 4, M_PI / 4};
+  const double deg = M_PI / 180.0;
+  for (const std::vector<SegmentSpec>& segments :
+       {std::vector<SegmentSpec>{
+            {SegmentType::kLine, 1.0}, {SegmentType::kTurn, 0.0, 0.0, 185 * deg}, {SegmentType::kLine, 1.0}},
+        std::vector<SegmentSpec>{{SegmentType::kLine, 1.0}, {SegmentType::kTurn, 0.0, 0.0, -270 * deg}}}) {
+    PathSpec spec;
+    spec.segments = segments;
+    const PlannedMotion ref = plan(spec, limits.scaled(0.5));
+    PurePursuit ctl;
+    const SimulationResult r = simulate_tracking(ref, kRobot, limits, ctl);
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    const double turn = segments[1].angle_rad, sign = turn > 0 ? 1.0 : -1.0;
+    double against = 0.0;  // the largest rotation against the path's turn [rad]
+    for (const TrackingSample& s : r.samples) against = std::max(against, -sign * s.truth.theta_rad);
+    EXPECT_LT(against, 0.1) << "turn " << turn / deg << " deg";
+    EXPECT_NEAR(r.samples.back().truth.theta_rad, turn, 0.05) << "turn " << turn / deg << " deg";
+  }
+}
+
 TEST(Tracking, ExactReferenceFromTheStartIsTrackedWithoutError) {
   PathSpec spec;
   spec.segments = {{SegmentType::kLine, 1.0}, {SegmentType::kArc, 0.0, 0.5, 1.0}};

@@ -59,7 +59,10 @@ PurePursuitOutput pure_pursuit_law(const PurePursuitInput& in, const Limits& lim
   const double xl = c * dx + s * dy, yl = -s * dx + c * dy;
   const double d2 = xl * xl + yl * yl;
   if (d2 < 1e-12) return {{0.0, 0.0}, false};
-  const double bearing = std::atan2(yl, xl);
+  double bearing = std::atan2(yl, xl);
+  if (std::isfinite(in.heading_change_rad)) {
+    bearing = in.heading_change_rad + std::remainder(bearing - in.heading_change_rad, 2.0 * M_PI);
+  }
   if (std::abs(bearing) > (in.rotating ? g.rotate_release_rad : g.rotate_threshold_rad)) {
     return {{0.0, g.k_rotate_per_s * bearing}, true};
   }
@@ -76,6 +79,14 @@ Twist PurePursuit::step(const TrackingContext& ctx) {
   const MotionReference& ref = *ctx.reference;
   const ReferencePath& path = ref.path();
   const double length = path.length_m();
+  // The estimate's heading unwrapped (an odometry message's heading is in (-pi, pi]), from the path's start.
+  if (!heading_known_) {
+    const double start = path.at_arc_length(0.0).pose.theta_rad;
+    heading_rad_ = start + wrap_angle(ctx.estimate.theta_rad - start);
+    heading_known_ = true;
+  } else {
+    heading_rad_ += wrap_angle(ctx.estimate.theta_rad - heading_rad_);
+  }
   double s_new = 0.0;
   if (!nearest(path, ctx.estimate, s_near_, gains_.lookahead_max_m, &s_new)) {  // e.g. at a corner: search
     s_new = path.project(ctx.estimate, s_near_ - 0.05, s_near_ + gains_.lookahead_max_m + 0.2);
@@ -97,6 +108,7 @@ Twist PurePursuit::step(const TrackingContext& ctx) {
   const double s_la = stop < length ? std::min(s_near_ + L, stop) : s_near_ + L;
   if (s_la <= length) {
     in.lookahead_point = path.at_arc_length(s_la).pose;
+    in.heading_change_rad = in.lookahead_point.theta_rad - heading_rad_;
   } else {  // beyond the end: extend along the last curve's heading so the robot settles on the end point
     const Pose2 end = path.travel_end_pose();
     in.lookahead_point = {end.x_m + (s_la - length) * std::cos(end.theta_rad),
@@ -109,7 +121,7 @@ Twist PurePursuit::step(const TrackingContext& ctx) {
   in.remaining_m = stop < length ? stop - s_near_ : std::hypot(end.x_m - ctx.estimate.x_m, end.y_m - ctx.estimate.y_m);
   // At the end point: rotate in place to the goal heading (a path may end with a turn in place).
   if (stop >= length && in.remaining_m < kStopPassed_m) {
-    const double err = wrap_angle(end.theta_rad - ctx.estimate.theta_rad);
+    const double err = end.theta_rad - heading_rad_;  // the way the path turns, also beyond 180 deg
     return shape_command({0.0, gains_.k_rotate_per_s * err}, ctx.previous_command, ctx.limits, ctx.dt_s);
   }
   in.rotating = rotating_;

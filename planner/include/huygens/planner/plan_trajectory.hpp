@@ -70,6 +70,11 @@ struct PlanOptions {
   bool IsValid(std::string* error) const;
 };
 
+/// The limit a profile spends most of its time at, for messages on a trajectory that is too long to sample:
+/// e.g. "a_max 1e-12 m/s^2 binds 100 % of its 2e+06 s". Turns in place count for alpha_max while omega changes
+/// and for omega_max at their cruise.
+std::string dominant_limit(const ProfileResult& profile, const Limits& limits);
+
 /// What came of a plan_trajectory call. The first three give a trajectory (`trajectory`, `report`), the others none
 /// (or, kInternalCheckFailed, one that must not be used).
 enum class PlanOutcome {

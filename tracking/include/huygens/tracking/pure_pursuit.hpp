@@ -11,6 +11,10 @@
 //  * rotate in place toward the lookahead point when it lies more than rotate_threshold off the heading
 //    (the turns in place of the composite paths), and keep rotating until it lies within
 //    rotate_release (hysteresis: a robot left at rest half-turned would otherwise start off at an angle).
+//    The bearing is taken on the branch (mod 2 pi) nearest to the path's own heading change from the robot's
+//    heading to the lookahead point's, so that a turn in place of 180 deg or more turns the way the path turns,
+//    not the short way back (the controller keeps the robot's heading unwrapped, whether the estimate is).
+#include <cmath>
 #include <string>
 
 #include "huygens/tracking/controller.hpp"
@@ -38,6 +42,9 @@ struct PurePursuitInput {
   double lag_m = 0.0;          ///< s_target(t) - s_nearest
   double remaining_m = 0.0;    ///< distance to the path's end or the next stop
   bool rotating = false;       ///< rotating in place since the last step
+  /// The path's heading at the lookahead point minus the robot's, both unwrapped [rad]: the bearing is taken on
+  /// the branch nearest to it. NaN: the principal value (-pi, pi].
+  double heading_change_rad = NAN;
 };
 
 struct PurePursuitOutput {
@@ -55,6 +62,7 @@ class PurePursuit final : public KinematicController {
   void reset() override {
     s_near_ = 0.0;
     rotating_ = false;
+    heading_known_ = false;
   }
   Twist step(const TrackingContext& ctx) override;
 
@@ -62,6 +70,8 @@ class PurePursuit final : public KinematicController {
   PurePursuitGains gains_;
   double s_near_ = 0.0;
   bool rotating_ = false;
+  bool heading_known_ = false;
+  double heading_rad_ = 0.0;  ///< the estimate's heading, unwrapped from the path's start heading
 };
 
 }  // namespace huygens
