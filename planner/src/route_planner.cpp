@@ -219,6 +219,15 @@ Search search(const RouteRequest& request, const RoutePlannerOptions& options, d
     out.exact = status == ob::PlannerStatus::EXACT_SOLUTION;
     const auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
     for (const ob::State* s : path->getStates()) out.route.push_back(point_of(s));
+    // An approximate route is the robot's closest approach: it must start at the start (RRT-Connect may return a
+    // branch of its goal tree, which starts at the goal) and end closer to the goal than the start is (on a huge
+    // map a branch may end kilometres away). Otherwise there is no route to give.
+    const Point2 from{request.start.x_m, request.start.y_m};
+    const auto dist = [](const Point2& a, const Point2& b) { return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m); };
+    if (!out.exact && !out.route.empty() &&
+        (dist(out.route.front(), from) > kGoalToleranceM || !(dist(out.route.back(), goal) < dist(from, goal)))) {
+      out.route.clear();
+    }
     if (out.exact && out.stats.first_solution_iteration < 0) {  // RRT-Connect stops at its first solution
       out.stats.first_solution_iteration = iteration;
       out.stats.first_solution_s = out.stats.search_s;

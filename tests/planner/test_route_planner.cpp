@@ -107,23 +107,32 @@ TEST(RoutePlanner, RandomMapsGiveCollisionFreeTrajectoriesWithinLimitsToTheGoal)
 }
 
 TEST(RoutePlanner, BlockedMapsHaveNoRoute) {
-  for (int seed = 1; seed <= 10; ++seed) {
+  int approximate = 0;
+  for (int k = 0; k < 20; ++k) {
+    const int seed = k % 10 + 1;
     SCOPED_TRACE("map seed " + std::to_string(seed));
     const testing::RandomMapCase c = testing::blocked_map(static_cast<std::uint64_t>(seed));
     RoutePlannerOptions o = fast_options(static_cast<std::uint32_t>(seed));
     o.iterations = 300;
+    if (k >= 10) o.name = "rrt_connect";  // which may return a branch of its goal tree
     const RouteResult r = plan(c, o);
     ASSERT_EQ(r.status.code, StatusCode::kNoSolution) << r.status.message;
     EXPECT_NE(r.status.message.find("no route"), std::string::npos) << r.status.message;
     EXPECT_EQ(r.stats.iterations, 300);
     EXPECT_EQ(r.termination, r.approximate ? RouteTermination::kApproximate : RouteTermination::kTimeout);
     if (r.approximate) {  // the approximate route ends short of the wall, and says how far from the goal
+      ++approximate;
+      ASSERT_FALSE(r.route.empty());
+      EXPECT_EQ(r.route.front().x_m, c.start.x_m);  // it starts at the start, and ends closer to the goal
+      EXPECT_EQ(r.route.front().y_m, c.start.y_m);
+      EXPECT_LT(r.goal_distance_m, std::hypot(c.goal.x_m - c.start.x_m, c.goal.y_m - c.start.y_m));
       EXPECT_GT(r.goal_distance_m, 0.2);
       EXPECT_NE(r.status.message.find("m from it"), std::string::npos);
       EXPECT_GE(dense_min_clearance(c.map, r.path), r.required_distance_m - kDistanceTolM);
       EXPECT_LE(r.path.end_pose().x_m, 0.5 * c.map.x_max_m);
     }
   }
+  RecordProperty("approximate_routes", approximate);
 }
 
 TEST(RoutePlanner, EndpointsOutsideOrInCollisionSayWhy) {
