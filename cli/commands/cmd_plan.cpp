@@ -172,11 +172,16 @@ Command add_plan_command(CLI::App& app) {
   sub->add_option("--v-end", o->v_end_mps, "speed at the end [m/s]")->capture_default_str();
   sub->add_flag_callback(
       "--no-plot", [o] { o->plot = false; }, "do not write plan.png and plan.svg");
-  sub->add_flag("--refine", o->refine.enabled, "refine into a minimum-time trajectory with Ipopt (docs/cli.md)");
-  sub->add_option("--refine-intervals", o->refine.intervals, "transcription intervals, >= 2")->capture_default_str();
-  sub->add_option("--refine-hessian", o->refine.hessian, "exact or lbfgs")->capture_default_str();
+  CLI::Option* refine =
+      sub->add_flag("--refine", o->refine.enabled, "refine into a minimum-time trajectory with Ipopt (docs/cli.md)");
+  // Without --refine they would be silently ignored: CLI11 refuses them ("... requires --refine", exit 2).
+  sub->add_option("--refine-intervals", o->refine.intervals, "transcription intervals, >= 2")
+      ->capture_default_str()
+      ->needs(refine);
+  sub->add_option("--refine-hessian", o->refine.hessian, "exact or lbfgs")->capture_default_str()->needs(refine);
   sub->add_option("--refine-time-budget", o->refine.time_budget_s, "refinement wall-clock time budget [s]")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->needs(refine);
   return {sub, [o] { return run_plan(*o, std::cout, std::cerr); }};
 }
 

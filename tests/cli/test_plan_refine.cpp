@@ -152,6 +152,14 @@ TEST_F(PlanRefineTest, BadRefineFlagsExitTwoAndWriteNothing) {
     EXPECT_EQ(testing::line_count(r.err), 1) << args << ": " << r.err;
     EXPECT_FALSE(fs::exists(out("bad"))) << args;
   }
+  // A refinement flag without --refine would be ignored: refused instead.
+  for (const char* flag : {"--refine-intervals 50", "--refine-hessian lbfgs", "--refine-time-budget 5"}) {
+    const RunResult r = run("plan " + example("default.yaml") + " " + flag + " -o " + out("bad/nested"));
+    EXPECT_EQ(r.exit_code, 2) << flag << ": " << r.err;
+    EXPECT_NE(r.err.find("requires --refine"), std::string::npos) << flag << ": " << r.err;
+    EXPECT_EQ(testing::line_count(r.err), 1) << flag << ": " << r.err;
+    EXPECT_FALSE(fs::exists(out("bad"))) << flag;
+  }
 }
 
 }  // namespace
