@@ -74,6 +74,11 @@ Status wheel_log_from_csv(const CsvTable& table, const std::string& source, cons
   if (options.counts_per_rev > 0.0) out->angle_resolution_rad = kTwoPi / options.counts_per_rev;
   s = pick(table, source, "tau", 1.0, "", &out->tau_left_Nm, &out->tau_right_Nm, &found);
   if (!s.ok()) return s;
+  if (found && options.motor_constant_Nm_per_A > 0.0) {  // it would be silently ignored
+    return Status::BadInput(
+        where(source, 1, "tau_left") + " --motor-constant " + format_csv_number(options.motor_constant_Nm_per_A) +
+        " N m/A is given, but the log has torque columns: it converts current_left, current_right only");
+  }
   if (!found) {
     s = pick(table, source, "current", options.motor_constant_Nm_per_A, "--motor-constant", &out->tau_left_Nm,
              &out->tau_right_Nm, &found);

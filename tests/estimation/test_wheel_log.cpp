@@ -49,6 +49,12 @@ TEST(WheelLog, TicksAndCurrentsNeedTheirConstants) {
   EXPECT_NE(no_counts.message.find("--counts-per-rev"), std::string::npos) << no_counts.message;
   const Status no_kt = parse(text, &bad, {4096, 0.0, 2, {}});
   EXPECT_NE(no_kt.message.find("--motor-constant"), std::string::npos) << no_kt.message;
+  // A motor constant with torque columns would be ignored: refused, naming both.
+  const Status unused_kt = parse("t,phi_left,phi_right,tau_left,tau_right\n0,0,0,1,2\n0.01,0,0,1,2\n", &bad, o);
+  EXPECT_EQ(unused_kt.code, StatusCode::kBadInput);
+  EXPECT_EQ(unused_kt.message,
+            "log.csv:1:tau_left: --motor-constant 0.5 N m/A is given, but the log has torque "
+            "columns: it converts current_left, current_right only");
 }
 
 TEST(WheelLog, RejectsEveryBadLogNamingRowAndColumn) {
