@@ -5,10 +5,16 @@
 #include <random>
 #include <sstream>
 
+#include "huygens/model/csv.hpp"
+
 namespace huygens {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
+/// RK4 steps of at most this fraction of the plant's fastest time constant (stable up to ~2.8, accurate well below).
+constexpr double kStableStepTimesStiffness = 0.5;
+/// Most RK4 steps one simulated log may take (a few seconds to a minute of CPU).
+constexpr double kMaxSimulationSteps = 1e9;
 
 bool fail(std::string* error, const std::string& what, double value, const char* rule) {
   if (error) {
@@ -131,10 +137,33 @@ Status simulate_log_from(const RobotDynamics& dynamics, const Excitation& applie
                          WheelLog* log) {
   std::string why;
   if (!options.IsValid(&why)) return Status::BadInput("simulate-log: " + why);
+  // The step follows the model's fastest time constant (RK4 diverges beyond ~2.8 of it: H_left 1e-12 kg m^2 wrote
+  // 1e283 rad), and a model too stiff to simulate in kMaxSimulationSteps steps is refused up front.
+  if (std::string invalid; !is_valid(dynamics, &invalid)) return Status::BadInput("dynamics: " + invalid);
+  const double stiffness = plant_stiffness_per_s(dynamics, 0.0);
+  const double step =
+      stiffness > 0.0 ? std::min(options.max_step_s, kStableStepTimesStiffness / stiffness) : options.max_step_s;
+  const double span = applied.t_s.empty() ? 0.0 : applied.t_s.back() - applied.t_s.front();
+  const double steps = span / step + static_cast<double>(applied.t_s.size());
+  if (!(steps <= kMaxSimulationSteps)) {
+    std::ostringstream os;
+    os << "robot.dynamics: the plant's fastest time constant is " << 1.0 / stiffness
+       << " s (check the inertias and damping): simulating " << span << " s with RK4 steps of " << step << " s takes "
+       << steps << " steps, more than " << kMaxSimulationSteps;
+    return Status::BadInput(os.str());
+  }
   std::vector<PlantState> x;
   Status s = simulate_plant(dynamics, applied.t_s, applied.tau_left_Nm, applied.tau_right_Nm, options.initial_state,
-                            {options.max_step_s, 0.0}, &x);
+                            {step, 0.0}, &x);
   if (!s.ok()) return s;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    for (double v : x[k]) {
+      if (!std::isfinite(v)) {
+        return Status::NotConverged(
+            "simulate-log: the plant's state is not finite at t = " + format_csv_number(applied.t_s[k]) + " s");
+      }
+    }
+  }
   std::mt19937_64 rng(options.seed ^ 0x9e3779b97f4a7c15ull);
   std::normal_distribution<double> noise(0.0, 1.0);
   Encoder encoder(options.encoder);

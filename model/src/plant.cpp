@@ -1,5 +1,7 @@
 #include "huygens/model/plant.hpp"
 
+#include <vector>
+
 #include <algorithm>
 #include <cmath>
 
@@ -87,6 +89,27 @@ void step_plant(const RobotDynamics& dynamics, PlantState* x, const std::array<d
         for (int s = 0; s < n; ++s) rk4_step(accel, x->data(), dt_s / n);
       },
       dynamics);
+}
+
+double plant_stiffness_per_s(const RobotDynamics& dynamics, double width_radps) {
+  std::vector<std::array<double, 2>> at = {{0.5, -0.5}, {5.0, 5.0}};
+  if (width_radps > 0.0) at.push_back({0.0, 0.0});
+  const double tau[2] = {0.0, 0.0};
+  double worst = 0.0;
+  for (const std::array<double, 2>& w : at) {
+    double jacobian[2][2];
+    for (int j = 0; j < 2; ++j) {
+      const double h = 1e-6 * std::max(1.0, std::abs(w[j]));
+      double up[2] = {w[0], w[1]}, down[2] = {w[0], w[1]}, dw_up[2], dw_down[2];
+      up[j] += h;
+      down[j] -= h;
+      plant_accelerations(dynamics, up, tau, width_radps, dw_up);
+      plant_accelerations(dynamics, down, tau, width_radps, dw_down);
+      for (int i = 0; i < 2; ++i) jacobian[i][j] = (dw_up[i] - dw_down[i]) / (2.0 * h);
+    }
+    for (int i = 0; i < 2; ++i) worst = std::max(worst, std::abs(jacobian[i][0]) + std::abs(jacobian[i][1]));
+  }
+  return worst;
 }
 
 Status simulate_plant(const RobotDynamics& dynamics, const std::vector<double>& t, const std::vector<double>& tau_left,

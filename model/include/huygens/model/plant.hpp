@@ -76,6 +76,12 @@ struct PlantSimOptions {
 void plant_accelerations(const RobotDynamics& dynamics, const double* w, const double* tau, double width_radps,
                          double* dw);
 
+/// An upper bound on how fast the plant's speeds can change on their own [1/s]: the largest absolute row sum of the
+/// Jacobian d(dw)/dw (which bounds its spectral radius), by central differences at zero input, at speeds
+/// (0.5, -0.5) and (5, 5) rad/s, and at rest when Coulomb friction is smoothed (width_radps > 0). Its inverse is the
+/// fastest time constant: classical RK4 is stable only for steps below about 2.8 times it.
+double plant_stiffness_per_s(const RobotDynamics& dynamics, double width_radps);
+
 /// One logged interval of simulate_plant: integrates *x over dt_s > 0 with the inputs (tau_L, tau_R) clamped to the
 /// input limit and held, in ceil(dt_s / max_step_s) equal RK4 steps. The dynamics are not validated here.
 void step_plant(const RobotDynamics& dynamics, PlantState* x, const std::array<double, 2>& inputs, double dt_s,
