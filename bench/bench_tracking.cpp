@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "huygens/model/sampling.hpp"
-#include "huygens/planner/path_builder.hpp"
+#include "huygens/planner/plan_trajectory.hpp"
 #include "huygens/planner/planned_motion.hpp"
 #include "huygens/tracking/bang_bang.hpp"
 #include "huygens/tracking/linear_tracker.hpp"
@@ -24,9 +24,8 @@ const PlannedMotion& reference() {
   static const PlannedMotion ref = [] {
     PathSpec spec;
     spec.segments = {{SegmentType::kLine, 2.5}, {SegmentType::kArc, 0.0, 0.5, M_PI / 2}, {SegmentType::kLine, 2.5}};
-    BuildPathResult b = build_path(spec, kLimits.scaled(0.5));
-    ProfileResult p = compute_speed_profile(b.path, kLimits.scaled(0.5));
-    return PlannedMotion(std::move(b.path), std::move(p));
+    PlanResult plan = plan_trajectory({spec, kLimits.scaled(0.5)});
+    return PlannedMotion(std::move(plan.built.path), std::move(plan.profile));
   }();
   return ref;
 }

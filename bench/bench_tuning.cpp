@@ -4,7 +4,7 @@
 
 #include <cstdlib>
 
-#include "huygens/planner/path_builder.hpp"
+#include "huygens/planner/plan_trajectory.hpp"
 #include "huygens/planner/planned_motion.hpp"
 #include "huygens/scenario/scenario.hpp"
 #include "huygens/tracking/tuning.hpp"
@@ -20,9 +20,8 @@ void BM_TunePaperExample(benchmark::State& state) {
     return;
   }
   const Scenario& sc = sr.scenario;
-  BuildPathResult b = build_path(sc.path, sc.tracking.reference_limits);
-  ProfileResult p = compute_speed_profile(b.path, sc.tracking.reference_limits);
-  const PlannedMotion ref(std::move(b.path), std::move(p));
+  PlanResult plan = plan_trajectory({sc.path, sc.tracking.reference_limits});
+  const PlannedMotion ref(std::move(plan.built.path), std::move(plan.profile));
   TrackingProblem problem{&ref, sc.robot, sc.limits, sc.tracking.simulation};
   const std::string controller = controller_names(ControllerLevel::kKinematic)[state.range(0)];
   state.SetLabel(controller);

@@ -11,6 +11,7 @@
 #include "huygens/planner/planned_motion.hpp"
 #include "huygens/tracking/bang_bang.hpp"
 #include "huygens/tracking/simulator.hpp"
+#include "support/planned_references.hpp"
 #include "support/random_paths.hpp"
 
 namespace huygens {
@@ -20,9 +21,7 @@ const DiffDriveGeometry kRobot{0.05, 0.4};
 const Limits kPaper{0.2, 0.2, M_PI / 4, M_PI / 4};
 
 PlannedMotion plan(const PathSpec& spec, const Limits& reference_limits) {
-  BuildPathResult b = build_path(spec, reference_limits);
-  ProfileResult p = compute_speed_profile(b.path, reference_limits);
-  return PlannedMotion(std::move(b.path), std::move(p));
+  return testing::planned_reference(spec, reference_limits);
 }
 
 // The 1-D double integrator the law is designed for: de/dt = -r, r ramps linearly to the command.

@@ -14,6 +14,7 @@
 #include "huygens/planner/planned_motion.hpp"
 #include "huygens/tracking/controller_registry.hpp"
 #include "huygens/tracking/simulator.hpp"
+#include "support/planned_references.hpp"
 #include "support/random_cases.hpp"
 #include "support/random_paths.hpp"
 
@@ -31,11 +32,7 @@ VoltageDynamics frc7028() {
 }
 
 PlannedMotion plan(const PathSpec& spec, const Limits& reference_limits) {
-  BuildPathResult b = build_path(spec, reference_limits);
-  EXPECT_TRUE(b.status.ok()) << b.status.message;
-  ProfileResult p = compute_speed_profile(b.path, reference_limits);
-  EXPECT_TRUE(p.status.ok()) << p.status.message;
-  return PlannedMotion(std::move(b.path), std::move(p));
+  return testing::planned_reference(spec, reference_limits);
 }
 
 SimulationOptions dynamics_run(double rate_hz = 1000.0) {

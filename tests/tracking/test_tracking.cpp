@@ -12,6 +12,7 @@
 #include "huygens/planner/planned_motion.hpp"
 #include "huygens/tracking/controllers.hpp"
 #include "huygens/tracking/simulator.hpp"
+#include "support/planned_references.hpp"
 #include "support/random_paths.hpp"
 #include "support/trajectory_properties.hpp"
 
@@ -22,11 +23,7 @@ const DiffDriveGeometry kRobot{0.05, 0.4};
 
 // The reference is planned under half the actuator limits (the tracking.reference_limits default).
 PlannedMotion plan(const PathSpec& spec, const Limits& reference_limits) {
-  BuildPathResult b = build_path(spec, reference_limits);
-  EXPECT_TRUE(b.status.ok()) << b.status.message;
-  ProfileResult p = compute_speed_profile(b.path, reference_limits);
-  EXPECT_TRUE(p.status.ok()) << p.status.message;
-  return PlannedMotion(std::move(b.path), std::move(p));
+  return testing::planned_reference(spec, reference_limits);
 }
 
 struct Stats {

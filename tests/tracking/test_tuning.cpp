@@ -9,6 +9,7 @@
 #include "huygens/planner/path_builder.hpp"
 #include "huygens/planner/planned_motion.hpp"
 #include "huygens/tracking/tuning.hpp"
+#include "support/planned_references.hpp"
 
 namespace huygens {
 namespace {
@@ -22,9 +23,7 @@ PlannedMotion paper_like_reference() {
                    {SegmentType::kLaneChange, 1.2, 0.0, 0.0, -0.3},
                    {SegmentType::kTurn, 0.0, 0.0, -M_PI / 2},
                    {SegmentType::kLine, 0.8}};
-  BuildPathResult b = build_path(spec, kPaper.scaled(0.5));
-  ProfileResult p = compute_speed_profile(b.path, kPaper.scaled(0.5));
-  return PlannedMotion(std::move(b.path), std::move(p));
+  return testing::planned_reference(spec, kPaper.scaled(0.5));
 }
 
 TEST(Tuning, ImprovesTheCostOnHeldOutOffsets) {
