@@ -113,14 +113,19 @@ Status prepare_tracking(const std::string& command, const std::string& scenario_
     if (!profile.status.ok()) return {profile.status.code, command + ": reference: " + profile.status.message};
     setup->reference = std::make_shared<PlannedMotion>(setup->built.path, std::move(profile));
   }
-  return check_sample_count(command, setup->reference->duration() + t.simulation.settle_time_s,
+  return check_sample_count(command, setup->reference->duration(), t.simulation.settle_time_s,
                             t.simulation.sample_time_s);
 }
 
-Status check_sample_count(const std::string& command, double simulated_s, double sample_time_s) {
+Status check_sample_count(const std::string& command, double reference_s, double settle_s, double sample_time_s) {
+  const double simulated_s = reference_s + settle_s;
   if (simulated_s / sample_time_s <= kMaxSamples) return Status::Ok();
-  return Status::BadInput(command + ": sample time " + str(sample_time_s) + " s gives more than " + str(kMaxSamples) +
-                          " samples over " + str(simulated_s) + " s");
+  const std::string cause =
+      settle_s > reference_s
+          ? "tracking.settle_time " + str(settle_s) + " s (after a reference of " + str(reference_s) + " s) gives"
+          : "the reference's " + str(reference_s) + " s (and a settling time of " + str(settle_s) + " s) give";
+  return Status::BadInput(command + ": " + cause + " more than " + str(kMaxSamples) + " samples at the sample time " +
+                          str(sample_time_s) + " s");
 }
 
 const char* ControllerRun::status_name() const {

@@ -62,8 +62,9 @@ struct TrackSetup {
 Status prepare_tracking(const std::string& command, const std::string& scenario_file, const TrackingFlags& flags,
                         const std::string& controller, TrackSetup* setup);
 
-/// Fails when `simulated_s` at `sample_time_s` gives more samples than a run may have.
-Status check_sample_count(const std::string& command, double simulated_s, double sample_time_s);
+/// Fails when the reference's duration plus the settling time at `sample_time_s` gives more samples than a run may
+/// have; the message names what makes the run long (the settling time or the reference), not only the sample time.
+Status check_sample_count(const std::string& command, double reference_s, double settle_s, double sample_time_s);
 
 /// One controller's run.
 struct ControllerRun {

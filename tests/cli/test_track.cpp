@@ -211,6 +211,12 @@ TEST_F(TrackTest, BadInputExitsTwoWithOneLineAndWritesNothing) {
   }
   const RunResult r = run("track " + scenario + " --controller pure_persuit -o " + out("bad"));
   EXPECT_NE(r.err.find("did you mean 'pure_pursuit'"), std::string::npos) << r.err;
+  // A run too long to simulate names what makes it long: here the settling time, not the sample time.
+  const std::string settle = dir_->write("settle.yaml", default_with_tracking("tracking: {settle_time: 1e9}\n"));
+  const RunResult s = run("track " + settle + " -o " + out("bad"));
+  EXPECT_EQ(s.exit_code, 2) << s.err;
+  EXPECT_EQ(s.err.rfind("track: tracking.settle_time 1e+09 s (after a reference of ", 0), 0u) << s.err;
+  EXPECT_NE(s.err.find("gives more than 1e+06 samples at the sample time 0.02 s"), std::string::npos) << s.err;
 }
 
 TEST_F(TrackTest, ADivergingRunExitsFourAndSaysSoInItsFiles) {
