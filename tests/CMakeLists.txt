@@ -67,6 +67,7 @@ if(TARGET test_cli)
   target_compile_definitions(test_cli PRIVATE HUYGENS_EXE="$<TARGET_FILE:huygens>")
   target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)  # test_plan reads summary.json
   add_dependencies(test_cli huygens)
+  target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/cli)  # "run/process_group.hpp"
 endif()
 add_subdirectory(nodes)  # huygens::nodes (DDS), when built
 
