@@ -22,32 +22,15 @@ using Clock = std::chrono::steady_clock;
 
 constexpr int kExitTimeout = 124;  // as timeout(1): the deadline stopped the group
 constexpr int kInterruptSignals[] = {SIGINT, SIGTERM, SIGHUP};
+static_assert(sizeof(kInterruptSignals) / sizeof(kInterruptSignals[0]) == 3, "ScopedInterruptHandlers::kCount");
 
-volatile sig_atomic_t g_interrupt_signal = 0;
+std::atomic<int> g_interrupt_signal{0};
+std::atomic<bool> g_interrupted{false};
 
-extern "C" void note_interrupt(int signal_number) { g_interrupt_signal = signal_number; }
-
-/// The launcher's SIGINT/SIGTERM/SIGHUP handlers while wait() runs: the signal is noted, the previous handlers (the
-/// output cleanup's, cli/report/output.cpp) come back afterwards.
-class ScopedInterruptHandlers {
- public:
-  ScopedInterruptHandlers() {
-    g_interrupt_signal = 0;
-    struct sigaction action {};
-    action.sa_handler = note_interrupt;
-    sigemptyset(&action.sa_mask);
-    for (std::size_t i = 0; i < kCount; ++i) ::sigaction(kInterruptSignals[i], &action, &previous_[i]);
-  }
-  ~ScopedInterruptHandlers() {
-    for (std::size_t i = 0; i < kCount; ++i) ::sigaction(kInterruptSignals[i], &previous_[i], nullptr);
-  }
-  ScopedInterruptHandlers(const ScopedInterruptHandlers&) = delete;
-  ScopedInterruptHandlers& operator=(const ScopedInterruptHandlers&) = delete;
-
- private:
-  static constexpr std::size_t kCount = sizeof(kInterruptSignals) / sizeof(kInterruptSignals[0]);
-  struct sigaction previous_[kCount] {};
-};
+extern "C" void note_interrupt(int signal_number) {
+  g_interrupt_signal.store(signal_number);
+  g_interrupted.store(true);
+}
 
 /// Kills whatever is left in a reaped child's process group (its own children).
 void kill_leftovers(pid_t pgid) { ::kill(-pgid, SIGKILL); }
@@ -55,6 +38,23 @@ void kill_leftovers(pid_t pgid) { ::kill(-pgid, SIGKILL); }
 std::string system_reason() { return std::strerror(errno); }
 
 }  // namespace
+
+ScopedInterruptHandlers::ScopedInterruptHandlers() {
+  g_interrupt_signal.store(0);
+  g_interrupted.store(false);
+  struct sigaction action {};
+  action.sa_handler = note_interrupt;
+  sigemptyset(&action.sa_mask);
+  for (int i = 0; i < kCount; ++i) ::sigaction(kInterruptSignals[i], &action, &previous_[i]);
+}
+
+ScopedInterruptHandlers::~ScopedInterruptHandlers() {
+  for (int i = 0; i < kCount; ++i) ::sigaction(kInterruptSignals[i], &previous_[i], nullptr);
+}
+
+int ScopedInterruptHandlers::signal_number() { return g_interrupt_signal.load(); }
+
+const std::atomic<bool>* ScopedInterruptHandlers::flag() { return &g_interrupted; }
 
 bool ProcessGroupOptions::IsValid(std::string* error) const {
   const auto fail = [error](const std::string& m) {
@@ -86,20 +86,31 @@ std::string ChildOutcome::describe() const {
   return stopped ? text + " (stopped)" : text;
 }
 
-int ProcessGroupResult::exit_code() const {
-  for (const ChildOutcome& c : children) {
-    if (c.exit_code() != 0) return c.exit_code();
+const ChildOutcome* ProcessGroupResult::first_failure() const {
+  for (const ChildOutcome& c : children) {  // a child that failed by itself is the cause
+    if (c.exit_code() != 0 && !c.stopped) return &c;
   }
+  if (interrupt_signal != 0 || deadline_hit) return nullptr;  // the group's own reason comes next
+  for (const ChildOutcome& c : children) {                    // stopped when another ended, and did not end cleanly
+    if (c.exit_code() != 0) return &c;
+  }
+  return nullptr;
+}
+
+int ProcessGroupResult::exit_code() const {
+  const ChildOutcome* failed = first_failure();
+  if (failed && !failed->stopped) return failed->exit_code();
   if (interrupt_signal != 0) return 128 + interrupt_signal;
-  return deadline_hit ? kExitTimeout : 0;
+  if (deadline_hit) return kExitTimeout;
+  return failed ? failed->exit_code() : 0;
 }
 
 std::string ProcessGroupResult::message() const {
-  for (const ChildOutcome& c : children) {
-    if (c.exit_code() != 0) return c.describe();
-  }
+  const ChildOutcome* failed = first_failure();
+  if (failed && !failed->stopped) return failed->describe();
   if (interrupt_signal != 0) return "interrupted by signal " + std::to_string(interrupt_signal);
-  return deadline_hit ? "the deadline stopped the processes" : "";
+  if (deadline_hit) return "the deadline stopped the processes";
+  return failed ? failed->describe() : "";
 }
 
 ProcessGroup::~ProcessGroup() {
@@ -199,8 +210,8 @@ ProcessGroupResult ProcessGroup::wait(const ProcessGroupOptions& options) {
     bool failed = false;
     for (std::size_t i = before; i < result.children.size(); ++i) failed |= result.children[i].exit_code() != 0;
     if (children_.empty()) break;
-    if (g_interrupt_signal != 0) {
-      result.interrupt_signal = g_interrupt_signal;
+    if (const int sig = ScopedInterruptHandlers::signal_number(); sig != 0) {
+      result.interrupt_signal = sig;
       break;
     }
     if (has_deadline && Clock::now() >= deadline) {

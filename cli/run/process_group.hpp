@@ -5,14 +5,35 @@
 // deadline; SIGINT, SIGTERM or SIGHUP to the launcher while it waits, the deadline, a child that fails, or the end of
 // a child marked `ends_group` stop the others: SIGTERM to each child's process group, SIGKILL after a grace time. Every
 // child is reaped by its pid, and its process group is killed once it is reaped, so no process is left.
+#include <signal.h>
 #include <sys/types.h>
 
+#include <atomic>
 #include <string>
 #include <vector>
 
 #include "huygens/model/status.hpp"
 
 namespace huygens {
+
+/// While one lives, SIGINT, SIGTERM and SIGHUP are noted instead of ending the process; the previous handlers (the
+/// output cleanup's, huygens/cli/output.hpp) come back when it is destroyed. The launcher's wait and the nodes' loops.
+class ScopedInterruptHandlers {
+ public:
+  ScopedInterruptHandlers();
+  ~ScopedInterruptHandlers();
+  ScopedInterruptHandlers(const ScopedInterruptHandlers&) = delete;
+  ScopedInterruptHandlers& operator=(const ScopedInterruptHandlers&) = delete;
+
+  /// The last signal noted since the (latest) construction, 0 when none.
+  static int signal_number();
+  /// Set once a signal is noted: a Deadline's cancellation flag (huygens/model/deadline.hpp).
+  static const std::atomic<bool>* flag();
+
+ private:
+  static constexpr int kCount = 3;
+  struct sigaction previous_[kCount] {};
+};
 
 /// One child: what it runs and where its output goes.
 struct ProcessSpec {
@@ -49,11 +70,15 @@ struct ProcessGroupResult {
   bool deadline_hit = false;           ///< the deadline stopped a child still running
   int interrupt_signal = 0;            ///< the signal that interrupted the launcher, 0 when none
 
-  /// The first (in the order they ended) non-zero child exit code; else 128 + interrupt_signal when interrupted; else
-  /// 124 (as timeout(1)) when the deadline hit; else 0.
+  /// Why the group failed, in this order: the first child (in the order they ended) that exited non-zero by itself
+  /// (not stopped by the group): its code; else 128 + interrupt_signal when the launcher was interrupted; else 124
+  /// (as timeout(1)) when the deadline hit; else the first child stopped (when another ended) that did not exit 0:
+  /// its code; else 0.
   int exit_code() const;
-  /// The first failed child's describe(), or why the group was stopped; empty when exit_code() is 0.
+  /// That reason in words: the child's describe(), "interrupted by signal 2", ...; empty when exit_code() is 0.
   std::string message() const;
+  /// The child exit_code() names, if any (null for an interrupt or the deadline).
+  const ChildOutcome* first_failure() const;
 };
 
 /// The children started and not reaped yet. The destructor stops and reaps any (SIGKILL at once).

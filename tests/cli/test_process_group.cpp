@@ -122,7 +122,8 @@ TEST(ProcessGroup, AChildHangingPastTheDeadlineIsStopped) {
   EXPECT_TRUE(result.deadline_hit);
   ASSERT_EQ(result.children.size(), 1u);
   EXPECT_TRUE(result.children[0].stopped);
-  EXPECT_EQ(result.exit_code(), 128 + SIGTERM);
+  EXPECT_EQ(result.children[0].exit_code(), 128 + SIGTERM);
+  EXPECT_EQ(result.exit_code(), 124);  // the deadline is the reason
   expect_all_reaped(result);
 }
 
@@ -139,7 +140,8 @@ TEST(ProcessGroup, AChildIgnoringSigtermIsKilledWithItsOwnChildren) {
   options.grace_s = 0.3;
   const ProcessGroupResult result = group.wait(options);
   ASSERT_EQ(result.children.size(), 1u);
-  EXPECT_EQ(result.exit_code(), 128 + SIGKILL) << result.message();
+  EXPECT_EQ(result.children[0].exit_code(), 128 + SIGKILL) << result.message();
+  EXPECT_EQ(result.exit_code(), 124);
   expect_all_reaped(result);
   const pid_t grandchild = static_cast<pid_t>(std::stol(read_text(pid_file)));
   EXPECT_TRUE(gone_within(grandchild, 10.0)) << "grandchild " << grandchild;
@@ -164,6 +166,19 @@ TEST(ProcessGroup, AnEndingChildStopsTheGroup) {
   expect_all_reaped(result);
 }
 
+TEST(ProcessGroup, AChildStoppedWhenAnotherEndsMustEndCleanly) {
+  testing::TempDir dir("process_group_end_unclean");
+  ProcessGroup group;
+  ASSERT_TRUE(group.start(shell("server", "exec sleep 60", dir.path().string())).ok());  // dies of the SIGTERM
+  ProcessSpec client = shell("client", "sleep 0.2", dir.path().string());
+  client.ends_group = true;
+  ASSERT_TRUE(group.start(client).ok());
+  const ProcessGroupResult result = group.wait({});
+  EXPECT_EQ(result.exit_code(), 128 + SIGTERM) << result.message();
+  EXPECT_NE(result.message().find("server (pid"), std::string::npos) << result.message();
+  expect_all_reaped(result);
+}
+
 TEST(ProcessGroup, AnInterruptedLauncherStopsEveryChild) {
   testing::TempDir dir("process_group_interrupt");
   ProcessGroup group;
@@ -182,7 +197,9 @@ TEST(ProcessGroup, AnInterruptedLauncherStopsEveryChild) {
   ASSERT_EQ(result.children.size(), 2u);
   for (const ChildOutcome& c : result.children) EXPECT_TRUE(c.stopped) << c.describe();
   EXPECT_EQ(find(result, "b")->exit_code(), 0);
-  EXPECT_EQ(result.exit_code(), 128 + SIGTERM);  // a's, the first non-zero
+  EXPECT_EQ(find(result, "a")->exit_code(), 128 + SIGTERM);
+  EXPECT_EQ(result.exit_code(), 128 + SIGINT);  // the interrupt is the reason, not what stopping did to a
+  EXPECT_EQ(result.message(), "interrupted by signal " + std::to_string(SIGINT));
   expect_all_reaped(result);
 }
 
