@@ -16,10 +16,21 @@ option(HUYGENS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HUYGENS_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(BUILD_SHARED_LIBS "Build huygens' libraries as shared libraries (default: static)" OFF)
 # Optional components (docs/architecture.md, "Optional components"): OFF compiles them out, with their tests;
-# huygens/config.hpp (generated) says which are built (HUYGENS_HAS_OMPL, HUYGENS_HAS_IPOPT, HUYGENS_HAS_PLOTS).
+# huygens/config.hpp (generated) says which are built (HUYGENS_HAS_OMPL, HUYGENS_HAS_IPOPT, HUYGENS_HAS_PLOTS,
+# HUYGENS_HAS_DDS).
 option(HUYGENS_WITH_OMPL "Route search among obstacles (planner/route_planner.hpp) with OMPL" ON)
 option(HUYGENS_WITH_IPOPT "Minimum-time refinement (planner/min_time_refine.hpp) with Ipopt" ON)
 option(HUYGENS_WITH_PLOTS "Figures (huygens::plot, the CLI's PNG and SVG files) with PLplot" ON)
+# huygens::nodes (nodes/) and the CLI's node/launch commands: ON when Cyclone DDS (cyclonedds-dev) and idlc
+# (cyclonedds-tools) are found. Decided here, before model/ generates huygens/config.hpp (HUYGENS_HAS_DDS).
+find_package(CycloneDDS QUIET CONFIG)
+find_program(HUYGENS_IDLC idlc)
+if(CycloneDDS_FOUND AND HUYGENS_IDLC)
+  set(huygens_dds_default ON)
+else()
+  set(huygens_dds_default OFF)
+endif()
+option(HUYGENS_WITH_DDS "Build huygens::nodes (Cyclone DDS, ROS 2 wire-compatible messages)" ${huygens_dds_default})
 # The libFuzzer targets of fuzz/ (scripts/fuzz): a configuration of its own, with clang++, that builds only the
 # libraries the targets read with, instrumented (-fsanitize=fuzzer-no-link,address,undefined).
 option(HUYGENS_FUZZ "Build only the libFuzzer targets of fuzz/ and the libraries they need (clang++)" OFF)

@@ -10,6 +10,9 @@ huygens_library(cli_core SOURCES ${HUYGENS_CLI_SOURCES}
                 PUBLIC_DEPS huygens::model huygens::planner huygens::tracking huygens::scenario
                 PRIVATE_DEPS huygens::estimation huygens::rosbag2 huygens::plot CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(huygens_cli_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # "run/track_run.hpp", ...
+if(HUYGENS_WITH_DDS)  # the node and launch commands (cmd_node.cpp, cmd_launch.cpp; HUYGENS_HAS_DDS)
+  target_link_libraries(huygens_cli_core PRIVATE huygens::nodes)
+endif()
 add_library(huygens::cli ALIAS huygens_cli_core)
 set_target_properties(huygens_cli_core PROPERTIES EXPORT_NAME cli)  # huygens::cli in the installed package
 

@@ -2,15 +2,7 @@
 # by Cyclone's idlc at build time into C types (library huygens_nodes_idl, C, no huygens warnings: generated code),
 # and a C++ layer over Cyclone's C API (library huygens::nodes). Cyclone is PRIVATE: its headers and the generated C
 # types stay in nodes/src, so users of huygens::nodes never compile them.
-# Optional: HUYGENS_WITH_DDS is ON when Cyclone DDS (cyclonedds-dev) and idlc (cyclonedds-tools) are found.
-find_package(CycloneDDS QUIET CONFIG)
-find_program(HUYGENS_IDLC idlc)
-if(CycloneDDS_FOUND AND HUYGENS_IDLC)
-  set(huygens_dds_default ON)
-else()
-  set(huygens_dds_default OFF)
-endif()
-option(HUYGENS_WITH_DDS "Build huygens::nodes (Cyclone DDS, ROS 2 wire-compatible messages)" ${huygens_dds_default})
+# Optional: HUYGENS_WITH_DDS (the top CMakeLists.txt) is ON when Cyclone DDS and idlc are found.
 if(NOT HUYGENS_WITH_DDS)
   message(STATUS "huygens: huygens::nodes not built (Cyclone DDS: apt-get install cyclonedds-dev cyclonedds-tools)")
   return()

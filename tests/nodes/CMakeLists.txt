@@ -36,5 +36,8 @@ target_compile_definitions(test_nodes PRIVATE
                            HUYGENS_NODES_WRONG_WRITER="$<TARGET_FILE:nodes_test_wrong_writer>"
                            HUYGENS_ROS2_MSG_DIR="${HUYGENS_ROS2_MSG_DIR}")
 add_dependencies(test_nodes nodes_test_peer nodes_test_wrong_writer)
+# test_node_launch runs the `huygens` executable's node and launch commands.
+target_compile_definitions(test_nodes PRIVATE HUYGENS_EXE="$<TARGET_FILE:huygens>")
+add_dependencies(test_nodes huygens)
 # test_wire_format reads the serialised samples with a raw Cyclone reader of the generated types.
 target_link_libraries(test_nodes PRIVATE huygens_nodes_idl CycloneDDS::ddsc)

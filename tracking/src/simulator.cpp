@@ -26,10 +26,7 @@ class KinematicLoop {
   KinematicLoop(const MotionReference& ref, const DiffDriveGeometry& g, const Limits& limits,
                 KinematicController& controller, const SimulationOptions& o, SimulationResult* r)
       : ref_(ref), limits_(limits), controller_(controller), o_(o), r_(r), plant_(loop_plant_options(o), g, limits) {
-    const Pose2 s0 = ref.path().start_pose();
-    const double c = std::cos(s0.theta_rad), sn = std::sin(s0.theta_rad);
-    plant_.reset({s0.x_m + c * o.start_offset.x_m - sn * o.start_offset.y_m,
-                  s0.y_m + sn * o.start_offset.x_m + c * o.start_offset.y_m, s0.theta_rad + o.start_offset.theta_rad});
+    plant_.reset(compose_pose(ref.path().start_pose(), o.start_offset));
     const WheelAngles first = plant_.read_encoders();
     odo_.emplace(g, plant_.state().pose, first.left_rad, first.right_rad);
     const double count = plant_.options().encoder.resolution_rad();

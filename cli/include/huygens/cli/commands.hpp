@@ -160,4 +160,9 @@ struct FleetCommandOptions {
 int run_fleet(const FleetCommandOptions& options, std::ostream& out, std::ostream& err);
 Command add_fleet_command(CLI::App& app);
 
+/// `huygens node robot|track ...` and `huygens launch track ...` (cmd_node.cpp, cmd_launch.cpp; docs/ros2.md):
+/// with HUYGENS_WITH_DDS only, else they print one line and exit 2.
+Command add_node_command(CLI::App& app);
+Command add_launch_command(CLI::App& app);
+
 }  // namespace huygens

@@ -31,4 +31,10 @@ inline Pose2 relative_pose(const Pose2& a, const Pose2& b) {
   return {c * dx + s * dy, -s * dx + c * dy, b.theta_rad - a.theta_rad};
 }
 
+/// Pose `b`, given in the frame of pose `a`, in the frame `a` is given in (a * b): the inverse of relative_pose.
+inline Pose2 compose_pose(const Pose2& a, const Pose2& b) {
+  const double c = std::cos(a.theta_rad), s = std::sin(a.theta_rad);
+  return {a.x_m + c * b.x_m - s * b.y_m, a.y_m + s * b.x_m + c * b.y_m, a.theta_rad + b.theta_rad};
+}
+
 }  // namespace huygens
