@@ -29,11 +29,16 @@ using huygens::testing::run_huygens;
 using huygens::testing::TempDir;
 
 /// Largest distance allowed between the DDS run's odometry and the in-process run's at each sample [m]. Over DDS a
-/// cmd_vel that reaches the robot after the wall time of its sample is applied one sample late (at --time-scale 10
-/// a sample is 2 ms of wall time); measured on the shared 2-core machine: 4 mm with 90 of 6028 commands late. The
-/// robot starting 5 cm and 5 deg off the reference makes an open-loop node miss by more than this.
-constexpr double kSameTrajectory_m = 0.02;
-constexpr const char* kTimeScale = "10";
+/// cmd_vel that reaches the robot after the wall time of its sample is applied one sample late (at --time-scale 5 a
+/// sample is 4 ms of wall time), and the controller corrects what that did. Measured on the shared 2-core machine:
+/// 2.0 mm at --time-scale 5; at --time-scale 10, 4 mm and 8 mm, and 20 mm with a full build running beside it.
+constexpr double kSameTrajectory_m = 0.03;
+/// Largest distance allowed between the robot's true end pose and the in-process run's [m]: both controllers
+/// converge on the end pose (final distance 0.007 mm in process, 0.02 mm over DDS), so late commands do not show.
+constexpr double kSameEnd_m = 0.005;
+// The robot starts 5 cm and 5 deg off the reference: a track node made open loop misses both bounds (50 mm at
+// t = 0.5 s, 449 mm at the end).
+constexpr const char* kTimeScale = "5";
 
 std::string domain_flag() { return "--domain-id " + std::to_string(huygens::testing::test_domain_id()); }
 
@@ -91,14 +96,14 @@ TEST_F(NodeCommands, LaunchTrackGivesTheTrajectoryOfInProcessTrack) {
   // The robot's true end pose (robot.csv) against the in-process run's.
   const CsvTable robot = read_table(dir.file("dds/robot.csv"));
   const std::size_t last_a = a.rows() - 1, last_r = robot.rows() - 1;
-  EXPECT_LE(std::hypot((*a.column("x"))[last_a] - (*robot.column("x"))[last_r],
-                       (*a.column("y"))[last_a] - (*robot.column("y"))[last_r]),
-            kSameTrajectory_m);
+  const double end = std::hypot((*a.column("x"))[last_a] - (*robot.column("x"))[last_r],
+                                (*a.column("y"))[last_a] - (*robot.column("y"))[last_r]);
+  EXPECT_LE(end, kSameEnd_m);
   const CsvTable& t = b;
   double latency_max = 0.0;
   for (double x : *t.column("odom_latency")) latency_max = std::max(latency_max, x);
   std::cout << "[ measured ] DDS vs in-process: max distance " << worst * 1000.0 << " mm at t = " << at
-            << " s; odom transport latency max " << latency_max * 1000.0 << " ms\n";
+            << " s, end pose " << end * 1000.0 << " mm; odom transport latency max " << latency_max * 1000.0 << " ms\n";
   RecordProperty("max_distance_mm", std::to_string(worst * 1000.0));
   RecordProperty("odom_latency_max_ms", std::to_string(latency_max * 1000.0));
 }
