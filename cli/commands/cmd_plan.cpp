@@ -17,6 +17,7 @@
 #include "huygens/cli/exit_codes.hpp"
 #include "huygens/cli/output.hpp"
 #include "huygens/model/csv.hpp"
+#include "huygens/model/format_number.hpp"
 #include "huygens/scenario/scenario.hpp"
 #include "run/plan_refine.hpp"
 #include "run/plan_route.hpp"
@@ -121,7 +122,7 @@ int fail_plan(const PlanCommandOptions& o, const Scenario& scenario, const PlanR
       return fail(err, {plan.status.code, "plan: " + plan.status.message});
     case PlanStage::kSample:  // too many rows: in the flag's words
       return fail(err, Status::BadInput("plan: --dt " + str(o.dt_s) + " s gives more than " + str(kMaxRows) +
-                                        " rows over " + str(plan.profile.duration_s) + " s"));
+                                        " rows over " + format_number(plan.profile.duration_s, 6) + " s"));
     case PlanStage::kCheck:
       err << "plan: internal error: the planned trajectory fails the checker; nothing written\n"
           << format_check_report(plan.report, run.used.limits);

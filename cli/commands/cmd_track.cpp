@@ -26,10 +26,9 @@ void print_summary(const TrackCommandOptions& o, const TrackSetup& setup, const 
   std::ostringstream os;
   os << "track: " << o.scenario << ", " << run.controller << ": " << run.status_name() << "; lateral error RMS "
      << kMm * m.rms_lateral_m << " mm, max " << kMm * m.max_lateral_m << " mm; max heading error "
-     << kDeg * m.max_heading_rad << " deg; settled at " << value_text("%.3f", m.settling_time_s) << " s, completed at "
-     << value_text("%.3f", m.completion_time_s) << " s (reference " << setup.reference_duration()
-     << " s); final distance " << kMm * m.final_position_error_m << " mm; " << m.clipped_commands
-     << " clipped commands\n"
+     << kDeg * m.max_heading_rad << " deg; settled at " << value_text(3, m.settling_time_s) << " s, completed at "
+     << value_text(3, m.completion_time_s) << " s (reference " << setup.reference_duration() << " s); final distance "
+     << kMm * m.final_position_error_m << " mm; " << m.clipped_commands << " clipped commands\n"
      << "track: wrote " << o.out_dir << "/{tracking.csv, summary.json" << (o.plot ? ", tracking.png, tracking.svg" : "")
      << (o.plot && run.wheels ? ", synchronization.png, synchronization.svg" : "")
      << (o.paper_figures ? ", paper_figures.png, paper_figures.svg}" : "}") << "\n";

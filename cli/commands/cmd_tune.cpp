@@ -13,6 +13,7 @@
 #include <string>
 
 #include "figures/plot_blocks.hpp"
+#include "huygens/model/format_number.hpp"
 #include "huygens/scenario/gains_file.hpp"
 #include "huygens/tracking/tuning.hpp"
 #include "report/summary_json.hpp"
@@ -164,7 +165,7 @@ int run_tune(const TuneCommandOptions& o, std::ostream& out, std::ostream& err) 
   std::ostringstream os;
   os << "tune: " << o.scenario << ", " << o.controller << ": cost " << format_csv_number(report.initial_cost) << " -> "
      << format_csv_number(report.best_cost) << " in " << report.evaluations << " evaluations, "
-     << plot::number_text("%.1f", report.seconds) << " s (" << report.termination
+     << format_fixed(report.seconds, 1) << " s (" << report.termination
      << "); held out: " << format_csv_number(held.start.cost) << " -> " << format_csv_number(held.tuned.cost) << "\n"
      << "tune: wrote " << o.out_dir << "/{gains.yaml, tune_report.json}\n";
   out << os.str();

@@ -4,13 +4,9 @@
 #include <cmath>
 #include <cstdio>
 
-namespace huygens::plot {
+#include "huygens/model/format_number.hpp"
 
-std::string number_text(const char* format, double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), format, x);
-  return buf;
-}
+namespace huygens::plot {
 
 Panel path_panel(const Cell& cell) {
   Panel p;
@@ -36,7 +32,7 @@ Panel time_panel(const Cell& cell, const std::string& title, const std::string& 
 }
 
 std::vector<HLine> limit_lines(double limit, const std::string& name, const std::string& unit) {
-  const std::string label = "±" + name + " = " + number_text("%.4g", limit) + " " + unit;
+  const std::string label = "±" + name + " = " + format_number(limit, 4) + " " + unit;
   return {{limit, colour::kVermillion, label}, {-limit, colour::kVermillion, ""}};
 }
 

@@ -11,9 +11,6 @@
 
 namespace huygens::plot {
 
-/// `x` formatted with printf's `format` ("%.4g").
-std::string number_text(const char* format, double x);
-
 /// An empty panel for a path to scale: "path (to scale)", x [m], y [m], equal aspect, legend below.
 Panel path_panel(const Cell& cell);
 

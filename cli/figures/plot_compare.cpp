@@ -5,13 +5,12 @@
 #include <string>
 
 #include "figures/plot_tracking.hpp"
+#include "huygens/model/format_number.hpp"
 
 namespace huygens {
 namespace {
 
 constexpr double kLimitHeadroom = 1.3;  // y range of the v panel: +-v_max times this
-
-using plot::number_text;
 
 plot::Panel overlay_panel(const TrackSetup& setup, const std::vector<ControllerRun>& runs, const plot::Cell& cell,
                           bool zoom) {
@@ -31,12 +30,12 @@ plot::Panel notes_panel(const std::vector<ControllerRun>& runs, const plot::Cell
   for (const ControllerRun& run : runs) {
     const TrackingMetrics& m = run.result.metrics;
     p.text_lines.push_back(run.controller + ": " + run.status_name() + "; e#dy#u RMS " +
-                           number_text("%.4g", kMm * m.rms_lateral_m) + " mm, max " +
-                           number_text("%.4g", kMm * m.max_lateral_m) + " mm; max e#dθ#u " +
-                           number_text("%.4g", kDeg * m.max_heading_rad) + "°");
-    p.text_lines.push_back("      settled at " + value_text("%.1f", m.settling_time_s) + " s, done at " +
-                           value_text("%.1f", m.completion_time_s) + " s, ends " +
-                           number_text("%.3g", kMm * m.final_position_error_m) + " mm to the end pose");
+                           format_number(kMm * m.rms_lateral_m, 4) + " mm, max " +
+                           format_number(kMm * m.max_lateral_m, 4) + " mm; max e#dθ#u " +
+                           format_number(kDeg * m.max_heading_rad, 4) + "°");
+    p.text_lines.push_back("      settled at " + value_text(1, m.settling_time_s) + " s, done at " +
+                           value_text(1, m.completion_time_s) + " s, ends " +
+                           format_number(kMm * m.final_position_error_m, 3) + " mm to the end pose");
   }
   return p;
 }

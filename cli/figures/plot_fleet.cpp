@@ -7,8 +7,9 @@
 #include <filesystem>
 #include <string>
 
-#include "run/fleet_run.hpp"
 #include "figures/plot_blocks.hpp"
+#include "huygens/model/format_number.hpp"
+#include "run/fleet_run.hpp"
 
 namespace huygens {
 namespace {
@@ -82,7 +83,7 @@ plot::Panel paths_panel(const FleetOptions& o, const FleetResult& r) {
     }
     if (n > 1) p.series.push_back(outline);
     p.labels.push_back({r.samples[0][q].truth.x_m, r.samples[0][q].truth.y_m,
-                        plot::number_text("%.0f s", r.samples[0][q].t_s), plot::colour::kGrey, 6.0, M_PI / 2});
+                        format_fixed(r.samples[0][q].t_s, 0) + " s", plot::colour::kGrey, 6.0, M_PI / 2});
   }
   return p;
 }
@@ -134,7 +135,7 @@ plot::Figure fleet_figure(const std::string& scenario_file, const FleetOptions& 
   f.width_px = 1280;  // keeps the PNG near 100 kB
   f.height_px = 800;
   f.title = "huygens fleet: " + plot::literal(std::filesystem::path(scenario_file).filename().string()) + " — " +
-            (r.diverged ? "diverged" : "ok") + ", τ = " + plot::number_text("%g", o.channel.delay_s) + " s";
+            (r.diverged ? "diverged" : "ok") + ", τ = " + format_number(o.channel.delay_s, 6) + " s";
   const double t_end = r.end_time_s > 0.0 ? r.end_time_s : o.duration_s;
   f.panels.push_back(paths_panel(o, r));
   f.panels.push_back(coordination_panel(o, r, t_end));

@@ -4,12 +4,11 @@
 #include <cmath>
 
 #include "figures/plot_blocks.hpp"
+#include "huygens/model/format_number.hpp"
 #include "run/identify_run.hpp"
 
 namespace huygens {
 namespace {
-
-using plot::number_text;
 
 // The grid: speeds over rows 0-1, residuals in row 2, the numbers in row 3.
 constexpr int kResidualRow = 2;
@@ -56,19 +55,18 @@ plot::Panel notes_panel(const IdentifyRun& run) {
   p.title = "estimate (" + std::string(to_string(model_of(r.estimate))) + ")";
   std::string line;
   for (const ParameterEstimate& e : r.parameters) {
-    const std::string value =
-        number_text("%.5g", e.value) + (std::isfinite(e.std) ? " ± " + number_text("%.2g", e.std) : "");
+    const std::string value = format_number(e.value, 5) + (std::isfinite(e.std) ? " ± " + format_number(e.std, 2) : "");
     line += (line.empty() ? "" : ";  ") + plot::literal(e.key) + " = " + value + " " + e.unit +
             (e.identifiable ? "" : " (not identifiable)");
     if (line.size() > 150) p.text_lines.push_back(line), line.clear();
   }
   if (!line.empty()) p.text_lines.push_back(line);
-  p.text_lines.push_back(
-      "held-out NRMSE (last " + number_text("%g", 100.0 * run.options.held_out_fraction) + " %): angles " +
-      number_text("%.3g", h.nrmse_angle_left) + " / " + number_text("%.3g", h.nrmse_angle_right) + ", speeds " +
-      number_text("%.3g", h.nrmse_speed_left) + " / " + number_text("%.3g", h.nrmse_speed_right) + " (left / right)");
+  p.text_lines.push_back("held-out NRMSE (last " + format_number(100.0 * run.options.held_out_fraction, 6) +
+                         " %): angles " + format_number(h.nrmse_angle_left, 3) + " / " +
+                         format_number(h.nrmse_angle_right, 3) + ", speeds " + format_number(h.nrmse_speed_left, 3) +
+                         " / " + format_number(h.nrmse_speed_right, 3) + " (left / right)");
   p.text_lines.push_back("solver: " + r.solver.detail + ", " + std::to_string(r.solver.iterations) + " iterations, " +
-                         number_text("%.3g", r.solver.time_s) + " s, " + std::to_string(r.solver.num_segments) +
+                         format_number(r.solver.time_s, 3) + " s, " + std::to_string(r.solver.num_segments) +
                          " segments; log " + plot::literal(run.command.log_csv) + ", " +
                          std::to_string(run.log.size()) + " rows");
   return p;

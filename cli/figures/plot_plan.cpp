@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "figures/plot_blocks.hpp"
+#include "huygens/model/format_number.hpp"
 #include "run/plan_route.hpp"
 #include "run/plan_run.hpp"
 
@@ -18,8 +19,6 @@ namespace {
 constexpr int kTimePoints = 4000;          // points over the whole duration in the time panels
 constexpr double kLimitHeadroom = 1.3;     // y range of a time panel: +-limit times this
 constexpr std::size_t kSharesPerLine = 3;  // constraints per line of the summary text
-
-std::string fmt(const char* format, double x) { return plot::number_text(format, x); }
 
 /// One quantity against time.
 struct TimeQuantity {
@@ -75,9 +74,9 @@ std::string route_notes(const PlanRoute& route) {
 /// The route's certified clearance (and how far an approximate route ends from the goal) in one line.
 std::string route_clearance_note(const PlanRoute& route) {
   const RouteResult& r = route.result;
-  return "clearance ≥ " + fmt("%.4g", r.clearance.certified_lower_m) + " m along the path (needs " +
-         fmt("%.4g", r.required_distance_m) + " m)" +
-         (r.approximate ? "; APPROXIMATE: ends " + fmt("%.3g", r.goal_distance_m) + " m from the goal" : "");
+  return "clearance ≥ " + format_number(r.clearance.certified_lower_m, 4) + " m along the path (needs " +
+         format_number(r.required_distance_m, 4) + " m)" +
+         (r.approximate ? "; APPROXIMATE: ends " + format_number(r.goal_distance_m, 3) + " m from the goal" : "");
 }
 
 /// The key numbers of the plan, as text under the path.
@@ -90,7 +89,7 @@ plot::Panel notes_panel(const PlanRun& run, const plot::Cell& cell) {
   const std::pair<const char*, const char*> quantities[] = {{"v", "v"}, {"a", "a"}, {"omega", "ω"}, {"alpha", "α"}};
   for (const auto& [name, shown] : quantities) {
     if (const QuantityWorst* w = run.plan.report.find(name)) {
-      peaks += std::string(peaks.back() == ':' ? " " : ", ") + shown + " " + fmt("%.4f", w->worst_abs / w->limit);
+      peaks += std::string(peaks.back() == ':' ? " " : ", ") + shown + " " + format_fixed(w->worst_abs / w->limit, 4);
     }
   }
   std::size_t shortened = 0;
@@ -103,7 +102,7 @@ plot::Panel notes_panel(const PlanRun& run, const plot::Cell& cell) {
   std::vector<std::string> time;  // kSharesPerLine to a line
   for (std::size_t i = 0; i < shares.size(); ++i) {
     const std::string item =
-        shares[i].second + " " + fmt("%.1f", 100.0 * shares[i].first / run.plan.profile.duration_s) + " %";
+        shares[i].second + " " + format_fixed(100.0 * shares[i].first / run.plan.profile.duration_s, 1) + " %";
     if (i % kSharesPerLine != 0) {
       time.back() += ", " + item;
     } else {
@@ -113,20 +112,21 @@ plot::Panel notes_panel(const PlanRun& run, const plot::Cell& cell) {
   const std::string rows = std::to_string(run.plan.trajectory.samples.size()) + " rows";
   p.text_lines = {
       run.plan.refined() && !run.plan.trajectory.samples.empty()
-          ? "refined: " + fmt("%.6g", run.plan.trajectory.duration()) + " s, " +
-                fmt("%.6g", run.plan.trajectory.samples.back().s_m) + " m, " + rows + "; warm start " +
-                fmt("%.6g", run.plan.profile.duration_s) + " s, " + fmt("%.6g", run.plan.profile.length_m) + " m"
-          : fmt("%.6g", run.plan.profile.duration_s) + " s, " + fmt("%.6g", run.plan.profile.length_m) + " m, " + rows +
-                " (every " + fmt("%g", run.used.dt_s) + " s and at switches)",
-      "limits: v " + fmt("%.4g", l.v_max_mps) + " m/s, a " + fmt("%.4g", l.a_max_mps2) + " m/s², ω " +
-          fmt("%.4g", l.omega_max_radps) + " rad/s, α " + fmt("%.4g", l.alpha_max_radps2) + " rad/s²",
+          ? "refined: " + format_number(run.plan.trajectory.duration(), 6) + " s, " +
+                format_number(run.plan.trajectory.samples.back().s_m, 6) + " m, " + rows + "; warm start " +
+                format_number(run.plan.profile.duration_s, 6) + " s, " + format_number(run.plan.profile.length_m, 6) +
+                " m"
+          : format_number(run.plan.profile.duration_s, 6) + " s, " + format_number(run.plan.profile.length_m, 6) +
+                " m, " + rows + " (every " + format_number(run.used.dt_s, 6) + " s and at switches)",
+      "limits: v " + format_number(l.v_max_mps, 4) + " m/s, a " + format_number(l.a_max_mps2, 4) + " m/s², ω " +
+          format_number(l.omega_max_radps, 4) + " rad/s, α " + format_number(l.alpha_max_radps2, 4) + " rad/s²",
       peaks,
       run.plan.route ? route_notes(*run.plan.route)
       : run.used.transitions == TransitionMode::kStop
           ? std::string("transitions: stop (exact geometry; the profile stops at every curvature jump)")
           : std::to_string(run.plan.built.transitions.size()) + " clothoid transitions (" + std::to_string(shortened) +
-                " shortened), end pose moved " + fmt("%.3g", 1000.0 * run.plan.built.end_position_shift_m) + " mm, " +
-                fmt("%.3g", run.plan.built.end_heading_shift_rad) + " rad"};
+                " shortened), end pose moved " + format_number(1000.0 * run.plan.built.end_position_shift_m, 3) +
+                " mm, " + format_number(run.plan.built.end_heading_shift_rad, 3) + " rad"};
   if (run.plan.route) p.text_lines.push_back(route_clearance_note(*run.plan.route));
   p.text_lines.insert(p.text_lines.end(), time.begin(), time.end());
   return p;
@@ -139,9 +139,9 @@ plot::Figure plan_figure(const PlanRun& run) {
   f.rows = 4;
   f.cols = 5;
   f.title = "huygens plan: " + plot::literal(std::filesystem::path(run.used.scenario_file).filename().string()) + ", " +
-            fmt("%.4g", run.plan.profile.length_m) + " m in " + fmt("%.4g", run.plan.profile.duration_s) +
+            format_number(run.plan.profile.length_m, 4) + " m in " + format_number(run.plan.profile.duration_s, 4) +
             " s (transitions: " + transition_mode_name(run.used.transitions) + ")" +
-            (run.plan.refined() ? ", refined (Ipopt): " + fmt("%.4g", run.plan.trajectory.duration()) + " s" : "");
+            (run.plan.refined() ? ", refined (Ipopt): " + format_number(run.plan.trajectory.duration(), 4) + " s" : "");
   f.panels.push_back(plan_path_panel(run, {0, 0, 3, 2}));
   f.panels.push_back(notes_panel(run, {3, 0, 1, 2}));
   const Limits& l = run.used.limits;

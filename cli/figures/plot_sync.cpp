@@ -4,6 +4,7 @@
 #include <string>
 
 #include "figures/plot_tracking.hpp"
+#include "huygens/model/format_number.hpp"
 
 namespace huygens {
 namespace {
@@ -44,9 +45,9 @@ plot::Figure synchronization_figure(const TrackSetup& setup, const ControllerRun
   plot::Figure f;
   f.rows = 4;
   f.cols = 1;
-  f.title = "huygens track: synchronization, ε(0) = " + plot::number_text("%.4f", w.metrics.eps0_rad) +
-            " rad, |e#di#u| < 0.01 rad from " + value_text("%.3f", w.metrics.e_settle_s) + " s, |ε| from " +
-            value_text("%.3f", w.metrics.eps_settle_s) + " s";
+  f.title = "huygens track: synchronization, ε(0) = " + format_fixed(w.metrics.eps0_rad, 4) +
+            " rad, |e#di#u| < 0.01 rad from " + value_text(3, w.metrics.e_settle_s) + " s, |ε| from " +
+            value_text(3, w.metrics.eps_settle_s) + " s";
   f.panels.push_back(pair_panel(
       w, t_end, 0, "wheel errors e#di#u = φ#di#u − φ#ddi#u", "e [rad]",
       [](const WheelSimSample& s) { return s.e_rad[0]; }, [](const WheelSimSample& s) { return s.e_rad[1]; },
@@ -58,7 +59,7 @@ plot::Figure synchronization_figure(const TrackSetup& setup, const ControllerRun
   eps.hlines = {{0.0, plot::colour::kGrey, "", plot::LineStyle::kSolid, 1.0}};
   f.panels.push_back(eps);
   f.panels.push_back(pair_panel(
-      w, t_end, 2, "torques (peak " + plot::number_text("%.4g", w.metrics.peak_torque_Nm) + " N m)", "τ [N m]",
+      w, t_end, 2, "torques (peak " + format_number(w.metrics.peak_torque_Nm, 4) + " N m)", "τ [N m]",
       [](const WheelSimSample& s) { return s.tau_Nm[0]; }, [](const WheelSimSample& s) { return s.tau_Nm[1]; },
       "τ#d1#u", "τ#d2#u"));
   f.panels.push_back(pair_panel(

@@ -5,13 +5,12 @@
 #include <string>
 
 #include "figures/plot_tracking.hpp"
+#include "huygens/model/format_number.hpp"
 
 namespace huygens {
 namespace {
 
 constexpr double kLimitHeadroom = 1.3;  // y range of the v and omega panels: +-limit times this
-
-using plot::number_text;
 
 plot::Panel path_panel(const TrackSetup& setup, const ControllerRun& run, const plot::Cell& cell, bool zoom) {
   plot::Panel p = zoom ? start_zoom_panel(setup, cell) : reference_path_panel(setup, cell);
@@ -32,22 +31,21 @@ plot::Panel notes_panel(const TrackSetup& setup, const ControllerRun& run, const
   p.cell = cell;
   p.title = "summary";
   const std::string status = run.status_name();
-  p.text_lines = {"status: " + status + (run.message().empty() ? "" : ": " + plot::literal(run.message())),
-                  "lateral error e#dy#u: RMS " + number_text("%.4g", kMm * m.rms_lateral_m) + " mm, max " +
-                      number_text("%.4g", kMm * m.max_lateral_m) + " mm; max heading error " +
-                      number_text("%.4g", kDeg * m.max_heading_rad) + "°",
-                  "settling time " + value_text("%.2f", m.settling_time_s) + " s, completion time " +
-                      value_text("%.2f", m.completion_time_s) + " s (reference " +
-                      number_text("%.2f", setup.reference_duration()) + " s)",
-                  "at the end: e#dy#u " + number_text("%.3g", kMm * m.final_errors.e_y_m) + " mm, e#dθ#u " +
-                      number_text("%.3g", kDeg * m.final_errors.e_theta_rad) + "°, " +
-                      number_text("%.3g", kMm * m.final_position_error_m) + " mm to the end pose",
-                  "clipped commands: " + std::to_string(m.clipped_commands) + "; T#ds#u " +
-                      number_text("%g", sim.sample_time_s) + " s, encoders " +
-                      std::to_string(static_cast<long long>(sim.encoder.counts_per_rev)) + " counts/rev",
-                  "start offset: " + number_text("%.4g", kMm * sim.start_offset.x_m) + " mm, " +
-                      number_text("%.4g", kMm * sim.start_offset.y_m) + " mm, " +
-                      number_text("%.4g", kDeg * sim.start_offset.theta_rad) + "°"};
+  p.text_lines = {
+      "status: " + status + (run.message().empty() ? "" : ": " + plot::literal(run.message())),
+      "lateral error e#dy#u: RMS " + format_number(kMm * m.rms_lateral_m, 4) + " mm, max " +
+          format_number(kMm * m.max_lateral_m, 4) + " mm; max heading error " +
+          format_number(kDeg * m.max_heading_rad, 4) + "°",
+      "settling time " + value_text(2, m.settling_time_s) + " s, completion time " +
+          value_text(2, m.completion_time_s) + " s (reference " + format_fixed(setup.reference_duration(), 2) + " s)",
+      "at the end: e#dy#u " + format_number(kMm * m.final_errors.e_y_m, 3) + " mm, e#dθ#u " +
+          format_number(kDeg * m.final_errors.e_theta_rad, 3) + "°, " +
+          format_number(kMm * m.final_position_error_m, 3) + " mm to the end pose",
+      "clipped commands: " + std::to_string(m.clipped_commands) + "; T#ds#u " + format_number(sim.sample_time_s, 6) +
+          " s, encoders " + std::to_string(static_cast<long long>(sim.encoder.counts_per_rev)) + " counts/rev",
+      "start offset: " + format_number(kMm * sim.start_offset.x_m, 4) + " mm, " +
+          format_number(kMm * sim.start_offset.y_m, 4) + " mm, " + format_number(kDeg * sim.start_offset.theta_rad, 4) +
+          "°"};
   return p;
 }
 

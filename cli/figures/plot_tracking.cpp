@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "huygens/model/format_number.hpp"
+
 namespace huygens {
 namespace {
 
@@ -91,11 +93,6 @@ double run_end_time(const TrackSetup& setup) {
   return setup.reference_duration() + setup.scenario.tracking.simulation.settle_time_s;
 }
 
-std::string value_text(const char* format, double x) {
-  if (!std::isfinite(x)) return "—";
-  std::string text = plot::number_text(format, x);
-  if (text[0] == '-' && text.find_first_not_of("-0.") == std::string::npos) text.erase(0, 1);  // "-0.00": 0.00
-  return text;
-}
+std::string value_text(int decimals, double x) { return std::isfinite(x) ? format_fixed(x, decimals) : "—"; }
 
 }  // namespace huygens

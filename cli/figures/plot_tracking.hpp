@@ -42,7 +42,8 @@ plot::Series reference_velocity_series(const std::vector<TrackingSample>& sample
 /// The time axis of the figures: the reference's duration plus the settle time [s].
 double run_end_time(const TrackSetup& setup);
 
-/// A finite number as text with `format` (never "-0.00"), or "—" (never settled, never completed).
-std::string value_text(const char* format, double x);
+/// A finite number with `decimals` fixed decimals (format_fixed: never "-0.00"), or "—" (never settled, never
+/// completed).
+std::string value_text(int decimals, double x);
 
 }  // namespace huygens

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "figures/plot_tracking.hpp"
+#include "huygens/model/format_number.hpp"
 
 namespace huygens {
 namespace {
@@ -18,20 +19,18 @@ struct Column {
   const char* csv_name;
   double (*value)(const TrackingMetrics&);
   double table_scale;
-  const char* table_format;
+  int table_decimals;  ///< fixed decimals in comparison.md
 };
 
 const Column kColumns[] = {
-    {"RMS lateral [mm]", "rms_lateral_m", [](const TrackingMetrics& m) { return m.rms_lateral_m; }, kMm, "%.2f"},
-    {"max lateral [mm]", "max_lateral_m", [](const TrackingMetrics& m) { return m.max_lateral_m; }, kMm, "%.2f"},
-    {"max heading [deg]", "max_heading_rad", [](const TrackingMetrics& m) { return m.max_heading_rad; }, kDeg, "%.2f"},
-    {"settling time [s]", "settling_time_s", [](const TrackingMetrics& m) { return m.settling_time_s; }, 1.0, "%.2f"},
-    {"completion time [s]", "completion_time_s", [](const TrackingMetrics& m) { return m.completion_time_s; }, 1.0,
-     "%.2f"},
-    {"final lateral [mm]", "final_lateral_m", [](const TrackingMetrics& m) { return m.final_errors.e_y_m; }, kMm,
-     "%.2f"},
+    {"RMS lateral [mm]", "rms_lateral_m", [](const TrackingMetrics& m) { return m.rms_lateral_m; }, kMm, 2},
+    {"max lateral [mm]", "max_lateral_m", [](const TrackingMetrics& m) { return m.max_lateral_m; }, kMm, 2},
+    {"max heading [deg]", "max_heading_rad", [](const TrackingMetrics& m) { return m.max_heading_rad; }, kDeg, 2},
+    {"settling time [s]", "settling_time_s", [](const TrackingMetrics& m) { return m.settling_time_s; }, 1.0, 2},
+    {"completion time [s]", "completion_time_s", [](const TrackingMetrics& m) { return m.completion_time_s; }, 1.0, 2},
+    {"final lateral [mm]", "final_lateral_m", [](const TrackingMetrics& m) { return m.final_errors.e_y_m; }, kMm, 2},
     {"final distance [mm]", "final_distance_m", [](const TrackingMetrics& m) { return m.final_position_error_m; }, kMm,
-     "%.2f"},
+     2},
 };
 
 /// The drive input's unit: V for the voltage model, N m otherwise.
@@ -44,7 +43,7 @@ bool dynamic(const SimulationOptions& o) { return o.plant.model == PlantModel::k
 /// The plant's line above the table: the model, its source and every imperfection (only for the dynamic plant).
 std::string plant_text(const TrackSetup& setup) {
   const SimulationOptions& o = setup.scenario.tracking.simulation;
-  const auto g = [](double x) { return plot::number_text("%.4g", x); };
+  const auto g = [](double x) { return format_number(x, 4); };
   if (!dynamic(o)) return "Plant: kinematic (ideal drives).";
   const PlantOptions p = loop_plant_options(o);
   const DrivePlant plant(p, setup.scenario.robot, setup.scenario.limits);
@@ -69,7 +68,7 @@ std::string comparison_markdown(const TrackSetup& setup, const std::vector<Contr
   const Pose2& offset = t.simulation.start_offset;
   std::ostringstream md;
   const Limits& r = t.reference_limits;
-  const auto g = [](double x) { return plot::number_text("%.4g", x); };
+  const auto g = [](double x) { return format_number(x, 4); };
   md << "# huygens compare: " << std::filesystem::path(setup.scenario_file).filename().string() << "\n\n"
      << "Reference: " << g(setup.reference->path().length_m()) << " m in " << g(setup.reference->duration())
      << " s under v " << g(r.v_max_mps) << " m/s, a " << g(r.a_max_mps2) << " m/s², ω " << g(r.omega_max_radps)
@@ -89,11 +88,11 @@ std::string comparison_markdown(const TrackSetup& setup, const std::vector<Contr
   for (const ControllerRun& run : runs) {
     md << "| " << run.controller << " | " << run.status_name() << " |";
     for (const Column& c : kColumns)
-      md << " " << value_text(c.table_format, c.table_scale * c.value(run.result.metrics)) << " |";
+      md << " " << value_text(c.table_decimals, c.table_scale * c.value(run.result.metrics)) << " |";
     md << " " << run.result.metrics.clipped_commands << " |";
     if (servo)
-      md << " " << value_text("%.2f", run.result.servo.peak_input) << " | "
-         << value_text("%.1f", 100.0 * run.result.servo.saturated_fraction()) << " |";
+      md << " " << value_text(2, run.result.servo.peak_input) << " | "
+         << value_text(1, 100.0 * run.result.servo.saturated_fraction()) << " |";
     md << "\n";
   }
   const char* gap = "\n";  // a blank line before the list of messages

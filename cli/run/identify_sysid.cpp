@@ -12,6 +12,7 @@
 #include "huygens/cli/output.hpp"
 #include "huygens/estimation/sysid_fit.hpp"
 #include "huygens/estimation/sysid_pipeline.hpp"
+#include "huygens/model/format_number.hpp"
 #include "report/summary_json.hpp"
 #include "run/identify_run.hpp"
 
@@ -191,14 +192,14 @@ plot::Figure sysid_figure(const SysIdRun& run) {
     const std::string prefix = e.name.substr(0, e.name.find('.'));
     if (prefix != side && !line.empty()) notes.text_lines.push_back(line), line.clear();
     side = prefix;
-    line += (line.empty() ? "" : ";  ") + plot::literal(e.name) + " = " + plot::number_text("%.4g", e.value) + " ± " +
-            plot::number_text("%.2g", e.std);
+    line += (line.empty() ? "" : ";  ") + plot::literal(e.name) + " = " + format_number(e.value, 4) + " ± " +
+            format_number(e.std, 2);
   }
   if (!line.empty()) notes.text_lines.push_back(line);
   std::string nr = "position NRMSE per test, held out";
   for (const SysIdTestSimulation& s : run.report.tests)
-    nr += "  " + s.test + " " + plot::number_text("%.3g", s.nrmse_position_held_out) +
-          (run.reference ? " (ref. " + plot::number_text("%.3g", s.nrmse_position_reference) + ")" : "");
+    nr += "  " + s.test + " " + format_number(s.nrmse_position_held_out, 3) +
+          (run.reference ? " (ref. " + format_number(s.nrmse_position_reference, 3) + ")" : "");
   notes.text_lines.push_back(nr);
   notes.text_lines.push_back("log " + plot::literal(run.command.log_csv));
   f.panels.push_back(notes);

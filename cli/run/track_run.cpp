@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "huygens/cli/exit_codes.hpp"
+#include "huygens/model/format_number.hpp"
 #include "huygens/planner/speed_profile.hpp"
 #include "huygens/scenario/controller_names.hpp"
 #include "huygens/scenario/gains_file.hpp"
@@ -120,7 +121,7 @@ Status prepare_tracking(const std::string& command, const std::string& scenario_
 Status check_sample_count(const std::string& command, double simulated_s, double sample_time_s) {
   if (simulated_s / sample_time_s <= kMaxSamples) return Status::Ok();
   return Status::BadInput(command + ": sample time " + str(sample_time_s) + " s gives more than " + str(kMaxSamples) +
-                          " samples over " + str(simulated_s) + " s");
+                          " samples over " + format_number(simulated_s, 6) + " s");
 }
 
 const char* ControllerRun::status_name() const {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <set>
 
+#include "huygens/model/format_number.hpp"
+
 namespace huygens::schema {
 namespace {
 
@@ -139,7 +141,7 @@ Number read_angle(const YAML::Node& map, const std::string& key, const std::stri
 
 void require(bool ok, const Number& number, const std::string& context, const std::string& what) {
   if (ok) return;
-  const std::string text = number.node.IsDefined() ? text_of(number.node) : std::to_string(number.value);
+  const std::string text = number.node.IsDefined() ? text_of(number.node) : format_number(number.value, 6);
   const std::string unit = std::isfinite(number.value) && !number.unit.empty() ? " " + number.unit : "";
   fail(number.node, context + ": " + number.key + " " + text + unit + " " + what);
 }
