@@ -1,8 +1,9 @@
 // The files of `huygens fleet`: robot_<id>.csv, coordination.csv and summary.json (docs/cli.md).
 #include <string>
 
-#include "run/fleet_run.hpp"
 #include "huygens/model/csv.hpp"
+#include "huygens/scenario/schema_keys.hpp"
+#include "run/fleet_run.hpp"
 
 namespace huygens {
 namespace {
@@ -118,13 +119,12 @@ summary::Json fleet_summary(const std::string& scenario_file, const FleetOptions
   used["sample_time_s"] = number(o.sample_time_s);
   used["limits"] = summary::limits_json(o.limits);
   used["torque_limit_Nm"] = number(o.plant.torque_limit_Nm);
-  used["gains"] = {{"k1_per_s", number(o.path_following.k1_per_s)},
-                   {"k2_per_m2", number(o.path_following.k2_per_m2)},
-                   {"k3_per_s", number(o.path_following.k3_per_s)},
-                   {"k_wheel_per_s", number(o.path_following.k_wheel_per_s)},
-                   {"k_xi_per_s", number(o.coordination.k_xi_per_s)},
-                   {"k_cc_per_s2", number(o.coordination.k_cc_per_s2)},
-                   {"gamma", number(o.coordination.gamma)}};
+  const auto block = [](const SchemaValues& values) {  // the scenario's field table, named key_unit
+    summary::Json out = summary::Json::object();
+    for (const auto& [name, value] : values) out[name] = number(value);
+    return out;
+  };
+  used["gains"] = block(fleet_gains_values(o));
   used["leader"] = {{"theta", number(o.leader.theta)},
                     {"w_constant", number(o.leader.w0)},
                     {"w_amplitude", number(o.leader.w_amplitude)},
@@ -132,15 +132,11 @@ summary::Json fleet_summary(const std::string& scenario_file, const FleetOptions
                     {"estimate", !o.leader.followers_know_theta},
                     {"theta_hat0", number(o.leader.theta_hat0)}};
   used["position_noise_std_m"] = number(o.position_noise_std_m);
-  used["friction"] = {{"a1_N", number(o.plant.friction.a1_N)},
-                      {"b1_Nspm", number(o.plant.friction.b1_Nspm)},
-                      {"a2_Nm", number(o.plant.friction.a2_Nm)},
-                      {"b2_Nms", number(o.plant.friction.b2_Nms)}};
+  used["friction"] = block(fleet_friction_values(o));
   used["delay_s"] = number(o.channel.delay_s);
   used["packet_loss"] = number(o.channel.packet_loss);
   used["predict_neighbours"] = o.predict_neighbours;
-  used["divergence_position_m"] = number(o.divergence_position_m);
-  used["divergence_coordination"] = number(o.divergence_coordination);
+  for (const auto& [name, value] : fleet_divergence_values(o)) used[name] = number(value);
   j["values_used"] = used;
   return j;
 }

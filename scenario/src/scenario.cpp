@@ -8,21 +8,26 @@
 #include <functional>
 #include <vector>
 
+#include "huygens/model/format_number.hpp"
 #include "huygens/model/input_text.hpp"
+#include "huygens/planner/lane_change.hpp"
 #include "scenario_fleet.hpp"
 #include "scenario_map.hpp"
 #include "scenario_robot.hpp"
 #include "scenario_tracking.hpp"
+#include "schema_tables.hpp"
 #include "yaml_schema.hpp"
 
 namespace huygens {
 namespace {
 
 using schema::check_keys;
+using schema::check_table_keys;
 using schema::fail;
 using schema::key_node;
 using schema::Number;
 using schema::read_angle;
+using schema::read_fields;
 using schema::read_number;
 using schema::require;
 using schema::require_key;
@@ -32,23 +37,18 @@ constexpr const char* kTopLevel = "the scenario";
 
 Limits read_limits(const YAML::Node& root) {
   const YAML::Node limits = require_key(root, "limits", kTopLevel);
-  check_keys(limits, {"v_max", "a_max", "omega_max", "alpha_max"}, "limits", key_node(root, "limits"));
+  check_table_keys(limits, schema::limits_table(), key_node(root, "limits"));
   Limits l;
-  l.v_max_mps = schema::read_positive(limits, "v_max", "limits", "m/s");
-  l.a_max_mps2 = schema::read_positive(limits, "a_max", "limits", "m/s^2");
-  l.omega_max_radps = schema::read_positive(limits, "omega_max", "limits", "rad/s");
-  l.alpha_max_radps2 = schema::read_positive(limits, "alpha_max", "limits", "rad/s^2");
+  read_fields(limits, schema::limits_table(), &l);
   return l;
 }
 
 Pose2 read_start(const YAML::Node& root) {
   const YAML::Node start = root["start"];
   if (!start) return {};
-  check_keys(start, {"x", "y", "theta", "theta_deg"}, "start", key_node(root, "start"));
+  check_table_keys(start, schema::start_table(), key_node(root, "start"));
   Pose2 p;
-  p.x_m = read_number(start, "x", "start", "m", 0.0).value;
-  p.y_m = read_number(start, "y", "start", "m", 0.0).value;
-  p.theta_rad = read_angle(start, "theta", "start", 0.0).value;
+  read_fields(start, schema::start_table(), &p);
   return p;
 }
 
@@ -92,8 +92,10 @@ SegmentSpec read_segment(const YAML::Node& item, int index) {
     const Number offset = read_number(body, "offset", context, "m");
     require(offset.value != 0.0, offset, context, "must be nonzero");
     seg.length_m = schema::read_positive(body, "length", context, "m");
-    require(std::abs(offset.value) < seg.length_m, offset, context,
-            "must be smaller in magnitude than length " + schema::text_of(body["length"]) + " m");
+    // The builder's bound (planner/lane_change.hpp), said here at the offset rather than later without a place.
+    require(std::abs(offset.value) < lane_change_max_ratio() * seg.length_m, offset, context,
+            "must be smaller in magnitude than " + format_number(lane_change_max_ratio(), 4) + " x length " +
+                schema::text_of(body["length"]) + " m (a larger shift drives sideways)");
     seg.offset_m = offset.value;
   } else if (type == "turn") {
     check_keys(body, {"angle", "angle_deg"}, context, type_node);

@@ -10,6 +10,7 @@
 #include "huygens/planner/path_builder.hpp"
 #include "huygens/planner/planned_motion.hpp"
 #include "huygens/tracking/fleet_graph.hpp"
+#include "schema_tables.hpp"
 #include "yaml_schema.hpp"
 
 namespace huygens {
@@ -47,9 +48,10 @@ Pose2 read_pose(const YAML::Node& map, const std::string& key, const std::string
   const YAML::Node node = map[key];
   if (!node) return {};
   const std::string c = ctx + "." + key;
-  check_keys(node, {"x", "y", "theta", "theta_deg"}, c, key_node(map, key));
-  return {read_number(node, "x", c, "m", 0.0).value, read_number(node, "y", c, "m", 0.0).value,
-          read_angle(node, "theta", c, 0.0).value};
+  schema::check_table_keys(node, schema::start_table(), key_node(map, key), c);
+  Pose2 p;
+  schema::read_fields(node, schema::start_table(), &p, c);
+  return p;
 }
 
 /// A robot's path: a single-key map {line | sinusoid | tanh | circle | segments: ...}.
@@ -162,43 +164,31 @@ std::vector<std::pair<int, int>> read_graph(const YAML::Node& fleet, int n) {
 void read_gains(const YAML::Node& fleet, FleetOptions* o) {
   const YAML::Node g = fleet["gains"];
   if (!g) return;
-  const std::string c = "fleet.gains";
-  check_keys(g, {"k1", "k2", "k3", "k_wheel", "k_xi", "k_cc", "gamma"}, c, key_node(fleet, "gains"));
-  PathFollowingGains& p = o->path_following;
-  CoordinationGains& q = o->coordination;
-  p.k1_per_s = read_positive(g, "k1", c, "1/s", p.k1_per_s);
-  p.k2_per_m2 = read_positive(g, "k2", c, "1/m^2", p.k2_per_m2);
-  p.k3_per_s = read_positive(g, "k3", c, "1/s", p.k3_per_s);
-  p.k_wheel_per_s = read_positive(g, "k_wheel", c, "1/s", p.k_wheel_per_s);
-  q.k_xi_per_s = read_positive(g, "k_xi", c, "1/s", q.k_xi_per_s);
-  q.k_cc_per_s2 = read_positive(g, "k_cc", c, "1/s^2", q.k_cc_per_s2);
-  q.gamma = read_positive(g, "gamma", c, "", q.gamma);
+  schema::check_table_keys(g, schema::fleet_gains_table(), key_node(fleet, "gains"));
+  schema::read_fields(g, schema::fleet_gains_table(), o);
 }
 
 void read_leader(const YAML::Node& fleet, LeaderSpeed* l) {
   const YAML::Node node = fleet["leader"];
   if (!node) return;
   const std::string c = "fleet.leader";
-  check_keys(node, {"theta", "w", "estimate", "theta_hat0"}, c, key_node(fleet, "leader"));
-  l->theta = read_number(node, "theta", c, "", l->theta).value;
+  schema::check_table_keys(node, schema::fleet_leader_table(), key_node(fleet, "leader"));
+  schema::read_fields(node, schema::fleet_leader_table(), l);  // theta, theta_hat0
   if (const YAML::Node w = node["w"]) {
-    const std::string wc = c + ".w";
-    check_keys(w, {"constant", "amplitude", "frequency", "phase", "phase_deg"}, wc, key_node(node, "w"));
-    l->w0 = read_number(w, "constant", wc, "", 0.0).value;
-    l->w_amplitude = read_number(w, "amplitude", wc, "", 0.0).value;
-    l->w_frequency_radps = read_number(w, "frequency", wc, "rad/s", 0.0).value;
-    l->w_phase_rad = read_angle(w, "phase", wc, 0.0).value;
+    schema::check_table_keys(w, schema::fleet_leader_w_table(), key_node(node, "w"));
+    l->w0 = 0.0;  // a given w is the keys given: w(t) = constant + ..., each absent term 0
+    schema::read_fields(w, schema::fleet_leader_w_table(), l);
   }
-  l->followers_know_theta = !read_bool(node, "estimate", c, false);
-  l->theta_hat0 = read_number(node, "theta_hat0", c, "", 0.0).value;
+  l->followers_know_theta = !read_bool(node, "estimate", c, !l->followers_know_theta);
 }
 
-void read_formation(const YAML::Node& fleet, int n, FormationSchedule* f) {
+void read_formation(const YAML::Node& fleet, int n, FleetOptions* o) {
   const YAML::Node node = fleet["formation"];
   if (!node) return;
   const std::string c = "fleet.formation";
-  check_keys(node, {"switch_duration", "schedule"}, c, key_node(fleet, "formation"));
-  f->switch_duration_s = read_positive(node, "switch_duration", c, "s", f->switch_duration_s);
+  schema::check_table_keys(node, schema::fleet_formation_table(), key_node(fleet, "formation"));
+  schema::read_fields(node, schema::fleet_formation_table(), o);
+  FormationSchedule* f = &o->formation;
   const YAML::Node list = schema::require_key(node, "schedule", c);
   if (!list.IsSequence() || list.size() == 0)
     fail(key_node(node, "schedule"), c + ".schedule must be a non-empty list");
@@ -235,39 +225,34 @@ void read_formation(const YAML::Node& fleet, int n, FormationSchedule* f) {
 void read_disturbances(const YAML::Node& fleet, FleetOptions* o) {
   if (const YAML::Node node = fleet["noise"]) {
     const std::string c = "fleet.noise";
-    check_keys(node, {"position_variance", "position_std", "seed"}, c, key_node(fleet, "noise"));
+    schema::check_table_keys(node, schema::fleet_noise_table(), key_node(fleet, "noise"));
     if (node["position_variance"] && node["position_std"])
       fail(node, c + ": give position_variance or position_std, not both");
     if (node["position_variance"])
       o->position_noise_std_m = std::sqrt(read_nonnegative(node, "position_variance", c, "m^2", 0.0));
     else
-      o->position_noise_std_m = read_nonnegative(node, "position_std", c, "m", 0.0);
-    o->noise_seed = static_cast<std::uint64_t>(read_nonnegative(node, "seed", c, "", 1.0));
+      schema::read_fields(node, schema::fleet_noise_table(), o);  // position_std
+    o->noise_seed =
+        static_cast<std::uint64_t>(read_nonnegative(node, "seed", c, "", static_cast<double>(o->noise_seed)));
   }
   if (const YAML::Node node = fleet["friction"]) {
-    const std::string c = "fleet.friction";
-    check_keys(node, {"a1", "b1", "a2", "b2"}, c, key_node(fleet, "friction"));
-    BodyFriction& f = o->plant.friction;
-    f.a1_N = read_nonnegative(node, "a1", c, "N", 0.0);
-    f.b1_Nspm = read_nonnegative(node, "b1", c, "N s/m", 0.0);
-    f.a2_Nm = read_nonnegative(node, "a2", c, "N m", 0.0);
-    f.b2_Nms = read_nonnegative(node, "b2", c, "N m s", 0.0);
+    schema::check_table_keys(node, schema::fleet_friction_table(), key_node(fleet, "friction"));
+    schema::read_fields(node, schema::fleet_friction_table(), o);  // an absent key keeps robot.dynamics' value
   }
   if (const YAML::Node node = fleet["communication"]) {
     const std::string c = "fleet.communication";
-    check_keys(node, {"delay", "packet_loss", "seed", "predict"}, c, key_node(fleet, "communication"));
-    o->channel.delay_s = read_nonnegative(node, "delay", c, "s", 0.0);
-    const Number loss = read_number(node, "packet_loss", c, "", 0.0);
+    schema::check_table_keys(node, schema::fleet_communication_table(), key_node(fleet, "communication"));
+    schema::read_fields(node, schema::fleet_communication_table(), o);  // delay
+    const Number loss = read_number(node, "packet_loss", c, "", o->channel.packet_loss);
     require(loss.value >= 0.0 && loss.value < 1.0, loss, c, "must be in [0, 1)");
     o->channel.packet_loss = loss.value;
-    o->channel.seed = static_cast<std::uint64_t>(read_nonnegative(node, "seed", c, "", 1.0));
-    o->predict_neighbours = read_bool(node, "predict", c, false);
+    o->channel.seed =
+        static_cast<std::uint64_t>(read_nonnegative(node, "seed", c, "", static_cast<double>(o->channel.seed)));
+    o->predict_neighbours = read_bool(node, "predict", c, o->predict_neighbours);
   }
   if (const YAML::Node node = fleet["divergence"]) {
-    const std::string c = "fleet.divergence";
-    check_keys(node, {"position", "coordination"}, c, key_node(fleet, "divergence"));
-    o->divergence_position_m = read_positive(node, "position", c, "m", o->divergence_position_m);
-    o->divergence_coordination = read_positive(node, "coordination", c, "", o->divergence_coordination);
+    schema::check_table_keys(node, schema::fleet_divergence_table(), key_node(fleet, "divergence"));
+    schema::read_fields(node, schema::fleet_divergence_table(), o);
   }
 }
 
@@ -275,10 +260,7 @@ void read_disturbances(const YAML::Node& fleet, FleetOptions* o) {
 
 FleetOptions read_fleet(const YAML::Node& root, const Scenario& scenario) {
   const YAML::Node fleet = root["fleet"];
-  check_keys(fleet,
-             {"duration", "sample_time", "metrics_from", "torque_limit", "robots", "graph", "gains", "leader",
-              "formation", "noise", "friction", "communication", "divergence"},
-             kFleet, key_node(root, "fleet"));
+  schema::check_table_keys(fleet, schema::fleet_table(), key_node(root, "fleet"));
   FleetOptions o;
   if (scenario.robot.dynamics) {
     const UnicycleDynamics* unicycle = std::get_if<UnicycleDynamics>(&*scenario.robot.dynamics);
@@ -292,10 +274,19 @@ FleetOptions read_fleet(const YAML::Node& root, const Scenario& scenario) {
     o.plant = *unicycle;
     if (!std::isfinite(o.plant.torque_limit_Nm)) o.plant.torque_limit_Nm = limit;
   }
+  if (!scenario.robot.dynamics) {  // the geometry acts only through robot.dynamics: never ignore it silently
+    const YAML::Node robot = root["robot"];
+    for (const char* key : {"wheel_radius", "track_width"}) {
+      if (robot && robot.IsMap() && robot[key]) {
+        fail(key_node(robot, key), std::string("robot.") + key +
+                                       ": huygens fleet drives Table 1's robot of the coordination paper unless "
+                                       "robot.dynamics (model unicycle) is given; give robot.dynamics with this "
+                                       "geometry, or leave out robot.wheel_radius and robot.track_width");
+      }
+    }
+  }
   o.limits = scenario.limits;
-  o.plant.torque_limit_Nm = read_positive(fleet, "torque_limit", kFleet, "N m", o.plant.torque_limit_Nm);
-  o.duration_s = read_positive(fleet, "duration", kFleet, "s", o.duration_s);
-  o.sample_time_s = read_positive(fleet, "sample_time", kFleet, "s", o.sample_time_s);
+  schema::read_fields(fleet, schema::fleet_table(), &o);  // duration, sample_time, torque_limit
   const Number from = read_number(fleet, "metrics_from", kFleet, "s", 0.5 * o.duration_s);
   require(from.value >= 0.0 && from.value <= o.duration_s, from, kFleet,
           "must be within [0, duration = " + format_csv_number(o.duration_s) + " s]");
@@ -308,10 +299,10 @@ FleetOptions read_fleet(const YAML::Node& root, const Scenario& scenario) {
   int index = 0;
   for (const YAML::Node& r : robots) {
     const std::string c = "fleet.robots[" + std::to_string(++index) + "]";
-    check_keys(r, {"start", "s0", "path", "path_start"}, c, r);
+    schema::check_table_keys(r, schema::fleet_robot_table(), r, c);
     FleetRobotSpec spec;
     spec.start = read_pose(r, "start", c);
-    spec.s0 = read_number(r, "s0", c, "", 0.0).value;
+    schema::read_fields(r, schema::fleet_robot_table(), &spec, c);  // s0
     spec.path = read_fleet_path(r, c, scenario);
     o.robots.push_back(spec);
   }
@@ -319,7 +310,7 @@ FleetOptions read_fleet(const YAML::Node& root, const Scenario& scenario) {
   o.edges = read_graph(fleet, n);
   read_gains(fleet, &o);
   read_leader(fleet, &o.leader);
-  read_formation(fleet, n, &o.formation);
+  read_formation(fleet, n, &o);
   read_disturbances(fleet, &o);
   return o;
 }

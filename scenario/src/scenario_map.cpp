@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 
+#include "schema_tables.hpp"
 #include "yaml_schema.hpp"
 
 namespace huygens {
@@ -24,11 +25,9 @@ std::string schema_integer(double x) { return std::to_string(static_cast<long lo
 
 Pose2 read_goal(const YAML::Node& root) {
   const YAML::Node goal = schema::require_key(root, "goal", "the scenario (with map)");
-  check_keys(goal, {"x", "y", "theta", "theta_deg"}, "goal", key_node(root, "goal"));
+  schema::check_table_keys(goal, schema::goal_table(), key_node(root, "goal"));
   Pose2 p;
-  p.x_m = read_number(goal, "x", "goal", "m").value;
-  p.y_m = read_number(goal, "y", "goal", "m").value;
-  p.theta_rad = schema::read_angle(goal, "theta", "goal").value;
+  schema::read_fields(goal, schema::goal_table(), &p);
   return p;
 }
 
@@ -96,14 +95,10 @@ PolygonObstacle read_polygon(const YAML::Node& item, const std::string& name) {
 
 ObstacleMap read_map(const YAML::Node& root) {
   const YAML::Node node = schema::require_key(root, "map", "the scenario (with goal)");
-  check_keys(node, {"bounds", "obstacles", "clearance"}, "map", key_node(root, "map"));
+  schema::check_table_keys(node, schema::map_table(), key_node(root, "map"));
   ObstacleMap map;
   read_bounds(node, &map);
-  if (node["clearance"]) {
-    const schema::Number c = read_number(node, "clearance", "map", "m");
-    schema::require(c.value >= 0.0, c, "map", "must be >= 0");
-    map.clearance_m = c.value;
-  }
+  schema::read_fields(node, schema::map_table(), &map);
   const YAML::Node obstacles = node["obstacles"];
   if (!obstacles) return map;
   if (!obstacles.IsSequence()) {
@@ -133,8 +128,7 @@ RoutePlannerOptions read_planner(const YAML::Node& root) {
   RoutePlannerOptions o;
   const YAML::Node node = root["planner"];
   if (!node) return o;
-  check_keys(node, {"name", "iterations", "time_budget", "seed", "tangent_route"}, "planner",
-             key_node(root, "planner"));
+  schema::check_table_keys(node, schema::planner_table(), key_node(root, "planner"));
   if (const YAML::Node name = node["name"]) {
     const std::string text = name.IsScalar() ? name.Scalar() : "";
     schema::Keys known(std::begin(kRoutePlannerNames), std::end(kRoutePlannerNames));
@@ -154,7 +148,7 @@ RoutePlannerOptions read_planner(const YAML::Node& root) {
   };
   o.iterations = static_cast<int>(whole("iterations", 1, kMaxIterations, o.iterations));
   o.seed = static_cast<std::uint32_t>(whole("seed", 0, kMaxSeed, o.seed));
-  o.time_budget_s = schema::read_positive(node, "time_budget", "planner", "s", o.time_budget_s);
+  schema::read_fields(node, schema::planner_table(), &o);  // time_budget
   if (const YAML::Node flag = node["tangent_route"]) {
     const std::string text = flag.IsScalar() ? flag.Scalar() : "";
     if (text != "true" && text != "false") {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "scenario_tracking.hpp"
+#include "schema_tables.hpp"
 #include "yaml_schema.hpp"
 
 namespace huygens {
@@ -75,8 +76,8 @@ void read_plant(const YAML::Node& t, const RobotSpec& robot, const std::string& 
   p.dynamics = plant_dynamics(plant, robot, source, &s->plant_source);
   if (const YAML::Node servo = plant["servo"]) {
     const std::string sc = ctx + ".servo";
-    check_keys(servo, {"rate", "kp", "ki"}, sc, key_node(plant, "servo"));
-    p.servo.rate_hz = schema::read_positive(servo, "rate", sc, "Hz", p.servo.rate_hz);
+    schema::check_table_keys(servo, schema::servo_table(), key_node(plant, "servo"));
+    schema::read_fields(servo, schema::servo_table(), &p.servo);                // rate
     if (servo["kp"]) p.servo.kp = read_non_negative(servo, "kp", sc, "", 0.0);  // absent: derived (NaN)
     if (servo["ki"]) p.servo.ki = read_non_negative(servo, "ki", sc, "", 0.0);
   }

@@ -5,6 +5,7 @@
 #include <variant>
 
 #include "huygens/model/csv.hpp"
+#include "schema_tables.hpp"
 #include "yaml_schema.hpp"
 
 namespace huygens {
@@ -38,8 +39,8 @@ Model read_model(const YAML::Node& node, const YAML::Node& owner, const std::str
     const ParamField<Model>&d = table.params[table.definite->diagonal], &o = table.params[table.definite->off_diagonal];
     const schema::Number off = read_number(node, o.key, kContext, o.unit);
     schema::require(std::abs(off.value) < d.get(m), off, kContext,
-                    std::string("must satisfy |") + o.key + "| < " + d.key + " = " + schema::text_of(node[d.key]) + " (" +
-                        table.definite->matrix + " positive definite)");
+                    std::string("must satisfy |") + o.key + "| < " + d.key + " = " + schema::text_of(node[d.key]) +
+                        " (" + table.definite->matrix + " positive definite)");
   }
   std::string why;
   if (!m.IsValid(&why)) fail(owner, std::string(kContext) + ": " + why);  // a bound the table does not name
@@ -73,7 +74,7 @@ EncoderSpec read_encoder(const YAML::Node& robot) {
   EncoderSpec e;
   const YAML::Node node = robot["encoder"];
   const std::string ctx = "robot.encoder";
-  check_keys(node, {"counts_per_rev", "noise_std", "seed"}, ctx, key_node(robot, "encoder"));
+  schema::check_table_keys(node, schema::encoder_table(), key_node(robot, "encoder"));
   const schema::Number cpr = read_number(node, "counts_per_rev", ctx, "counts", e.counts_per_rev);
   e.counts_per_rev = cpr.value;
   const schema::Number noise = read_number(node, "noise_std", ctx, "rad", e.noise_std_rad);
@@ -92,13 +93,10 @@ EncoderSpec read_encoder(const YAML::Node& robot) {
 
 RobotSpec read_robot(const YAML::Node& root) {
   RobotSpec spec;
-  const DiffDriveGeometry defaults;
   const YAML::Node robot = root["robot"];
   if (!robot) return spec;
-  check_keys(robot, {"wheel_radius", "track_width", "footprint_radius", "dynamics", "encoder"}, "robot",
-             key_node(root, "robot"));
-  spec.wheel_radius_m = schema::read_positive(robot, "wheel_radius", "robot", "m", defaults.wheel_radius_m);
-  spec.track_width_m = schema::read_positive(robot, "track_width", "robot", "m", defaults.track_width_m);
+  schema::check_table_keys(robot, schema::robot_table(), key_node(root, "robot"));
+  schema::read_fields(robot, schema::robot_table(), &spec);  // wheel_radius, track_width
   if (robot["footprint_radius"]) {
     const schema::Number r = read_number(robot, "footprint_radius", "robot", "m");
     schema::require(r.value >= 0.0, r, "robot", "must be >= 0");

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "scenario_tracking.hpp"
+#include "schema_tables.hpp"
 #include "yaml_schema.hpp"
 
 namespace huygens {
@@ -91,13 +92,11 @@ void read_synchronization_gains(const YAML::Node& gains, const std::string& cont
   }
 }
 
-void read_initial_wheel_error(const YAML::Node& t, double* out) {
+void read_initial_wheel_error(const YAML::Node& t, TrackingSettings* s) {
   const YAML::Node node = t["initial_wheel_error"];
   if (!node) return;
-  const std::string ctx = "tracking.initial_wheel_error";
-  schema::check_keys(node, {"left", "right"}, ctx, schema::key_node(t, "initial_wheel_error"));
-  out[0] = schema::read_number(node, "left", ctx, "rad", 0.0).value;
-  out[1] = schema::read_number(node, "right", ctx, "rad", 0.0).value;
+  schema::check_table_keys(node, schema::initial_wheel_error_table(), schema::key_node(t, "initial_wheel_error"));
+  schema::read_fields(node, schema::initial_wheel_error_table(), s);
 }
 
 std::optional<TimeLawSpec> read_time_law(const YAML::Node& root) {
@@ -106,7 +105,7 @@ std::optional<TimeLawSpec> read_time_law(const YAML::Node& root) {
   schema::check_keys(reference, {"time_law"}, "reference", schema::key_node(root, "reference"));
   const YAML::Node node = schema::require_key(reference, "time_law", "reference");
   const std::string ctx = "reference.time_law";
-  schema::check_keys(node, {"coefficients", "duration"}, ctx, schema::key_node(reference, "time_law"));
+  schema::check_table_keys(node, schema::time_law_table(), schema::key_node(reference, "time_law"));
   const YAML::Node c = schema::require_key(node, "coefficients", ctx);
   if (!c.IsSequence() || c.size() < 2) {
     schema::fail(schema::key_node(node, "coefficients"),
@@ -122,7 +121,7 @@ std::optional<TimeLawSpec> read_time_law(const YAML::Node& root) {
     }
     spec.coefficients.push_back(value);
   }
-  if (node["duration"]) spec.duration_s = schema::read_positive(node, "duration", ctx, "s");
+  schema::read_fields(node, schema::time_law_table(), &spec);  // duration
   return spec;
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "huygens/scenario/controller_names.hpp"
+#include "schema_tables.hpp"
 #include "yaml_schema.hpp"
 
 namespace huygens {
@@ -16,23 +17,20 @@ using schema::read_number;
 
 Limits read_reference_limits(const YAML::Node& t, const Limits& limits) {
   const YAML::Node node = t["reference_limits"];
-  if (!node) return limits.scaled(0.5);
-  const std::string ctx = "tracking.reference_limits";
-  check_keys(node, {"v_max", "a_max", "omega_max", "alpha_max"}, ctx, key_node(t, "reference_limits"));
-  const Limits half = limits.scaled(0.5);
-  return {schema::read_positive(node, "v_max", ctx, "m/s", half.v_max_mps),
-          schema::read_positive(node, "a_max", ctx, "m/s^2", half.a_max_mps2),
-          schema::read_positive(node, "omega_max", ctx, "rad/s", half.omega_max_radps),
-          schema::read_positive(node, "alpha_max", ctx, "rad/s^2", half.alpha_max_radps2)};
+  Limits l = limits.scaled(0.5);
+  if (!node) return l;
+  schema::check_table_keys(node, schema::reference_limits_table(), key_node(t, "reference_limits"));
+  schema::read_fields(node, schema::reference_limits_table(), &l);
+  return l;
 }
 
 Pose2 read_offset(const YAML::Node& t) {
   const YAML::Node node = t["start_offset"];
   if (!node) return {};
-  const std::string ctx = "tracking.start_offset";
-  check_keys(node, {"x", "y", "theta", "theta_deg"}, ctx, key_node(t, "start_offset"));
-  return {read_number(node, "x", ctx, "m", 0.0).value, read_number(node, "y", ctx, "m", 0.0).value,
-          schema::read_angle(node, "theta", ctx, 0.0).value};
+  schema::check_table_keys(node, schema::start_offset_table(), key_node(t, "start_offset"));
+  Pose2 p;
+  schema::read_fields(node, schema::start_offset_table(), &p);
+  return p;
 }
 
 // Reads each gain of `row` that is present in gains[row.name] into its slot, then checks the row's gains.
@@ -76,20 +74,14 @@ TrackingSettings read_tracking(const YAML::Node& root, const Limits& limits, con
   const YAML::Node t = root["tracking"];
   if (!t) return s;
   const std::string ctx = "tracking";
-  check_keys(t,
-             {"controller", "sample_time", "reference_limits", "encoder", "start_offset", "settle_time", "gains",
-              "initial_wheel_error", "estimator", "plant"},
-             ctx, key_node(root, "tracking"));
+  schema::check_table_keys(t, schema::tracking_table(), key_node(root, "tracking"));
   if (const YAML::Node c = t["controller"]) {
     const std::string name = c.IsScalar() ? c.Scalar() : "";
     if (const Status known = check_controller_name(name, "tracking.controller", true); !known.ok())
       fail(c, known.message);
     s.controller = name;
   }
-  s.simulation.sample_time_s = schema::read_positive(t, "sample_time", ctx, "s", s.simulation.sample_time_s);
-  const schema::Number settle = read_number(t, "settle_time", ctx, "s", s.simulation.settle_time_s);
-  schema::require(settle.value >= 0.0, settle, ctx, "must be >= 0");
-  s.simulation.settle_time_s = settle.value;
+  schema::read_fields(t, schema::tracking_table(), &s);  // sample_time, settle_time
   s.reference_limits = read_reference_limits(t, limits);
   if (t["encoder"]) {
     fail(key_node(t, "encoder"),
@@ -99,7 +91,7 @@ TrackingSettings read_tracking(const YAML::Node& root, const Limits& limits, con
   if (const YAML::Node gains = t["gains"]) {
     read_gains_block(gains, "tracking.gains", key_node(t, "gains"), &s.gains, &s.synchronization);
   }
-  read_initial_wheel_error(t, s.initial_wheel_error_rad);
+  read_initial_wheel_error(t, &s);
   read_plant(t, robot, source, &s);
   return s;
 }

@@ -26,8 +26,8 @@ void read_gains_block(const YAML::Node& gains, const std::string& context, const
 void read_synchronization_gains(const YAML::Node& gains, const std::string& context, SynchronizationOptions* out);
 /// The gains as ("left.k_p", value) pairs, for summary.json.
 std::vector<std::pair<std::string, double>> synchronization_gain_list(const SynchronizationOptions& options);
-/// `tracking.initial_wheel_error` {left, right} [rad] into out[0], out[1] (unchanged when absent).
-void read_initial_wheel_error(const YAML::Node& tracking, double* out);
+/// `tracking.initial_wheel_error` {left, right} [rad] into s->initial_wheel_error_rad (unchanged when absent).
+void read_initial_wheel_error(const YAML::Node& tracking, TrackingSettings* s);
 /// The top-level `reference: {time_law: {coefficients: [...], duration}}`, if present.
 std::optional<TimeLawSpec> read_time_law(const YAML::Node& root);
 

@@ -194,7 +194,24 @@ TEST(ScenarioBadInput, ZeroLaneChangeOffset) {
 
 TEST(ScenarioBadInput, LaneChangeOffsetNotBelowLength) {
   expect_bad(with_path("  - lane_change: {offset: -2.5, length: 2}\n"),
-             {"bad.yaml:3:", "offset -2.5 m must be smaller in magnitude than length 2 m"});
+             {"bad.yaml:3:", "offset -2.5 m must be smaller in magnitude than 0.8541 x length 2 m"});
+}
+
+// The builder's bound |offset| < 0.8541 length (planner/lane_change.hpp), not |offset| < length: 1.8 of 2 m was
+// accepted here and refused later without a file position.
+TEST(ScenarioBadInput, LaneChangeOffsetBeyondTheBuildersRatio) {
+  expect_bad(with_path("  - lane_change: {offset: 1.8, length: 2}\n"),
+             {"bad.yaml:3:", "offset 1.8 m must be smaller in magnitude than 0.8541 x length 2 m"});
+  EXPECT_TRUE(parse_scenario(with_path("  - lane_change: {offset: 1.7, length: 2}\n"), "ok.yaml").status.ok());
+}
+
+// The Python binding turns a dict into YAML text and names it "<dict>": the messages read as for a file.
+TEST(ScenarioBadInput, TextBuiltInMemoryIsReportedAsItsSourceName) {
+  const ScenarioResult r = parse_scenario(with_path("  - line: {lenght: 1}\n"), "<dict>");
+  ASSERT_EQ(r.status.code, StatusCode::kBadInput);
+  EXPECT_EQ(r.status.message, "<dict>:3:12: unknown key 'lenght' in segment 1 (line); did you mean 'length'?");
+  const ScenarioResult broken = parse_scenario("limits: {v_max: [1}\n", "<dict>");
+  EXPECT_EQ(broken.status.message.rfind("<dict>:1:", 0), 0u) << broken.status.message;
 }
 
 TEST(ScenarioBadInput, ZeroArcAngle) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "huygens/scenario/scenario.hpp"
+#include "huygens/scenario/schema_keys.hpp"
 
 namespace huygens {
 namespace {
@@ -125,6 +126,42 @@ TEST(ScenarioFleet, ParsesEveryKey) {
   EXPECT_EQ(o.divergence_position_m, 20.0);
   EXPECT_EQ(o.divergence_coordination, 10.0);
   EXPECT_TRUE(o.Validate().ok()) << o.Validate().message;
+}
+
+// issue 19: without robot.dynamics the fleet drives Table 1's robot, so a geometry of the scenario's own would be
+// ignored; it is refused, naming the key. With robot.dynamics (model unicycle) the geometry is the model's.
+TEST(ScenarioFleet, GeometryWithoutDynamicsIsRefused) {
+  expect_bad("robot: {wheel_radius: 0.1}\n" + fleet_yaml(""),
+             {"bad.yaml:1:9:", "robot.wheel_radius", "robot.dynamics"});
+  expect_bad("robot:\n  track_width: 0.6\n" + fleet_yaml(""), {"bad.yaml:2:3:", "robot.track_width"});
+  EXPECT_TRUE(parse_scenario("robot: {footprint_radius: 0.3}\n" + fleet_yaml(""), "ok.yaml").status.ok());
+  const ScenarioResult r = parse_scenario(
+      "robot:\n  wheel_radius: 0.1\n  track_width: 0.6\n  dynamics: {model: unicycle, m11: 0.4, m12: -0.01, c: 0,"
+      " d11: 0.1, d22: 0.1, a1: 0, b1: 0, a2: 0, b2: 0}\n" +
+          fleet_yaml(""),
+      "ok.yaml");
+  EXPECT_TRUE(r.status.ok()) << r.status.message;
+}
+
+// summary.json's values_used names of the table-driven blocks, derived from key and unit (KEY_UNIT), as they were
+// written by hand before.
+TEST(ScenarioFleet, ValuesUsedNamesComeFromTheTables) {
+  FleetOptions o;
+  o.coordination.gamma = 0.25;
+  o.plant.friction.b1_Nspm = 0.01;
+  const auto names = [](const SchemaValues& values) {
+    std::vector<std::string> out;
+    for (const auto& v : values) out.push_back(v.first);
+    return out;
+  };
+  EXPECT_EQ(names(fleet_gains_values(o)),
+            (std::vector<std::string>{"k1_per_s", "k2_per_m2", "k3_per_s", "k_wheel_per_s", "k_xi_per_s", "k_cc_per_s2",
+                                      "gamma"}));
+  EXPECT_EQ(fleet_gains_values(o).back().second, 0.25);
+  EXPECT_EQ(names(fleet_friction_values(o)), (std::vector<std::string>{"a1_N", "b1_Nspm", "a2_Nm", "b2_Nms"}));
+  EXPECT_EQ(fleet_friction_values(o)[1].second, 0.01);
+  EXPECT_EQ(names(fleet_divergence_values(o)),
+            (std::vector<std::string>{"divergence_position_m", "divergence_coordination"}));
 }
 
 TEST(ScenarioFleet, NamedGraphs) {
