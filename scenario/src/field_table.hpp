@@ -16,12 +16,16 @@ namespace huygens::schema {
 
 /// How a row's value is read and checked.
 enum class Rule {
-  kCode,         ///< read by the block's own code (a map, a list, a name, a seed, a rule the table cannot say)
-  kFinite,       ///< a finite number
-  kPositive,     ///< > 0 ("must be positive")
-  kNonNegative,  ///< >= 0 ("must be >= 0")
-  kAngle,        ///< KEY [rad] or KEY_deg [deg], never both, finite
+  kCode,          ///< read by the block's own code (a map, a list, a name, a seed, a rule the table cannot say)
+  kFinite,        ///< a finite number
+  kPositive,      ///< > 0 ("must be positive")
+  kNonNegative,   ///< >= 0 ("must be >= 0")
+  kAngle,         ///< KEY [rad] or KEY_deg [deg], never both, finite
+  kNonZero,       ///< finite, != 0 ("must be nonzero")
+  kNonZeroAngle,  ///< kAngle and != 0
 };
+
+inline bool is_angle(Rule r) { return r == Rule::kAngle || r == Rule::kNonZeroAngle; }
 
 template <typename T>
 struct Field {
@@ -46,7 +50,7 @@ Keys keys_of(const Table<T>& table) {
   Keys keys;
   for (const Field<T>& f : table.fields) {
     keys.emplace_back(f.key);
-    if (f.rule == Rule::kAngle) keys.push_back(std::string(f.key) + "_deg");
+    if (is_angle(f.rule)) keys.push_back(std::string(f.key) + "_deg");
   }
   return keys;
 }
@@ -65,13 +69,21 @@ void read_fields(const YAML::Node& node, const Table<T>& table, T* out, const st
   const std::string ctx = context.empty() ? table.block : context;
   for (const Field<T>& f : table.fields) {
     if (f.rule == Rule::kCode || !f.ref) continue;
-    const bool given = node[f.key] || (f.rule == Rule::kAngle && node[std::string(f.key) + "_deg"]);
+    const bool given = node[f.key] || (is_angle(f.rule) && node[std::string(f.key) + "_deg"]);
     if (!given && !f.required) continue;  // the member keeps its default (unchecked: 0 may mean "derived")
     double& member = f.ref(*out);
     switch (f.rule) {
       case Rule::kAngle:
         member = read_angle(node, f.key, ctx).value;
         break;
+      case Rule::kNonZeroAngle:
+      case Rule::kNonZero: {
+        const Number n =
+            f.rule == Rule::kNonZero ? read_number(node, f.key, ctx, f.unit) : read_angle(node, f.key, ctx);
+        require(n.value != 0.0, n, ctx, "must be nonzero");
+        member = n.value;
+        break;
+      }
       case Rule::kPositive:
         member = read_positive(node, f.key, ctx, f.unit);
         break;
@@ -119,7 +131,7 @@ SchemaValues values_of(const Table<T>& table, T object, const std::string& prefi
 /// The rows as SchemaKeys, defaults taken from `defaults` (the object a block is read into before any key).
 template <typename T>
 std::vector<SchemaKey> describe(const Table<T>& table, T defaults = T{}) {
-  static const char* const kRuleText[] = {"", "finite", "> 0", ">= 0", "angle"};
+  static const char* const kRuleText[] = {"", "finite", "> 0", ">= 0", "angle", "!= 0", "angle != 0"};
   std::vector<SchemaKey> out;
   for (const Field<T>& f : table.fields) {
     SchemaKey k;
@@ -128,7 +140,7 @@ std::vector<SchemaKey> describe(const Table<T>& table, T defaults = T{}) {
     k.unit = f.unit;
     k.rule = kRuleText[static_cast<int>(f.rule)];
     k.meaning = f.meaning;
-    k.angle = f.rule == Rule::kAngle;
+    k.angle = is_angle(f.rule);
     if (f.required)
       k.default_text = "required";
     else if (f.default_note)

@@ -75,39 +75,24 @@ SegmentSpec read_segment(const YAML::Node& item, int index) {
   const std::string type = type_node.Scalar();
   const std::string context = at + " (" + type + ")";
   SegmentSpec seg;
-  if (type == "line") {
-    check_keys(body, {"length"}, context, type_node);
-    seg.type = SegmentType::kLine;
-    seg.length_m = schema::read_positive(body, "length", context, "m");
-  } else if (type == "arc") {
-    check_keys(body, {"radius", "angle", "angle_deg"}, context, type_node);
-    seg.type = SegmentType::kArc;
-    seg.radius_m = schema::read_positive(body, "radius", context, "m");
-    const Number angle = read_angle(body, "angle", context);
-    require(angle.value != 0.0, angle, context, "must be nonzero");
-    seg.angle_rad = angle.value;
-  } else if (type == "lane_change") {
-    check_keys(body, {"offset", "length"}, context, type_node);
-    seg.type = SegmentType::kLaneChange;
-    const Number offset = read_number(body, "offset", context, "m");
-    require(offset.value != 0.0, offset, context, "must be nonzero");
-    seg.length_m = schema::read_positive(body, "length", context, "m");
-    // The builder's bound (planner/lane_change.hpp), said here at the offset rather than later without a place.
-    require(std::abs(offset.value) < lane_change_max_ratio() * seg.length_m, offset, context,
-            "must be smaller in magnitude than " + format_number(lane_change_max_ratio(), 4) + " x length " +
-                schema::text_of(body["length"]) + " m (a larger shift drives sideways)");
-    seg.offset_m = offset.value;
-  } else if (type == "turn") {
-    check_keys(body, {"angle", "angle_deg"}, context, type_node);
-    seg.type = SegmentType::kTurn;
-    const Number angle = read_angle(body, "angle", context);
-    require(angle.value != 0.0, angle, context, "must be nonzero");
-    seg.angle_rad = angle.value;
-  } else {
-    fail(type_node, at + ": unknown segment type '" + excerpt(type) + "'" +
-                        schema::suggestion(type, {"line", "arc", "lane_change", "turn"}, "segment types"));
+  schema::Keys types;
+  for (const schema::SegmentTable& s : schema::segment_tables()) {
+    types.emplace_back(s.name);
+    if (type != s.name) continue;
+    check_table_keys(body, s.table, type_node, context);
+    seg.type = s.type;
+    read_fields(body, s.table, &seg, context);
+    if (seg.type == SegmentType::kLaneChange) {
+      // The builder's bound (planner/lane_change.hpp), said here at the offset rather than later without a place.
+      const Number offset = read_number(body, "offset", context, "m");
+      require(std::abs(offset.value) < lane_change_max_ratio() * seg.length_m, offset, context,
+              "must be smaller in magnitude than " + format_number(lane_change_max_ratio(), 4) + " x length " +
+                  schema::text_of(body["length"]) + " m (a larger shift drives sideways)");
+    }
+    return seg;
   }
-  return seg;
+  fail(type_node,
+       at + ": unknown segment type '" + excerpt(type) + "'" + schema::suggestion(type, types, "segment types"));
 }
 
 namespace {

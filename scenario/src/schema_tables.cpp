@@ -58,6 +58,39 @@ const Table<Limits>& limits_table() {
   return t;
 }
 
+const std::vector<SegmentTable>& segment_tables() {
+  using S = SegmentSpec;
+  static const Field<S> length{"length",
+                               "m",
+                               Rule::kPositive,
+                               [](S& s) -> double& { return s.length_m; },
+                               "straight run along the current heading",
+                               nullptr,
+                               true};
+  static const std::vector<SegmentTable> t{
+      {"line", SegmentType::kLine, {"path.line", {length}}},
+      {"arc",
+       SegmentType::kArc,
+       {"path.arc",
+        {{"radius", "m", Rule::kPositive, [](S& s) -> double& { return s.radius_m; }, "circular arc of this radius",
+          nullptr, true},
+         {"angle", "rad", Rule::kNonZeroAngle, [](S& s) -> double& { return s.angle_rad; },
+          "heading change; positive turns left", nullptr, true}}}},
+      {"lane_change",
+       SegmentType::kLaneChange,
+       {"path.lane_change",
+        {{"offset", "m", Rule::kNonZero, [](S& s) -> double& { return s.offset_m; },
+          "lateral shift, positive to the left (|offset| < 0.8541 length: read by its code)", nullptr, true},
+         {"length", "m", Rule::kPositive, [](S& s) -> double& { return s.length_m; },
+          "forward distance along the initial heading", nullptr, true}}}},
+      {"turn",
+       SegmentType::kTurn,
+       {"path.turn",
+        {{"angle", "rad", Rule::kNonZeroAngle, [](S& s) -> double& { return s.angle_rad; },
+          "rotation in place (v = 0); positive is counter-clockwise", nullptr, true}}}}};
+  return t;
+}
+
 const Table<Limits>& reference_limits_table() {
   static const Table<Limits> t{"tracking.reference_limits", limit_fields(false, "half of `limits`")};
   return t;
@@ -296,6 +329,7 @@ const std::vector<SchemaKey>& scenario_schema_keys() {
     add(describe(encoder_table()));
     add(describe(limits_table()));
     add(describe(start_table()));
+    for (const SegmentTable& s : segment_tables()) add(describe(s.table));
     add(describe(time_law_table()));
     add(describe(tracking_table()));
     add(describe(reference_limits_table()));

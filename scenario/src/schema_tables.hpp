@@ -10,6 +10,13 @@ namespace huygens::schema {
 const Table<RobotSpec>& robot_table();
 const Table<EncoderSpec>& encoder_table();
 const Table<Limits>& limits_table();
+/// The segment types of `path` (and of a fleet robot's `segments`), each with its keys: block "path.TYPE".
+struct SegmentTable {
+  const char* name;  ///< "line", "arc", "lane_change", "turn"
+  SegmentType type;
+  Table<SegmentSpec> table;
+};
+const std::vector<SegmentTable>& segment_tables();
 const Table<Limits>& reference_limits_table();
 const Table<Pose2>& start_table();  ///< also tracking.start_offset, fleet.robots[i].start / path_start (as context)
 const Table<Pose2>& goal_table();

@@ -79,10 +79,11 @@ struct DocRow {
 };
 
 /// The page's key tables by block: a table whose header starts with "key", under the nearest heading or
-/// paragraph that starts with a `block` name ("## `limits`", "`fleet.gains` (docs/fleet.md ...").
+/// paragraph that starts with a `block` name ("## `limits`", "`fleet.gains` (docs/fleet.md ..."), and the rows of
+/// `path`'s table "segment | key | ..." as blocks path.TYPE.
 std::map<std::string, std::vector<DocRow>> doc_tables(const std::string& text) {
   std::map<std::string, std::vector<DocRow>> tables;
-  std::string block;
+  std::string block, segment;
   std::vector<std::string> header;
   static const std::regex heading("^#+ `([^`]+)`.*"), paragraph("^`([A-Za-z0-9_.\\[\\]]+)`( \\(|:).*");
   for (const std::string& line : lines_of(text)) {
@@ -98,14 +99,19 @@ std::map<std::string, std::vector<DocRow>> doc_tables(const std::string& text) {
       header = cells;
       continue;
     }
-    if (cells.empty() || cells[0].rfind("---", 0) == 0 || header[0] != "key" || block.empty()) continue;
+    if (cells.empty() || cells[0].rfind("---", 0) == 0) continue;
+    // `path`'s table has a column "segment" before "key": its rows are blocks path.TYPE (empty: the row above's)
+    const bool by_segment = header.size() > 1 && header[0] == "segment" && header[1] == "key";
+    if (by_segment && !ticked(cells[0]).empty()) segment = "path." + ticked(cells[0])[0];
+    if (!(header[0] == "key" && !block.empty()) && !by_segment) continue;
+    const std::size_t key_column = by_segment ? 1 : 0;
     DocRow row;
-    for (const std::string& k : ticked(cells[0])) row.keys.insert(k);
-    for (std::size_t i = 1; i < header.size() && i < cells.size(); ++i) {
+    for (const std::string& k : ticked(cells[key_column])) row.keys.insert(k);
+    for (std::size_t i = key_column + 1; i < header.size() && i < cells.size(); ++i) {
       if (header[i] == "unit") row.unit = normalised_unit(cells[i]), row.has_unit = true;
       if (header[i] == "default") row.default_text = cells[i], row.has_default = true;
     }
-    tables[block].push_back(row);
+    tables[by_segment ? segment : block].push_back(row);
   }
   return tables;
 }

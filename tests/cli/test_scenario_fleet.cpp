@@ -164,6 +164,22 @@ TEST(ScenarioFleet, ValuesUsedNamesComeFromTheTables) {
             (std::vector<std::string>{"divergence_position_m", "divergence_coordination"}));
 }
 
+// docs/scenario.md: a key fleet.friction leaves out keeps robot.dynamics' value (it was reset to 0 before the field
+// tables, which read every absent key as the member's current value).
+TEST(ScenarioFleet, FrictionKeysOverRobotDynamics) {
+  const ScenarioResult r = parse_scenario(
+      "robot:\n  dynamics: {model: unicycle, m11: 0.4, m12: -0.01, c: 0, d11: 0.1, d22: 0.1, a1: 0.05, b1: 0.01,"
+      " a2: 0.25, b2: 0.3}\n" +
+          fleet_yaml("  friction: {b1: 0.2}\n"),
+      "ok.yaml");
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  const BodyFriction& f = r.scenario.fleet->plant.friction;
+  EXPECT_EQ(f.a1_N, 0.05);
+  EXPECT_EQ(f.b1_Nspm, 0.2);
+  EXPECT_EQ(f.a2_Nm, 0.25);
+  EXPECT_EQ(f.b2_Nms, 0.3);
+}
+
 TEST(ScenarioFleet, NamedGraphs) {
   for (const auto& [name, edges] : {std::pair{"ring", 3u}, std::pair{"complete", 3u}, std::pair{"line", 2u}}) {
     const ScenarioResult r = parse_scenario(fleet_yaml("", name), "good.yaml");
