@@ -2,7 +2,6 @@
 // the closed loop drives (model/drive_plant.hpp).
 #include <cmath>
 #include <filesystem>
-#include <limits>
 #include <string>
 
 #include "scenario_tracking.hpp"
@@ -18,8 +17,8 @@ using schema::key_node;
 using schema::read_number;
 
 /// A relative error (true = nominal (1 + e)), > -1.
-double read_relative_error(const YAML::Node& map, const std::string& key, const std::string& ctx) {
-  const schema::Number n = read_number(map, key, ctx, "", 0.0);
+double read_relative_error(const YAML::Node& map, const std::string& key, const std::string& ctx, double fallback) {
+  const schema::Number n = read_number(map, key, ctx, "", fallback);
   schema::require(n.value > -1.0, n, ctx, "must be > -1 (true = nominal (1 + error))");
   return n.value;
 }
@@ -60,10 +59,7 @@ void read_plant(const YAML::Node& t, const RobotSpec& robot, const std::string& 
   const YAML::Node plant = t["plant"];
   if (!plant) return;
   const std::string ctx = "tracking.plant";
-  check_keys(plant,
-             {"model", "robot_file", "servo", "radius_error", "track_width_error", "latency", "traction_mu",
-              "input_noise", "saturated_fraction_max"},
-             ctx, key_node(t, "plant"));
+  schema::check_table_keys(plant, schema::plant_table(), key_node(t, "plant"));
   PlantOptions& p = s->simulation.plant;
   if (const YAML::Node m = plant["model"]) {
     if (!m.IsScalar() || !parse_plant_model(m.Scalar(), &p.model))
@@ -84,23 +80,23 @@ void read_plant(const YAML::Node& t, const RobotSpec& robot, const std::string& 
   PlantImperfections& e = p.imperfections;
   if (const YAML::Node r = plant["radius_error"]) {
     const std::string rc = ctx + ".radius_error";
-    check_keys(r, {"left", "right"}, rc, key_node(plant, "radius_error"));
-    e.radius_error_left = read_relative_error(r, "left", rc);
-    e.radius_error_right = read_relative_error(r, "right", rc);
+    schema::check_table_keys(r, schema::radius_error_table(), key_node(plant, "radius_error"));
+    e.radius_error_left = read_relative_error(r, "left", rc, e.radius_error_left);
+    e.radius_error_right = read_relative_error(r, "right", rc, e.radius_error_right);
   }
-  e.track_width_error = read_relative_error(plant, "track_width_error", ctx);
-  e.latency_s = read_non_negative(plant, "latency", ctx, "s", 0.0);
-  e.traction_mu = schema::read_positive(plant, "traction_mu", ctx, "", std::numeric_limits<double>::infinity());
+  e.track_width_error = read_relative_error(plant, "track_width_error", ctx, e.track_width_error);
+  schema::read_fields(plant, schema::plant_table(), &s->simulation);  // latency, traction_mu
   if (const YAML::Node n = plant["input_noise"]) {
     const std::string nc = ctx + ".input_noise";
-    check_keys(n, {"std", "seed"}, nc, key_node(plant, "input_noise"));
-    e.input_noise_std = read_non_negative(n, "std", nc, "", 0.0);
-    const schema::Number seed = read_number(n, "seed", nc, "", 1.0);
+    schema::check_table_keys(n, schema::input_noise_table(), key_node(plant, "input_noise"));
+    schema::read_fields(n, schema::input_noise_table(), &s->simulation);  // std
+    const schema::Number seed = read_number(n, "seed", nc, "", static_cast<double>(e.seed));
     schema::require(seed.value >= 0.0 && seed.value == std::floor(seed.value) && seed.value < 1.8e19, seed, nc,
                     "must be a whole number >= 0");
     e.seed = static_cast<std::uint64_t>(seed.value);
   }
-  const schema::Number frac = read_number(plant, "saturated_fraction_max", ctx, "", 0.5);
+  const schema::Number frac =
+      read_number(plant, "saturated_fraction_max", ctx, "", s->simulation.saturated_fraction_max);
   schema::require(frac.value >= 0.0 && frac.value <= 1.0, frac, ctx, "must lie in [0, 1]");
   s->simulation.saturated_fraction_max = frac.value;
 }

@@ -182,6 +182,48 @@ const Table<ServoOptions>& servo_table() {
   return t;
 }
 
+const Table<SimulationOptions>& plant_table() {
+  using O = SimulationOptions;
+  static const Table<O> t{
+      "tracking.plant",
+      {{"model", "", Rule::kCode, nullptr, "kinematic or dynamics", "`kinematic`"},
+       {"robot_file", "", Rule::kCode, nullptr, "a robot file with robot.dynamics (relative to the scenario's folder)",
+        "this scenario's `robot.dynamics`"},
+       {"servo", "map", Rule::kCode, nullptr, "the wheel-speed servo", "below"},
+       {"radius_error", "map", Rule::kCode, nullptr, "relative wheel radius errors", "zero"},
+       {"track_width_error", "", Rule::kCode, [](O& o) -> double& { return o.plant.imperfections.track_width_error; },
+        "true track width = nominal (1 + error), > -1"},
+       {"latency", "s", Rule::kNonNegative, [](O& o) -> double& { return o.plant.imperfections.latency_s; },
+        "transport delay from command to drive"},
+       {"traction_mu", "", Rule::kPositive, [](O& o) -> double& { return o.plant.imperfections.traction_mu; },
+        "traction limit mu g on each contact's acceleration", "none (no slip)"},
+       {"input_noise", "map", Rule::kCode, nullptr, "seeded Gaussian noise on each drive input", "none"},
+       {"saturated_fraction_max", "", Rule::kCode, [](O& o) -> double& { return o.saturated_fraction_max; },
+        "largest fraction of servo ticks saturated before the run is `saturated` (in [0, 1])"}}};
+  return t;
+}
+
+const Table<SimulationOptions>& radius_error_table() {
+  using O = SimulationOptions;
+  static const Table<O> t{
+      "tracking.plant.radius_error",
+      {{"left", "", Rule::kCode, [](O& o) -> double& { return o.plant.imperfections.radius_error_left; },
+        "true left radius = nominal (1 + error), > -1"},
+       {"right", "", Rule::kCode, [](O& o) -> double& { return o.plant.imperfections.radius_error_right; },
+        "true right radius = nominal (1 + error), > -1"}}};
+  return t;
+}
+
+const Table<SimulationOptions>& input_noise_table() {
+  using O = SimulationOptions;
+  static const Table<O> t{
+      "tracking.plant.input_noise",
+      {{"std", "", Rule::kNonNegative, [](O& o) -> double& { return o.plant.imperfections.input_noise_std; },
+        "standard deviation, in the drive input's unit (N m, or V)"},
+       {"seed", "", Rule::kCode, nullptr, "seed of that noise (whole number >= 0)", "1"}}};
+  return t;
+}
+
 const Table<FleetOptions>& fleet_table() {
   static const Table<FleetOptions> t{
       "fleet",
@@ -335,7 +377,10 @@ const std::vector<SchemaKey>& scenario_schema_keys() {
     add(describe(reference_limits_table()));
     add(describe(start_offset_table()));
     add(describe(initial_wheel_error_table()));
+    add(describe(plant_table()));
     add(describe(servo_table()));
+    add(describe(radius_error_table()));
+    add(describe(input_noise_table()));
     add(describe(goal_table()));
     add(describe(map_table()));
     add(describe(planner_table()));

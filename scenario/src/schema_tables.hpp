@@ -27,6 +27,9 @@ const Table<TimeLawSpec>& time_law_table();
 const Table<TrackingSettings>& tracking_table();
 const Table<TrackingSettings>& initial_wheel_error_table();
 const Table<ServoOptions>& servo_table();
+const Table<SimulationOptions>& plant_table();  ///< tracking.plant
+const Table<SimulationOptions>& radius_error_table();
+const Table<SimulationOptions>& input_noise_table();
 const Table<FleetOptions>& fleet_table();
 const Table<FleetRobotSpec>& fleet_robot_table();
 const Table<FleetOptions>& fleet_gains_table();
