@@ -5,10 +5,10 @@
 #include <random>
 #include <sstream>
 
+#include "huygens/model/pose.hpp"
+
 namespace huygens {
 namespace {
-
-constexpr double kTwoPi = 6.283185307179586;
 
 bool fail(std::string* error, const std::string& what, double value, const char* rule) {
   if (error) {

@@ -8,11 +8,11 @@
 #include <sstream>
 
 #include "huygens/model/input_text.hpp"
+#include "huygens/model/pose.hpp"
 
 namespace huygens {
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586;
 constexpr std::size_t kColumns = 9;
 constexpr double kTimeTolerance = 1e-9;       // [s] timestamps this close count as equal when delaying the voltages
 constexpr std::size_t kMaxReasonChars = 240;  // of a JSON parser's message: its words, not the input

@@ -2,10 +2,10 @@
 
 #include <cmath>
 
+#include "huygens/model/pose.hpp"
+
 namespace huygens {
 namespace {
-
-constexpr double kTwoPi = 6.283185307179586;
 
 std::string where(const std::string& source, std::size_t row, const std::string& column) {
   return source + ":" + std::to_string(row) + ":" + column + ":";

@@ -6,13 +6,13 @@
 #include <cmath>
 
 #include "huygens/model/csv.hpp"
+#include "huygens/model/pose.hpp"
 #include "huygens/rosbag2/bag_reader.hpp"
 #include "huygens/rosbag2/cdr.hpp"
 
 namespace huygens::rosbag2 {
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586;
 constexpr double kNsPerS = 1e9;
 constexpr std::uint32_t kNanosecPerSec = 1000000000u;
 

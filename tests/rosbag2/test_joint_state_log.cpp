@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "huygens/estimation/synthetic_log.hpp"
+#include "huygens/model/pose.hpp"
 #include "huygens/rosbag2/joint_state_log.hpp"
 #include "rosbag2/rosbag2_testing.hpp"
 #include "support/identify_cases.hpp"
@@ -14,8 +15,6 @@
 
 namespace huygens::rosbag2 {
 namespace {
-
-constexpr double kTwoPi = 6.283185307179586;
 
 /// A 5 s synthetic log whose times are whole nanoseconds (t = n / 1e9, as a ROS 2 clock gives them).
 WheelLog nanosecond_log(std::uint64_t seed = 3) {

@@ -1,6 +1,6 @@
 #pragma once
-// Model-based velocity observer of one wheel, eqs. (19)-(21) of the synchronization paper
-// (../shared/papers/README.md §2). Only the wheel angle phi is measured (Assumption 4):
+// Model-based velocity observer of one wheel, [Nijmeijer 2004, eqs. (19)-(21)] (docs/references.md). Only the wheel
+// angle phi is measured (Assumption 4):
 //   d/dt phi^  = phi^' + mu1 phi~,
 //   d/dt phi^' = -H^-1 [C phi^' - tau] + mu2 phi~,      phi~ = phi - phi^,
 // with the controller's model H phi'' + C phi' = tau (C a constant viscous coefficient, 0 in the paper).

@@ -4,6 +4,8 @@
 
 namespace huygens {
 
+inline constexpr double kTwoPi = 2.0 * M_PI;  ///< one turn [rad]
+
 struct Pose2 {
   double x_m = 0.0;
   double y_m = 0.0;
@@ -18,9 +20,8 @@ struct Twist {
 
 /// Wraps an angle to (-pi, pi].
 inline double wrap_angle(double a) {
-  const double two_pi = 2.0 * M_PI;
-  a = std::fmod(a + M_PI, two_pi);
-  if (a < 0) a += two_pi;
+  a = std::fmod(a + M_PI, kTwoPi);
+  if (a < 0) a += kTwoPi;
   return a - M_PI;
 }
 

@@ -1,11 +1,11 @@
 #pragma once
-// Robot dynamics: the two plants of the papers (../shared/papers/README.md), shared by the simulator and the
-// identification (estimation/identify.hpp), which evaluates them on ceres::Jet, hence the templates.
+// Robot dynamics: the two plants of the papers ([Nijmeijer 2004], [Ghommam 2010]; docs/references.md), shared by the
+// simulator and the identification (estimation/identify.hpp), which evaluates them on ceres::Jet, hence the templates.
 //
-// 1. Per-wheel plant, eq. (6) of the synchronization paper with C_i = 0 (its wheels are decoupled):
+// 1. Per-wheel plant, [Nijmeijer 2004, eq. (6)] with C_i = 0 (its wheels are decoupled):
 //      H_i phi_i'' + b_i phi_i' + c_i sgn(phi_i') = tau_i,   i = left, right,
 //    H_i > 0 the wheel's inertia [kg m^2], b_i >= 0 viscous [N m s/rad], c_i >= 0 Coulomb [N m].
-// 2. Coupled unicycle, eq. (1) of the coordination paper, nu = (w_R, w_L):
+// 2. Coupled unicycle, [Ghommam 2010, eq. (1)], nu = (w_R, w_L):
 //      M nu' + C(eta') nu + D nu + F_fric = F,   M = [[m11, m12], [m12, m11]],  C = [[0, c psi'], [-c psi', 0]],
 //      psi' = r (w_R - w_L) / (2 b),  c = r^2 m_c a / (2 b),  D = diag(d11, d22).
 //    F_fric is the paper's friction on the body velocities, [F_v; T_w] = [a1 sgn(v) + b1 v; a2 sgn(w) + b2 w] with
