@@ -69,32 +69,24 @@ FleetPath read_fleet_path(const YAML::Node& robot, const std::string& ctx, const
   const std::string type = type_node.Scalar();
   const std::string c = pctx + " (" + type + ")";
   FleetPath p;
-  if (type == "line") {
-    check_keys(body, {"x0", "y0", "heading", "heading_deg"}, c, type_node);
-    p.type = FleetPathType::kLine;
-    p.x0_m = read_number(body, "x0", c, "m", 0.0).value;
-    p.y0_m = read_number(body, "y0", c, "m", 0.0).value;
-    p.theta0_rad = read_angle(body, "heading", c, 0.0).value;
-  } else if (type == "sinusoid" || type == "tanh") {
-    check_keys(body, {"amplitude", "wavenumber", "phase", "phase_deg", "x0", "y0"}, c, type_node);
-    p.type = type == "sinusoid" ? FleetPathType::kSinusoid : FleetPathType::kTanh;
-    p.amplitude_m = read_number(body, "amplitude", c, "m").value;
-    p.wavenumber = read_number(body, "wavenumber", c, "rad/m").value;
-    if (type == "tanh" && (body["phase"] || body["phase_deg"])) fail(type_node, c + ": a tanh path has no phase");
-    p.phase_rad = read_angle(body, "phase", c, 0.0).value;
-    p.x0_m = read_number(body, "x0", c, "m", 0.0).value;
-    p.y0_m = read_number(body, "y0", c, "m", 0.0).value;
-  } else if (type == "circle") {
-    check_keys(body, {"cx", "cy", "radius", "rate", "phase", "phase_deg"}, c, type_node);
-    p.type = FleetPathType::kCircle;
-    p.cx_m = read_number(body, "cx", c, "m", 0.0).value;
-    p.cy_m = read_number(body, "cy", c, "m", 0.0).value;
-    p.radius_m = read_positive(body, "radius", c, "m");
-    const Number rate = read_number(body, "rate", c, "rad/m", 1.0 / p.radius_m);
-    require(rate.value != 0.0, rate, c, "must be nonzero");
-    p.rate = rate.value;
-    p.phase_rad = read_angle(body, "phase", c, 0.0).value;
-  } else if (type == "segments") {
+  schema::Keys types;
+  for (const schema::FleetPathTable& t : schema::fleet_path_tables()) {
+    types.emplace_back(t.name);
+    if (type != t.name) continue;
+    schema::check_table_keys(body, t.table, type_node, c);
+    if (t.type == FleetPathType::kTanh && (body["phase"] || body["phase_deg"]))
+      fail(type_node, c + ": a tanh path has no phase");
+    p.type = t.type;
+    schema::read_fields(body, t.table, &p, c);
+    if (p.type == FleetPathType::kCircle) {
+      const Number rate = read_number(body, "rate", c, "rad/m", 1.0 / p.radius_m);
+      require(rate.value != 0.0, rate, c, "must be nonzero");
+      p.rate = rate.value;
+    }
+    return p;
+  }
+  types.emplace_back("segments");
+  if (type == "segments") {
     if (!body.IsSequence() || body.size() == 0) fail(type_node, c + " must be a non-empty list of segments");
     PathSpec spec;
     spec.start = read_pose(robot, "path_start", ctx);
@@ -106,8 +98,8 @@ FleetPath read_fleet_path(const YAML::Node& robot, const std::string& ctx, const
     p.type = FleetPathType::kComposite;
     p.composite = std::make_shared<CompositeReferencePath>(built.path);
   } else {
-    fail(type_node, pctx + ": unknown path type '" + excerpt(type) + "'" +
-                        schema::suggestion(type, {"line", "sinusoid", "tanh", "circle", "segments"}, "path types"));
+    fail(type_node,
+         pctx + ": unknown path type '" + excerpt(type) + "'" + schema::suggestion(type, types, "path types"));
   }
   return p;
 }

@@ -257,6 +257,44 @@ const Table<FleetRobotSpec>& fleet_robot_table() {
   return t;
 }
 
+const std::vector<FleetPathTable>& fleet_path_tables() {
+  using P = FleetPath;
+  const auto wave = [](const char* block, bool phase) {
+    Table<P> t{block,
+               {{"amplitude", "m", Rule::kFinite, [](P& p) -> double& { return p.amplitude_m; }, "A", nullptr, true},
+                {"wavenumber", "rad/m", Rule::kFinite, [](P& p) -> double& { return p.wavenumber; }, "k, per unit of s",
+                 nullptr, true},
+                {"phase", "rad", Rule::kAngle, [](P& p) -> double& { return p.phase_rad; }, "phi"},
+                {"x0", "m", Rule::kFinite, [](P& p) -> double& { return p.x0_m; }, "x at s = 0"},
+                {"y0", "m", Rule::kFinite, [](P& p) -> double& { return p.y0_m; }, "y of the axis"}}};
+    if (!phase) {  // the keys stay known, so that the message says why they do not apply
+      t.fields[1].unit = "1/m";
+      t.fields[2] = {"phase", "rad / deg", Rule::kCode, nullptr, "an error: a tanh path has no phase", "—"};
+      t.fields.insert(t.fields.begin() + 3,
+                      Field<P>{"phase_deg", "rad / deg", Rule::kCode, nullptr, "an error, as phase", "—"});
+    }
+    return t;
+  };
+  static const std::vector<FleetPathTable> t{
+      {"line",
+       FleetPathType::kLine,
+       {"fleet.robots[i].path.line",
+        {{"x0", "m", Rule::kFinite, [](P& p) -> double& { return p.x0_m; }, "x at s = 0"},
+         {"y0", "m", Rule::kFinite, [](P& p) -> double& { return p.y0_m; }, "y at s = 0"},
+         {"heading", "rad", Rule::kAngle, [](P& p) -> double& { return p.theta0_rad; }, "direction h"}}}},
+      {"sinusoid", FleetPathType::kSinusoid, wave("fleet.robots[i].path.sinusoid", true)},
+      {"tanh", FleetPathType::kTanh, wave("fleet.robots[i].path.tanh", false)},
+      {"circle",
+       FleetPathType::kCircle,
+       {"fleet.robots[i].path.circle",
+        {{"cx", "m", Rule::kFinite, [](P& p) -> double& { return p.cx_m; }, "centre x"},
+         {"cy", "m", Rule::kFinite, [](P& p) -> double& { return p.cy_m; }, "centre y"},
+         {"radius", "m", Rule::kPositive, [](P& p) -> double& { return p.radius_m; }, "R", nullptr, true},
+         {"rate", "rad/m", Rule::kCode, nullptr, "rho per unit of s, != 0; > 0 counter-clockwise", "1/radius"},
+         {"phase", "rad", Rule::kAngle, [](P& p) -> double& { return p.phase_rad; }, "phi"}}}}};
+  return t;
+}
+
 const Table<FleetOptions>& fleet_gains_table() {
   static const Table<FleetOptions> t{
       "fleet.gains",
@@ -386,6 +424,7 @@ const std::vector<SchemaKey>& scenario_schema_keys() {
     add(describe(planner_table()));
     add(describe(fleet_table()));
     add(describe(fleet_robot_table()));
+    for (const FleetPathTable& p : fleet_path_tables()) add(describe(p.table));
     add(describe(fleet_gains_table()));
     add(describe(fleet_leader_table()));
     add(describe(fleet_leader_w_table()));

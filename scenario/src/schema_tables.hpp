@@ -32,6 +32,14 @@ const Table<SimulationOptions>& radius_error_table();
 const Table<SimulationOptions>& input_noise_table();
 const Table<FleetOptions>& fleet_table();
 const Table<FleetRobotSpec>& fleet_robot_table();
+/// A fleet robot's path entries with keys (`segments` is a list of `path` segments): block
+/// "fleet.robots[i].path.TYPE".
+struct FleetPathTable {
+  const char* name;  ///< "line", "sinusoid", "tanh", "circle"
+  FleetPathType type;
+  Table<FleetPath> table;
+};
+const std::vector<FleetPathTable>& fleet_path_tables();
 const Table<FleetOptions>& fleet_gains_table();
 const Table<LeaderSpeed>& fleet_leader_table();
 const Table<LeaderSpeed>& fleet_leader_w_table();
