@@ -128,6 +128,12 @@ TEST(ScenarioFleet, ParsesEveryKey) {
   EXPECT_TRUE(o.Validate().ok()) << o.Validate().message;
 }
 
+/// A `robot:` block with `geometry` lines ("  wheel_radius: 0.1\n") and a unicycle model of friction a1, b1, a2, b2.
+std::string unicycle_robot(const std::string& geometry, const std::string& friction) {
+  return "robot:\n" + geometry + "  dynamics: {model: unicycle, m11: 0.4, m12: -0.01, c: 0, d11: 0.1, d22: 0.1, " +
+         friction + "}\n";
+}
+
 // issue 19: without robot.dynamics the fleet drives Table 1's robot, so a geometry of the scenario's own would be
 // ignored; it is refused, naming the key. With robot.dynamics (model unicycle) the geometry is the model's.
 TEST(ScenarioFleet, GeometryWithoutDynamicsIsRefused) {
@@ -136,9 +142,7 @@ TEST(ScenarioFleet, GeometryWithoutDynamicsIsRefused) {
   expect_bad("robot:\n  track_width: 0.6\n" + fleet_yaml(""), {"bad.yaml:2:3:", "robot.track_width"});
   EXPECT_TRUE(parse_scenario("robot: {footprint_radius: 0.3}\n" + fleet_yaml(""), "ok.yaml").status.ok());
   const ScenarioResult r = parse_scenario(
-      "robot:\n  wheel_radius: 0.1\n  track_width: 0.6\n  dynamics: {model: unicycle, m11: 0.4, m12: -0.01, c: 0,"
-      " d11: 0.1, d22: 0.1, a1: 0, b1: 0, a2: 0, b2: 0}\n" +
-          fleet_yaml(""),
+      unicycle_robot("  wheel_radius: 0.1\n  track_width: 0.6\n", "a1: 0, b1: 0, a2: 0, b2: 0") + fleet_yaml(""),
       "ok.yaml");
   EXPECT_TRUE(r.status.ok()) << r.status.message;
 }
@@ -168,10 +172,7 @@ TEST(ScenarioFleet, ValuesUsedNamesComeFromTheTables) {
 // tables, which read every absent key as the member's current value).
 TEST(ScenarioFleet, FrictionKeysOverRobotDynamics) {
   const ScenarioResult r = parse_scenario(
-      "robot:\n  dynamics: {model: unicycle, m11: 0.4, m12: -0.01, c: 0, d11: 0.1, d22: 0.1, a1: 0.05, b1: 0.01,"
-      " a2: 0.25, b2: 0.3}\n" +
-          fleet_yaml("  friction: {b1: 0.2}\n"),
-      "ok.yaml");
+      unicycle_robot("", "a1: 0.05, b1: 0.01, a2: 0.25, b2: 0.3") + fleet_yaml("  friction: {b1: 0.2}\n"), "ok.yaml");
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   const BodyFriction& f = r.scenario.fleet->plant.friction;
   EXPECT_EQ(f.a1_N, 0.05);
