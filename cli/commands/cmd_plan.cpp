@@ -17,6 +17,7 @@
 #include "huygens/cli/exit_codes.hpp"
 #include "huygens/cli/output.hpp"
 #include "huygens/model/csv.hpp"
+#include "huygens/model/format_number.hpp"
 #include "huygens/scenario/scenario.hpp"
 #include "run/plan_refine.hpp"
 #include "run/plan_route.hpp"

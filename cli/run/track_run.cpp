@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "huygens/cli/exit_codes.hpp"
+#include "huygens/model/format_number.hpp"
 #include "huygens/planner/speed_profile.hpp"
 #include "huygens/scenario/controller_names.hpp"
 #include "huygens/scenario/gains_file.hpp"
@@ -122,8 +123,8 @@ Status check_sample_count(const std::string& command, double reference_s, double
   if (simulated_s / sample_time_s <= kMaxSamples) return Status::Ok();
   const std::string cause =
       settle_s > reference_s
-          ? "tracking.settle_time " + str(settle_s) + " s (after a reference of " + str(reference_s) + " s) gives"
-          : "the reference's " + str(reference_s) + " s (and a settling time of " + str(settle_s) + " s) give";
+          ? "tracking.settle_time " + str(settle_s) + " s (after a reference of " + format_number(reference_s, 6) + " s) gives"
+          : "the reference's " + format_number(reference_s, 6) + " s (and a settling time of " + str(settle_s) + " s) give";
   return Status::BadInput(command + ": " + cause + " more than " + str(kMaxSamples) + " samples at the sample time " +
                           str(sample_time_s) + " s");
 }

@@ -6,11 +6,11 @@
 #include <sstream>
 
 #include "huygens/model/csv.hpp"
+#include "huygens/model/pose.hpp"
 
 namespace huygens {
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586;
 /// RK4 steps of at most this fraction of the plant's fastest time constant (stable up to ~2.8, accurate well below).
 constexpr double kStableStepTimesStiffness = 0.5;
 /// Most RK4 steps one simulated log may take (a few seconds to a minute of CPU).
