@@ -11,16 +11,14 @@
 #include "huygens/model/sampling.hpp"
 #include "huygens/tracking/closed_loop.hpp"
 #include "huygens/tracking/fleet_graph.hpp"
+#include "huygens/tracking/fleet_member.hpp"
 
 namespace huygens {
 namespace {
 
 constexpr double kDefaultTorqueLimit_Nm = 20.0;
 
-/// True pose and wheel speeds of one robot.
-struct Body {
-  double x = 0.0, y = 0.0, psi = 0.0, wl = 0.0, wr = 0.0;
-};
+using Body = FleetMember::Body;  ///< true pose and wheel speeds of one robot
 
 /// One RK4 step of the pose kinematics and the wheel dynamics (1) with the torques held.
 void rk4_body(const RobotDynamics& plant, const double tau[2], double h, Body* b) {
@@ -44,18 +42,6 @@ void rk4_body(const RobotDynamics& plant, const double tau[2], double h, Body* b
 }
 
 double unwrap_near(double angle, double previous) { return previous + std::remainder(angle - previous, 2.0 * M_PI); }
-
-/// Running sums of one error series over the metrics window.
-struct Rms {
-  double sum2 = 0.0, max_abs = 0.0;
-  long long n = 0;
-  void add(double e) {
-    sum2 += e * e;
-    max_abs = std::max(max_abs, std::abs(e));
-    ++n;
-  }
-  double rms() const { return n > 0 ? std::sqrt(sum2 / static_cast<double>(n)) : 0.0; }
-};
 
 /// The recorded sample of one robot at t; `errors` = (e_x, e_y, e_theta) of (4), `psi_d` the unwrapped target heading.
 FleetSample make_sample(double t, const Body& b, const PathGeometry& g, double psi_d,
@@ -160,6 +146,101 @@ Status FleetOptions::check_size() const {
   return Status::Ok();
 }
 
+FleetMember::FleetMember(const FleetOptions& o, int i) : o_(&o), i_(i), plant_(o.plant), model_(o.plant) {
+  model_.friction = {};
+  substeps_ = std::max(1, static_cast<int>(sample_count(o.sample_time_s, o.max_step_s)));
+  h_s_ = o.sample_time_s / substeps_;
+  const FleetRobotSpec& r = o.robots[i];
+  body_ = {r.start.x_m, r.start.y_m, r.start.theta_rad, 0.0, 0.0};
+  coord_.s = r.s0;
+  coord_.theta_hat = (i == 0 || o.leader.followers_know_theta) ? o.leader.theta : o.leader.theta_hat0;
+  s_dot_ = o.leader.v_L(0.0);
+  std::seed_seq seq{static_cast<std::uint64_t>(o.noise_seed), static_cast<std::uint64_t>(i)};
+  noise_rng_.seed(seq);
+}
+
+FleetMessage FleetMember::initial_message() const { return {i_ + 1, 0.0, o_->robots[i_].s0, true, s_dot_}; }
+
+FleetMessage FleetMember::message(double t_s) const { return {i_ + 1, t_s, coord_.s, true, s_dot_}; }
+
+double FleetMember::neighbour_s_tilde(const FleetMessage& m, int j, double t_s) const {
+  const double s_j = o_->predict_neighbours && m.has_s_dot ? m.s + m.s_dot * (t_s - m.stamp_s) : m.s;
+  double d_j[3];
+  o_->formation.offset(j, t_s, &d_j[0], &d_j[1], &d_j[2]);
+  return s_j - d_j[0];  // the schedule d_j(t) is known to every robot
+}
+
+void FleetMember::control(double t_s, double neighbour_s_tilde_sum, int degree) {
+  o_->formation.offset(i_, t_s, &d_[0], &d_[1], &d_[2]);
+  rates_ =
+      coordination_law(coord_, t_s, neighbour_s_tilde_sum, degree, d_.data(), i_ == 0, o_->coordination, o_->leader);
+  s_dot_ = rates_.s_dot;
+  geo_ = o_->robots[i_].path.eval(coord_.s);
+  RobotMeasurement meas;
+  meas.pose = {body_.x, body_.y, body_.psi};
+  if (o_->position_noise_std_m > 0.0) {
+    meas.pose.x_m += o_->position_noise_std_m * normal_(noise_rng_);
+    meas.pose.y_m += o_->position_noise_std_m * normal_(noise_rng_);
+  }
+  meas.w_left_radps = body_.wl;
+  meas.w_right_radps = body_.wr;
+  cmd_ = path_following_law(meas, {geo_, rates_.s_dot, rates_.s_ddot}, o_->path_following, model_, o_->limits,
+                            o_->plant.torque_limit_Nm);
+}
+
+FleetMemberHealth FleetMember::record(long long k, double t, std::string* why) {
+  // True errors (4): R^T(psi)(eta - eta_d).
+  const double dx = body_.x - geo_.x_m, dy = body_.y - geo_.y_m;
+  const double c = std::cos(body_.psi), sn = std::sin(body_.psi);
+  const double ex = c * dx + sn * dy, ey = -sn * dx + c * dy;
+  const double eth = std::remainder(body_.psi - geo_.psi_rad, 2.0 * M_PI);
+  const double dist = std::hypot(dx, dy);
+  FleetMemberHealth health = FleetMemberHealth::kOk;
+  if (!std::isfinite(dist) || !std::isfinite(coord_.s) || !std::isfinite(cmd_.tau_left_Nm)) {
+    health = FleetMemberHealth::kNotFinite;
+    *why = "robot " + std::to_string(i_ + 1) + ": a state is not finite at t = " + format_csv_number(t) + " s";
+  } else if (dist > o_->divergence_position_m) {
+    health = FleetMemberHealth::kTooFar;
+    *why = "robot " + std::to_string(i_ + 1) + " is " + std::to_string(dist) +
+           " m from its target at t = " + format_csv_number(t) + " s (bound " +
+           format_csv_number(o_->divergence_position_m) + " m)";
+  }
+  FleetRobotMetrics& rm = metrics_;
+  rm.final_position_error_m = dist;
+  rm.final_heading_error_rad = eth;
+  rm.final_theta_hat = coord_.theta_hat;
+  rm.max_abs_tau_Nm = std::max({rm.max_abs_tau_Nm, std::abs(cmd_.tau_left_Nm), std::abs(cmd_.tau_right_Nm)});
+  rm.max_abs_v_cmd_mps = std::max(rm.max_abs_v_cmd_mps, std::abs(cmd_.v_cmd_mps));
+  rm.max_abs_omega_cmd_radps = std::max(rm.max_abs_omega_cmd_radps, std::abs(cmd_.omega_cmd_radps));
+  rm.clamped_samples += cmd_.clamped ? 1 : 0;
+  if (t >= o_->metrics_from_s) {
+    pos_rms_.add(dist);
+    head_rms_.add(eth);
+  }
+  psi_d_prev_ = first_ ? geo_.psi_rad : unwrap_near(geo_.psi_rad, psi_d_prev_);
+  first_ = false;
+  if (o_->record_every > 0 && k % o_->record_every == 0) {
+    samples_.push_back(make_sample(t, body_, geo_, psi_d_prev_, {ex, ey, eth}, cmd_, coord_, rates_, d_[0], o_->plant));
+  }
+  return health;
+}
+
+void FleetMember::integrate() {
+  const double tq[2] = {cmd_.tau_left_Nm, cmd_.tau_right_Nm};
+  for (int q = 0; q < substeps_; ++q) rk4_body(plant_, tq, h_s_, &body_);
+  const double T = o_->sample_time_s;
+  coord_.s += T * rates_.s_dot;
+  coord_.xi += T * rates_.xi_dot;
+  coord_.theta_hat += T * rates_.theta_hat_dot;
+}
+
+FleetRobotMetrics FleetMember::metrics() const {
+  FleetRobotMetrics m = metrics_;
+  m.rms_position_error_m = pos_rms_.rms();
+  m.rms_heading_error_rad = head_rms_.rms();
+  return m;
+}
+
 FleetResult simulate_fleet(const FleetOptions& o) {
   FleetResult result;
   result.status = o.Validate();
@@ -168,109 +249,44 @@ FleetResult simulate_fleet(const FleetOptions& o) {
   CommGraph graph;
   (void)CommGraph::Make(n, o.edges, &graph);
   const std::vector<int>& nb = graph.neighbours();
-  const RobotDynamics plant = o.plant;
-  UnicycleDynamics model = o.plant;  // the controller's model: no body friction
-  model.friction = {};
-  const double torque_limit = o.plant.torque_limit_Nm;
 
-  std::vector<Body> body(n);
-  std::vector<CoordinationState> coord(n);
-  std::vector<double> s_dot(n, 0.0);
-  std::vector<std::mt19937_64> noise_rng;
+  std::vector<FleetMember> member;
+  member.reserve(n);
   std::vector<FleetMessage> initial(n);
   for (int i = 0; i < n; ++i) {
-    const FleetRobotSpec& r = o.robots[i];
-    body[i] = {r.start.x_m, r.start.y_m, r.start.theta_rad, 0.0, 0.0};
-    coord[i].s = r.s0;
-    coord[i].theta_hat = (i == 0 || o.leader.followers_know_theta) ? o.leader.theta : o.leader.theta_hat0;
-    s_dot[i] = o.leader.v_L(0.0);
-    initial[i] = {i + 1, 0.0, r.s0, true, s_dot[i]};
-    std::seed_seq seq{static_cast<std::uint64_t>(o.noise_seed), static_cast<std::uint64_t>(i)};
-    noise_rng.emplace_back(seq);
+    member.emplace_back(o, i);
+    initial[i] = member[i].initial_message();
   }
-  std::normal_distribution<double> normal(0.0, 1.0);
   MessageChannel channel(graph, o.channel, initial);
 
-  result.samples.assign(n, {});
-  result.robots.assign(n, {});
-  std::vector<Rms> pos_rms(n), head_rms(n), edge_rms(graph.edges().size());
-  std::vector<double> d(3 * n), psi_d_prev(n, 0.0), tau(2 * n);
-  std::vector<char> first(n, 1);
-  std::vector<PathFollowingCommand> cmd(n);
-  std::vector<CoordinationRates> rates(n);
-  std::vector<PathGeometry> geo(n);
+  std::vector<FleetMember::Rms> edge_rms(graph.edges().size());
   const long long steps = sample_count(o.duration_s, o.sample_time_s);
-  const int substeps = std::max(1, static_cast<int>(sample_count(o.sample_time_s, o.max_step_s)));
-  const double h = o.sample_time_s / substeps;
 
   bool bad = false;
   std::string why;
   auto loop = phase_loop(
-      [&](long long, double t) {  // sense: (1) send, (2) deliver; the formation schedule
+      [&](long long, double t) {  // sense: (1) send, (2) deliver
         result.end_time_s = t;
-        for (int i = 0; i < n; ++i) channel.send(i, {i + 1, t, coord[i].s, true, s_dot[i]});
+        for (int i = 0; i < n; ++i) channel.send(i, member[i].message(t));
         channel.deliver(t);
-        for (int i = 0; i < n; ++i) o.formation.offset(i, t, &d[3 * i], &d[3 * i + 1], &d[3 * i + 2]);
       },
       [&](double t) {  // control: (3) coordination and path following of every robot, from what it knows
         for (int i = 0; i < n; ++i) {
           double sum = 0.0;
           for (int q = graph.offset(i), slot = 0; q < graph.offset(i + 1); ++q, ++slot) {
-            const FleetMessage& m = channel.latest(i, slot);
-            const double s_j = o.predict_neighbours && m.has_s_dot ? m.s + m.s_dot * (t - m.stamp_s) : m.s;
-            sum += s_j - d[3 * nb[q]];  // the schedule d_j(t) is known to every robot
+            sum += member[i].neighbour_s_tilde(channel.latest(i, slot), nb[q], t);
           }
-          rates[i] = coordination_law(coord[i], t, sum, graph.degree(i), &d[3 * i], i == 0, o.coordination, o.leader);
-          s_dot[i] = rates[i].s_dot;
-          geo[i] = o.robots[i].path.eval(coord[i].s);
-          RobotMeasurement meas;
-          meas.pose = {body[i].x, body[i].y, body[i].psi};
-          if (o.position_noise_std_m > 0.0) {
-            meas.pose.x_m += o.position_noise_std_m * normal(noise_rng[i]);
-            meas.pose.y_m += o.position_noise_std_m * normal(noise_rng[i]);
-          }
-          meas.w_left_radps = body[i].wl;
-          meas.w_right_radps = body[i].wr;
-          cmd[i] = path_following_law(meas, {geo[i], rates[i].s_dot, rates[i].s_ddot}, o.path_following, model,
-                                      o.limits, torque_limit);
+          member[i].control(t, sum, graph.degree(i));
         }
       },
       [] {},  // actuate: the path-following law clamps its torques itself (counted in clamped_samples)
       [&](long long k, double t) {  // record: true errors, metrics, samples; coordination errors per edge
         for (int i = 0; i < n; ++i) {
-          // True errors (4): R^T(psi)(eta - eta_d).
-          const double dx = body[i].x - geo[i].x_m, dy = body[i].y - geo[i].y_m;
-          const double c = std::cos(body[i].psi), sn = std::sin(body[i].psi);
-          const double ex = c * dx + sn * dy, ey = -sn * dx + c * dy;
-          const double eth = std::remainder(body[i].psi - geo[i].psi_rad, 2.0 * M_PI);
-          const double dist = std::hypot(dx, dy);
-          if (!std::isfinite(dist) || !std::isfinite(coord[i].s) || !std::isfinite(cmd[i].tau_left_Nm)) {
+          std::string robot_why;
+          const FleetMemberHealth health = member[i].record(k, t, &robot_why);
+          if (health == FleetMemberHealth::kNotFinite || (health == FleetMemberHealth::kTooFar && !bad)) {
             bad = true;
-            why = "robot " + std::to_string(i + 1) + ": a state is not finite at t = " + format_csv_number(t) + " s";
-          } else if (dist > o.divergence_position_m && !bad) {
-            bad = true;
-            why = "robot " + std::to_string(i + 1) + " is " + std::to_string(dist) +
-                  " m from its target at t = " + format_csv_number(t) + " s (bound " +
-                  format_csv_number(o.divergence_position_m) + " m)";
-          }
-          FleetRobotMetrics& rm = result.robots[i];
-          rm.final_position_error_m = dist;
-          rm.final_heading_error_rad = eth;
-          rm.final_theta_hat = coord[i].theta_hat;
-          rm.max_abs_tau_Nm =
-              std::max({rm.max_abs_tau_Nm, std::abs(cmd[i].tau_left_Nm), std::abs(cmd[i].tau_right_Nm)});
-          rm.max_abs_v_cmd_mps = std::max(rm.max_abs_v_cmd_mps, std::abs(cmd[i].v_cmd_mps));
-          rm.max_abs_omega_cmd_radps = std::max(rm.max_abs_omega_cmd_radps, std::abs(cmd[i].omega_cmd_radps));
-          rm.clamped_samples += cmd[i].clamped ? 1 : 0;
-          if (t >= o.metrics_from_s) {
-            pos_rms[i].add(dist);
-            head_rms[i].add(eth);
-          }
-          psi_d_prev[i] = first[i] ? geo[i].psi_rad : unwrap_near(geo[i].psi_rad, psi_d_prev[i]);
-          first[i] = 0;
-          if (o.record_every > 0 && k % o.record_every == 0) {
-            result.samples[i].push_back(make_sample(t, body[i], geo[i], psi_d_prev[i], {ex, ey, eth}, cmd[i], coord[i],
-                                                    rates[i], d[3 * i], o.plant));
+            why = robot_why;
           }
         }
         // Coordination errors per edge (true values, not the delayed ones a robot sees).
@@ -281,7 +297,7 @@ FleetResult simulate_fleet(const FleetOptions& o) {
         }
         for (std::size_t e = 0; e < graph.edges().size(); ++e) {
           const auto [a, b] = graph.edges()[e];
-          const double ds = coord[a].s - coord[b].s, dd = d[3 * a] - d[3 * b], err = ds - dd;
+          const double ds = member[a].s() - member[b].s(), dd = member[a].d() - member[b].d(), err = ds - dd;
           if (record) {
             result.edge_s_diff.back()[e] = ds;
             result.edge_d_diff.back()[e] = dd;
@@ -304,24 +320,20 @@ FleetResult simulate_fleet(const FleetOptions& o) {
           result.edges.clear();
           for (std::size_t e = 0; e < graph.edges().size(); ++e) {
             const auto [a, b] = graph.edges()[e];
-            result.edges.push_back({a, b, coord[a].s - coord[b].s - (d[3 * a] - d[3 * b]), 0.0, 0.0});
+            result.edges.push_back({a, b, member[a].s() - member[b].s() - (member[a].d() - member[b].d()), 0.0, 0.0});
           }
         }
         return true;
       },
-      [&](double T) {  // integrate: (4) plants over the sample with the torques held; coordination by explicit Euler
-        for (int i = 0; i < n; ++i) {
-          const double tq[2] = {cmd[i].tau_left_Nm, cmd[i].tau_right_Nm};
-          for (int q = 0; q < substeps; ++q) rk4_body(plant, tq, h, &body[i]);
-          coord[i].s += T * rates[i].s_dot;
-          coord[i].xi += T * rates[i].xi_dot;
-          coord[i].theta_hat += T * rates[i].theta_hat_dot;
-        }
+      [&](double) {  // integrate: (4) plants over the sample with the torques held; coordination by explicit Euler
+        for (FleetMember& m : member) m.integrate();
       });
   run_closed_loop(loop, steps, o.sample_time_s);
-  for (int i = 0; i < n; ++i) {
-    result.robots[i].rms_position_error_m = pos_rms[i].rms();
-    result.robots[i].rms_heading_error_rad = head_rms[i].rms();
+  result.samples.reserve(n);
+  result.robots.reserve(n);
+  for (FleetMember& m : member) {
+    result.samples.push_back(m.take_samples());
+    result.robots.push_back(m.metrics());
   }
   for (std::size_t e = 0; e < result.edges.size() && e < edge_rms.size(); ++e) {
     result.edges[e].rms_error = edge_rms[e].rms();
