@@ -53,6 +53,10 @@ add_subdirectory(scenario)
 add_subdirectory(plot)
 add_subdirectory(cli)
 add_subdirectory(nodes)
+if(TARGET huygens::nodes)  # cli/run/node_fleet.cpp: `huygens node fleet-member` over DDS
+  target_link_libraries(huygens_cli_core PRIVATE huygens::nodes)
+  target_compile_definitions(huygens_cli_core PRIVATE HUYGENS_CLI_NODES=1)
+endif()
 
 include(HuygensPackage)  # cmake --install: libraries, headers, `huygens`, huygensConfig.cmake
 

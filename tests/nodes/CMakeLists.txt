@@ -38,3 +38,11 @@ target_compile_definitions(test_nodes PRIVATE
 add_dependencies(test_nodes nodes_test_peer nodes_test_wrong_writer)
 # test_wire_format reads the serialised samples with a raw Cyclone reader of the generated types.
 target_link_libraries(test_nodes PRIVATE huygens_nodes_idl CycloneDDS::ddsc)
+
+# Fleet members as processes (`huygens node fleet-member`, docs/ros2.md): the `huygens` executable started by pid.
+if(TARGET huygens)
+  huygens_test(test_node_fleet SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fleet/test_node_fleet.cpp
+               DEPS huygens::nodes huygens::scenario huygens::tracking nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_node_fleet PRIVATE HUYGENS_EXE="$<TARGET_FILE:huygens>")
+  add_dependencies(test_node_fleet huygens)
+endif()
