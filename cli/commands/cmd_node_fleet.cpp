@@ -34,4 +34,23 @@ Command add_node_fleet_member_command(CLI::App& node) {
   return {sub, [o] { return run_node_fleet_member(*o, std::cout, std::cerr); }};
 }
 
+Command add_launch_fleet_command(CLI::App& launch) {
+  auto o = std::make_shared<LaunchFleetCommandOptions>();
+  CLI::App* sub = launch.add_subcommand(
+      "fleet",
+      "Every robot of a fleet scenario as a fleet-member process over DDS; collect their files into OUTDIR "
+      "(robot_<id>.csv, coordination.csv, summary.json, members/); exit non-zero if a member failed");
+  sub->add_option("scenario", o->scenario, "scenario YAML with a fleet: block (docs/scenario.md)")->required();
+  sub->add_option("-o,--out", o->out_dir, "output directory")->required();
+  sub->add_option("--domain-id", o->domain_id, "DDS domain id of the members (default: ROS_DOMAIN_ID, else 0)");
+  sub->add_option("--time-scale", o->time_scale, "K: run K times faster than real time (default 1)");
+  sub->add_option("--delay", o->delay_s, "injected delay [scenario s] on every received message (default 0)");
+  sub->add_option("--loss", o->loss, "injected loss probability in [0, 1) per received message (default 0)");
+  sub->add_option("--seed", o->seed, "seed of the injected loss (default 1)");
+  sub->add_option("--peer-timeout", o->peer_timeout_s, "members' wait for their neighbours at start [s] (default 10)");
+  sub->add_option("--lease", o->lease_s, "liveliness lease of the members' writers [wall s] (default 0.5)");
+  sub->add_option("--duration", o->duration_s, "scenario time to run [s], overrides fleet.duration");
+  return {sub, [o] { return run_launch_fleet(*o, std::cout, std::cerr); }};
+}
+
 }  // namespace huygens

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <random>
 #include <thread>
@@ -88,8 +89,8 @@ constexpr double kStampResolution_s = 2e-9;
 std::atomic<int> g_stop_signal{0};
 extern "C" void on_stop_signal(int signal) { g_stop_signal.store(signal); }
 
-/// SIGINT and SIGTERM set g_stop_signal while this lives (the loop ends at the next sample and writes its files);
-/// afterwards the CLI's cleanup handlers are back.
+/// SIGINT, SIGTERM and SIGHUP set g_stop_signal while this lives (the loop ends at the next sample and writes its
+/// files); afterwards the CLI's cleanup handlers are back.
 class StopOnSignals {
  public:
   explicit StopOnSignals(bool active) : active_(active) {
@@ -97,7 +98,7 @@ class StopOnSignals {
     struct sigaction action {};
     action.sa_handler = on_stop_signal;
     sigemptyset(&action.sa_mask);
-    for (int sig : {SIGINT, SIGTERM}) ::sigaction(sig, &action, nullptr);
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(sig, &action, nullptr);
   }
   ~StopOnSignals() {
     if (active_) install_output_cleanup_on_signals();
@@ -265,7 +266,11 @@ int run_node_fleet_member(const FleetMemberCommandOptions& o, std::ostream& out,
     if (Status s = wait_set.Attach(l->sub); !s.ok()) return fail(err, s);
     links.push_back(std::move(l));
   }
-  StopOnSignals stop_on_signals(o.handle_signals);
+  // SIGINT/SIGTERM/SIGHUP (the CLI: Ctrl-C, `launch fleet` stopping its members) end the loop at the next sample, and
+  // the files are written; the output cleanup's handlers are back before they are.
+  std::optional<StopOnSignals> interrupts;
+  if (o.handle_signals) interrupts.emplace(true);
+  const auto stop_signal = [] { return g_stop_signal.load(); };
 
   // Start: every neighbour's writer is matched and every neighbour reads ours, within the timeout.
   const Deadline peers = Deadline::after(o.peer_timeout_s);
@@ -277,7 +282,7 @@ int run_node_fleet_member(const FleetMemberCommandOptions& o, std::ostream& out,
     return ids;
   };
   while (!(missing().empty() && pub.matched_subscriptions() >= static_cast<int>(links.size()))) {
-    if (g_stop_signal.load() != 0) return 128 + g_stop_signal.load();
+    if (stop_signal() != 0) return 128 + stop_signal();
     if (peers.expired()) {
       const std::string ids = missing();
       return fail(err, Status::NoSolution(me + ": " +
@@ -334,13 +339,13 @@ int run_node_fleet_member(const FleetMemberCommandOptions& o, std::ostream& out,
     for (;;) {  // until the sample's time, taking what arrives
       drain();
       const Steady::time_point now = Steady::now();
-      if (now >= due || g_stop_signal.load() != 0) break;
+      if (now >= due || stop_signal() != 0) break;
       wait_set.Wait(Deadline::after(seconds_since(now, due)));
     }
-    if (g_stop_signal.load() != 0) {
+    if (stop_signal() != 0) {
       run.status = "stopped";
       run.message =
-          me + ": stopped by signal " + std::to_string(g_stop_signal.load()) + " at t = " + format_csv_number(t) + " s";
+          me + ": stopped by signal " + std::to_string(stop_signal()) + " at t = " + format_csv_number(t) + " s";
       break;
     }
     run.max_late_wall_s = std::max(run.max_late_wall_s, seconds_since(due, Steady::now()));
@@ -407,6 +412,8 @@ int run_node_fleet_member(const FleetMemberCommandOptions& o, std::ostream& out,
     // (4) integrate.
     if (k < steps) member.integrate();
   }
+  const int stopped_by = stop_signal();
+  interrupts.reset();
   pub.Close();  // the neighbours see this writer unregister: a member that ended is not waited for
 
   FleetResult rows;  // this robot's rows of the fleet's robot_<id>.csv
@@ -427,7 +434,7 @@ int run_node_fleet_member(const FleetMemberCommandOptions& o, std::ostream& out,
   if (run.status == "diverged") return fail(err, Status::NotConverged(run.message));
   if (run.status == "stopped") {
     err << run.message << " (files written)\n";
-    return 128 + g_stop_signal.load();
+    return 128 + stopped_by;
   }
   return exit_code(Status::Ok());
 }

@@ -49,7 +49,7 @@ struct FleetMemberCommandOptions {
   double lease_s = 0.5;              ///< liveliness lease of the writers [wall s], > 0
   std::optional<double> duration_s;  ///< overrides fleet.duration [scenario s], > 0
   std::optional<double> start_at_s;  ///< the common start [s since the epoch]; unset: when the neighbours are found
-  bool handle_signals = false;       ///< SIGINT/SIGTERM end the run at the next sample, files written (the CLI)
+  bool handle_signals = false;       ///< SIGINT/SIGTERM/SIGHUP end the run at the next sample, files written (the CLI)
 };
 
 /// Runs the member and writes OUTDIR/{robot_<id>.csv, summary.json}. Returns 0 (ran to the end, whatever neighbours
@@ -59,5 +59,33 @@ struct FleetMemberCommandOptions {
 int run_node_fleet_member(const FleetMemberCommandOptions& options, std::ostream& out, std::ostream& err);
 /// Declares `fleet-member` under the `node` command (cli/commands/cmd_node_fleet.cpp).
 Command add_node_fleet_member_command(CLI::App& node);
+
+/// `huygens launch fleet SCENARIO -o OUTDIR [...]`: one fleet-member process per robot (this executable), supervised
+/// by a ProcessGroup (run/process_group.hpp), all given the same --start-at (now + kLaunchStartMargin_s).
+struct LaunchFleetCommandOptions {
+  std::string scenario;
+  std::string out_dir;
+  std::optional<int> domain_id;
+  double time_scale = 1.0;
+  double delay_s = 0.0;
+  double loss = 0.0;
+  std::uint64_t seed = 1;
+  double peer_timeout_s = 10.0;
+  double lease_s = 0.5;
+  std::optional<double> duration_s;
+};
+
+/// The members' common start is this long after the launch [wall s]: time to exec and discover each other on
+/// loopback (measured: well under 1 s); members that start later catch up on the sample grid.
+inline constexpr double kLaunchStartMargin_s = 2.0;
+
+/// Starts the members, waits for them (a member that fails does not stop the others: they follow the liveliness
+/// policy; Ctrl-C stops all, each writes its files), and writes OUTDIR/{robot_<id>.csv, coordination.csv,
+/// summary.json} from the members' files, which stay under OUTDIR/members/<id>/ with their logs
+/// OUTDIR/members/<id>.log. Returns 0 when every member exited 0, else the first failed member's exit code (130 on
+/// Ctrl-C), 2 on bad input (nothing started).
+int run_launch_fleet(const LaunchFleetCommandOptions& options, std::ostream& out, std::ostream& err);
+/// Declares `fleet` under the `launch` command.
+Command add_launch_fleet_command(CLI::App& launch);
 
 }  // namespace huygens

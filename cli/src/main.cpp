@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
       huygens::add_check_command(app),   huygens::add_plan_command(app),     huygens::add_track_command(app),
       huygens::add_compare_command(app), huygens::add_tune_command(app),     huygens::add_simulate_log_command(app),
       huygens::add_excite_command(app),  huygens::add_identify_command(app), huygens::add_fleet_command(app),
-      huygens::add_node_command(app),
+      huygens::add_node_command(app),    huygens::add_launch_command(app),
   };
   huygens::require_decimal_numbers(&app);  // --seed -1, --dt 0x10: errors, not 2^64 - 1 and 16
 

@@ -45,6 +45,8 @@ constexpr double kMemberExit_s = 60.0;
 constexpr int kRobots = 3;
 /// The largest initial disagreement |(s_i - d_i) - (s_j - d_j)| of the test fleet.
 constexpr double kInitialDisagreement = 7.0;
+/// The launcher's start margin (run/node_fleet.hpp: kLaunchStartMargin_s) [wall s].
+constexpr double kLaunchStart_s = 2.0;
 
 /// The circles example with the targets started apart.
 std::string test_scenario(const TempDir& dir) {
@@ -313,6 +315,112 @@ TEST_F(NodeFleet, MalformedMessagesAreCountedAndDropped) {
   EXPECT_LE(j["messages"]["malformed"].get<long long>(), bad_sent);
   EXPECT_GT(j["messages"]["received"].get<long long>(), 0);
   EXPECT_LT(j["robot"]["final_position_error_m"].get<double>(), 1.0);
+}
+
+/// `huygens launch fleet` on the test fleet for `duration_s` of scenario time at K = 10, in `dir`/launch.
+struct Launch {
+  ChildProcess process;
+  std::string out_dir, log;
+  int wait_status = -1;
+
+  void Start(const TempDir& dir, const std::string& scenario, double duration_s) {
+    out_dir = dir.file("launch");
+    log = dir.file("launch.log");
+    const std::string cmd = std::string("exec '") + HUYGENS_EXE + "' launch fleet '" + scenario + "' -o '" + out_dir +
+                            "' --time-scale " + std::to_string(kTimeScale) + " --duration " +
+                            std::to_string(duration_s) + " --domain-id " +
+                            std::to_string(huygens::testing::test_domain_id()) + " > '" + log + "' 2>&1";
+    ASSERT_TRUE(process.Start({"/bin/sh", "-c", cmd}));
+  }
+  bool Wait() { return process.WaitExit(kMemberExit_s, &wait_status); }
+  int exit_code() const { return WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : -1; }
+  /// The launcher's children now (its members), from /proc.
+  std::vector<pid_t> children() const {
+    std::vector<pid_t> pids;
+    std::ifstream in("/proc/" + std::to_string(process.pid()) + "/task/" + std::to_string(process.pid()) + "/children");
+    for (long pid = 0; in >> pid;) pids.push_back(static_cast<pid_t>(pid));
+    return pids;
+  }
+  /// The members' pids, once their 3 processes run.
+  std::vector<pid_t> WaitForMembers() const {
+    for (int tries = 0; tries < 2000; ++tries) {
+      const std::vector<pid_t> pids = children();
+      if (pids.size() == static_cast<std::size_t>(kRobots)) return pids;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return children();
+  }
+};
+
+/// Every member's exit code from the launcher's summary.json, by id.
+std::vector<int> member_exit_codes(const Json& summary) {
+  std::vector<int> codes;
+  for (const Json& m : summary["members"]) codes.push_back(m.value("exit_code", -1));
+  return codes;
+}
+
+TEST_F(NodeFleet, LaunchRunsEveryMemberAndJoinsTheirFiles) {
+  Launch launch;
+  launch.Start(dir_, scenario_, kDuration_s);
+  const std::vector<pid_t> members = launch.WaitForMembers();
+  ASSERT_EQ(members.size(), static_cast<std::size_t>(kRobots));
+  ASSERT_TRUE(launch.Wait()) << read_text(launch.log);
+  EXPECT_EQ(launch.exit_code(), 0) << read_text(launch.log);
+  for (pid_t pid : members) EXPECT_TRUE(ChildProcess::gone(pid)) << "member " << pid << " left behind";
+  const Json j = read_json(launch.out_dir + "/summary.json");
+  ASSERT_TRUE(j.is_object()) << read_text(launch.log);
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(member_exit_codes(j), std::vector<int>({0, 0, 0}));
+  ASSERT_EQ(j["coordination"].size(), 3u);
+  for (const Json& e : j["coordination"]) {
+    EXPECT_LT(std::abs(e["final_error"].get<double>()), kCoordinationReduction * kInitialDisagreement) << e.dump();
+  }
+  for (int id = 1; id <= kRobots; ++id) {
+    EXPECT_TRUE(std::ifstream(launch.out_dir + "/robot_" + std::to_string(id) + ".csv").good());
+  }
+  const std::string coordination = read_text(launch.out_dir + "/coordination.csv");
+  EXPECT_EQ(coordination.rfind("t,s_1-s_2,d_1-d_2,s_1-s_3,d_1-d_3,s_2-s_3,d_2-d_3\n", 0), 0u) << coordination;
+  EXPECT_EQ(std::count(coordination.begin(), coordination.end(), '\n'), 1 + 4001);
+}
+
+TEST_F(NodeFleet, LaunchExitsNonZeroWhenAMemberIsKilledAndTheOthersFinish) {
+  Launch launch;
+  launch.Start(dir_, scenario_, kDuration_s);
+  const std::vector<pid_t> members = launch.WaitForMembers();
+  ASSERT_EQ(members.size(), static_cast<std::size_t>(kRobots));
+  std::this_thread::sleep_for(std::chrono::duration<double>(kLaunchStart_s + 1.0));  // scenario t ~ 10 s
+  ASSERT_EQ(::kill(members[1], SIGKILL), 0);
+  ASSERT_TRUE(launch.Wait()) << read_text(launch.log);
+  EXPECT_EQ(launch.exit_code(), 128 + SIGKILL) << read_text(launch.log);
+  for (pid_t pid : members) EXPECT_TRUE(ChildProcess::gone(pid)) << "member " << pid << " left behind";
+  const Json j = read_json(launch.out_dir + "/summary.json");
+  ASSERT_TRUE(j.is_object()) << read_text(launch.log);
+  EXPECT_EQ(j["status"], "failed");
+  const std::vector<int> codes = member_exit_codes(j);
+  EXPECT_EQ(std::count(codes.begin(), codes.end(), 0), 2) << j["message"];
+  EXPECT_EQ(std::count(codes.begin(), codes.end(), 128 + SIGKILL), 1) << j["message"];
+}
+
+TEST_F(NodeFleet, LaunchStopsEveryMemberOnCtrlC) {
+  Launch launch;
+  launch.Start(dir_, scenario_, kDuration_s);
+  const std::vector<pid_t> members = launch.WaitForMembers();
+  ASSERT_EQ(members.size(), static_cast<std::size_t>(kRobots));
+  std::this_thread::sleep_for(std::chrono::duration<double>(kLaunchStart_s + 1.0));
+  ASSERT_EQ(::kill(launch.process.pid(), SIGINT), 0);
+  ASSERT_TRUE(launch.Wait()) << read_text(launch.log);
+  EXPECT_EQ(launch.exit_code(), 130) << read_text(launch.log);
+  for (pid_t pid : members) EXPECT_TRUE(ChildProcess::gone(pid)) << "member " << pid << " left behind";
+  const Json j = read_json(launch.out_dir + "/summary.json");
+  ASSERT_TRUE(j.is_object()) << read_text(launch.log);
+  EXPECT_EQ(j["status"], "interrupted");
+  for (const Json& m : j["members"]) {
+    // Each member was stopped by the group's SIGTERM, wrote its files and said so.
+    EXPECT_EQ(m.value("exit_code", -1), 128 + SIGTERM) << m.dump();
+    ASSERT_TRUE(m["summary"].is_object()) << m.dump();
+    EXPECT_EQ(m["summary"]["status"], "stopped");
+    EXPECT_LT(m["summary"]["end_time_s"].get<double>(), kDuration_s);
+  }
 }
 
 }  // namespace

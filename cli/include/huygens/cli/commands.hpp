@@ -159,7 +159,8 @@ struct FleetCommandOptions {
 /// status "diverged").
 int run_fleet(const FleetCommandOptions& options, std::ostream& out, std::ostream& err);
 Command add_fleet_command(CLI::App& app);
-/// `huygens node SUBCOMMAND` (cmd_node.cpp): fleet-member (docs/ros2.md).
+/// `huygens node fleet-member ...` and `huygens launch fleet ...` (cmd_node.cpp, cmd_launch.cpp; docs/ros2.md).
 Command add_node_command(CLI::App& app);
+Command add_launch_command(CLI::App& app);
 
 }  // namespace huygens
