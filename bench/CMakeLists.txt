@@ -11,7 +11,7 @@ file(GLOB HUYGENS_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 foreach(source ${HUYGENS_BENCH_SOURCES})
   get_filename_component(stem ${source} NAME_WE)
   string(REGEX REPLACE "^bench_" "" stem ${stem})  # bench/bench_profile.cpp -> bench_profile, not bench_bench_profile
-  if(stem STREQUAL "dds" AND NOT TARGET huygens::nodes)
+  if((stem STREQUAL "dds" OR stem STREQUAL "fleet_dds") AND NOT TARGET huygens::nodes)
     continue()  # huygens::nodes (HUYGENS_WITH_DDS) is not built
   endif()
   if((stem STREQUAL "route" AND NOT HUYGENS_WITH_OMPL)
@@ -27,4 +27,8 @@ foreach(source ${HUYGENS_BENCH_SOURCES})
 endforeach()
 if(TARGET bench_rosbag2)
   target_link_libraries(bench_rosbag2 PRIVATE PkgConfig::ZSTD PkgConfig::LZ4)  # tests/rosbag2's MCAP builder
+endif()
+if(TARGET bench_fleet_dds)  # starts `huygens launch fleet` (the members are `huygens` processes)
+  target_compile_definitions(bench_fleet_dds PRIVATE HUYGENS_EXE="$<TARGET_FILE:huygens>")
+  add_dependencies(bench_fleet_dds huygens)
 endif()
