@@ -47,23 +47,35 @@ int fail(std::ostream& err, const Status& s) {
   return exit_code(s);
 }
 
-Status check_options(const FleetMemberCommandOptions& o) {
+}  // namespace
+
+double epoch_now_s() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+Status check_fleet_run_flags(const FleetRunFlags& o) {
   const auto finite = [](double x) { return std::isfinite(x); };
-  const std::string me = "fleet-member: ";
   if (!(o.time_scale > 0.0) || !finite(o.time_scale))
-    return Status::BadInput(me + "--time-scale " + format_csv_number(o.time_scale) + " must be positive");
+    return Status::BadInput("--time-scale " + format_csv_number(o.time_scale) + " must be positive");
   if (!(o.delay_s >= 0.0) || !finite(o.delay_s))
-    return Status::BadInput(me + "--delay " + format_csv_number(o.delay_s) + " s must be >= 0");
+    return Status::BadInput("--delay " + format_csv_number(o.delay_s) + " s must be >= 0");
   if (!(o.loss >= 0.0 && o.loss < 1.0))
-    return Status::BadInput(me + "--loss " + format_csv_number(o.loss) + " must be in [0, 1)");
+    return Status::BadInput("--loss " + format_csv_number(o.loss) + " must be in [0, 1)");
   if (!(o.peer_timeout_s > 0.0) || !finite(o.peer_timeout_s))
-    return Status::BadInput(me + "--peer-timeout " + format_csv_number(o.peer_timeout_s) + " s must be positive");
+    return Status::BadInput("--peer-timeout " + format_csv_number(o.peer_timeout_s) + " s must be positive");
   if (!(o.lease_s > 0.0) || !finite(o.lease_s))
-    return Status::BadInput(me + "--lease " + format_csv_number(o.lease_s) + " s must be positive");
+    return Status::BadInput("--lease " + format_csv_number(o.lease_s) + " s must be positive");
   if (o.duration_s && (!(*o.duration_s > 0.0) || !finite(*o.duration_s)))
-    return Status::BadInput(me + "--duration " + format_csv_number(*o.duration_s) + " s must be positive");
-  if (o.start_at_s && !finite(*o.start_at_s))
-    return Status::BadInput(me + "--start-at " + format_csv_number(*o.start_at_s) + " must be finite");
+    return Status::BadInput("--duration " + format_csv_number(*o.duration_s) + " s must be positive");
+  return Status::Ok();
+}
+
+namespace {
+
+Status check_options(const FleetMemberCommandOptions& o) {
+  if (Status s = check_fleet_run_flags(o.run); !s.ok()) return Status::BadInput("fleet-member: " + s.message);
+  if (o.start_at_s && !std::isfinite(*o.start_at_s))
+    return Status::BadInput("fleet-member: --start-at " + format_csv_number(*o.start_at_s) + " must be finite");
   return Status::Ok();
 }
 
@@ -190,7 +202,7 @@ summary::Json member_summary(const FleetMemberCommandOptions& o, const FleetOpti
   j["neighbour_loss_events"] = events;
   j["messages"] = {{"sent", run.sent}, {"received", received}, {"malformed", malformed},
                    {"lost", lost},     {"stale", stale},       {"publish_errors", run.publish_errors}};
-  const double k = o.time_scale;
+  const double k = o.run.time_scale;
   j["delay"] = {{"measured", static_cast<long long>(run.delay_wall_s.size())},
                 {"median_wall_s", number(quantile(run.delay_wall_s, 0.5))},
                 {"p99_wall_s", number(quantile(run.delay_wall_s, 0.99))},
@@ -201,14 +213,14 @@ summary::Json member_summary(const FleetMemberCommandOptions& o, const FleetOpti
   j["values_used"] = {{"topic", fleet_member_topic(o.id)},
                       {"domain_id", domain_id},
                       {"start_at_s", number(start_at)},
-                      {"time_scale", number(o.time_scale)},
+                      {"time_scale", number(o.run.time_scale)},
                       {"duration_s", number(f.duration_s)},
                       {"sample_time_s", number(f.sample_time_s)},
-                      {"injected_delay_s", number(o.delay_s)},
-                      {"injected_loss", number(o.loss)},
-                      {"seed", o.seed},
-                      {"lease_s", number(o.lease_s)},
-                      {"peer_timeout_s", number(o.peer_timeout_s)},
+                      {"injected_delay_s", number(o.run.delay_s)},
+                      {"injected_loss", number(o.run.loss)},
+                      {"seed", o.run.seed},
+                      {"lease_s", number(o.run.lease_s)},
+                      {"peer_timeout_s", number(o.run.peer_timeout_s)},
                       {"policy", "a neighbour whose liveliness ran out is dropped from the consensus"}};
   return j;
 }
@@ -233,9 +245,9 @@ int run_node_fleet_member(const FleetMemberCommandOptions& o, std::ostream& out,
   if (!loaded.status.ok()) return fail(err, loaded.status);
   if (!loaded.scenario.fleet) return fail(err, Status::BadInput(o.scenario + ": no fleet: block (docs/scenario.md)"));
   FleetOptions f = *loaded.scenario.fleet;
-  if (o.duration_s) {
-    f.metrics_from_s *= *o.duration_s / f.duration_s;  // the same share of the run, as `huygens fleet --duration`
-    f.duration_s = *o.duration_s;
+  if (o.run.duration_s) {
+    f.metrics_from_s *= *o.run.duration_s / f.duration_s;  // the same share of the run, as `huygens fleet --duration`
+    f.duration_s = *o.run.duration_s;
   }
   if (Status s = f.Validate(); !s.ok()) return fail(err, Status::BadInput("fleet-member: " + s.message));
   const int n = static_cast<int>(f.robots.size());
@@ -249,10 +261,10 @@ int run_node_fleet_member(const FleetMemberCommandOptions& o, std::ostream& out,
   (void)CommGraph::Make(n, f.edges, &graph);
 
   nodes::ParticipantOptions po;
-  po.domain_id = o.domain_id;
+  po.domain_id = o.run.domain_id;
   nodes::Participant participant;
   if (Status s = participant.Open(po); !s.ok()) return fail(err, Status{s.code, me + ": " + s.message});
-  const nodes::Qos qos = nodes::Qos::Default().with_liveliness_lease(o.lease_s);
+  const nodes::Qos qos = nodes::Qos::Default().with_liveliness_lease(o.run.lease_s);
   nodes::Publisher<nodes::msg::PathParameter> pub;
   if (Status s = pub.Open(participant, fleet_member_topic(o.id), qos); !s.ok()) return fail(err, s);
   FleetMember member(f, i);
@@ -273,7 +285,7 @@ int run_node_fleet_member(const FleetMemberCommandOptions& o, std::ostream& out,
   const auto stop_signal = [] { return g_stop_signal.load(); };
 
   // Start: every neighbour's writer is matched and every neighbour reads ours, within the timeout.
-  const Deadline peers = Deadline::after(o.peer_timeout_s);
+  const Deadline peers = Deadline::after(o.run.peer_timeout_s);
   const auto missing = [&] {
     std::string ids;
     for (const auto& l : links) {
@@ -288,22 +300,22 @@ int run_node_fleet_member(const FleetMemberCommandOptions& o, std::ostream& out,
       return fail(err, Status::NoSolution(me + ": " +
                                           (ids.empty() ? "a neighbour does not read " + fleet_member_topic(o.id)
                                                        : "neighbour(s) " + ids + " did not appear") +
-                                          " within " + format_csv_number(o.peer_timeout_s) + " s (domain " +
+                                          " within " + format_csv_number(o.run.peer_timeout_s) + " s (domain " +
                                           std::to_string(participant.domain_id()) +
                                           ", topics /fleet/robot<id>/path_parameter)"));
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   // The common start on this host's steady clock.
-  const double now_epoch = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  const double now_epoch = epoch_now_s();
   const double start_at = o.start_at_s ? *o.start_at_s : now_epoch;
   const Steady::time_point start =
       Steady::now() + std::chrono::duration_cast<Steady::duration>(std::chrono::duration<double>(start_at - now_epoch));
-  const double K = o.time_scale, T = f.sample_time_s;
+  const double K = o.run.time_scale, T = f.sample_time_s;
   const auto scenario_time = [&](Steady::time_point w) { return K * seconds_since(start, w); };
 
   Run run;
-  std::seed_seq loss_seq{o.seed, static_cast<std::uint64_t>(o.id)};
+  std::seed_seq loss_seq{o.run.seed, static_cast<std::uint64_t>(o.id)};
   std::mt19937_64 loss_rng(loss_seq);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   const auto drain = [&] {
@@ -320,7 +332,7 @@ int run_node_fleet_member(const FleetMemberCommandOptions& o, std::ostream& out,
         l->last_receive = now;
         l->newest_received_stamp_s = std::max(l->newest_received_stamp_s, m.stamp_s);
         run.delay_wall_s.push_back((scenario_time(now) - m.stamp_s) / K);
-        if (o.loss > 0.0 && uniform(loss_rng) < o.loss) {
+        if (o.run.loss > 0.0 && uniform(loss_rng) < o.run.loss) {
           ++l->injected_lost;
           continue;
         }
@@ -371,7 +383,7 @@ int run_node_fleet_member(const FleetMemberCommandOptions& o, std::ostream& out,
       std::sort(l->held.begin(), l->held.end(),
                 [](const FleetMessage& a, const FleetMessage& b) { return a.stamp_s < b.stamp_s; });
       std::size_t due_count = 0;
-      while (due_count < l->held.size() && l->held[due_count].stamp_s + o.delay_s <= t + kStampResolution_s) {
+      while (due_count < l->held.size() && l->held[due_count].stamp_s + o.run.delay_s <= t + kStampResolution_s) {
         const FleetMessage& m = l->held[due_count++];
         if (m.stamp_s <= l->latest_stamp_s) {
           ++l->stale;
@@ -387,7 +399,7 @@ int run_node_fleet_member(const FleetMemberCommandOptions& o, std::ostream& out,
         l->lost_at_t_s = t;
         l->silent_for_wall_s = l->received > 0 ? seconds_since(l->last_receive, Steady::now()) : 0.0;
         l->held.clear();
-        err << me << ": neighbour " << l->j + 1 << " lost (liveliness, lease " << o.lease_s
+        err << me << ": neighbour " << l->j + 1 << " lost (liveliness, lease " << o.run.lease_s
             << " s) at t = " << format_csv_number(t) << " s, silent for " << l->silent_for_wall_s
             << " s; dropped from the consensus\n";
       }

@@ -25,6 +25,8 @@
 #include <optional>
 #include <string>
 
+#include "huygens/model/status.hpp"
+
 namespace CLI {
 class App;
 }
@@ -35,11 +37,11 @@ struct Command;
 
 /// The topic of robot `id` (1-based).
 std::string fleet_member_topic(int id);
+/// The wall clock [s since the epoch] (the members' common start is on it).
+double epoch_now_s();
 
-struct FleetMemberCommandOptions {
-  std::string scenario;              ///< scenario file with a `fleet:` block
-  int id = 0;                        ///< this robot's id, 1..robots
-  std::string out_dir;               ///< robot_<id>.csv and summary.json
+/// The flags a member takes and the launcher passes on to every member.
+struct FleetRunFlags {
   std::optional<int> domain_id;      ///< unset: ROS_DOMAIN_ID, else 0
   double time_scale = 1.0;           ///< K > 0: scenario seconds per wall second
   double delay_s = 0.0;              ///< injected delay [scenario s] >= 0, on top of the transport's
@@ -48,6 +50,16 @@ struct FleetMemberCommandOptions {
   double peer_timeout_s = 10.0;      ///< wall time to wait for every neighbour at start, > 0
   double lease_s = 0.5;              ///< liveliness lease of the writers [wall s], > 0
   std::optional<double> duration_s;  ///< overrides fleet.duration [scenario s], > 0
+};
+
+/// BadInput naming the first flag out of range.
+Status check_fleet_run_flags(const FleetRunFlags& flags);
+
+struct FleetMemberCommandOptions {
+  std::string scenario;              ///< scenario file with a `fleet:` block
+  int id = 0;                        ///< this robot's id, 1..robots
+  std::string out_dir;               ///< robot_<id>.csv and summary.json
+  FleetRunFlags run;                 ///< time scale, injection, timeouts
   std::optional<double> start_at_s;  ///< the common start [s since the epoch]; unset: when the neighbours are found
   bool handle_signals = false;       ///< SIGINT/SIGTERM/SIGHUP end the run at the next sample, files written (the CLI)
 };
@@ -65,14 +77,7 @@ Command add_node_fleet_member_command(CLI::App& node);
 struct LaunchFleetCommandOptions {
   std::string scenario;
   std::string out_dir;
-  std::optional<int> domain_id;
-  double time_scale = 1.0;
-  double delay_s = 0.0;
-  double loss = 0.0;
-  std::uint64_t seed = 1;
-  double peer_timeout_s = 10.0;
-  double lease_s = 0.5;
-  std::optional<double> duration_s;
+  FleetRunFlags run;  ///< passed on to every member
 };
 
 /// The members' common start is this long after the launch [wall s]: time to exec and discover each other on

@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <ostream>
@@ -52,14 +51,14 @@ int run_launch_fleet(const LaunchFleetCommandOptions& o, std::ostream& out, std:
   (void)out;
   return fail(err, Status::BadInput("launch fleet: DDS not built (HUYGENS_WITH_DDS, docs/ros2.md)"));
 #else
-  // The members check their flags themselves; what the launcher needs is checked here, before anything starts.
-  if (!(o.time_scale > 0.0) || !std::isfinite(o.time_scale))
-    return fail(err, Status::BadInput("launch fleet: --time-scale " + arg(o.time_scale) + " must be positive"));
+  // The members' flags are checked here too, before anything starts.
+  if (Status s = check_fleet_run_flags(o.run); !s.ok())
+    return fail(err, Status::BadInput("launch fleet: " + s.message));
   ScenarioResult loaded = load_scenario_file(o.scenario);
   if (!loaded.status.ok()) return fail(err, loaded.status);
   if (!loaded.scenario.fleet) return fail(err, Status::BadInput(o.scenario + ": no fleet: block (docs/scenario.md)"));
   FleetOptions f = *loaded.scenario.fleet;
-  if (o.duration_s) f.duration_s = *o.duration_s;
+  if (o.run.duration_s) f.duration_s = *o.run.duration_s;
   if (Status s = f.Validate(); !s.ok()) return fail(err, Status::BadInput("launch fleet: " + s.message));
   const int n = static_cast<int>(f.robots.size());
   const std::string exe = self_executable();
@@ -67,8 +66,7 @@ int run_launch_fleet(const LaunchFleetCommandOptions& o, std::ostream& out, std:
   const std::string members_dir = o.out_dir + "/members";
   if (Status s = ensure_directory(members_dir); !s.ok()) return fail(err, s);
 
-  const double now_epoch = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-  const double start_at = now_epoch + kLaunchStartMargin_s;
+  const double start_at = epoch_now_s() + kLaunchStartMargin_s;
   ProcessGroup group;
   for (int id = 1; id <= n; ++id) {
     ProcessSpec spec;
@@ -83,31 +81,32 @@ int run_launch_fleet(const LaunchFleetCommandOptions& o, std::ostream& out, std:
                  "-o",
                  members_dir + "/" + std::to_string(id),
                  "--time-scale",
-                 arg(o.time_scale),
+                 arg(o.run.time_scale),
                  "--delay",
-                 arg(o.delay_s),
+                 arg(o.run.delay_s),
                  "--loss",
-                 arg(o.loss),
+                 arg(o.run.loss),
                  "--seed",
-                 std::to_string(o.seed),
+                 std::to_string(o.run.seed),
                  "--peer-timeout",
-                 arg(o.peer_timeout_s),
+                 arg(o.run.peer_timeout_s),
                  "--lease",
-                 arg(o.lease_s),
+                 arg(o.run.lease_s),
                  "--duration",
                  arg(f.duration_s),
                  "--start-at",
                  arg(start_at)};
-    if (o.domain_id) {
+    if (o.run.domain_id) {
       spec.argv.push_back("--domain-id");
-      spec.argv.push_back(std::to_string(*o.domain_id));
+      spec.argv.push_back(std::to_string(*o.run.domain_id));
     }
     if (Status s = group.start(spec); !s.ok()) return fail(err, s);  // the group's destructor stops the others
   }
   ProcessGroupOptions wait_options;
   wait_options.stop_on_failure = false;  // the others follow the liveliness policy and end by themselves
   // Bound: the start, the peer wait and the run, with as much again for a loaded machine.
-  wait_options.deadline_s = 2.0 * (kLaunchStartMargin_s + o.peer_timeout_s + f.duration_s / o.time_scale) + 10.0;
+  wait_options.deadline_s =
+      2.0 * (kLaunchStartMargin_s + o.run.peer_timeout_s + f.duration_s / o.run.time_scale) + 10.0;
   const ProcessGroupResult ended = group.wait(wait_options);
   // Interrupted (Ctrl-C): 128 + its signal, though the members stopped by the group exit 143 each.
   const int code = ended.interrupt_signal != 0 ? 128 + ended.interrupt_signal : ended.exit_code();
@@ -183,17 +182,17 @@ int run_launch_fleet(const LaunchFleetCommandOptions& o, std::ostream& out, std:
   j["values_used"] = {{"robots", n},
                       {"edges", f.edges.size()},
                       {"duration_s", number(f.duration_s)},
-                      {"time_scale", number(o.time_scale)},
-                      {"injected_delay_s", number(o.delay_s)},
-                      {"injected_loss", number(o.loss)},
-                      {"lease_s", number(o.lease_s)},
+                      {"time_scale", number(o.run.time_scale)},
+                      {"injected_delay_s", number(o.run.delay_s)},
+                      {"injected_loss", number(o.run.loss)},
+                      {"lease_s", number(o.run.lease_s)},
                       {"start_at_s", number(start_at)}};
   if (status.ok()) status = dir.stage("summary.json", summary::dump(j));
   if (status.ok()) status = dir.commit();
   if (!status.ok()) return fail(err, status);
 
   std::ostringstream os;
-  os << "launch fleet: " << o.scenario << ": " << n << " members, K = " << o.time_scale << "\n";
+  os << "launch fleet: " << o.scenario << ": " << n << " members, K = " << o.run.time_scale << "\n";
   for (const Json& m : members) {
     os << "  " << (m.contains("process") ? m["process"].get<std::string>() : "member " + m["id"].dump()) << "\n";
   }

@@ -341,6 +341,12 @@ struct Launch {
     for (long pid = 0; in >> pid;) pids.push_back(static_cast<pid_t>(pid));
     return pids;
   }
+  /// Starts the launcher on the test fleet (kDuration_s) and waits until its kRobots members run; their pids.
+  void StartWithMembers(const TempDir& dir, const std::string& scenario, std::vector<pid_t>* members) {
+    ASSERT_NO_FATAL_FAILURE(Start(dir, scenario, kDuration_s));
+    *members = WaitForMembers();
+    ASSERT_EQ(members->size(), static_cast<std::size_t>(kRobots));
+  }
   /// The members' pids, once their 3 processes run.
   std::vector<pid_t> WaitForMembers() const {
     for (int tries = 0; tries < 2000; ++tries) {
@@ -361,9 +367,8 @@ std::vector<int> member_exit_codes(const Json& summary) {
 
 TEST_F(NodeFleet, LaunchRunsEveryMemberAndJoinsTheirFiles) {
   Launch launch;
-  launch.Start(dir_, scenario_, kDuration_s);
-  const std::vector<pid_t> members = launch.WaitForMembers();
-  ASSERT_EQ(members.size(), static_cast<std::size_t>(kRobots));
+  std::vector<pid_t> members;
+  ASSERT_NO_FATAL_FAILURE(launch.StartWithMembers(dir_, scenario_, &members));
   ASSERT_TRUE(launch.Wait()) << read_text(launch.log);
   EXPECT_EQ(launch.exit_code(), 0) << read_text(launch.log);
   for (pid_t pid : members) EXPECT_TRUE(ChildProcess::gone(pid)) << "member " << pid << " left behind";
@@ -385,12 +390,11 @@ TEST_F(NodeFleet, LaunchRunsEveryMemberAndJoinsTheirFiles) {
 
 TEST_F(NodeFleet, LaunchExitsNonZeroWhenAMemberIsKilledAndTheOthersFinish) {
   Launch launch;
-  launch.Start(dir_, scenario_, kDuration_s);
-  const std::vector<pid_t> members = launch.WaitForMembers();
-  ASSERT_EQ(members.size(), static_cast<std::size_t>(kRobots));
+  std::vector<pid_t> members;
+  ASSERT_NO_FATAL_FAILURE(launch.StartWithMembers(dir_, scenario_, &members));
   std::this_thread::sleep_for(std::chrono::duration<double>(kLaunchStart_s + 1.0));  // scenario t ~ 10 s
   ASSERT_EQ(::kill(members[1], SIGKILL), 0);
-  ASSERT_TRUE(launch.Wait()) << read_text(launch.log);
+  ASSERT_TRUE(launch.Wait()) << read_text(launch.log);  // the others run to the end, then the launcher exits
   EXPECT_EQ(launch.exit_code(), 128 + SIGKILL) << read_text(launch.log);
   for (pid_t pid : members) EXPECT_TRUE(ChildProcess::gone(pid)) << "member " << pid << " left behind";
   const Json j = read_json(launch.out_dir + "/summary.json");
@@ -403,9 +407,8 @@ TEST_F(NodeFleet, LaunchExitsNonZeroWhenAMemberIsKilledAndTheOthersFinish) {
 
 TEST_F(NodeFleet, LaunchStopsEveryMemberOnCtrlC) {
   Launch launch;
-  launch.Start(dir_, scenario_, kDuration_s);
-  const std::vector<pid_t> members = launch.WaitForMembers();
-  ASSERT_EQ(members.size(), static_cast<std::size_t>(kRobots));
+  std::vector<pid_t> members;
+  ASSERT_NO_FATAL_FAILURE(launch.StartWithMembers(dir_, scenario_, &members));
   std::this_thread::sleep_for(std::chrono::duration<double>(kLaunchStart_s + 1.0));
   ASSERT_EQ(::kill(launch.process.pid(), SIGINT), 0);
   ASSERT_TRUE(launch.Wait()) << read_text(launch.log);
