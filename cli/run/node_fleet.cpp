@@ -4,10 +4,7 @@
 // messages), liveliness, and the member's files.
 #include "run/node_fleet.hpp"
 
-#include <signal.h>
-
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -20,6 +17,7 @@
 
 #include "huygens/cli/exit_codes.hpp"
 #include "huygens/cli/output.hpp"
+#include "huygens/config.hpp"
 #include "huygens/model/csv.hpp"
 #include "huygens/model/sampling.hpp"
 #include "huygens/scenario/scenario.hpp"
@@ -27,13 +25,15 @@
 #include "huygens/tracking/fleet_member.hpp"
 #include "report/summary_json.hpp"
 #include "run/fleet_run.hpp"
+#include "run/process_group.hpp"
 
-#if HUYGENS_CLI_NODES
+#if HUYGENS_HAS_DDS
 #include "huygens/nodes/conversions.hpp"
 #include "huygens/nodes/participant.hpp"
 #include "huygens/nodes/publisher.hpp"
 #include "huygens/nodes/subscription.hpp"
 #include "huygens/nodes/wait_set.hpp"
+#include "run/node_common.hpp"
 #endif
 
 namespace huygens {
@@ -48,10 +48,6 @@ int fail(std::ostream& err, const Status& s) {
 }
 
 }  // namespace
-
-double epoch_now_s() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
 
 Status check_fleet_run_flags(const FleetRunFlags& o) {
   const auto finite = [](double x) { return std::isfinite(x); };
@@ -81,7 +77,7 @@ Status check_options(const FleetMemberCommandOptions& o) {
 
 }  // namespace
 
-#if !HUYGENS_CLI_NODES
+#if !HUYGENS_HAS_DDS
 
 int run_node_fleet_member(const FleetMemberCommandOptions& o, std::ostream&, std::ostream& err) {
   if (Status s = check_options(o); !s.ok()) return fail(err, s);
@@ -97,28 +93,6 @@ using Steady = std::chrono::steady_clock;
 /// The resolution of a builtin_interfaces/Time stamp: a message due at t (stamp + delay == t after the stamp's
 /// rounding to the nanosecond) is used at t.
 constexpr double kStampResolution_s = 2e-9;
-
-std::atomic<int> g_stop_signal{0};
-extern "C" void on_stop_signal(int signal) { g_stop_signal.store(signal); }
-
-/// SIGINT, SIGTERM and SIGHUP set g_stop_signal while this lives (the loop ends at the next sample and writes its
-/// files); afterwards the CLI's cleanup handlers are back.
-class StopOnSignals {
- public:
-  explicit StopOnSignals(bool active) : active_(active) {
-    if (!active_) return;
-    struct sigaction action {};
-    action.sa_handler = on_stop_signal;
-    sigemptyset(&action.sa_mask);
-    for (int sig : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(sig, &action, nullptr);
-  }
-  ~StopOnSignals() {
-    if (active_) install_output_cleanup_on_signals();
-  }
-
- private:
-  bool active_;
-};
 
 double seconds_since(Steady::time_point t0, Steady::time_point t) {
   return std::chrono::duration<double>(t - t0).count();
@@ -280,9 +254,9 @@ int run_node_fleet_member(const FleetMemberCommandOptions& o, std::ostream& out,
   }
   // SIGINT/SIGTERM/SIGHUP (the CLI: Ctrl-C, `launch fleet` stopping its members) end the loop at the next sample, and
   // the files are written; the output cleanup's handlers are back before they are.
-  std::optional<StopOnSignals> interrupts;
-  if (o.handle_signals) interrupts.emplace(true);
-  const auto stop_signal = [] { return g_stop_signal.load(); };
+  std::optional<ScopedInterruptHandlers> interrupts;
+  if (o.handle_signals) interrupts.emplace();
+  const auto stop_signal = [&] { return interrupts ? ScopedInterruptHandlers::signal_number() : 0; };
 
   // Start: every neighbour's writer is matched and every neighbour reads ours, within the timeout.
   const Deadline peers = Deadline::after(o.run.peer_timeout_s);

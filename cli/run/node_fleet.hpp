@@ -37,8 +37,6 @@ struct Command;
 
 /// The topic of robot `id` (1-based).
 std::string fleet_member_topic(int id);
-/// The wall clock [s since the epoch] (the members' common start is on it).
-double epoch_now_s();
 
 /// The flags a member takes and the launcher passes on to every member.
 struct FleetRunFlags {

@@ -12,11 +12,16 @@
 
 #include "huygens/cli/exit_codes.hpp"
 #include "huygens/cli/output.hpp"
+#include "huygens/config.hpp"
 #include "huygens/model/csv.hpp"
 #include "huygens/scenario/scenario.hpp"
 #include "report/summary_json.hpp"
 #include "run/node_fleet.hpp"
 #include "run/process_group.hpp"
+
+#if HUYGENS_HAS_DDS
+#include "run/node_common.hpp"
+#endif
 
 namespace huygens {
 namespace {
@@ -26,6 +31,7 @@ int fail(std::ostream& err, const Status& s) {
   return exit_code(s);
 }
 
+#if HUYGENS_HAS_DDS
 /// This executable's path (the members are this `huygens`).
 std::string self_executable() {
   std::vector<char> buf(4096);
@@ -42,11 +48,12 @@ std::string read_text(const std::string& path) {
 
 /// A number as the member's command line takes it (shortest round trip).
 std::string arg(double x) { return format_csv_number(x); }
+#endif
 
 }  // namespace
 
 int run_launch_fleet(const LaunchFleetCommandOptions& o, std::ostream& out, std::ostream& err) {
-#if !HUYGENS_CLI_NODES
+#if !HUYGENS_HAS_DDS
   (void)o;
   (void)out;
   return fail(err, Status::BadInput("launch fleet: DDS not built (HUYGENS_WITH_DDS, docs/ros2.md)"));
