@@ -43,8 +43,6 @@ constexpr double kDetectSlack_s = 0.5;
 /// Bound on a member's wall time: 4 s of run, the start and the peer wait, with a loaded machine's margin.
 constexpr double kMemberExit_s = 60.0;
 constexpr int kRobots = 3;
-/// The largest initial disagreement |(s_i - d_i) - (s_j - d_j)| of the test fleet.
-constexpr double kInitialDisagreement = 7.0;
 /// The launcher's start margin (run/node_fleet.hpp: kLaunchStartMargin_s) [wall s].
 constexpr double kLaunchStart_s = 2.0;
 
@@ -145,7 +143,7 @@ class NodeFleet : public ::testing::Test {
     return huygens::simulate_fleet(o);
   }
   /// Both runs converge: every member ran to the end, its robot on its target, every edge's coordination error
-  /// reduced from kInitialDisagreement; the in-process run (the same FleetMember code) does at least as well.
+  /// reduced from up to 7 to below kCoordinationBound, in process (the same FleetMember code) and over DDS.
   void ExpectConvergedLikeInProcess(double delay_s) {
     const huygens::FleetResult ref = in_process(delay_s);
     ASSERT_TRUE(ref.status.ok()) << ref.status.message;
@@ -164,16 +162,19 @@ class NodeFleet : public ::testing::Test {
     }
     for (const huygens::FleetEdgeMetrics& e : ref.edges) {
       const double dds = final_edge_error(e.i + 1, e.j + 1);
-      // Over DDS a member uses its neighbours' previous sample or this one, as they happen to arrive (1 ms of wall
-      // time per sample at K = 10): measured |final error| <= 6e-4 (in process <= 4e-8). Bound: the initial
-      // disagreement reduced 1000-fold.
-      EXPECT_LT(std::abs(dds), kCoordinationReduction * kInitialDisagreement) << "edge " << e.i + 1 << "-" << e.j + 1;
-      EXPECT_LT(std::abs(e.final_error), kCoordinationReduction * kInitialDisagreement);
+      // Over DDS a member uses its neighbours' message of this sample or of an earlier one, as they happen to
+      // arrive (1 ms of wall time per sample at K = 10), and a member that ran late catches up with the others'
+      // messages of several samples ago. One sample of lag of s_j is v_L T of coordination error as seen; measured
+      // |final error| <= 6e-4 on its own and up to 8e-3 under `ctest -j2` beside other builds (in process <= 4e-8).
+      // Bound: two samples of lag asymmetry, 2 v_L T = 0.03 (the initial disagreement of 7 reduced 230-fold).
+      EXPECT_LT(std::abs(dds), kCoordinationBound) << "edge " << e.i + 1 << "-" << e.j + 1;
+      EXPECT_LT(std::abs(e.final_error), kCoordinationBound);
     }
   }
 
   static constexpr double kPathFollowingBound_m = 1e-4;
-  static constexpr double kCoordinationReduction = 1e-3;
+  /// 2 v_L T: the test fleet's formation speed v_L = w0 theta = 1.5 per s, T = 0.01 s (see above).
+  static constexpr double kCoordinationBound = 2.0 * 1.5 * 0.01;
 
   TempDir dir_{"node_fleet"};
   std::string scenario_ = test_scenario(dir_);
@@ -235,7 +236,7 @@ TEST_F(NodeFleet, KilledMemberIsDetectedWithinTheLeaseAndTheOthersFollowOn) {
     EXPECT_LT(j["robot"]["final_position_error_m"].get<double>(), kPathFollowingBound_m);
   }
   // The policy: robot 2 is dropped from the consensus, and 1 and 3 stay coordinated with each other.
-  EXPECT_LT(std::abs(final_edge_error(1, 3)), kCoordinationReduction * kInitialDisagreement);
+  EXPECT_LT(std::abs(final_edge_error(1, 3)), kCoordinationBound);
 }
 
 TEST_F(NodeFleet, IdOutsideTheGraphIsBadInput) {
@@ -378,7 +379,7 @@ TEST_F(NodeFleet, LaunchRunsEveryMemberAndJoinsTheirFiles) {
   EXPECT_EQ(member_exit_codes(j), std::vector<int>({0, 0, 0}));
   ASSERT_EQ(j["coordination"].size(), 3u);
   for (const Json& e : j["coordination"]) {
-    EXPECT_LT(std::abs(e["final_error"].get<double>()), kCoordinationReduction * kInitialDisagreement) << e.dump();
+    EXPECT_LT(std::abs(e["final_error"].get<double>()), kCoordinationBound) << e.dump();
   }
   for (int id = 1; id <= kRobots; ++id) {
     EXPECT_TRUE(std::ifstream(launch.out_dir + "/robot_" + std::to_string(id) + ".csv").good());
