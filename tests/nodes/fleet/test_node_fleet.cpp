@@ -266,28 +266,82 @@ TEST_F(NodeFleet, PeerThatNeverAppearsIsATimeoutNamingIt) {
   EXPECT_FALSE(std::ifstream(members_[0].out_dir + "/summary.json").good());
 }
 
+/// This test process playing robots 2 and 3 for a member 1: their writers, and a reader of robot 1 for each (member 1
+/// waits until both neighbours read it).
+struct FakeNeighbours {
+  huygens::nodes::Participant participant;
+  huygens::nodes::Publisher<huygens::nodes::msg::PathParameter> robot2, robot3;
+  huygens::nodes::Subscription<huygens::nodes::msg::PathParameter> robot1_by_2, robot1_by_3;
+
+  void Open() {
+    using huygens::nodes::Qos;
+    ASSERT_TRUE(participant.Open(huygens::testing::test_participant_options()).ok());
+    const Qos qos = Qos::Default().with_liveliness_lease(kLease_s);
+    ASSERT_TRUE(robot2.Open(participant, "/fleet/robot2/path_parameter", qos).ok());
+    ASSERT_TRUE(robot3.Open(participant, "/fleet/robot3/path_parameter", qos).ok());
+    ASSERT_TRUE(robot1_by_2.Open(participant, "/fleet/robot1/path_parameter", qos).ok());
+    ASSERT_TRUE(robot1_by_3.Open(participant, "/fleet/robot1/path_parameter", qos).ok());
+  }
+  /// A consistent message of robot `id` at scenario time t: where the targets are (v_L = 1.5, s0 aside).
+  static huygens::nodes::msg::PathParameter good(int id, double t) {
+    huygens::nodes::msg::PathParameter m;
+    m.header.stamp = huygens::nodes::to_time_msg(t);
+    m.robot_id = static_cast<std::uint32_t>(id);
+    m.s = 1.5 * t;
+    m.has_s_dot = true;
+    m.s_dot = 1.5;
+    return m;
+  }
+};
+
+TEST_F(NodeFleet, StaleMessagesAreDroppedByStamp) {
+  // After each message, one stamped 1 s earlier that says s = -1000: used, it would drag robot 1's target back
+  // beyond the divergence bound.
+  FakeNeighbours fake;
+  ASSERT_NO_FATAL_FAILURE(fake.Open());
+  StartMembers({1}, {});
+  const double end = start_at_ + kDuration_s / kTimeScale + 1.0;
+  long long old_sent = 0;
+  while (epoch_now() < end) {
+    const double t = kTimeScale * (epoch_now() - start_at_);
+    for (auto* p : {&fake.robot2, &fake.robot3}) {
+      const int id = p == &fake.robot2 ? 2 : 3;
+      EXPECT_TRUE(p->Publish(FakeNeighbours::good(id, t)).ok());
+      if (t > 1.0) {
+        huygens::nodes::msg::PathParameter old = FakeNeighbours::good(id, t - 1.0);
+        old.s = -1000.0;
+        EXPECT_TRUE(p->Publish(old).ok());
+        ++old_sent;
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    if (members_[0].process.WaitExit(0.0, &members_[0].wait_status)) break;
+  }
+  ASSERT_TRUE(members_[0].Wait());
+  EXPECT_EQ(members_[0].exit_code(), 0) << read_text(members_[0].log);
+  const Json j = members_[0].summary();
+  ASSERT_TRUE(j.is_object()) << read_text(members_[0].log);
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_GT(j["messages"]["stale"].get<long long>(), 0);
+  EXPECT_LE(j["messages"]["stale"].get<long long>(), old_sent);
+  for (const Json& nb : j["neighbours"]) {
+    EXPECT_LT(std::abs(nb["max_abs_coordination_error"].get<double>()), 10.0) << nb.dump();
+  }
+}
+
 TEST_F(NodeFleet, MalformedMessagesAreCountedAndDropped) {
-  // This process plays robots 2 and 3 for member 1: it sends wrong sender ids and non-finite values among good ones.
+  // Wrong sender ids and non-finite values among good messages.
   using namespace huygens::nodes;
-  Participant participant;
-  ASSERT_TRUE(participant.Open(huygens::testing::test_participant_options()).ok());
-  const Qos qos = Qos::Default().with_liveliness_lease(kLease_s);
-  Publisher<msg::PathParameter> robot2, robot3;
-  Subscription<msg::PathParameter> robot1_by_2, robot1_by_3;  // member 1 waits for both neighbours' readers
-  ASSERT_TRUE(robot2.Open(participant, "/fleet/robot2/path_parameter", qos).ok());
-  ASSERT_TRUE(robot3.Open(participant, "/fleet/robot3/path_parameter", qos).ok());
-  ASSERT_TRUE(robot1_by_2.Open(participant, "/fleet/robot1/path_parameter", qos).ok());
-  ASSERT_TRUE(robot1_by_3.Open(participant, "/fleet/robot1/path_parameter", qos).ok());
+  FakeNeighbours fake;
+  ASSERT_NO_FATAL_FAILURE(fake.Open());
+  Publisher<msg::PathParameter>&robot2 = fake.robot2, &robot3 = fake.robot3;
   StartMembers({1}, {});
   const double end = start_at_ + kDuration_s / kTimeScale + 1.0;
   long long bad_sent = 0;
   msg::PathParameter good, wrong_id, nan_s, bad_stamp, nan_s_dot;
   for (int k = 0; epoch_now() < end; ++k) {
     const double t = kTimeScale * (epoch_now() - start_at_);
-    good.header.stamp = to_time_msg(t);
-    good.s = 1.5 * t;  // where the robots' targets are (v_L = 1.5, the test fleet's s0 aside)
-    good.has_s_dot = true;
-    good.s_dot = 1.5;
+    good = FakeNeighbours::good(2, t);
     wrong_id = nan_s = bad_stamp = nan_s_dot = good;
     wrong_id.robot_id = 7;
     nan_s.s = std::nan("");
