@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "run/node_commands.hpp"
+#include "run/node_fleet.hpp"
 
 namespace huygens {
 
@@ -14,6 +15,7 @@ Command add_launch_command(CLI::App& app) {
 #if HUYGENS_HAS_DDS
   const std::vector<Command> systems = {
       add_launch_track_command(*launch),  // huygens launch track SCENARIO -o OUTDIR: robot node + track node
+      add_launch_fleet_command(*launch),  // huygens launch fleet SCENARIO -o OUTDIR: one fleet-member per robot
   };
   return {launch, [systems] { return run_parsed_subcommand(systems); }};
 #else

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "run/node_commands.hpp"
+#include "run/node_fleet.hpp"
 
 namespace huygens {
 
@@ -15,6 +16,7 @@ Command add_node_command(CLI::App& app) {
   const std::vector<Command> kinds = {
       add_node_robot_command(*node),  // huygens node robot ROBOT_SCENARIO
       add_node_track_command(*node),  // huygens node track SCENARIO -o OUTDIR
+      add_node_fleet_member_command(*node),
   };
   return {node, [kinds] { return run_parsed_subcommand(kinds); }};
 #else
