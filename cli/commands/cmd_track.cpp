@@ -2,8 +2,9 @@
 // -> closed-loop simulation of one controller within the actuator limits -> checker on the true motion
 // -> tracking.csv, summary.json, tracking.png, tracking.svg, and with --paper-figures paper_figures.png and
 // paper_figures.svg (docs/cli.md). A run that diverged is written too (the files show what happened) and
-// exits 4. Files are staged and committed together. `--controller synchronization` runs the torque-level wheel
-// synchronization controller instead (track_sync.cpp); its body motion exceeding the scenario's limits exits 1.
+// exits 4, whatever else it violated. Files are staged and committed together. `--controller synchronization` runs the
+// torque-level wheel synchronization controller instead (track_sync.cpp); its body motion exceeding the scenario's
+// limits exits 1 when the run did not diverge.
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
@@ -63,16 +64,17 @@ int run_track(const TrackCommandOptions& options, std::ostream& out, std::ostrea
   if (status.ok()) status = dir.commit();
   if (!status.ok()) return report_failure(err, status);
   print_summary(options, setup, run, out);
+  if (run.diverged()) {
+    err << "track: " << run.result.status.message << " (files written)\n";
+    if (!run.report.ok) err << "track: the motion before it diverged also exceeds the scenario's limits\n";
+    return kExitDiverged;
+  }
   if (!run.report.ok) {
     err << (run.wheels ? "track: the synchronization run's true motion exceeds the scenario's limits (the torque-level "
                          "plant is not bounded by them; files written)\n"
                        : "track: internal error: the true motion fails the checker (files written)\n")
         << format_check_report(run.report, setup.scenario.limits);
     return kExitViolation;
-  }
-  if (run.diverged()) {
-    err << "track: " << run.result.status.message << " (files written)\n";
-    return kExitDiverged;
   }
   return kExitOk;
 }

@@ -124,13 +124,13 @@ Status check_sample_count(const std::string& command, double simulated_s, double
 }
 
 const char* ControllerRun::status_name() const {
+  if (diverged()) return "diverged";  // whatever else is violated: a diverged run must never read as a violation only
   if (!report.ok) return "violation";
-  if (result.saturated) return "saturated";
-  return diverged() ? "diverged" : "ok";
+  return result.saturated ? "saturated" : "ok";
 }
 
 std::string ControllerRun::message() const {
-  if (!report.ok) {
+  if (!diverged() && !report.ok) {
     const std::string first = report.violations.empty() ? "" : ": " + report.violations.front();
     const char* what =
         wheels ? ": the true motion exceeds the scenario's limits (" : ": the true motion fails the checker (";

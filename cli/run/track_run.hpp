@@ -73,9 +73,10 @@ struct ControllerRun {
   std::optional<WheelSimResult> wheels;  ///< the torque-level run of the synchronization controller
 
   bool diverged() const { return result.status.code == StatusCode::kNotConverged; }
-  /// "ok", "diverged", or "violation" (the true motion fails the checker: a bug).
+  /// "diverged" (whatever else is violated), "violation" (the true motion fails the checker: a bug, or for
+  /// synchronization the torque-level motion exceeds the limits), "saturated" or "ok".
   const char* status_name() const;
-  /// Empty when ok; else where and how it diverged, or the checker's first violation.
+  /// Empty when ok; else where and how it diverged, or (not diverged) the checker's first violation.
   std::string message() const;
 };
 

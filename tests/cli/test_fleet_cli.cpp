@@ -1,6 +1,7 @@
 // `huygens fleet` end to end: the bundled examples run as they are and write every file with its columns; the
 // adaptive example recovers theta = 4; a delay beyond the threshold exits 4 with its files written and the summary
-// saying "diverged"; bad input exits 2 with one line and writes nothing.
+// saying "diverged" and no RMS over the window it never reached (null, not 0); bad input exits 2 with one line and
+// writes nothing.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -75,6 +76,18 @@ TEST(FleetCli, DelayBeyondThresholdExits4WithFiles) {
   const nlohmann::json s = read_json(out + "/summary.json");
   EXPECT_EQ(s["status"], "diverged");
   EXPECT_EQ(s["values_used"]["delay_s"], 0.8);
+  // It diverged (at 16.2 s) before the metrics window [metrics_from = 60 s, end] began: no RMS, not a perfect 0.
+  ASSERT_LT(s["end_time_s"].get<double>(), s["metrics_from_s"].get<double>());
+  for (const nlohmann::json& robot : s["robots"]) {
+    EXPECT_TRUE(robot["rms_position_error_m"].is_null()) << robot;
+    EXPECT_TRUE(robot["rms_heading_error_rad"].is_null()) << robot;
+    EXPECT_TRUE(robot["final_position_error_m"].is_number()) << robot;
+  }
+  for (const nlohmann::json& edge : s["coordination"]) {
+    EXPECT_TRUE(edge["rms_error"].is_null()) << edge;
+    EXPECT_TRUE(edge["max_abs_error"].is_null()) << edge;
+    EXPECT_TRUE(edge["final_error"].is_number()) << edge;
+  }
 }
 
 TEST(FleetCli, BadInputExits2AndWritesNothing) {

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "huygens/model/csv.hpp"
@@ -81,12 +82,40 @@ TEST_F(TrackSyncTest, PaperCircleWritesItsFilesAndReportsTheLimitViolation) {
   const nlohmann::json& sync = s["synchronization"];
   EXPECT_NEAR(sync["epsilon0_rad"].get<double>(), 0.0787, 2e-4);
   EXPECT_LT(sync["e_settle_s"].get<double>(), 2.0);
-  EXPECT_LT(sync["epsilon_settle_s"].get<double>(), 1.0);
+  EXPECT_LT(sync["epsilon_settle_s"].get<double>(), 0.05);  // 0.010 s; beta = 0 gives 0.202 s (mutant)
   EXPECT_LT(sync["max_abs_e_after_2s_rad"].get<double>(), 0.01);
   EXPECT_GT(sync["peak_torque_Nm"].get<double>(), 1000.0);  // not clipped
   EXPECT_EQ(sync["clamped_torques"].get<int>(), 0);
   EXPECT_EQ(sync["coupling"], "curvature");  // auto: the paper's (11) on its circle
   EXPECT_EQ(s["used"]["gains"]["right.beta"].get<double>(), 500.0);
+}
+
+TEST_F(TrackSyncTest, DivergedRunExitsFourWithStatusDivergedAndNullWindows) {
+  // The extraction's beta form on a counter-clockwise circle diverges (|e| = 100 rad at about 0.07 s); its start
+  // transient also exceeds the limits, as the converging run's does. Divergence wins: exit 4, status "diverged", and
+  // the figures over windows the run never reached (after 1 s, after 2 s) are null, not 0.
+  std::string yaml = text(example("synchronization_circle.yaml"));
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"angle: -1.0", "angle: 1.0"},
+                                 {"beta_form: coupling_weighted", "beta_form: extraction"}}) {
+    const std::size_t at = yaml.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    yaml.replace(at, from.size(), to);
+  }
+  const std::string d = out("diverged");
+  const RunResult r = run("track " + dir_->write("diverged.yaml", yaml) + " --no-plot -o " + d);
+  EXPECT_EQ(r.exit_code, 4) << r.out << r.err;
+  EXPECT_NE(r.err.find("diverged"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find(": diverged;"), std::string::npos) << r.out;
+  const nlohmann::json s = nlohmann::json::parse(text(d + "/summary.json"));
+  EXPECT_EQ(s["status"], "diverged");
+  EXPECT_NE(s["message"].get<std::string>().find("diverged at t = "), std::string::npos) << s["message"];
+  ASSERT_LT(s["simulated_s"].get<double>(), 1.0);
+  const nlohmann::json& sync = s["synchronization"];
+  for (const char* key :
+       {"max_abs_e_after_2s_rad", "max_abs_epsilon_after_1s_rad", "max_velocity_error_after_1s_radps", "e_settle_s"}) {
+    EXPECT_TRUE(sync[key].is_null()) << key << " " << sync[key];
+  }
+  EXPECT_TRUE(sync["max_abs_epsilon_rad"].is_number());  // over the whole run, which has samples
 }
 
 TEST_F(TrackSyncTest, TrackingCsvHasTheWheelColumns) {

@@ -11,6 +11,7 @@
 #include "huygens/model/sampling.hpp"
 #include "huygens/tracking/closed_loop.hpp"
 #include "huygens/tracking/fleet_graph.hpp"
+#include "huygens/tracking/window_stats.hpp"
 
 namespace huygens {
 namespace {
@@ -44,18 +45,6 @@ void rk4_body(const RobotDynamics& plant, const double tau[2], double h, Body* b
 }
 
 double unwrap_near(double angle, double previous) { return previous + std::remainder(angle - previous, 2.0 * M_PI); }
-
-/// Running sums of one error series over the metrics window.
-struct Rms {
-  double sum2 = 0.0, max_abs = 0.0;
-  long long n = 0;
-  void add(double e) {
-    sum2 += e * e;
-    max_abs = std::max(max_abs, std::abs(e));
-    ++n;
-  }
-  double rms() const { return n > 0 ? std::sqrt(sum2 / static_cast<double>(n)) : 0.0; }
-};
 
 /// The recorded sample of one robot at t; `errors` = (e_x, e_y, e_theta) of (4), `psi_d` the unwrapped target heading.
 FleetSample make_sample(double t, const Body& b, const PathGeometry& g, double psi_d,
@@ -193,7 +182,7 @@ FleetResult simulate_fleet(const FleetOptions& o) {
 
   result.samples.assign(n, {});
   result.robots.assign(n, {});
-  std::vector<Rms> pos_rms(n), head_rms(n), edge_rms(graph.edges().size());
+  std::vector<WindowStats> pos_rms(n), head_rms(n), edge_rms(graph.edges().size());
   std::vector<double> d(3 * n), psi_d_prev(n, 0.0), tau(2 * n);
   std::vector<char> first(n, 1);
   std::vector<PathFollowingCommand> cmd(n);
@@ -287,7 +276,7 @@ FleetResult simulate_fleet(const FleetOptions& o) {
             result.edge_d_diff.back()[e] = dd;
           }
           if (t >= o.metrics_from_s) edge_rms[e].add(err);
-          if (k == steps || bad) result.edges.push_back({a, b, err, 0.0, 0.0});
+          if (k == steps || bad) result.edges.push_back({a, b, err, kAbsentMetric, kAbsentMetric});
           if (!bad && !(std::abs(err) <= o.divergence_coordination)) {
             bad = true;
             why = "edge " + std::to_string(a + 1) + "-" + std::to_string(b + 1) + ": coordination error " +
@@ -304,7 +293,8 @@ FleetResult simulate_fleet(const FleetOptions& o) {
           result.edges.clear();
           for (std::size_t e = 0; e < graph.edges().size(); ++e) {
             const auto [a, b] = graph.edges()[e];
-            result.edges.push_back({a, b, coord[a].s - coord[b].s - (d[3 * a] - d[3 * b]), 0.0, 0.0});
+            result.edges.push_back(
+                {a, b, coord[a].s - coord[b].s - (d[3 * a] - d[3 * b]), kAbsentMetric, kAbsentMetric});
           }
         }
         return true;
@@ -325,7 +315,7 @@ FleetResult simulate_fleet(const FleetOptions& o) {
   }
   for (std::size_t e = 0; e < result.edges.size() && e < edge_rms.size(); ++e) {
     result.edges[e].rms_error = edge_rms[e].rms();
-    result.edges[e].max_abs_error = edge_rms[e].max_abs;
+    result.edges[e].max_abs_error = edge_rms[e].max_abs();
   }
   result.messages_lost = channel.lost();
   return result;

@@ -203,24 +203,32 @@ WheelSimMetrics synchronization_metrics(const std::vector<WheelSimSample>& sampl
   if (samples.empty()) return m;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   m.eps0_rad = samples.front().eps_rad;
-  double last_e_bad = -1.0, last_eps_bad = -1.0, sum_ct2 = 0.0;
+  double last_e_bad = -1.0, last_eps_bad = -1.0;
+  WindowStats torque, e_after_2s, eps_all, eps_after_1s, dw_all, dw_after_1s, cross_track, heading;
   for (const WheelSimSample& s : samples) {
     const double e = std::max(std::abs(s.e_rad[0]), std::abs(s.e_rad[1]));
     const double dw = std::max(std::abs(s.omega_hat_radps[0] - s.omega_true_radps[0]),
                                std::abs(s.omega_hat_radps[1] - s.omega_true_radps[1]));
-    m.peak_torque_Nm = std::max({m.peak_torque_Nm, std::abs(s.tau_Nm[0]), std::abs(s.tau_Nm[1])});
+    torque.add(std::max(std::abs(s.tau_Nm[0]), std::abs(s.tau_Nm[1])));
     if (e >= thr) last_e_bad = s.t_s;
     if (std::abs(s.eps_rad) >= thr) last_eps_bad = s.t_s;
-    if (s.t_s >= 2.0) m.max_abs_e_after_2s_rad = std::max(m.max_abs_e_after_2s_rad, e);
-    m.max_abs_eps_rad = std::max(m.max_abs_eps_rad, std::abs(s.eps_rad));
-    if (s.t_s >= 1.0) m.max_abs_eps_after_1s_rad = std::max(m.max_abs_eps_after_1s_rad, std::abs(s.eps_rad));
-    m.max_velocity_error_radps = std::max(m.max_velocity_error_radps, dw);
-    if (s.t_s >= 1.0) m.max_velocity_error_after_1s_radps = std::max(m.max_velocity_error_after_1s_radps, dw);
-    m.max_cross_track_m = std::max(m.max_cross_track_m, std::abs(s.errors.e_y_m));
-    m.max_heading_rad = std::max(m.max_heading_rad, std::abs(s.errors.e_theta_rad));
-    sum_ct2 += s.errors.e_y_m * s.errors.e_y_m;
+    if (s.t_s >= 2.0) e_after_2s.add(e);
+    eps_all.add(s.eps_rad);
+    if (s.t_s >= 1.0) eps_after_1s.add(s.eps_rad);
+    dw_all.add(dw);
+    if (s.t_s >= 1.0) dw_after_1s.add(dw);
+    cross_track.add(s.errors.e_y_m);
+    heading.add(s.errors.e_theta_rad);
   }
-  m.rms_cross_track_m = std::sqrt(sum_ct2 / static_cast<double>(samples.size()));
+  m.peak_torque_Nm = torque.max_abs();
+  m.max_abs_e_after_2s_rad = e_after_2s.max_abs();
+  m.max_abs_eps_rad = eps_all.max_abs();
+  m.max_abs_eps_after_1s_rad = eps_after_1s.max_abs();
+  m.max_velocity_error_radps = dw_all.max_abs();
+  m.max_velocity_error_after_1s_radps = dw_after_1s.max_abs();
+  m.max_cross_track_m = cross_track.max_abs();
+  m.rms_cross_track_m = cross_track.rms();
+  m.max_heading_rad = heading.max_abs();
   m.final_errors = samples.back().errors;
   // Settling: the sample after the last one at or beyond the threshold (NaN when the last sample is one).
   auto settle = [&](double last_bad) {

@@ -23,6 +23,7 @@
 #include "huygens/tracking/fleet_controller.hpp"
 #include "huygens/tracking/fleet_coordination.hpp"
 #include "huygens/tracking/fleet_path.hpp"
+#include "huygens/tracking/window_stats.hpp"
 
 namespace huygens {
 
@@ -84,16 +85,17 @@ struct FleetSample {
 
 struct FleetRobotMetrics {
   double final_position_error_m = 0.0, final_heading_error_rad = 0.0;
-  double rms_position_error_m = 0.0, rms_heading_error_rad = 0.0;  ///< over [metrics_from_s, end]
+  /// over [metrics_from_s, end]; NaN (absent, window_stats.hpp) when the run ended before metrics_from_s
+  double rms_position_error_m = kAbsentMetric, rms_heading_error_rad = kAbsentMetric;
   double max_abs_tau_Nm = 0.0, max_abs_v_cmd_mps = 0.0, max_abs_omega_cmd_radps = 0.0;
   long long clamped_samples = 0;
   double final_theta_hat = 0.0;
 };
 
 struct FleetEdgeMetrics {
-  int i = 0, j = 0;                             ///< 0-based
-  double final_error = 0.0;                     ///< s_i - s_j - (d_i - d_j) at the end
-  double rms_error = 0.0, max_abs_error = 0.0;  ///< over [metrics_from_s, end]
+  int i = 0, j = 0;                                                 ///< 0-based
+  double final_error = 0.0;                                         ///< s_i - s_j - (d_i - d_j) at the end
+  double rms_error = kAbsentMetric, max_abs_error = kAbsentMetric;  ///< over [metrics_from_s, end]; NaN: empty
 };
 
 struct FleetResult {

@@ -17,6 +17,7 @@
 #include "huygens/model/wheel_dynamics.hpp"
 #include "huygens/tracking/simulator.hpp"
 #include "huygens/tracking/synchronization.hpp"
+#include "huygens/tracking/window_stats.hpp"
 
 namespace huygens {
 
@@ -48,16 +49,18 @@ struct WheelSimSample {
   TrackingErrors errors;  ///< of the true pose against the reference pose (reference.hpp)
 };
 
+/// Every maximum over a window ("after 2 s", "after 1 s") is NaN (absent, window_stats.hpp) when the run ended before
+/// the window began; a run without samples has every figure NaN.
 struct WheelSimMetrics {
-  double eps0_rad = 0.0;                ///< eps at t = 0
-  double peak_torque_Nm = 0.0;          ///< max |tau_i| commanded
-  double e_settle_s = 0.0;              ///< first time after which |e_1|, |e_2| < threshold for the rest (NaN: never)
-  double eps_settle_s = 0.0;            ///< same for |eps|
-  double max_abs_e_after_2s_rad = 0.0;  ///< max |e_i| over t >= 2 s
-  double max_abs_eps_rad = 0.0, max_abs_eps_after_1s_rad = 0.0;
-  double max_velocity_error_radps = 0.0;  ///< max |phi^'_i - phi_i'| over the run
-  double max_velocity_error_after_1s_radps = 0.0;
-  double max_cross_track_m = 0.0, rms_cross_track_m = 0.0, max_heading_rad = 0.0;
+  double eps0_rad = kAbsentMetric;        ///< eps at t = 0
+  double peak_torque_Nm = kAbsentMetric;  ///< max |tau_i| commanded
+  double e_settle_s = kAbsentMetric;      ///< first time after which |e_1|, |e_2| < threshold for the rest (NaN: never)
+  double eps_settle_s = kAbsentMetric;    ///< same for |eps|
+  double max_abs_e_after_2s_rad = kAbsentMetric;  ///< max |e_i| over t >= 2 s
+  double max_abs_eps_rad = kAbsentMetric, max_abs_eps_after_1s_rad = kAbsentMetric;
+  double max_velocity_error_radps = kAbsentMetric;  ///< max |phi^'_i - phi_i'| over the run
+  double max_velocity_error_after_1s_radps = kAbsentMetric;
+  double max_cross_track_m = kAbsentMetric, rms_cross_track_m = kAbsentMetric, max_heading_rad = kAbsentMetric;
   TrackingErrors final_errors;
   int clamped_torques = 0;  ///< samples where a torque hit the plant's limit
 };
