@@ -6,7 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "huygens/tracking/fleet.hpp"
 #include "huygens/tracking/fleet_graph.hpp"
@@ -86,6 +89,11 @@ TEST(Fleet, ConsensusAndOffsetsOnRandomConnectedGraphs) {
       EXPECT_NEAR(r.samples[i].back().s_dot, o.leader.v_L(r.end_time_s), kConsensusTol) << name;
     }
     expect_within_limits(o, r, name);
+    if (c < 2) {  // mutant: the consensus term of (9)/(13) off (k_cc ~ 0): the initial s differences stay
+      o.coordination.k_cc_per_s2 = 1e-9;
+      const FleetResult m = simulate_fleet(o);
+      EXPECT_GT(worst_pair_error(o, m), kConsensusTol) << name << " without consensus";
+    }
   }
 }
 
@@ -112,6 +120,11 @@ TEST(Fleet, LeaderThetaRecoveredUnderPersistentExcitation) {
     EXPECT_EQ(r.robots[0].final_theta_hat, o.leader.theta);  // the leader knows it
     EXPECT_LT(worst_pair_error(o, r), kConsensusTol) << name;
     expect_within_limits(o, r, name);
+    if (c == 0) {  // mutant: the update law (19) off (gamma ~ 0): theta^ stays at theta_hat0 = 0
+      o.coordination.gamma = 1e-9;
+      const FleetResult m = simulate_fleet(o);
+      for (int i = 1; i < n; ++i) EXPECT_GT(std::abs(m.robots[i].final_theta_hat - o.leader.theta), kThetaTol) << name;
+    }
   }
 }
 
@@ -129,6 +142,57 @@ TEST(Fleet, WithoutExcitationThetaIsNotIdentified) {
   const FleetResult r = simulate_fleet(o);
   ASSERT_TRUE(r.status.ok());
   EXPECT_EQ(r.robots[1].final_theta_hat, 0.5);
+}
+
+/// The coordination subsystem alone (the path-following loop does not act on s, docs/fleet.md): n robots on the
+/// complete graph, constant offsets d, theta known, every law integrated by explicit Euler at T as simulate_fleet does.
+/// Returns s_i and s_i' at t_end.
+std::vector<std::pair<double, double>> coordinate(const CoordinationGains& g, const std::vector<double>& d,
+                                                  double t_end) {
+  const int n = static_cast<int>(d.size());
+  const double T = 0.01;
+  LeaderSpeed speed;  // v_L = 1
+  std::vector<CoordinationState> x(n);
+  std::vector<CoordinationRates> r(n);
+  const long long steps = std::llround(t_end / T);
+  for (long long k = 0; k < steps; ++k) {
+    const double t = static_cast<double>(k) * T;
+    double sum = 0.0;
+    for (int j = 0; j < n; ++j) sum += x[j].s - d[j];
+    for (int i = 0; i < n; ++i) {
+      const double di[3] = {d[i], 0.0, 0.0};
+      r[i] = coordination_law(x[i], t, sum - (x[i].s - d[i]), n - 1, di, i == 0, g, speed);
+    }
+    for (int i = 0; i < n; ++i) {
+      x[i].s += T * r[i].s_dot;
+      x[i].xi += T * r[i].xi_dot;
+    }
+  }
+  std::vector<std::pair<double, double>> out;
+  for (int i = 0; i < n; ++i) out.emplace_back(x[i].s, r[i].s_dot);
+  return out;
+}
+
+TEST(Fleet, PrintedFormationLawSettlesWithABias) {
+  // (13) as printed, v_cc = d' + k_xi d - k_cc L s~, on the complete graph of 3 with d = (5, 0, 0), k_xi = 1,
+  // k_cc = 0.5, v_L = 1: the derivation in fleet_coordination.hpp gives s_i' -> v_L + mean(d) = 8/3 and
+  // s_1 - s_2 -> 5 (1 + k_xi / (3 k_cc)) = 25/3. Our reading reaches the offsets (s_1 - s_2 -> 5) at s' -> v_L.
+  // After 60 s the slowest mode of (14) (real part -k_xi / 2) has decayed by e^-30: tolerance 1e-6.
+  constexpr double kTol = 1e-6;
+  CoordinationGains printed{1.0, 0.5, 0.5};
+  printed.formation_law = FormationLaw::kPrinted;
+  const auto p = coordinate(printed, {5.0, 0.0, 0.0}, 60.0);
+  EXPECT_NEAR(p[0].first - p[1].first, 25.0 / 3.0, kTol);
+  EXPECT_NEAR(p[0].first - p[2].first, 25.0 / 3.0, kTol);
+  EXPECT_NEAR(p[1].first - p[2].first, 0.0, kTol);
+  for (const auto& [s, s_dot] : p) EXPECT_NEAR(s_dot, 8.0 / 3.0, kTol) << s;
+  // The bias scales with k_xi / k_cc as derived: k_cc = 2 gives 5 (1 + 1/6).
+  printed.k_cc_per_s2 = 2.0;
+  const auto q = coordinate(printed, {5.0, 0.0, 0.0}, 60.0);
+  EXPECT_NEAR(q[0].first - q[1].first, 5.0 * 7.0 / 6.0, kTol);
+  const auto ours = coordinate(CoordinationGains{1.0, 0.5, 0.5}, {5.0, 0.0, 0.0}, 60.0);
+  EXPECT_NEAR(ours[0].first - ours[1].first, 5.0, kTol);
+  for (const auto& [s, s_dot] : ours) EXPECT_NEAR(s_dot, 1.0, kTol) << s;
 }
 
 /// Largest change of any torque between consecutive samples over [t0, t1].
@@ -169,9 +233,69 @@ TEST(Fleet, FormationSwitchIsSmoothAndReached) {
   EXPECT_LT(smooth_step, 0.05);  // N m per sample
 }
 
+/// The delay threshold of a mode of the linear coordination subsystem (docs/fleet.md, "Delay"): the smallest tau > 0
+/// with a root lambda = j omega of lambda^2 + k_xi lambda + k_cc (delta - alpha e^{-lambda tau}) = 0; infinity when
+/// there is none. omega^2 = u solves u^2 + (k_xi^2 - 2 k_cc delta) u + k_cc^2 (delta^2 - alpha^2) = 0.
+double predicted_delay_threshold_s(double k_xi, double k_cc, double delta, double alpha) {
+  const double b = k_xi * k_xi - 2.0 * k_cc * delta, c = k_cc * k_cc * (delta * delta - alpha * alpha);
+  const double disc = b * b - 4.0 * c;
+  double best = std::numeric_limits<double>::infinity();
+  if (disc < 0.0) return best;
+  for (double u : {0.5 * (-b + std::sqrt(disc)), 0.5 * (-b - std::sqrt(disc))}) {
+    if (!(u > 0.0)) continue;
+    const double w = std::sqrt(u);
+    double phase = std::atan2(-k_xi * w / (k_cc * alpha), (k_cc * delta - u) / (k_cc * alpha));
+    if (phase <= 0.0) phase += 2.0 * M_PI;
+    best = std::min(best, phase / w);
+  }
+  return best;
+}
+
+TEST(Fleet, DelayThresholdFollowsTheGains) {
+  // Three robots on parallel lines, complete graph (delta = 2, disagreement modes alpha = -1). For each pair of gains
+  // the linear analysis predicts tau*; runs at 0.85 tau* stay bounded, runs at 1.15 tau* are reported diverged, and
+  // gains with no crossing (k_cc < 2 k_xi^2 here) survive a delay of 1 s. Mutant: with the threshold of the tuned
+  // gains (0.581 s) applied to k_cc = 2 (0.268 s) the 1.15 x run of the other would be predicted stable and fails.
+  std::mt19937_64 rng(5);
+  FleetOptions o = parallel_lines(3, rng);
+  o.robots[0].s0 = o.robots[0].start.x_m = 0.0;
+  o.robots[1].s0 = o.robots[1].start.x_m = 6.0;
+  o.robots[2].s0 = o.robots[2].start.x_m = -6.0;
+  o.edges = complete_edges(3);
+  o.sample_time_s = 0.01;
+  o.duration_s = 150.0;
+  o.divergence_coordination = 30.0;
+  const double tuned = predicted_delay_threshold_s(0.5, 1.0, 2.0, -1.0);
+  EXPECT_NEAR(tuned, 0.581, 1e-3);  // docs/fleet.md's table
+  for (const auto& [k_xi, k_cc] : {std::pair<double, double>{0.5, 1.0}, {0.5, 2.0}}) {
+    o.coordination.k_xi_per_s = k_xi;
+    o.coordination.k_cc_per_s2 = k_cc;
+    const double tau = predicted_delay_threshold_s(k_xi, k_cc, 2.0, -1.0);
+    const std::string name = "k_xi " + std::to_string(k_xi) + ", k_cc " + std::to_string(k_cc);
+    o.channel.delay_s = 0.85 * tau;
+    const FleetResult below = simulate_fleet(o);
+    EXPECT_TRUE(below.status.ok()) << name << ", tau " << o.channel.delay_s << ": " << below.status.message;
+    o.channel.delay_s = 1.15 * tau;
+    const FleetResult above = simulate_fleet(o);
+    EXPECT_TRUE(above.diverged) << name << ", tau " << o.channel.delay_s;
+    EXPECT_EQ(above.status.code, StatusCode::kNotConverged);
+    EXPECT_NE(above.status.message.find("coordination error"), std::string::npos) << above.status.message;
+    if (k_cc == 2.0) {
+      EXPECT_LT(1.15 * tau, 0.85 * tuned);  // the mutant above: one threshold for all gains is wrong
+    }
+  }
+  o.coordination.k_xi_per_s = 1.0;
+  o.coordination.k_cc_per_s2 = 0.5;
+  EXPECT_TRUE(std::isinf(predicted_delay_threshold_s(1.0, 0.5, 2.0, -1.0)));
+  o.channel.delay_s = 1.0;
+  const FleetResult independent = simulate_fleet(o);
+  EXPECT_TRUE(independent.status.ok()) << independent.status.message;
+  EXPECT_LT(std::abs(independent.edges[0].final_error), 1e-3);
+}
+
 TEST(Fleet, DelayBeyondThresholdDiverges) {
-  // Three robots on parallel lines, complete graph, k_xi = 0.5, k_cc = 1: the linear analysis of docs/fleet.md puts
-  // the threshold at tau* = 0.581 s. Below it the coordination converges, beyond it the run is reported diverged.
+  // k_xi = 0.5, k_cc = 1 (tau* = 0.581 s): converges at 0.3 s, diverges at 0.7 s; predicting the neighbours' s_j from
+  // their s_j' (the message's optional field) removes most of the delay's effect.
   std::mt19937_64 rng(5);
   FleetOptions o = parallel_lines(3, rng);
   o.robots[0].s0 = o.robots[0].start.x_m = 0.0;
@@ -188,11 +312,18 @@ TEST(Fleet, DelayBeyondThresholdDiverges) {
   ASSERT_TRUE(stable.status.ok()) << stable.status.message;
   EXPECT_LT(std::abs(stable.edges[0].final_error), 1e-3);
   o.channel.delay_s = 0.7;
+  o.metrics_from_s = 100.0;  // a window the diverging run never reaches: its metrics are absent (NaN), not 0
   const FleetResult unstable = simulate_fleet(o);
   EXPECT_TRUE(unstable.diverged);
-  EXPECT_EQ(unstable.status.code, StatusCode::kNotConverged);
-  EXPECT_NE(unstable.status.message.find("coordination error"), std::string::npos) << unstable.status.message;
-  // Predicting the neighbours' s_j from their s_j' (the message's optional field) removes most of the delay's effect.
+  ASSERT_LT(unstable.end_time_s, o.metrics_from_s);
+  for (const FleetRobotMetrics& m : unstable.robots) {
+    EXPECT_TRUE(std::isnan(m.rms_position_error_m) && std::isnan(m.rms_heading_error_rad)) << m.rms_position_error_m;
+    EXPECT_GT(m.final_position_error_m, 0.0);
+  }
+  for (const FleetEdgeMetrics& e : unstable.edges) {
+    EXPECT_TRUE(std::isnan(e.rms_error) && std::isnan(e.max_abs_error)) << e.rms_error;
+    EXPECT_TRUE(std::isfinite(e.final_error));
+  }
   o.predict_neighbours = true;
   const FleetResult predicted = simulate_fleet(o);
   EXPECT_TRUE(predicted.status.ok()) << predicted.status.message;

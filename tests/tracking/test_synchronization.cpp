@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "huygens/estimation/wheel_observer.hpp"
@@ -13,6 +14,31 @@ namespace huygens {
 namespace {
 
 constexpr double kSettled = 0.01;  // |e_i| bound after 2 s [rad] (the issue's)
+// |eps| < 0.01 rad from this time on: synchronization removes eps at ~2 beta = 1000 /s (measured 0.010 s on the paper's
+// circle); without it (beta = 0) eps decays with e at the PD loop's slow pole 10.6 /s (measured 0.202 s).
+constexpr double kEpsSettled_s = 0.05;
+// max |eps| over t >= 50 ms relative to |eps(0)|: 0.043 with beta = 500 on every seeded case (the decay at ~2 beta),
+// 0.62 with beta = 0 (the PD loop's pole 10.6 /s).
+constexpr double kEpsDecay = 0.1;
+
+double eps_decay(const WheelSimResult& r, double from_s) {
+  double late = 0.0;
+  for (const WheelSimSample& s : r.samples)
+    if (s.t_s >= from_s) late = std::max(late, std::abs(s.eps_rad));
+  return late / std::abs(r.metrics.eps0_rad);
+}
+
+/// Mutants of the credited mechanisms (docs/synchronization.md, "Tests and the mutants they kill").
+SynchronizationOptions without_synchronization(SynchronizationOptions o) {  // beta = 0: plain computed torque
+  o.left.beta_per_s = o.right.beta_per_s = 0.0;
+  return o;
+}
+SynchronizationOptions without_observer_correction(SynchronizationOptions o) {  // (19)-(20) run open loop on the model
+  o.left.mu1_per_s = o.right.mu1_per_s = 1e-9;
+  o.left.mu2_per_s2 = o.right.mu2_per_s2 = 1e-9;
+  o.check_sampled_stability = false;  // its marginal modes (rho = 1) would be refused: the mutant must run
+  return o;
+}
 
 TEST(Synchronization, EpsilonAtStartMatchesThePaper) {
   MotionState m;
@@ -154,17 +180,32 @@ TEST(Synchronization, ObserverConvergesOnAKnownTorque) {
   EXPECT_NE(error.find("mu2"), std::string::npos) << error;
 }
 
+/// Fig. 3's properties on one run: eps(0), |e_i| and |eps| settling, the observer's convergence, the unclipped peak.
+::testing::AssertionResult figure3_reproduced(const SynchronizationOptions& gains) {
+  const WheelSimResult r =
+      simulate_synchronization(*testing::paper_circle(), testing::paper_robot(), gains, testing::paper_sim());
+  const WheelSimMetrics& m = r.metrics;
+  if (!r.status.ok()) return ::testing::AssertionFailure() << r.status.message;
+  if (!(std::abs(m.eps0_rad - 0.0787) < 2e-4)) return ::testing::AssertionFailure() << "eps(0) " << m.eps0_rad;
+  if (!(m.max_abs_e_after_2s_rad < kSettled))
+    return ::testing::AssertionFailure() << "max |e| after 2 s " << m.max_abs_e_after_2s_rad;
+  if (!(m.e_settle_s < 1.0)) return ::testing::AssertionFailure() << "e settles at " << m.e_settle_s;  // Fig. 3
+  if (!(m.eps_settle_s < kEpsSettled_s)) return ::testing::AssertionFailure() << "eps settles at " << m.eps_settle_s;
+  if (!(m.max_velocity_error_after_1s_radps < 1e-3 &&
+        m.max_velocity_error_after_1s_radps < 0.1 * m.max_velocity_error_radps)) {
+    return ::testing::AssertionFailure() << "observer error after 1 s " << m.max_velocity_error_after_1s_radps
+                                         << " (peak " << m.max_velocity_error_radps << ")";
+  }
+  if (!(m.peak_torque_Nm > 1000.0)) return ::testing::AssertionFailure() << "peak torque " << m.peak_torque_Nm;
+  return ::testing::AssertionSuccess();
+}
+
 TEST(Synchronization, PaperCircleFigure3) {
-  const WheelSimResult r = simulate_synchronization(*testing::paper_circle(), testing::paper_robot(),
-                                                    testing::paper_gains(), testing::paper_sim());
-  ASSERT_TRUE(r.status.ok()) << r.status.message;
-  EXPECT_NEAR(r.metrics.eps0_rad, 0.0787, 2e-4);
-  EXPECT_LT(r.metrics.max_abs_e_after_2s_rad, kSettled);
-  EXPECT_LT(r.metrics.e_settle_s, 1.0);  // Fig. 3: within about one second
-  EXPECT_LT(r.metrics.eps_settle_s, 0.05);
-  EXPECT_LT(r.metrics.max_velocity_error_after_1s_radps, 1e-3);  // observer
-  EXPECT_LT(r.metrics.max_velocity_error_after_1s_radps, 0.1 * r.metrics.max_velocity_error_radps);
-  EXPECT_GT(r.metrics.peak_torque_Nm, 1000.0);  // order K_d beta eps(0): reported, not clipped
+  EXPECT_TRUE(figure3_reproduced(testing::paper_gains()));
+  std::string why;
+  ASSERT_TRUE(without_synchronization(testing::paper_gains()).IsValid(&why)) << why;  // the mutant runs
+  // Mutant: without synchronization eps settles at 0.202 s and the torque peak is 200 N m.
+  EXPECT_FALSE(figure3_reproduced(without_synchronization(testing::paper_gains())));
 }
 
 // Coupling-weighted (shipped): clockwise, counter-clockwise and straight all converge. The extraction's form:
@@ -185,6 +226,12 @@ TEST(Synchronization, BetaFormsOnBothTurnDirectionsAndStraight) {
       EXPECT_LT(x.metrics.max_abs_e_after_2s_rad, kSettled);
     } else if (dir > 0) {
       EXPECT_EQ(x.status.code, StatusCode::kNotConverged);
+      // It diverged before t = 1 s: the figures over t >= 1 s and t >= 2 s are absent (NaN), never 0.
+      ASSERT_LT(x.samples.back().t_s, 1.0);
+      EXPECT_TRUE(std::isnan(x.metrics.max_abs_e_after_2s_rad)) << x.metrics.max_abs_e_after_2s_rad;
+      EXPECT_TRUE(std::isnan(x.metrics.max_abs_eps_after_1s_rad)) << x.metrics.max_abs_eps_after_1s_rad;
+      EXPECT_TRUE(std::isnan(x.metrics.max_velocity_error_after_1s_radps));
+      EXPECT_GT(x.metrics.max_abs_eps_rad, 0.0);
     } else {
       EXPECT_GT(x.metrics.max_abs_e_after_2s_rad, 1.0);  // the uncorrected common offset
       EXPECT_LT(x.metrics.max_abs_eps_after_1s_rad, 1e-4);
@@ -200,38 +247,128 @@ TEST(Synchronization, CompositePathKeepsEpsilonSmall) {
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   EXPECT_LT(r.metrics.max_abs_eps_after_1s_rad, 1e-4);
   EXPECT_LT(r.metrics.max_abs_e_after_2s_rad, 1e-3);
+  // Mutant: without synchronization max |eps| after 1 s is 3.8e-4 rad.
+  const WheelSimResult m =
+      simulate_synchronization(*testing::composite_motion(), testing::paper_robot(),
+                               without_synchronization(testing::paper_gains()), testing::paper_sim(0.1, 0.0));
+  EXPECT_FALSE(m.metrics.max_abs_eps_after_1s_rad < 1e-4) << m.metrics.max_abs_eps_after_1s_rad;
 }
 
-// Assumption 7 (initial errors close to zero): |e_i(0)| <= 0.3 rad, seeded, count from HUYGENS_RANDOM_CASES.
-TEST(Synchronization, RandomInitialErrorsConverge) {
+/// Assumption 7 (initial errors close to zero): |e_i(0)| <= 0.3 rad, seeded, count from HUYGENS_RANDOM_CASES.
+::testing::AssertionResult random_initial_errors_converge(const SynchronizationOptions& gains, int cases) {
   std::mt19937_64 rng(777);
   std::uniform_real_distribution<double> u(-0.3, 0.3), dir(-1.0, 1.0);
-  const int cases = testing::random_case_count(12);
   for (int c = 0; c < cases; ++c) {
     const double d = dir(rng), e1 = u(rng), e2 = u(rng);
     const auto ref = testing::paper_circle(d < -0.33 ? -1.0 : d > 0.33 ? 1.0 : 0.0);
-    const WheelSimResult r =
-        simulate_synchronization(*ref, testing::paper_robot(), testing::paper_gains(), testing::paper_sim(e1, e2));
-    ASSERT_TRUE(r.status.ok()) << "case " << c << ": " << r.status.message;
-    EXPECT_LT(r.metrics.max_abs_e_after_2s_rad, kSettled) << "case " << c << " e0 " << e1 << ", " << e2;
-    EXPECT_LT(r.metrics.max_abs_eps_after_1s_rad, 1e-5) << "case " << c;
+    const WheelSimResult r = simulate_synchronization(*ref, testing::paper_robot(), gains, testing::paper_sim(e1, e2));
+    const WheelSimMetrics& m = r.metrics;
+    if (!r.status.ok() || !(m.max_abs_e_after_2s_rad < kSettled) || !(m.max_abs_eps_after_1s_rad < 1e-5) ||
+        !(eps_decay(r, 0.05) < kEpsDecay)) {
+      return ::testing::AssertionFailure()
+             << "case " << c << " e0 " << e1 << ", " << e2 << ": " << r.status.message << " max |e| after 2 s "
+             << m.max_abs_e_after_2s_rad << ", max |eps| after 1 s " << m.max_abs_eps_after_1s_rad
+             << ", max |eps| after 50 ms / |eps(0)| " << eps_decay(r, 0.05);
+    }
   }
+  return ::testing::AssertionSuccess();
 }
 
-// Unmodelled friction, +-10 % H and a 1024-count encoder still settle below 0.01 rad after 2 s.
-TEST(Synchronization, RobustToMismatchFrictionAndQuantisation) {
+TEST(Synchronization, RandomInitialErrorsConverge) {
+  EXPECT_TRUE(random_initial_errors_converge(testing::paper_gains(), testing::random_case_count(12)));
+  EXPECT_FALSE(random_initial_errors_converge(without_synchronization(testing::paper_gains()), 3));  // mutant
+}
+
+/// Unmodelled friction, +-10 % H and a 1024-count encoder still settle below 0.01 rad after 2 s; eps is down to 10 % of
+/// eps(0) after 50 ms (but with 1024 counts).
+::testing::AssertionResult robust_to_mismatch(const SynchronizationOptions& gains) {
   const auto ref = testing::paper_circle();
   const DiffDriveGeometry g = testing::paper_robot();
-  for (double scale : {0.9, 1.1})
-    EXPECT_LT(simulate_synchronization(*ref, g, testing::paper_gains(500, scale), testing::paper_sim())
-                  .metrics.max_abs_e_after_2s_rad,
-              kSettled)
-        << scale;
+  // With 1024 counts |eps| hovers at one to two counts (6.1e-3 rad each): its decay is not checked there.
+  const auto check = [](const char* what, const WheelSimResult& r,
+                        bool quantised = false) -> ::testing::AssertionResult {
+    if (r.status.ok() && r.metrics.max_abs_e_after_2s_rad < kSettled && (quantised || eps_decay(r, 0.05) < kEpsDecay))
+      return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << what << ": " << r.status.message << " max |e| after 2 s "
+                                         << r.metrics.max_abs_e_after_2s_rad << ", max |eps| after 50 ms / |eps(0)| "
+                                         << eps_decay(r, 0.05);
+  };
+  for (double scale : {0.9, 1.1}) {
+    SynchronizationOptions x = gains;
+    x.left.inertia_kgm2 *= scale;
+    x.right.inertia_kgm2 *= scale;
+    if (auto a = check(scale < 1 ? "H -10 %" : "H +10 %", simulate_synchronization(*ref, g, x, testing::paper_sim()));
+        !a)
+      return a;
+  }
   WheelSimOptions o = testing::paper_sim();
   o.plant = synchronization_wheels();
-  EXPECT_LT(simulate_synchronization(*ref, g, testing::paper_gains(), o).metrics.max_abs_e_after_2s_rad, kSettled);
+  if (auto a = check("friction", simulate_synchronization(*ref, g, gains, o)); !a) return a;
   o.encoder.counts_per_rev = 1024;
-  EXPECT_LT(simulate_synchronization(*ref, g, testing::paper_gains(), o).metrics.max_abs_e_after_2s_rad, kSettled);
+  return check("friction, 1024 counts", simulate_synchronization(*ref, g, gains, o), true);
+}
+
+TEST(Synchronization, RobustToMismatchFrictionAndQuantisation) {
+  EXPECT_TRUE(robust_to_mismatch(testing::paper_gains()));
+  EXPECT_FALSE(robust_to_mismatch(without_synchronization(testing::paper_gains())));      // mutant: beta = 0
+  EXPECT_FALSE(robust_to_mismatch(without_observer_correction(testing::paper_gains())));  // mutant: open-loop observer
+}
+
+/// The sample time in [lo, hi] at which `unstable(T)` switches from false to true, by bisection to `tol_s`.
+template <class F>
+double threshold_sample_time(F unstable, double lo, double hi, double tol_s) {
+  while (hi - lo > tol_s) {
+    const double mid = 0.5 * (lo + hi);
+    (unstable(mid) ? hi : lo) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// The sampled loop (torques held, observers' ZOH update, Euler integral of eps) loses stability well before the
+// integral's own bound T (beta_1 + beta_2) < 2 (T = 2 ms): the spectral radius of the linearised loop predicts the
+// sample time from which the paper's run diverges in simulation (the simulated plant: RK4, not the exact
+// discretisation the prediction uses), and IsValid rejects it.
+TEST(Synchronization, SampledLoopStabilityPredictsTheDivergenceThreshold) {
+  const DiffDriveGeometry g = testing::paper_robot();
+  const double R = 0.5 * g.track_width_m, kappa = -0.5;  // the paper's clockwise circle, eq. (11)
+  const double c1 = 1.0 / (1.0 - kappa * R), c2 = -1.0 / (1.0 + kappa * R);
+  SynchronizationOptions o = testing::paper_gains();
+  o.check_sampled_stability = false;
+  const auto rho_at = [&](double T, double a, double b) {
+    SynchronizationOptions x = o;
+    x.sample_time_s = T;
+    return sampled_loop_spectral_radius(x, a, b);
+  };
+  EXPECT_LT(rho_at(1e-3, c1, c2), 1.0);
+  const double predicted =
+      threshold_sample_time([&](double T) { return rho_at(T, c1, c2) >= 1.0; }, 1e-3, 1.999e-3, 1e-7);
+  const auto ref = testing::paper_circle();
+  const auto diverges = [&](double T) {
+    SynchronizationOptions x = o;
+    x.sample_time_s = T;
+    const WheelSimResult r = simulate_synchronization(*ref, g, x, testing::paper_sim());
+    EXPECT_NE(r.status.code, StatusCode::kBadInput) << r.status.message;
+    return r.status.code == StatusCode::kNotConverged;
+  };
+  const double simulated = threshold_sample_time(diverges, 1e-3, 1.999e-3, 1e-6);
+  std::printf("sampled loop: predicted threshold %.4f ms (circle), %.4f ms (line); simulated %.4f ms\n",
+              1e3 * predicted,
+              1e3 * threshold_sample_time([&](double T) { return rho_at(T, 1.0, -1.0) >= 1.0; }, 1e-3, 1.999e-3, 1e-7),
+              1e3 * simulated);
+  EXPECT_NEAR(simulated, predicted, 0.005 * predicted);  // measured: 1.6512 vs 1.6506 ms
+  EXPECT_LT(predicted, 1.9e-3);                          // well inside T (beta_1 + beta_2) < 2
+  EXPECT_TRUE(diverges(1.05 * predicted));
+  EXPECT_FALSE(diverges(0.95 * predicted));
+  // IsValid evaluates the straight line's c = (1, -1).
+  o.check_sampled_stability = true;
+  const double line =
+      threshold_sample_time([&](double T) { return rho_at(T, 1.0, -1.0) >= 1.0; }, 1e-3, 1.999e-3, 1e-7);
+  std::string why;
+  o.sample_time_s = 0.99 * line;
+  EXPECT_TRUE(o.IsValid(&why)) << why;
+  o.sample_time_s = 1.01 * line;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("spectral radius"), std::string::npos) << why;
 }
 
 TEST(Synchronization, BadOptionsAreNamed) {

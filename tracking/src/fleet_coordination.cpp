@@ -87,9 +87,11 @@ CoordinationRates coordination_law(const CoordinationState& x, double t, double 
                                    const LeaderSpeed& speed) {
   CoordinationRates r;
   const double s_tilde = x.s - d[0];
-  r.disagreement = degree * s_tilde - neighbour_s_tilde_sum;                        // (L s~)_i
-  const double v_cc = d[2] + g.k_xi_per_s * d[1] - g.k_cc_per_s2 * r.disagreement;  // (13), our reading
-  r.xi_dot = -g.k_xi_per_s * x.xi + v_cc;                                           // (8)
+  r.disagreement = degree * s_tilde - neighbour_s_tilde_sum;                                      // (L s~)_i
+  const double feed = g.formation_law == FormationLaw::kDerivative ? d[2] + g.k_xi_per_s * d[1]   // (13), our reading
+                                                                   : d[1] + g.k_xi_per_s * d[0];  // (13), printed
+  const double v_cc = feed - g.k_cc_per_s2 * r.disagreement;
+  r.xi_dot = -g.k_xi_per_s * x.xi + v_cc;  // (8)
   const double w = speed.w(t);
   const bool estimates = !leader && !speed.followers_know_theta;
   const double theta = estimates ? x.theta_hat : speed.theta;

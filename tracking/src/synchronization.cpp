@@ -1,5 +1,6 @@
 #include "huygens/tracking/synchronization.hpp"
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <sstream>
 
@@ -51,6 +52,18 @@ bool SynchronizationOptions::IsValid(std::string* error) const {
     }
     return false;
   }
+  if (!check_sampled_stability) return true;
+  const double rho = sampled_loop_spectral_radius(*this, 1.0, -1.0);
+  if (!(rho < 1.0)) {
+    if (error) {
+      std::ostringstream s;
+      s << "synchronization controller: sample time " << sample_time_s
+        << " s makes the sampled loop unstable (spectral radius " << rho
+        << " >= 1 on a straight line; lower the sample time or K_d, beta)";
+      *error = s.str();
+    }
+    return false;
+  }
   return true;
 }
 
@@ -63,6 +76,13 @@ void SynchronizationController::reset(double phi_left_rad, double phi_right_rad)
   observer_[0].reset(phi_left_rad, 0.0);
   observer_[1].reset(phi_right_rad, 0.0);
   integral_ = 0.0;
+}
+
+void SynchronizationController::set_state(const double phi_hat_rad[2], const double omega_hat_radps[2],
+                                          double integral_rad_s) {
+  observer_[0].reset(phi_hat_rad[0], omega_hat_radps[0]);
+  observer_[1].reset(phi_hat_rad[1], omega_hat_radps[1]);
+  integral_ = integral_rad_s;
 }
 
 SyncCommand SynchronizationController::step(const WheelReference& r, double phi_left_rad, double phi_right_rad) {
@@ -100,6 +120,47 @@ SyncCommand SynchronizationController::step(const WheelReference& r, double phi_
   }
   integral_ += options_.sample_time_s * eps;
   return out;
+}
+
+double sampled_loop_spectral_radius(const SynchronizationOptions& options, double c1, double c2) {
+  // (phi, phi', phi^, phi^') left, the same right, and the integral of eps unless beta = 0: then the integral is not
+  // fed back and its eigenvalue 1 is not a mode of the loop.
+  const bool integral = options.left.beta_per_s > 0.0 || options.right.beta_per_s > 0.0;
+  const int kStates = integral ? 9 : 8;
+  const double T = options.sample_time_s;
+  WheelReference r;  // at rest at 0: the error dynamics with an exact model do not depend on the reference's motion
+  r.c[0] = c1;
+  r.c[1] = c2;
+  Eigen::MatrixXd A(kStates, kStates);
+  for (int col = 0; col < kStates; ++col) {
+    double x[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    x[col] = 1.0;
+    SynchronizationController controller(options);
+    const double phi_hat[2] = {x[2], x[6]}, omega_hat[2] = {x[3], x[7]};
+    controller.set_state(phi_hat, omega_hat, x[8]);
+    const SyncCommand cmd = controller.step(r, x[0], x[4]);
+    const SyncWheelGains* g[2] = {&options.left, &options.right};
+    for (int i = 0; i < 2; ++i) {
+      // The plant H phi'' + C phi' = tau over T with tau held, exactly.
+      const double H = g[i]->inertia_kgm2, C = g[i]->viscous_Nms, tau = cmd.tau_Nm[i];
+      const double phi = x[4 * i], w = x[4 * i + 1];
+      double phi_next, w_next;
+      if (C > 0.0) {
+        const double a = C / H, decay = std::exp(-a * T), reach = (1.0 - decay) / a;
+        w_next = decay * w + (1.0 - decay) * tau / C;
+        phi_next = phi + reach * w + (T - reach) * tau / C;
+      } else {
+        w_next = w + T * tau / H;
+        phi_next = phi + T * w + 0.5 * T * T * tau / H;
+      }
+      A(4 * i, col) = phi_next;
+      A(4 * i + 1, col) = w_next;
+      A(4 * i + 2, col) = controller.observer(i).angle();
+      A(4 * i + 3, col) = controller.observer(i).velocity();
+    }
+    if (integral) A(8, col) = controller.integral();
+  }
+  return Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues().cwiseAbs().maxCoeff();
 }
 
 }  // namespace huygens

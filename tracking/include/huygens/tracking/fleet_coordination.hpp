@@ -4,9 +4,18 @@
 //   v_cc,i = d_i'' + k_xi d_i' - k_cc sum_{j in N_i} ((s_i - d_i) - (s_j - d_j))           (13), our reading
 //   v^_L,i = w(t) theta^_i (leader: theta^_1 = theta, known),  theta^_i' = -gamma w(t) sum_j (s~_i - s~_j)  (17), (19)
 // with s~ = s - d. Reading of (13): the extraction prints "d_i' + k_xi d_i"; with xi~ = xi - d' the error
-// dynamics xi~' = -k_xi xi~ - k_cc L s~ (14) need v_cc = d'' + k_xi d' - k_cc L s~ (one derivative higher than printed;
-// the printed form gives every robot the constant extra speed k_xi d_i, so s_i - s_j would drift, not settle).
-// With d piecewise constant the two agree.
+// dynamics xi~' = -k_xi xi~ - k_cc L s~ (14) need v_cc = d'' + k_xi d' - k_cc L s~ (one derivative higher than
+// printed). The printed form (FormationLaw::kPrinted, kept for the comparison) does not drift: for constant d, with
+// every theta known, its equilibrium has all s_i' equal to v, xi = (v - v_L) 1, and xi' = 0 gives k_xi (v - v_L) 1 =
+// k_xi d - k_cc L s~. Summed over the robots (1^T L = 0 on an undirected graph):
+//   s_i' -> v_L + mean(d),     L s~ -> (k_xi / k_cc) (d - mean(d) 1),
+// so s~ -> (k_xi / k_cc) L^+ (d - mean(d) 1) + c 1 and the formation settles with a bias; on the complete graph of n
+// robots L^+ = I / n on zero-mean vectors and s_i - s_j -> (d_i - d_j)(1 + k_xi / (n k_cc)): with d = (5, 0, 0),
+// k_xi = 1, k_cc = 0.5, n = 3, s_1 - s_2 -> 8.33 instead of 5 and s' -> v_L + 5/3 (2.67 at v_L = 1). The deviations
+// from that equilibrium obey (14), so it is reached like the corrected law's (tests/tracking/test_fleet.cpp,
+// PrintedFormationLawSettlesWithABias). With followers estimating theta, (19) integrates L s~, so an equilibrium (w
+// constant) needs L s~ = 0: the offsets are then reached and the bias moves into theta^_i = theta + (d_1 - d_i) / w
+// (derived, not tested).
 // Formation offsets d(t): a schedule of offset sets; at each switch time the offsets move from the old set to
 // the new one along the quintic smoothstep h(u) = 10u^3 - 15u^4 + 6u^5 over `switch_duration_s`, so d, d' and
 // d'' are continuous and the commands (which depend on s'' through d'') do not jump.
@@ -15,10 +24,17 @@
 
 namespace huygens {
 
+/// The feed-forward of the offsets in (13) (see above).
+enum class FormationLaw {
+  kDerivative,  ///< v_cc = d'' + k_xi d' - k_cc L s~ (ours: the offsets are reached exactly)
+  kPrinted,     ///< v_cc = d' + k_xi d - k_cc L s~ (the extraction: biased offsets, faster formation)
+};
+
 struct CoordinationGains {
   double k_xi_per_s = 1.0;   ///< k_xi > 0
   double k_cc_per_s2 = 0.5;  ///< k_cc > 0
   double gamma = 0.5;        ///< adaptive gain Gamma > 0 of (19) [1/(m s) per unit of w^2]
+  FormationLaw formation_law = FormationLaw::kDerivative;
 
   bool IsValid(std::string* error) const;
 };

@@ -22,8 +22,12 @@
 // simulations of tests/tracking/test_synchronization.cpp confirm all three; kExtraction is kept for that comparison.
 //
 // Sampling: the integral is advanced by forward Euler, I += T eps, after the torque of the sample is computed; the
-// discrete integral loop has the multiplier 1 - T (beta_1 c1^2 + beta_2 c2^2), so IsValid asks
-// T (beta_1 + beta_2) < 2 (the straight-line value; curves raise c_i^2 a little: 2.03 vs 2 on the paper's circle).
+// discrete integral loop alone has the multiplier 1 - T (beta_1 c1^2 + beta_2 c2^2), so T (beta_1 + beta_2) < 2 is
+// necessary (the straight-line value). It is not sufficient: the whole sampled loop (torque held over T, the
+// observers' zero-order-hold update, the Euler integral of eps) loses stability earlier, at the paper's gains from
+// T = 1.75 ms on a straight line. sampled_loop_spectral_radius computes the spectral radius of that loop linearised
+// with an exact model (the plant H phi'' + C phi' = tau discretised exactly at T, the controller's own step() for the
+// rest), and IsValid rejects rho >= 1 at c = (1, -1) (docs/synchronization.md, "Sampling").
 #include <string>
 
 #include "huygens/estimation/wheel_observer.hpp"
@@ -52,7 +56,10 @@ struct SynchronizationOptions {
   SyncWheelGains right{1000.0, 100.0, 500.0, 20.0, 500.0, 0.52, 0.0};  ///< wheel 2
   BetaForm beta_form = BetaForm::kCouplingWeighted;
   CouplingForm coupling = CouplingForm::kAuto;  ///< scaling of c_i (wheel_reference.hpp)
-  double sample_time_s = 1e-3;                  ///< T > 0, T (beta_1 + beta_2) < 2
+  double sample_time_s = 1e-3;                  ///< T > 0, T (beta_1 + beta_2) < 2, sampled loop stable (above)
+  /// false: IsValid does not reject a sampled loop that sampled_loop_spectral_radius predicts unstable (studies of
+  /// the threshold only; T (beta_1 + beta_2) < 2 is still required).
+  bool check_sampled_stability = true;
 
   bool IsValid(std::string* error) const;
 };
@@ -78,6 +85,9 @@ class SynchronizationController {
   /// integral advance over the sample with these torques held.
   SyncCommand step(const WheelReference& ref, double phi_left_rad, double phi_right_rad);
 
+  /// Sets the observers' estimates and the integral (linearisation, restarts).
+  void set_state(const double phi_hat_rad[2], const double omega_hat_radps[2], double integral_rad_s);
+
   const WheelObserver& observer(int wheel) const { return observer_[wheel]; }
   double integral() const { return integral_; }
   const SynchronizationOptions& options() const { return options_; }
@@ -87,5 +97,14 @@ class SynchronizationController {
   WheelObserver observer_[2];
   double integral_ = 0.0;  ///< int_0^t eps [rad s]
 };
+
+/// Spectral radius of the sampled closed loop linearised about any reference of constant coupling c = (c1, c2) (a
+/// line: (1, -1); a circle: eq. (11) at its kappa), with the plant equal to the controller's model (H_i, C_i)
+/// discretised exactly under the torque held over T. State: per wheel the plant's phi, phi' and the observer's
+/// phi^, phi^' (errors from the reference), and the integral of eps (dropped when beta_1 = beta_2 = 0: it is then not
+/// fed back): 9 x 9 (8 x 8), built column by column from step().
+/// < 1: the sampled loop is asymptotically stable; >= 1: errors grow (or, = 1, do not decay). `options` must pass
+/// IsValid's per-wheel checks.
+double sampled_loop_spectral_radius(const SynchronizationOptions& options, double c1, double c2);
 
 }  // namespace huygens
