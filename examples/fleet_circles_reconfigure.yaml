@@ -3,8 +3,10 @@
 # extraction's garbled circles "x_d = (50 + 10i) .. sin(0.1 s), y_d = 10i cos(0.1 s) + 50": concentric circles about
 # (0, 50) whose angle advances at one common rate per unit of s, so equal s means the same angle (in-line on a
 # radius). Our radii: robot 1 (apex) on the middle circle (25 m), robots 2 and 3 inside (20 m) and outside (30 m);
-# rate 1/25 rad per unit of s (s is arc length on the middle circle). Triangle: d = (5, 0, 0), so s_1 - s_2 and
-# s_1 - s_3 go to 5 (robot 1 5 m ahead on its circle) and s_2 - s_3 stays 0, as in the paper's Fig. 4(b).
+# rate 1/25 rad per unit of s (s is arc length on the middle circle). Triangle: the paper's "converge to 230" reads
+# -30 (in this extraction the digit 2 stands for a minus sign, as in "10(i 2 1)" = 10(i - 1)): d = (-30, 0, 0), so
+# s_1 - s_2 and s_1 - s_3 go to -30 (robot 1 30 m behind on its circle) and s_2 - s_3 stays 0.
+# Our earlier variant d = (5, 0, 0) is kept as the extra fleet_circles_reconfigure_extra_d5.yaml.
 limits: {v_max: 4.0, a_max: 2.0, omega_max: 2.0, alpha_max: 4.0}
 fleet:
   duration: 100
@@ -21,4 +23,4 @@ fleet:
     switch_duration: 5
     schedule:
       - {t: 0, offsets: [0, 0, 0]}
-      - {t: 50, offsets: [5, 0, 0]}
+      - {t: 50, offsets: [-30, 0, 0]}

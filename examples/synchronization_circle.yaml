@@ -3,6 +3,10 @@
 # plant H phi'' = tau (22), a clockwise circle of radius 2 m driven by s(t) = r_w (0.3571 t^2 - 0.0119 t^3), which
 # comes to rest at t = 20.006 s after s = 1.905 m (0.953 rad of the arc), initial wheel errors e(0) = (0.2, 0.1) rad
 # with the body at the reference's start pose, gains K_p = 1000, K_d = 100, beta = 500, mu1 = 20, mu2 = 500.
+# The nominal reference is the paper's printed law (17), phi_r = phi_d + beta int eps (the beta form "extraction"):
+# this run is the reproduction of Fig. 3. On this clockwise circle it converges; on counter-clockwise turns it
+# diverges and on straight lines it leaves a common offset, which our correction, the form "coupling_weighted"
+# (phi_r = phi_d - beta c_i int eps), removes (docs/synchronization.md).
 # Run: huygens track examples/synchronization_circle.yaml -o OUTDIR (docs/cli.md; keys in docs/scenario.md).
 # The controller's model H_i, C_i is robot.dynamics (H_left, H_right, viscous_*); coulomb_* is plant friction that
 # the controller does not model.
@@ -35,7 +39,7 @@ tracking:
   initial_wheel_error: {left: 0.2, right: 0.1}
   gains:
     synchronization:
-      beta_form: coupling_weighted
+      beta_form: extraction   # the paper's (17); coupling_weighted: our correction
       k_p: 1000   # both wheels; left: {...} / right: {...} override per wheel
       k_d: 100
       beta: 500

@@ -57,8 +57,9 @@ TEST(FleetCli, AdaptiveExampleWritesEveryFileAndRecoversTheta) {
 
 TEST(FleetCli, EveryExampleRuns) {
   testing::TempDir dir("fleet_examples");
-  for (const char* e : {"fleet_sinusoid_inline.yaml", "fleet_circles_reconfigure.yaml", "fleet_noise_friction.yaml",
-                        "fleet_delay.yaml", "fleet_composite.yaml"}) {
+  for (const char* e :
+       {"fleet_sinusoid_inline.yaml", "fleet_circles_reconfigure.yaml", "fleet_noise_friction.yaml", "fleet_delay.yaml",
+        "fleet_composite.yaml", "fleet_circles_reconfigure_extra_d5.yaml", "fleet_noise_friction_extra_tanh20.yaml"}) {
     const RunResult r =
         testing::run_huygens(dir, std::string("fleet ") + example(e) + " -o " + dir.file(e) + " --no-plot");
     EXPECT_EQ(r.exit_code, 0) << e << ": " << r.err;

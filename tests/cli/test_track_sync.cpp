@@ -1,7 +1,8 @@
 // `huygens track --controller synchronization` end to end on examples/synchronization_circle.yaml (the paper's
-// circle, docs/synchronization.md): the documented exit code (1: the torque-level body motion exceeds the scenario's
-// a, omega and alpha limits in the first milliseconds, a finding that is written, not hidden), the extra
-// tracking.csv columns, the summary's synchronization figures, and bad inputs exiting 2 with one line.
+// circle and printed beta law (17), docs/synchronization.md): the documented exit code (1: the torque-level body
+// motion exceeds the scenario's limits in the first milliseconds, a finding that is written, not hidden), a diverged
+// run exiting 4 as "diverged" with null windows, the extra tracking.csv columns, the summary's synchronization
+// figures, and bad inputs exiting 2 with one line.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -91,16 +92,14 @@ TEST_F(TrackSyncTest, PaperCircleWritesItsFilesAndReportsTheLimitViolation) {
 }
 
 TEST_F(TrackSyncTest, DivergedRunExitsFourWithStatusDivergedAndNullWindows) {
-  // The extraction's beta form on a counter-clockwise circle diverges (|e| = 100 rad at about 0.07 s); its start
-  // transient also exceeds the limits, as the converging run's does. Divergence wins: exit 4, status "diverged", and
-  // the figures over windows the run never reached (after 1 s, after 2 s) are null, not 0.
+  // The example's printed beta law (17) on a counter-clockwise circle diverges (|e| = 100 rad at about 0.07 s); its
+  // start transient also exceeds the limits, as the converging run's does. Divergence wins: exit 4, status
+  // "diverged", and the figures over windows the run never reached (after 1 s, after 2 s) are null, not 0.
   std::string yaml = text(example("synchronization_circle.yaml"));
-  for (const auto& [from, to] : {std::pair<std::string, std::string>{"angle: -1.0", "angle: 1.0"},
-                                 {"beta_form: coupling_weighted", "beta_form: extraction"}}) {
-    const std::size_t at = yaml.find(from);
-    ASSERT_NE(at, std::string::npos) << from;
-    yaml.replace(at, from.size(), to);
-  }
+  ASSERT_NE(yaml.find("beta_form: extraction"), std::string::npos);
+  const std::size_t at = yaml.find("angle: -1.0");
+  ASSERT_NE(at, std::string::npos);
+  yaml.replace(at, 11, "angle: 1.0");
   const std::string d = out("diverged");
   const RunResult r = run("track " + dir_->write("diverged.yaml", yaml) + " --no-plot -o " + d);
   EXPECT_EQ(r.exit_code, 4) << r.out << r.err;
@@ -133,8 +132,8 @@ TEST_F(TrackSyncTest, TrackingCsvHasTheWheelColumns) {
 
 TEST_F(TrackSyncTest, BadInputExitsTwoWithOneLineAndWritesNothing) {
   const std::string args[] = {
-      variant("form", "beta_form: coupling_weighted", "beta_form: weighted"),
-      variant("coupling", "beta_form: coupling_weighted", "beta_form: coupling_weighted\n      coupling: angel"),
+      variant("form", "beta_form: extraction", "beta_form: weighted"),
+      variant("coupling", "beta_form: extraction", "beta_form: extraction\n      coupling: angel"),
       variant("negative", "k_d: 100", "k_d: -100"),
       variant("decreasing", "[0.0, 0.0, 0.014284, -0.000476]", "[0.0, 0.0, 0.014284, -0.000476]\n    duration: 30"),
       variant("fast_sample", "sample_time: 0.001", "sample_time: 0.01"),
@@ -176,8 +175,12 @@ TEST_F(TrackSyncTest, WithoutATimeLawThePlannedProfileDrivesTheWheels) {
 
 TEST_F(TrackSyncTest, TurnsInPlaceRunWithTheAngleCoupling) {
   // A planned path with a turn in place and an arc tighter than the half track (|kappa| R = 1.21): coupling auto
-  // takes the angle form; the curvature form (11) is refused with exit 2.
+  // takes the angle form; the curvature form (11) is refused with exit 2. Our coupling-weighted beta law: the printed
+  // one diverges on the counter-clockwise turn.
   std::string yaml = text(example("synchronization_circle.yaml"));
+  const std::size_t form = yaml.find("beta_form: extraction");
+  ASSERT_NE(form, std::string::npos);
+  yaml.replace(form, 21, "beta_form: coupling_weighted");
   const std::size_t a = yaml.find("path:"), b = yaml.find("tracking:");
   ASSERT_TRUE(a != std::string::npos && b != std::string::npos);
   yaml.replace(a, b - a,

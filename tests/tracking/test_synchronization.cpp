@@ -201,7 +201,11 @@ TEST(Synchronization, ObserverConvergesOnAKnownTorque) {
 }
 
 TEST(Synchronization, PaperCircleFigure3) {
-  EXPECT_TRUE(figure3_reproduced(testing::paper_gains()));
+  SynchronizationOptions printed = testing::paper_gains();  // the paper's (17): the reproduction of Fig. 3
+  printed.beta_form = BetaForm::kExtraction;
+  EXPECT_TRUE(figure3_reproduced(printed));
+  EXPECT_FALSE(figure3_reproduced(without_synchronization(printed)));  // mutant: beta = 0
+  EXPECT_TRUE(figure3_reproduced(testing::paper_gains()));             // our coupling-weighted correction
   std::string why;
   ASSERT_TRUE(without_synchronization(testing::paper_gains()).IsValid(&why)) << why;  // the mutant runs
   // Mutant: without synchronization eps settles at 0.202 s and the torque peak is 200 N m.

@@ -72,10 +72,33 @@ TEST(SynchronizationRepro, Figure3AndComparisons) {
   const auto composite = testing::composite_motion();
   const WheelSimOptions sim = testing::paper_sim();
 
+  SynchronizationOptions printed = testing::paper_gains();  // the paper's law (17): the reproduction of Fig. 3
+  printed.beta_form = BetaForm::kExtraction;
+  const WheelSimResult paper = simulate_synchronization(*cw, robot, printed, sim);
+  ASSERT_TRUE(paper.status.ok()) << paper.status.message;
+  print("Fig. 3, printed law (17)", paper);
+  write_csv("synchronization_fig3.csv", paper, 10, 5.0);
+  double e_peak[2] = {0.0, 0.0}, t_peak[2] = {0.0, 0.0};
+  for (const WheelSimSample& q : paper.samples)
+    for (int i = 0; i < 2; ++i)
+      if (std::abs(q.e_rad[i]) > std::abs(e_peak[i])) {
+        e_peak[i] = q.e_rad[i];
+        t_peak[i] = q.t_s;
+      }
+  std::printf("printed law: peak e1 %.4f rad at %.4f s, peak e2 %.4f rad at %.4f s\n", e_peak[0], t_peak[0], e_peak[1],
+              t_peak[1]);
+  for (double t : {0.0, 0.005, 0.01, 0.05, 0.1, 0.3, 1.0, 5.0})
+    for (const WheelSimSample& q : paper.samples)
+      if (std::abs(q.t_s - t) < 1e-9) {
+        std::printf("printed law t %.3f e1 %.4g e2 %.4g eps %.4g tau1 %.4g tau2 %.4g dw %.3g\n", t, q.e_rad[0],
+                    q.e_rad[1], q.eps_rad, q.tau_Nm[0], q.tau_Nm[1],
+                    std::max(std::abs(q.omega_hat_radps[0] - q.omega_true_radps[0]),
+                             std::abs(q.omega_hat_radps[1] - q.omega_true_radps[1])));
+      }
   const WheelSimResult fig3 = simulate_synchronization(*cw, robot, testing::paper_gains(), sim);
   ASSERT_TRUE(fig3.status.ok()) << fig3.status.message;
   print("circle cw, beta 500", fig3);
-  write_csv("synchronization_fig3.csv", fig3, 10, 5.0);
+  write_csv("synchronization_fig3_coupling_weighted.csv", fig3, 10, 5.0);
   const WheelSimResult nosync = simulate_synchronization(*cw, robot, testing::paper_gains(0.0), sim);
   print("circle cw, beta 0", nosync);
   write_csv("synchronization_fig3_beta0.csv", nosync, 10, 5.0);

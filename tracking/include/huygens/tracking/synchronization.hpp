@@ -25,9 +25,10 @@
 // discrete integral loop alone has the multiplier 1 - T (beta_1 c1^2 + beta_2 c2^2), so T (beta_1 + beta_2) < 2 is
 // necessary (the straight-line value). It is not sufficient: the whole sampled loop (torque held over T, the
 // observers' zero-order-hold update, the Euler integral of eps) loses stability earlier, at the paper's gains from
-// T = 1.75 ms on a straight line. sampled_loop_spectral_radius computes the spectral radius of that loop linearised
-// with an exact model (the plant H phi'' + C phi' = tau discretised exactly at T, the controller's own step() for the
-// rest), and IsValid rejects rho >= 1 at c = (1, -1) (docs/synchronization.md, "Sampling").
+// T = 1.672 ms on a straight line (1.651 ms on its circle). sampled_loop_spectral_radius computes the spectral radius
+// of that loop linearised with an exact model (the plant H phi'' + C phi' = tau discretised exactly at T, the
+// controller's own step() for the rest), and IsValid rejects rho >= 1 at c = (1, -1) (docs/synchronization.md,
+// "Sampling").
 #include <string>
 
 #include "huygens/estimation/wheel_observer.hpp"
