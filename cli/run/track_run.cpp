@@ -124,9 +124,9 @@ Status check_sample_count(const std::string& command, double simulated_s, double
 }
 
 const char* ControllerRun::status_name() const {
-  if (diverged()) return "diverged";  // whatever else is violated: a diverged run must never read as a violation only
-  if (!report.ok) return "violation";
-  return result.saturated ? "saturated" : "ok";
+  if (result.saturated) return "saturated";  // a not-converged run whose servo saturated (dynamic plant)
+  if (diverged()) return "diverged";         // whatever else is violated: never reads as a violation only
+  return report.ok ? "ok" : "violation";
 }
 
 std::string ControllerRun::message() const {

@@ -73,8 +73,9 @@ struct ControllerRun {
   std::optional<WheelSimResult> wheels;  ///< the torque-level run of the synchronization controller
 
   bool diverged() const { return result.status.code == StatusCode::kNotConverged; }
-  /// "diverged" (whatever else is violated), "violation" (the true motion fails the checker: a bug, or for
-  /// synchronization the torque-level motion exceeds the limits), "saturated" or "ok".
+  /// "saturated" (not converged: the dynamic plant's servo saturated), "diverged" (whatever else is violated),
+  /// "violation" (the true motion fails the checker: a bug, or for synchronization the torque-level motion exceeds
+  /// the limits) or "ok".
   const char* status_name() const;
   /// Empty when ok; else where and how it diverged, or (not diverged) the checker's first violation.
   std::string message() const;
