@@ -373,6 +373,13 @@ TEST(Synchronization, SampledLoopStabilityPredictsTheDivergenceThreshold) {
   o.sample_time_s = 1.01 * line;
   EXPECT_FALSE(o.IsValid(&why));
   EXPECT_NE(why.find("spectral radius"), std::string::npos) << why;
+  // The printed form's own loop has rho = 1 on a line at every T (its uncorrected common offset; 1 + 8e-14 at 1.6 ms):
+  // the check evaluates the coupling-weighted loop for it too, so round-off does not decide.
+  o.beta_form = BetaForm::kExtraction;
+  o.sample_time_s = 1.6e-3;
+  EXPECT_TRUE(o.IsValid(&why)) << why;
+  o.sample_time_s = 1.01 * line;
+  EXPECT_FALSE(o.IsValid(&why));
 }
 
 TEST(Synchronization, BadOptionsAreNamed) {

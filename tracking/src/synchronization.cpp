@@ -53,7 +53,11 @@ bool SynchronizationOptions::IsValid(std::string* error) const {
     return false;
   }
   if (!check_sampled_stability) return true;
-  const double rho = sampled_loop_spectral_radius(*this, 1.0, -1.0);
+  // The coupling-weighted loop for either form: the printed form's common mode on a line has rho = 1 at every T
+  // (the offset it never corrects), a property of the form, not of the sampling.
+  SynchronizationOptions weighted = *this;
+  weighted.beta_form = BetaForm::kCouplingWeighted;
+  const double rho = sampled_loop_spectral_radius(weighted, 1.0, -1.0);
   if (!(rho < 1.0)) {
     if (error) {
       std::ostringstream s;

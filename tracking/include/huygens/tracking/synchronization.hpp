@@ -24,11 +24,13 @@
 // Sampling: the integral is advanced by forward Euler, I += T eps, after the torque of the sample is computed; the
 // discrete integral loop alone has the multiplier 1 - T (beta_1 c1^2 + beta_2 c2^2), so T (beta_1 + beta_2) < 2 is
 // necessary (the straight-line value). It is not sufficient: the whole sampled loop (torque held over T, the
-// observers' zero-order-hold update, the Euler integral of eps) loses stability earlier, at the paper's gains from
-// T = 1.672 ms on a straight line (1.651 ms on its circle). sampled_loop_spectral_radius computes the spectral radius
-// of that loop linearised with an exact model (the plant H phi'' + C phi' = tau discretised exactly at T, the
-// controller's own step() for the rest), and IsValid rejects rho >= 1 at c = (1, -1) (docs/synchronization.md,
-// "Sampling").
+// observers' zero-order-hold update, the Euler integral of eps) of the coupling-weighted form loses stability
+// earlier, at the paper's gains from T = 1.672 ms on a straight line (1.651 ms on its circle).
+// sampled_loop_spectral_radius computes the spectral radius of that loop linearised with an exact model (the plant
+// H phi'' + C phi' = tau discretised exactly at T, the controller's own step() for the rest), and IsValid rejects
+// rho >= 1 of the coupling-weighted loop at c = (1, -1) for either form (the printed form's loop has rho = 1 on a line
+// at every T, its uncorrected common offset; on the paper's clockwise circle it stays below 1 up to the integral's
+// bound, so for it the check is conservative) (docs/synchronization.md, "Sampling").
 #include <string>
 
 #include "huygens/estimation/wheel_observer.hpp"
