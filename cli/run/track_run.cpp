@@ -130,13 +130,13 @@ Status check_sample_count(const std::string& command, double reference_s, double
 }
 
 const char* ControllerRun::status_name() const {
-  if (!report.ok) return "violation";
-  if (result.saturated) return "saturated";
-  return diverged() ? "diverged" : "ok";
+  if (result.saturated) return "saturated";  // a not-converged run whose servo saturated (dynamic plant)
+  if (diverged()) return "diverged";         // whatever else is violated: never reads as a violation only
+  return report.ok ? "ok" : "violation";
 }
 
 std::string ControllerRun::message() const {
-  if (!report.ok) {
+  if (!diverged() && !report.ok) {
     const std::string first = report.violations.empty() ? "" : ": " + report.violations.front();
     const char* what =
         wheels ? ": the true motion exceeds the scenario's limits (" : ": the true motion fails the checker (";

@@ -1,7 +1,8 @@
 // `huygens track --controller synchronization` end to end on examples/synchronization_circle.yaml (the paper's
-// circle, docs/synchronization.md): the documented exit code (1: the torque-level body motion exceeds the scenario's
-// a, omega and alpha limits in the first milliseconds, a finding that is written, not hidden), the extra
-// tracking.csv columns, the summary's synchronization figures, and bad inputs exiting 2 with one line.
+// circle and printed beta law (17), docs/synchronization.md): the documented exit code (1: the torque-level body
+// motion exceeds the scenario's limits in the first milliseconds, a finding that is written, not hidden), a diverged
+// run exiting 4 as "diverged" with null windows, the extra tracking.csv columns, the summary's synchronization
+// figures, and bad inputs exiting 2 with one line.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "huygens/model/csv.hpp"
@@ -81,12 +83,38 @@ TEST_F(TrackSyncTest, PaperCircleWritesItsFilesAndReportsTheLimitViolation) {
   const nlohmann::json& sync = s["synchronization"];
   EXPECT_NEAR(sync["epsilon0_rad"].get<double>(), 0.0787, 2e-4);
   EXPECT_LT(sync["e_settle_s"].get<double>(), 2.0);
-  EXPECT_LT(sync["epsilon_settle_s"].get<double>(), 1.0);
+  EXPECT_LT(sync["epsilon_settle_s"].get<double>(), 0.05);  // 0.010 s; beta = 0 gives 0.202 s (mutant)
   EXPECT_LT(sync["max_abs_e_after_2s_rad"].get<double>(), 0.01);
   EXPECT_GT(sync["peak_torque_Nm"].get<double>(), 1000.0);  // not clipped
   EXPECT_EQ(sync["clamped_torques"].get<int>(), 0);
   EXPECT_EQ(sync["coupling"], "curvature");  // auto: the paper's (11) on its circle
   EXPECT_EQ(s["used"]["gains"]["right.beta"].get<double>(), 500.0);
+}
+
+TEST_F(TrackSyncTest, DivergedRunExitsFourWithStatusDivergedAndNullWindows) {
+  // The example's printed beta law (17) on a counter-clockwise circle diverges (|e| = 100 rad at about 0.07 s); its
+  // start transient also exceeds the limits, as the converging run's does. Divergence wins: exit 4, status
+  // "diverged", and the figures over windows the run never reached (after 1 s, after 2 s) are null, not 0.
+  std::string yaml = text(example("synchronization_circle.yaml"));
+  ASSERT_NE(yaml.find("beta_form: extraction"), std::string::npos);
+  const std::size_t at = yaml.find("angle: -1.0");
+  ASSERT_NE(at, std::string::npos);
+  yaml.replace(at, 11, "angle: 1.0");
+  const std::string d = out("diverged");
+  const RunResult r = run("track " + dir_->write("diverged.yaml", yaml) + " --no-plot -o " + d);
+  EXPECT_EQ(r.exit_code, 4) << r.out << r.err;
+  EXPECT_NE(r.err.find("diverged"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find(": diverged;"), std::string::npos) << r.out;
+  const nlohmann::json s = nlohmann::json::parse(text(d + "/summary.json"));
+  EXPECT_EQ(s["status"], "diverged");
+  EXPECT_NE(s["message"].get<std::string>().find("diverged at t = "), std::string::npos) << s["message"];
+  ASSERT_LT(s["simulated_s"].get<double>(), 1.0);
+  const nlohmann::json& sync = s["synchronization"];
+  for (const char* key :
+       {"max_abs_e_after_2s_rad", "max_abs_epsilon_after_1s_rad", "max_velocity_error_after_1s_radps", "e_settle_s"}) {
+    EXPECT_TRUE(sync[key].is_null()) << key << " " << sync[key];
+  }
+  EXPECT_TRUE(sync["max_abs_epsilon_rad"].is_number());  // over the whole run, which has samples
 }
 
 TEST_F(TrackSyncTest, TrackingCsvHasTheWheelColumns) {
@@ -104,8 +132,8 @@ TEST_F(TrackSyncTest, TrackingCsvHasTheWheelColumns) {
 
 TEST_F(TrackSyncTest, BadInputExitsTwoWithOneLineAndWritesNothing) {
   const std::string args[] = {
-      variant("form", "beta_form: coupling_weighted", "beta_form: weighted"),
-      variant("coupling", "beta_form: coupling_weighted", "beta_form: coupling_weighted\n      coupling: angel"),
+      variant("form", "beta_form: extraction", "beta_form: weighted"),
+      variant("coupling", "beta_form: extraction", "beta_form: extraction\n      coupling: angel"),
       variant("negative", "k_d: 100", "k_d: -100"),
       variant("decreasing", "[0.0, 0.0, 0.014284, -0.000476]", "[0.0, 0.0, 0.014284, -0.000476]\n    duration: 30"),
       variant("fast_sample", "sample_time: 0.001", "sample_time: 0.01"),
@@ -147,8 +175,12 @@ TEST_F(TrackSyncTest, WithoutATimeLawThePlannedProfileDrivesTheWheels) {
 
 TEST_F(TrackSyncTest, TurnsInPlaceRunWithTheAngleCoupling) {
   // A planned path with a turn in place and an arc tighter than the half track (|kappa| R = 1.21): coupling auto
-  // takes the angle form; the curvature form (11) is refused with exit 2.
+  // takes the angle form; the curvature form (11) is refused with exit 2. Our coupling-weighted beta law: the printed
+  // one diverges on the counter-clockwise turn.
   std::string yaml = text(example("synchronization_circle.yaml"));
+  const std::size_t form = yaml.find("beta_form: extraction");
+  ASSERT_NE(form, std::string::npos);
+  yaml.replace(form, 21, "beta_form: coupling_weighted");
   const std::size_t a = yaml.find("path:"), b = yaml.find("tracking:");
   ASSERT_TRUE(a != std::string::npos && b != std::string::npos);
   yaml.replace(a, b - a,

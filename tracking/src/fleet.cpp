@@ -12,6 +12,7 @@
 #include "huygens/tracking/closed_loop.hpp"
 #include "huygens/tracking/fleet_graph.hpp"
 #include "huygens/tracking/fleet_member.hpp"
+#include "huygens/tracking/window_stats.hpp"
 
 namespace huygens {
 namespace {
@@ -259,7 +260,7 @@ FleetResult simulate_fleet(const FleetOptions& o) {
   }
   MessageChannel channel(graph, o.channel, initial);
 
-  std::vector<FleetMember::Rms> edge_rms(graph.edges().size());
+  std::vector<WindowStats> edge_rms(graph.edges().size());
   const long long steps = sample_count(o.duration_s, o.sample_time_s);
 
   bool bad = false;
@@ -303,7 +304,7 @@ FleetResult simulate_fleet(const FleetOptions& o) {
             result.edge_d_diff.back()[e] = dd;
           }
           if (t >= o.metrics_from_s) edge_rms[e].add(err);
-          if (k == steps || bad) result.edges.push_back({a, b, err, 0.0, 0.0});
+          if (k == steps || bad) result.edges.push_back({a, b, err, kAbsentMetric, kAbsentMetric});
           if (!bad && !(std::abs(err) <= o.divergence_coordination)) {
             bad = true;
             why = "edge " + std::to_string(a + 1) + "-" + std::to_string(b + 1) + ": coordination error " +
@@ -320,7 +321,8 @@ FleetResult simulate_fleet(const FleetOptions& o) {
           result.edges.clear();
           for (std::size_t e = 0; e < graph.edges().size(); ++e) {
             const auto [a, b] = graph.edges()[e];
-            result.edges.push_back({a, b, member[a].s() - member[b].s() - (member[a].d() - member[b].d()), 0.0, 0.0});
+            result.edges.push_back(
+                {a, b, member[a].s() - member[b].s() - (member[a].d() - member[b].d()), kAbsentMetric, kAbsentMetric});
           }
         }
         return true;
@@ -337,7 +339,7 @@ FleetResult simulate_fleet(const FleetOptions& o) {
   }
   for (std::size_t e = 0; e < result.edges.size() && e < edge_rms.size(); ++e) {
     result.edges[e].rms_error = edge_rms[e].rms();
-    result.edges[e].max_abs_error = edge_rms[e].max_abs;
+    result.edges[e].max_abs_error = edge_rms[e].max_abs();
   }
   result.messages_lost = channel.lost();
   return result;

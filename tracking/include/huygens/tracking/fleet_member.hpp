@@ -17,6 +17,7 @@
 
 #include "huygens/model/plant.hpp"
 #include "huygens/tracking/fleet.hpp"
+#include "huygens/tracking/window_stats.hpp"
 
 namespace huygens {
 
@@ -33,18 +34,6 @@ class FleetMember {
   struct Body {
     double x = 0.0, y = 0.0, psi = 0.0, wl = 0.0, wr = 0.0;
   };
-  /// Running sums of one error series over the metrics window (also simulate_fleet's per edge).
-  struct Rms {
-    double sum2 = 0.0, max_abs = 0.0;
-    long long n = 0;
-    void add(double e) {
-      sum2 += e * e;
-      max_abs = std::max(max_abs, std::abs(e));
-      ++n;
-    }
-    double rms() const { return n > 0 ? std::sqrt(sum2 / static_cast<double>(n)) : 0.0; }
-  };
-
   /// Robot `i` (0-based, id i + 1) of `options` at t = 0 (at rest at its start; its neighbours' initial messages are
   /// initial_message()). `options` must be valid (FleetOptions::Validate) and outlive the member.
   FleetMember(const FleetOptions& options, int i);
@@ -93,7 +82,7 @@ class FleetMember {
   CoordinationRates rates_;
   PathGeometry geo_;
   FleetRobotMetrics metrics_;
-  Rms pos_rms_, head_rms_;
+  WindowStats pos_rms_, head_rms_;  ///< over [metrics_from_s, end]: absent (NaN) while empty
   std::vector<FleetSample> samples_;
 };
 
