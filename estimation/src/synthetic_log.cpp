@@ -147,9 +147,14 @@ Status simulate_log_from(const RobotDynamics& dynamics, const Excitation& applie
   const double steps = span / step + static_cast<double>(applied.t_s.size());
   if (!(steps <= kMaxSimulationSteps)) {
     std::ostringstream os;
-    os << "robot.dynamics: the plant's fastest time constant is " << 1.0 / stiffness
-       << " s (check the inertias and damping): simulating " << span << " s with RK4 steps of " << step << " s takes "
-       << steps << " steps, more than " << kMaxSimulationSteps;
+    if (step < options.max_step_s) {  // the plant set the step
+      os << "robot.dynamics: the plant's fastest time constant is " << 1.0 / stiffness
+         << " s (check the inertias and damping): simulating " << span << " s with RK4 steps of " << step << " s takes "
+         << steps << " steps, more than " << kMaxSimulationSteps;
+    } else {  // the log's length did
+      os << "simulate-log: " << span << " s at RK4 steps of " << step << " s takes " << steps << " steps, more than "
+         << kMaxSimulationSteps;
+    }
     return Status::BadInput(os.str());
   }
   std::vector<PlantState> x;

@@ -89,6 +89,7 @@ double polyline_length(const std::vector<Point2>& p) {
 struct Search {
   std::vector<Point2> route;  ///< OMPL's path, empty when none
   bool exact = false;
+  bool approach_discarded = false;  ///< an approximate route was found and dropped (see search())
   RouteStats stats;
 };
 
@@ -227,6 +228,7 @@ Search search(const RouteRequest& request, const RoutePlannerOptions& options, d
     if (!out.exact && !out.route.empty() &&
         (dist(out.route.front(), from) > kGoalToleranceM || !(dist(out.route.back(), goal) < dist(from, goal)))) {
       out.route.clear();
+      out.approach_discarded = true;
     }
     if (out.exact && out.stats.first_solution_iteration < 0) {  // RRT-Connect stops at its first solution
       out.stats.first_solution_iteration = iteration;
@@ -378,6 +380,9 @@ RouteResult plan_route(const RouteRequest& request, const Limits& limits, const 
         std::to_string(found.stats.iterations) + " iterations" +
         (found.stats.time_budget_hit
              ? callers ? " (deadline hit)" : " (time budget " + fmt(options.time_budget_s) + " s hit)"
+             : "") +
+        (found.approach_discarded
+             ? "; the closest approach found does not start at the start or is no nearer the goal than the start"
              : ""));
     return result;
   }

@@ -95,13 +95,17 @@ TEST(TrackingCampaign, PurePursuitOnRandomPlannedPaths) { run_random_campaign("p
 TEST(TrackingCampaign, BangBangOnRandomPlannedPaths) { run_random_campaign("bang_bang", 0.01, 0.01); }
 
 TEST(Tracking, PurePursuitTurnsInPlaceTheWayThePathTurnsEvenBeyondAHalfTurn) {
-  // A turn in place of 185 deg (or a path ending with one of 270 deg) must turn the robot the way the path
+  // A turn in place of 180 deg or more (or a path ending with one of 270 deg) must turn the robot the way the path
   // turns: taking the bearing's principal value, the robot turned the short way, -175 deg (-90 deg).
   const Limits limits{0.2, 0.2, M_PI / 4, M_PI / 4};
   const double deg = M_PI / 180.0;
   for (const std::vector<SegmentSpec>& segments :
        {std::vector<SegmentSpec>{
             {SegmentType::kLine, 1.0}, {SegmentType::kTurn, 0.0, 0.0, 185 * deg}, {SegmentType::kLine, 1.0}},
+        std::vector<SegmentSpec>{
+            {SegmentType::kLine, 1.0}, {SegmentType::kTurn, 0.0, 0.0, 180 * deg}, {SegmentType::kLine, 1.0}},
+        std::vector<SegmentSpec>{
+            {SegmentType::kLine, 1.0}, {SegmentType::kTurn, 0.0, 0.0, -200 * deg}, {SegmentType::kLine, 1.0}},
         std::vector<SegmentSpec>{{SegmentType::kLine, 1.0}, {SegmentType::kTurn, 0.0, 0.0, -270 * deg}}}) {
     PathSpec spec;
     spec.segments = segments;
@@ -110,9 +114,17 @@ TEST(Tracking, PurePursuitTurnsInPlaceTheWayThePathTurnsEvenBeyondAHalfTurn) {
     const SimulationResult r = simulate_tracking(ref, kRobot, limits, ctl);
     ASSERT_TRUE(r.status.ok()) << r.status.message;
     const double turn = segments[1].angle_rad, sign = turn > 0 ? 1.0 : -1.0;
-    double against = 0.0;  // the largest rotation against the path's turn [rad]
-    for (const TrackingSample& s : r.samples) against = std::max(against, -sign * s.truth.theta_rad);
+    // The true heading (unwrapped) never turns against the path's turn, and never beyond it by more than the
+    // angle it takes to brake a rotation at omega_max, omega_max^2 / (2 alpha_max) = 0.39 rad (a full extra spin
+    // before the stop went 6.27 - 3.23 = 3 rad beyond on the 185 deg turn).
+    const double braking = limits.omega_max_radps * limits.omega_max_radps / (2.0 * limits.alpha_max_radps2);
+    double against = 0.0, beyond = 0.0;
+    for (const TrackingSample& s : r.samples) {
+      against = std::max(against, -sign * s.truth.theta_rad);
+      beyond = std::max(beyond, sign * (s.truth.theta_rad - turn));
+    }
     EXPECT_LT(against, 0.1) << "turn " << turn / deg << " deg";
+    EXPECT_LT(beyond, braking) << "turn " << turn / deg << " deg";
     EXPECT_NEAR(r.samples.back().truth.theta_rad, turn, 0.05) << "turn " << turn / deg << " deg";
   }
 }

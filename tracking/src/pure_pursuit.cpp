@@ -108,7 +108,9 @@ Twist PurePursuit::step(const TrackingContext& ctx) {
   const double s_la = stop < length ? std::min(s_near_ + L, stop) : s_near_ + L;
   if (s_la <= length) {
     in.lookahead_point = path.at_arc_length(s_la).pose;
-    in.heading_change_rad = in.lookahead_point.theta_rad - heading_rad_;
+    // Held at a stop, the point's pose is the one after the turns there, while the robot still drives up to it:
+    // the bearing then takes its principal value (the turn's branch would spin the robot before the stop).
+    if (s_la != stop) in.heading_change_rad = in.lookahead_point.theta_rad - heading_rad_;
   } else {  // beyond the end: extend along the last curve's heading so the robot settles on the end point
     const Pose2 end = path.travel_end_pose();
     in.lookahead_point = {end.x_m + (s_la - length) * std::cos(end.theta_rad),
