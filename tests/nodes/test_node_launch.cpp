@@ -29,16 +29,18 @@ using huygens::testing::run_huygens;
 using huygens::testing::TempDir;
 
 /// Largest distance allowed between the DDS run's odometry and the in-process run's at each sample [m]. Over DDS a
-/// cmd_vel that reaches the robot after the wall time of its sample is applied one sample late (at --time-scale 5 a
-/// sample is 4 ms of wall time), and the controller corrects what that did. Measured on the shared 2-core machine:
-/// 2.0 mm at --time-scale 5; at --time-scale 10, 4 mm and 8 mm, and 20 mm with a full build running beside it.
+/// cmd_vel that reaches the robot after the wall time of its sample is applied one sample late, and the controller
+/// corrects what that did. Measured on the shared 2-core machine: 2.0 mm at --time-scale 5 (a sample is 4 ms of wall
+/// time), but 30.005 mm once with an ASan build and a second ctest job beside it; at --time-scale 10, 4 mm and 8 mm,
+/// and 20 mm with a full build beside it; at --time-scale 2 (10 ms a sample, the test's), 0 mm at load 3 (no command
+/// late), in 62 s.
 constexpr double kSameTrajectory_m = 0.03;
 /// Largest distance allowed between the robot's true end pose and the in-process run's [m]: both controllers
 /// converge on the end pose (final distance 0.007 mm in process, 0.02 mm over DDS), so late commands do not show.
 constexpr double kSameEnd_m = 0.005;
 // The robot starts 5 cm and 5 deg off the reference: a track node made open loop misses both bounds (50 mm at
 // t = 0.5 s, 449 mm at the end).
-constexpr const char* kTimeScale = "5";
+constexpr const char* kTimeScale = "2";
 
 std::string domain_flag() { return "--domain-id " + std::to_string(huygens::testing::test_domain_id()); }
 
