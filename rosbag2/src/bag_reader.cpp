@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "huygens/model/input_text.hpp"
 #include "storage.hpp"
 
 namespace huygens::rosbag2 {
@@ -57,10 +58,10 @@ Status BagReader::open(const std::string& bag_dir, const BagReaderOptions& optio
   const BagMetadata& m = impl_->metadata;
   const std::string source = metadata_path(bag_dir);
   if (m.storage_identifier != "sqlite3" && m.storage_identifier != "mcap")
-    return Status::BadInput(source + ": storage_identifier '" + m.storage_identifier +
+    return Status::BadInput(source + ": storage_identifier '" + excerpt(m.storage_identifier) +
                             "' is not one huygens reads (sqlite3, mcap)");
   if (!m.compression_format.empty())
-    return Status::BadInput(source + ": compression_format '" + m.compression_format +
+    return Status::BadInput(source + ": compression_format '" + excerpt(m.compression_format) +
                             "': compressed bags are not read (decompress with `ros2 bag convert`)");
   if (m.relative_file_paths.empty()) return Status::BadInput(source + ": relative_file_paths is empty");
   return impl_->open_next();

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "huygens/model/csv.hpp"
+#include "huygens/model/input_text.hpp"
 #include "huygens/model/pose.hpp"
 #include "huygens/rosbag2/bag_reader.hpp"
 #include "huygens/rosbag2/cdr.hpp"
@@ -24,7 +25,7 @@ bool says(const std::string& name, const char* side) {
 
 std::string join(const std::vector<std::string>& names) {
   std::string s;
-  for (const std::string& n : names) s += (s.empty() ? "'" : ", '") + n + "'";
+  for (const std::string& n : names) s += (s.empty() ? "'" : ", '") + excerpt(n) + "'";
   return s.empty() ? "none" : s;
 }
 
@@ -78,11 +79,11 @@ class JointStateLogReader {
 
   Status check_type(const TopicMetadata& t) const {
     if (t.type != msg::JointState::kTypeName)
-      return Status::BadInput(bag_ + ": topic '" + o_.topic + "' has type '" + t.type + "', not " +
+      return Status::BadInput(bag_ + ": topic '" + o_.topic + "' has type '" + excerpt(t.type) + "', not " +
                               msg::JointState::kTypeName);
     if (t.serialization_format != "cdr")
-      return Status::BadInput(bag_ + ": topic '" + o_.topic + "' has serialization format '" + t.serialization_format +
-                              "', not cdr");
+      return Status::BadInput(bag_ + ": topic '" + o_.topic + "' has serialization format '" +
+                              excerpt(t.serialization_format) + "', not cdr");
     return Status::Ok();
   }
 

@@ -22,6 +22,7 @@
 #include <memory>
 #include <vector>
 
+#include "huygens/model/input_text.hpp"
 #include "huygens/rosbag2/crc32.hpp"
 #include "storage.hpp"
 
@@ -249,7 +250,8 @@ class McapReader : public StorageReader {
       if (id == 0) return fail(at, "Schema id 0 is reserved");
       const auto [it, added] = schemas_.emplace(id, name);
       if (!added && it->second != name)
-        return fail(at, "Schema " + std::to_string(id) + " redefined as '" + name + "' (was '" + it->second + "')");
+        return fail(at, "Schema " + std::to_string(id) + " redefined as '" + excerpt(name) + "' (was '" +
+                            excerpt(it->second) + "')");
       return Status::Ok();
     }
     std::uint16_t id = 0, schema_id = 0;
@@ -267,8 +269,8 @@ class McapReader : public StorageReader {
     const TopicMetadata* interned = table_->intern(t);
     const auto [it, added] = channels_.emplace(id, Channel{interned, options_.selected(topic)});
     if (!added && it->second.topic != interned)
-      return fail(
-          at, "Channel " + std::to_string(id) + " redefined as '" + topic + "' (was '" + it->second.topic->name + "')");
+      return fail(at, "Channel " + std::to_string(id) + " redefined as '" + excerpt(topic) + "' (was '" +
+                          excerpt(it->second.topic->name) + "')");
     return Status::Ok();
   }
 
@@ -351,7 +353,7 @@ class McapReader : public StorageReader {
       return Status::Ok();
     }
     if (compression == "lz4") return lz4_frame(src, n, at);
-    return fail(at, "Chunk compression '" + compression + "' is not supported (\"\", zstd, lz4)");
+    return fail(at, "Chunk compression '" + excerpt(compression) + "' is not supported (\"\", zstd, lz4)");
   }
 
   Status lz4_frame(const std::uint8_t* src, std::size_t n, std::uint64_t at) {

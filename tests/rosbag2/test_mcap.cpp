@@ -137,6 +137,37 @@ TEST(Mcap, SkipsUnknownRecordsAndRejectsBrokenReferences) {
   }
 }
 
+TEST(Mcap, NamesFromTheFileAreEscapedInTheMessage) {
+  // fuzz_rosbag2 found a schema redefined under a name holding a NUL byte, echoed raw into the message (a control
+  // byte on the user's terminal): every name the reader quotes from the file goes through excerpt().
+  testing::TempDir tmp("rosbag2_mcap_escape");
+  auto file = [](auto&& body) {
+    McapBuilder b;
+    b.magic().header();
+    body(b);
+    b.data_end().footer().magic();
+    return b.bytes();
+  };
+  const std::string nul("a\0b", 3), bell("/s\x07", 3);
+  const std::function<void(McapBuilder&)> bodies[] = {
+      [&](McapBuilder& b) { b.schema(1, nul).schema(1, "std_msgs/msg/String"); },
+      [&](McapBuilder& b) { b.schema(1, "std_msgs/msg/String").channel(1, 1, bell).channel(1, 1, "/t"); },
+      [](McapBuilder& b) {
+        Bytes c(8 * 3 + 4, 0);
+        c.insert(c.end(), {3, 0, 0, 0, 'z', 0x1b, '2', 0, 0, 0, 0, 0, 0, 0, 0});
+        b.record(0x06, c);
+      },
+  };
+  std::vector<testing::ReadMessage> read;
+  for (const auto& body : bodies) {
+    const Status s = testing::read_bag(bag_with(tmp, "case", file(body)), &read);
+    ASSERT_EQ(s.code, StatusCode::kBadInput) << s.message;
+    for (char c : s.message) EXPECT_GE(static_cast<unsigned char>(c), 0x20u) << s.message;
+    EXPECT_NE(s.message.find("\\x"), std::string::npos) << s.message;  // the byte, as \xHH
+    fs::remove_all(tmp.file("case"));
+  }
+}
+
 TEST(Mcap, ChecksChunkAndDataSectionCrcs) {
   testing::TempDir tmp("rosbag2_mcap_crc");
   McapBuilder chunk;
