@@ -7,12 +7,12 @@
 #include <memory>
 #include <sstream>
 
-#include "run/fleet_run.hpp"
+#include "figures/plot_blocks.hpp"
 #include "huygens/cli/commands.hpp"
 #include "huygens/cli/exit_codes.hpp"
 #include "huygens/cli/output.hpp"
 #include "huygens/model/csv.hpp"
-#include "figures/plot_blocks.hpp"
+#include "run/fleet_run.hpp"
 
 namespace huygens {
 namespace {
@@ -57,18 +57,28 @@ int run_fleet(const FleetCommandOptions& o, std::ostream& out, std::ostream& err
   if (status.ok()) status = dir.commit();
   if (!status.ok()) return fail(err, status);
 
+  // A metric whose window holds no sample is absent (NaN, null in summary.json): said in words, not "nan".
+  const auto rms_text = [](double rms, const char* unit) {
+    std::ostringstream t;
+    if (std::isnan(rms)) {
+      t << "none (no sample in its window)";
+    } else {
+      t << rms << unit;
+    }
+    return t.str();
+  };
   std::ostringstream os;
   os << "fleet: " << o.scenario << ": " << options.robots.size() << " robots, " << options.edges.size() << " edges, "
      << (r.diverged ? "diverged" : "ok") << " at t = " << r.end_time_s << " s\n";
   for (std::size_t i = 0; i < r.robots.size(); ++i) {
     const FleetRobotMetrics& m = r.robots[i];
     os << "  robot " << i + 1 << ": final distance to target " << m.final_position_error_m << " m, RMS "
-       << m.rms_position_error_m << " m (from " << options.metrics_from_s << " s), theta_hat " << m.final_theta_hat
-       << "\n";
+       << rms_text(m.rms_position_error_m, " m") << " (from " << options.metrics_from_s << " s), theta_hat "
+       << m.final_theta_hat << "\n";
   }
   for (const FleetEdgeMetrics& e : r.edges) {
     os << "  edge " << e.i + 1 << "-" << e.j + 1 << ": final coordination error " << e.final_error << ", RMS "
-       << e.rms_error << "\n";
+       << rms_text(e.rms_error, "") << "\n";
   }
   os << "fleet: wrote " << o.out_dir << "/{robot_1.." << options.robots.size() << ".csv, coordination.csv, summary.json"
      << (o.plot ? ", fleet.png, fleet.svg}" : "}") << "\n";

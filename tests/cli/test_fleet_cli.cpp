@@ -89,6 +89,9 @@ TEST(FleetCli, DelayBeyondThresholdExits4WithFiles) {
     EXPECT_TRUE(edge["max_abs_error"].is_null()) << edge;
     EXPECT_TRUE(edge["final_error"].is_number()) << edge;
   }
+  // stdout says so in words, not "nan".
+  EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("RMS none (no sample in its window) (from 60 s)"), std::string::npos) << r.out;
 }
 
 TEST(FleetCli, BadInputExits2AndWritesNothing) {
