@@ -51,6 +51,15 @@ std::string bag_with(const testing::TempDir& tmp, const std::string& name, const
   return tmp.file(name);
 }
 
+/// An unchunked mcap file: magic, header, the records `body` adds, data end, footer, magic.
+Bytes mcap_file(const std::function<void(McapBuilder&)>& body) {
+  McapBuilder b;
+  b.magic().header();
+  body(b);
+  b.data_end().footer().magic();
+  return b.bytes();
+}
+
 TEST(Mcap, ReadsEveryCompressionChunkedOrNotInTimeOrder) {
   testing::TempDir tmp("rosbag2_mcap_kinds");
   const auto topics = example_topics(25);
@@ -93,17 +102,10 @@ TEST(Mcap, SortsMessagesWithinAChunkByLogTime) {
 
 TEST(Mcap, SkipsUnknownRecordsAndRejectsBrokenReferences) {
   testing::TempDir tmp("rosbag2_mcap_refs");
-  auto file = [](auto&& body) {
-    McapBuilder b;
-    b.magic().header();
-    body(b);
-    b.data_end().footer().magic();
-    return b.bytes();
-  };
   std::vector<testing::ReadMessage> read;
   // Opcodes readers do not know (0x80+ are user records) and index records are skipped.
   ASSERT_TRUE(
-      testing::read_bag(bag_with(tmp, "skip", file([](McapBuilder& b) {
+      testing::read_bag(bag_with(tmp, "skip", mcap_file([](McapBuilder& b) {
                                    b.record(0x80, {1, 2, 3}).schema(1, "std_msgs/msg/String").channel(1, 1, "/s");
                                    b.record(0x07, {}).message(1, 5, encode_cdr(msg::String{"x"}));
                                  })),
@@ -131,7 +133,7 @@ TEST(Mcap, SkipsUnknownRecordsAndRejectsBrokenReferences) {
        }},
   };
   for (const Case& c : cases) {
-    const Status s = testing::read_bag(bag_with(tmp, "case", file(c.body)), &read);
+    const Status s = testing::read_bag(bag_with(tmp, "case", mcap_file(c.body)), &read);
     EXPECT_NE(s.message.find(c.expect), std::string::npos) << c.expect << ": " << s.message;
     fs::remove_all(tmp.file("case"));
   }
@@ -141,13 +143,6 @@ TEST(Mcap, NamesFromTheFileAreEscapedInTheMessage) {
   // fuzz_rosbag2 found a schema redefined under a name holding a NUL byte, echoed raw into the message (a control
   // byte on the user's terminal): every name the reader quotes from the file goes through excerpt().
   testing::TempDir tmp("rosbag2_mcap_escape");
-  auto file = [](auto&& body) {
-    McapBuilder b;
-    b.magic().header();
-    body(b);
-    b.data_end().footer().magic();
-    return b.bytes();
-  };
   const std::string nul("a\0b", 3), bell("/s\x07", 3);
   const std::function<void(McapBuilder&)> bodies[] = {
       [&](McapBuilder& b) { b.schema(1, nul).schema(1, "std_msgs/msg/String"); },
@@ -160,7 +155,7 @@ TEST(Mcap, NamesFromTheFileAreEscapedInTheMessage) {
   };
   std::vector<testing::ReadMessage> read;
   for (const auto& body : bodies) {
-    const Status s = testing::read_bag(bag_with(tmp, "case", file(body)), &read);
+    const Status s = testing::read_bag(bag_with(tmp, "case", mcap_file(body)), &read);
     ASSERT_EQ(s.code, StatusCode::kBadInput) << s.message;
     for (char c : s.message) EXPECT_GE(static_cast<unsigned char>(c), 0x20u) << s.message;
     EXPECT_NE(s.message.find("\\x"), std::string::npos) << s.message;  // the byte, as \xHH

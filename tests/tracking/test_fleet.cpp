@@ -251,11 +251,9 @@ double predicted_delay_threshold_s(double k_xi, double k_cc, double delta, doubl
   return best;
 }
 
-TEST(Fleet, DelayThresholdFollowsTheGains) {
-  // Three robots on parallel lines, complete graph (delta = 2, disagreement modes alpha = -1). For each pair of gains
-  // the linear analysis predicts tau*; runs at 0.85 tau* stay bounded, runs at 1.15 tau* are reported diverged, and
-  // gains with no crossing (k_cc < 2 k_xi^2 here) survive a delay of 1 s. Mutant: with the threshold of the tuned
-  // gains (0.581 s) applied to k_cc = 2 (0.268 s) the 1.15 x run of the other would be predicted stable and fails.
+/// The delay tests' fleet: three robots on parallel lines whose targets start 6 m apart (s0 = 0, 6, -6), complete
+/// graph, T = 0.01 s, coordination divergence bound 30; the gains are the caller's.
+FleetOptions delay_fleet(double duration_s) {
   std::mt19937_64 rng(5);
   FleetOptions o = parallel_lines(3, rng);
   o.robots[0].s0 = o.robots[0].start.x_m = 0.0;
@@ -263,8 +261,17 @@ TEST(Fleet, DelayThresholdFollowsTheGains) {
   o.robots[2].s0 = o.robots[2].start.x_m = -6.0;
   o.edges = complete_edges(3);
   o.sample_time_s = 0.01;
-  o.duration_s = 150.0;
+  o.duration_s = duration_s;
   o.divergence_coordination = 30.0;
+  return o;
+}
+
+TEST(Fleet, DelayThresholdFollowsTheGains) {
+  // Three robots on parallel lines, complete graph (delta = 2, disagreement modes alpha = -1). For each pair of gains
+  // the linear analysis predicts tau*; runs at 0.85 tau* stay bounded, runs at 1.15 tau* are reported diverged, and
+  // gains with no crossing (k_cc < 2 k_xi^2 here) survive a delay of 1 s. Mutant: with the threshold of the tuned
+  // gains (0.581 s) applied to k_cc = 2 (0.268 s) the 1.15 x run of the other would be predicted stable and fails.
+  FleetOptions o = delay_fleet(150.0);
   const double tuned = predicted_delay_threshold_s(0.5, 1.0, 2.0, -1.0);
   EXPECT_NEAR(tuned, 0.581, 1e-3);  // docs/fleet.md's table
   for (const auto& [k_xi, k_cc] : {std::pair<double, double>{0.5, 1.0}, {0.5, 2.0}}) {
@@ -296,17 +303,9 @@ TEST(Fleet, DelayThresholdFollowsTheGains) {
 TEST(Fleet, DelayBeyondThresholdDiverges) {
   // k_xi = 0.5, k_cc = 1 (tau* = 0.581 s): converges at 0.3 s, diverges at 0.7 s; predicting the neighbours' s_j from
   // their s_j' (the message's optional field) removes most of the delay's effect.
-  std::mt19937_64 rng(5);
-  FleetOptions o = parallel_lines(3, rng);
-  o.robots[0].s0 = o.robots[0].start.x_m = 0.0;
-  o.robots[1].s0 = o.robots[1].start.x_m = 6.0;
-  o.robots[2].s0 = o.robots[2].start.x_m = -6.0;
-  o.edges = complete_edges(3);
+  FleetOptions o = delay_fleet(120.0);
   o.coordination.k_xi_per_s = 0.5;
   o.coordination.k_cc_per_s2 = 1.0;
-  o.sample_time_s = 0.01;
-  o.duration_s = 120.0;
-  o.divergence_coordination = 30.0;
   o.channel.delay_s = 0.3;
   const FleetResult stable = simulate_fleet(o);
   ASSERT_TRUE(stable.status.ok()) << stable.status.message;

@@ -126,6 +126,15 @@ class NodeFleet : public ::testing::Test {
       pids_.push_back(members_[id - 1].process.pid());
     }
   }
+  /// Member 1 exited 0 with status "ok"; *summary is its summary.json.
+  void ExpectFirstMemberRanToTheEnd(Json* summary) {
+    Member& m = members_[0];
+    ASSERT_TRUE(m.Wait());
+    EXPECT_EQ(m.exit_code(), 0) << read_text(m.log);
+    *summary = m.summary();
+    ASSERT_TRUE(summary->is_object()) << read_text(m.log);
+    EXPECT_EQ((*summary)["status"], "ok");
+  }
   /// The true coordination error (s_a - d_a) - (s_b - d_b) at the end, from the members' summaries.
   double final_edge_error(int a, int b) const {
     const Json ja = members_[a - 1].summary(), jb = members_[b - 1].summary();
@@ -317,11 +326,8 @@ TEST_F(NodeFleet, StaleMessagesAreDroppedByStamp) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
     if (members_[0].process.WaitExit(0.0, &members_[0].wait_status)) break;
   }
-  ASSERT_TRUE(members_[0].Wait());
-  EXPECT_EQ(members_[0].exit_code(), 0) << read_text(members_[0].log);
-  const Json j = members_[0].summary();
-  ASSERT_TRUE(j.is_object()) << read_text(members_[0].log);
-  EXPECT_EQ(j["status"], "ok");
+  Json j;
+  ASSERT_NO_FATAL_FAILURE(ExpectFirstMemberRanToTheEnd(&j));
   EXPECT_GT(j["messages"]["stale"].get<long long>(), 0);
   EXPECT_LE(j["messages"]["stale"].get<long long>(), old_sent);
   for (const Json& nb : j["neighbours"]) {
@@ -361,11 +367,8 @@ TEST_F(NodeFleet, MalformedMessagesAreCountedAndDropped) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
     if (members_[0].process.WaitExit(0.0, &members_[0].wait_status)) break;
   }
-  ASSERT_TRUE(members_[0].Wait());
-  EXPECT_EQ(members_[0].exit_code(), 0) << read_text(members_[0].log);
-  const Json j = members_[0].summary();
-  ASSERT_TRUE(j.is_object()) << read_text(members_[0].log);
-  EXPECT_EQ(j["status"], "ok");
+  Json j;
+  ASSERT_NO_FATAL_FAILURE(ExpectFirstMemberRanToTheEnd(&j));
   EXPECT_GT(j["messages"]["malformed"].get<long long>(), 0);
   EXPECT_LE(j["messages"]["malformed"].get<long long>(), bad_sent);
   EXPECT_GT(j["messages"]["received"].get<long long>(), 0);
